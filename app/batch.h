@@ -1,0 +1,16 @@
+#pragma once
+
+class QCoreApplication;
+
+namespace rinscal::app {
+
+// Exit codes of rinscal (documented in --help and the man page).
+enum ExitCode { kAccepted = 0, kRejected = 1, kBadInput = 2, kInternalError = 3 };
+
+// True when argv asks for a run that needs no display (--batch, --help, --version).
+bool isHeadless(int argc, char** argv);
+
+// Parses the command line of app and runs the headless job; returns the exit code.
+int runHeadless(QCoreApplication& app);
+
+}  // namespace rinscal::app

@@ -1,0 +1,11 @@
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rinscal/version.h @ONLY)
+
+add_library(rinscal_core STATIC
+  src/rotation.cpp
+)
+target_include_directories(rinscal_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(rinscal_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)
+set_target_properties(rinscal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+rinscal_warnings(rinscal_core)

@@ -1,0 +1,4 @@
+rinscal_gtest(test_core
+  test_rotation.cpp
+)
+target_link_libraries(test_core PRIVATE rinscal_core)

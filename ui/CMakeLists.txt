@@ -1,0 +1,28 @@
+find_path(QWT_INCLUDE_DIR qwt_plot.h PATH_SUFFIXES qwt REQUIRED)
+find_library(QWT_LIBRARY NAMES qwt-qt5 REQUIRED)
+add_library(Qwt::Qwt UNKNOWN IMPORTED)
+set_target_properties(Qwt::Qwt PROPERTIES
+  IMPORTED_LOCATION ${QWT_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${QWT_INCLUDE_DIR})
+# Qwt's headers need Qt Widgets on the include path and -fPIC from Qt's flags.
+target_link_libraries(Qwt::Qwt INTERFACE Qt5::Widgets Qt5::Svg Qt5::PrintSupport)
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor CommonComputationalGeometry
+  FiltersSources FiltersCore RenderingCore RenderingOpenGL2 RenderingFreeType
+  RenderingAnnotation InteractionStyle GUISupportQt IOImage)
+
+add_library(rinscal_ui STATIC
+  include/rinscal/ui/main_window.h
+  src/main_window.cpp
+  src/library_versions.cpp
+  ${PROJECT_SOURCE_DIR}/resources/rinscal.qrc
+)
+target_include_directories(rinscal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rinscal_ui
+  PUBLIC rinscal_db Qt5::Widgets
+  PRIVATE Qwt::Qwt ${VTK_LIBRARIES} Qt5::OpenGL)
+set_target_properties(rinscal_ui PROPERTIES AUTORCC ON)
+rinscal_warnings(rinscal_ui)
+rinscal_qt_defaults(rinscal_ui)
+vtk_module_autoinit(TARGETS rinscal_ui MODULES ${VTK_LIBRARIES})
