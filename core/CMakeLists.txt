@@ -1,7 +1,15 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rinscal/version.h @ONLY)
 
+include(${PROJECT_SOURCE_DIR}/cmake/RinscalEmbed.cmake)
+rinscal_embed(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
+  paths/table2.json
+)
+
 add_library(rinscal_core STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
   src/rotation.cpp
+  src/path.cpp
+  src/imu.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

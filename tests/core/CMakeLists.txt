@@ -1,4 +1,5 @@
 rinscal_gtest(test_core
   test_rotation.cpp
+  test_path.cpp
 )
 target_link_libraries(test_core PRIVATE rinscal_core)
