@@ -8,8 +8,9 @@ rinscal_embed(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
 add_library(rinscal_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
   src/rotation.cpp
-  src/path.cpp
+  src/earth.cpp
   src/imu.cpp
+  src/path.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
