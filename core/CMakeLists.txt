@@ -11,6 +11,10 @@ add_library(rinscal_core STATIC
   src/earth.cpp
   src/imu.cpp
   src/path.cpp
+  src/gimbal.cpp
+  src/simulator.cpp
+  src/strapdown.cpp
+  src/alignment.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

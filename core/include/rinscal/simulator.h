@@ -1,0 +1,89 @@
+#pragma once
+// The RINS simulator: a base fixed on the rotating Earth, the dual-axis gimbal
+// following a rotation path, the IMU centre on the outer lever arm, the error
+// model of DESIGN.md §4 and the sensor noise; output are angle and velocity
+// increments integrated over each sample interval.
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "rinscal/earth.h"
+#include "rinscal/gimbal.h"
+#include "rinscal/imu.h"
+
+namespace rinscal {
+
+struct SensorGrade {
+  double gyro_arw_rad_sqrt_s = 0.0;          // angle random walk
+  double accel_vrw_m_s_sqrt_s = 0.0;         // velocity random walk
+  double gyro_bias_instability_rad_s = 0.0;  // first-order Gauss-Markov, 1-sigma
+  double gyro_bias_tau_s = 3600.0;
+  double accel_bias_instability_m_s2 = 0.0;
+  double accel_bias_tau_s = 3600.0;
+  double gyro_quantum_rad = 0.0;  // 0: no quantisation
+  double accel_quantum_m_s = 0.0;
+};
+
+// One seed per noise source, so changing one leaves the others as they were.
+struct NoiseSeeds {
+  std::uint64_t gyro_white = 1, accel_white = 2, gyro_bias = 3, accel_bias = 4;
+};
+
+struct Scenario {
+  Site site;
+  double heading_rad = 0.0, pitch_rad = 0.0, roll_rad = 0.0;  // base attitude in n
+  RotationPath path;
+  double rate_hz = 1000.0;
+  double duration_s = 1800.0;
+  SensorGrade sensors;
+  ImuErrors truth;
+  NoiseSeeds seeds;
+  std::string unit_serial = "SIM-0001";
+  Mat3 C_n_b() const { return dcm_n_b_from_hpr(heading_rad, pitch_rad, roll_rad); }
+};
+
+// True state of the IMU centre at a time.
+struct TruthState {
+  Mat3 C_n_I;  // n is the local level at the IMU centre
+  Vec3 v_n;    // velocity relative to the Earth (m/s)
+  Site position;
+  Vec3 w_I_iI;  // true angular rate (rad/s)
+  Vec3 f_I;     // true specific force at the IMU centre (m/s^2)
+  GimbalMotion gimbal;
+};
+
+class Simulator {
+ public:
+  explicit Simulator(Scenario scenario);
+
+  std::size_t sample_count() const { return count_; }
+  // The next sample; false after the last one.
+  bool next(ImuSample& out);
+  TruthState truth_at(double t_s) const;
+  const Scenario& scenario() const { return sc_; }
+  // Error-model output (noise-free, bias at its t=0 value) integrated over
+  // [t0, t1] by Gauss-Legendre quadrature split at the path's breakpoints.
+  void integrate(double t0_s, double t1_s, Vec3& dtheta, Vec3& dv) const;
+
+ private:
+  Scenario sc_;
+  GimbalTrajectory gimbal_;
+  Mat3 C_e_b_;
+  Vec3 r_e_centre_;
+  Mat3 C_n0_e_;
+  std::size_t count_ = 0, index_ = 0;
+  // A generator and a distribution per noise source: the distribution caches
+  // a second variate, so sharing one would couple the sources.
+  struct NoiseSource {
+    std::mt19937_64 rng;
+    std::normal_distribution<double> normal;
+    explicit NoiseSource(std::uint64_t seed) : rng(seed) {}
+    Vec3 draw3() { return Vec3(normal(rng), normal(rng), normal(rng)); }
+  };
+  NoiseSource gyro_white_, accel_white_, gyro_bias_, accel_bias_;
+  Vec3 gyro_drift_ = Vec3::Zero(), accel_drift_ = Vec3::Zero();
+  Vec3 gyro_residual_ = Vec3::Zero(), accel_residual_ = Vec3::Zero();
+};
+
+}  // namespace rinscal
