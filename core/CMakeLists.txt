@@ -15,6 +15,9 @@ add_library(rinscal_core STATIC
   src/simulator.cpp
   src/strapdown.cpp
   src/alignment.cpp
+  src/calibration_filter.cpp
+  src/calibrator.cpp
+  src/scenario.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

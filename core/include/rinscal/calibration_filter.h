@@ -1,0 +1,96 @@
+#pragma once
+// The 39-state self-calibration Kalman filter (DESIGN.md §4-5, paper Eq. 7-13,
+// 20). Error-state, closed loop: navigation errors are fed back after each
+// measurement update and calibration errors folded into the compensation of
+// the raw increments. docs/filter.md derives F, G and H for our error model.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "rinscal/imu.h"
+#include "rinscal/strapdown.h"
+
+namespace rinscal {
+
+inline constexpr int kNumStates = 39;
+using StateVector = Eigen::Matrix<double, kNumStates, 1>;
+using StateMatrix = Eigen::Matrix<double, kNumStates, kNumStates>;
+
+// State offsets (DESIGN.md §4).
+namespace idx {
+inline constexpr int ATT = 0, VEL = 3, POS = 6, CALIB = 9;
+inline constexpr int GYRO_MATRIX = 9, GYRO_BIAS = 15, ACCEL_MATRIX = 18, ACCEL_QUAD = 27, INNER_LEVER = 30,
+                     ACCEL_BIAS = 33, OUTER_LEVER = 36;
+}  // namespace idx
+
+struct FilterSettings {
+  double filter_rate_hz = 100.0;      // covariance time updates
+  double measurement_rate_hz = 10.0;  // zero-velocity + known-position updates
+  double meas_velocity_sigma_m_s = 1e-3;
+  double meas_position_sigma_m = 1e-2;
+  // Process noise: white rate and specific-force noise of the sensors.
+  double gyro_arw_rad_sqrt_s = 0.0;
+  double accel_vrw_m_s_sqrt_s = 0.0;
+  // A-priori 1-sigma of the calibration parameters and the initial navigation errors.
+  ImuErrors prior_sigma;
+  double initial_velocity_sigma_m_s = 0.01;
+  double initial_position_sigma_m = 0.1;
+};
+
+// Defaults sized for DESIGN.md §6 (Table 4-like errors) and paper-grade sensors.
+FilterSettings default_filter_settings();
+
+class CalibrationFilter {
+ public:
+  // Starts at nav (attitude from an alignment with the given 1-sigma level and
+  // heading errors) with the calibration estimate `estimate` and its prior.
+  CalibrationFilter(const FilterSettings& settings, const Site& site, const NavState& nav,
+                    const ImuErrors& estimate, double level_sigma_rad, double heading_sigma_rad,
+                    TimeDirection direction);
+
+  // One raw sample over dt_s, in the filter's current time direction.
+  // Returns false when the covariance lost positiveness or finiteness (see error()).
+  bool process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s);
+
+  // Switches time direction, keeping the filter state (paper Section 4).
+  void set_direction(TimeDirection d);
+  TimeDirection direction() const { return nav_.direction(); }
+
+  const ImuErrors& estimate() const { return estimate_; }
+  const StateMatrix& covariance() const { return P_; }
+  // Reset of the whole covariance to P, e.g. for a covariance-only study.
+  void set_covariance(const StateMatrix& P) { P_ = P; }
+  const NavState& nav() const { return nav_.state(); }
+  const StateVector& last_correction() const { return last_correction_; }
+  const std::string& error() const { return error_; }
+
+  // Innovation statistics since the last call of take_nis().
+  struct NisStats {
+    long count = 0;
+    double sum = 0.0;
+  };
+  NisStats take_nis();
+
+ private:
+  FilterSettings settings_;
+  Site site_;
+  Strapdown nav_;
+  ImuErrors estimate_;
+  Compensation compensation_;
+  StateMatrix P_;
+  StateVector last_correction_ = StateVector::Zero();
+  std::string error_;
+  NisStats nis_;
+
+  // Means over the current filter interval of what the mechanisation was fed.
+  Vec3 sum_w_ = Vec3::Zero(), sum_f_ = Vec3::Zero(), sum_w2_ = Vec3::Zero();
+  double interval_s_ = 0.0, since_measurement_s_ = 0.0;
+  Vec3 last_w_I_ = Vec3::Zero();  // mean rate of the last interval (lever-arm velocity)
+
+  void time_update();
+  bool measurement_update();
+  void feed_back(const StateVector& x);
+  bool covariance_ok();
+};
+
+}  // namespace rinscal

@@ -1,0 +1,99 @@
+#pragma once
+// The calibration schemes over stored samples (paper Section 4, Figure 2;
+// DESIGN.md §5): backtracking (reverse pass from t_c to the start, then a
+// forward pass, keeping the filter state; optionally more rounds) and the
+// traditional single forward pass. Driven by pushed samples, reporting
+// through a plain observer, cancellable.
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "rinscal/calibration_filter.h"
+
+namespace rinscal {
+
+enum class Scheme { Backtracking, Traditional };
+enum class Phase { Alignment, Reverse, Forward };
+
+struct CalibrationSettings {
+  Scheme scheme = Scheme::Backtracking;
+  int rounds = 1;  // backtracking rounds (reverse + forward each)
+  FilterSettings filter = default_filter_settings();
+  ImuErrors initial_estimate;       // the compensation before calibration
+  double history_interval_s = 1.0;  // decimation of the convergence history
+  // A window of 0.1 s whose mean rate exceeds this is gimbal motion; the
+  // alignments use the static dwells at the start and at t_c.
+  double static_rate_threshold_rad_s = 0.05 * 3.14159265358979323846 / 180.0;
+};
+
+struct CalibrationProgress {
+  Phase phase = Phase::Alignment;
+  int round = 1, rounds = 1;
+  double fraction = 0.0;  // of the whole job, 0..1
+  double data_time_s = 0.0;
+};
+
+struct HistoryPoint {
+  double t_s = 0.0;
+  int pass = 0;  // 0-based, in processing order
+  TimeDirection direction = TimeDirection::Forward;
+  StateVector estimate;  // navigation: last fed-back correction; calibration: the estimate
+  StateVector sigma;     // sqrt(diag P)
+};
+
+struct PassSummary {
+  int round = 1;
+  TimeDirection direction = TimeDirection::Forward;
+  long measurements = 0;
+  double mean_nis = 0.0;  // expected 6 (measurement rows) for a consistent filter
+};
+
+struct CalibrationResult {
+  bool ok = false;
+  bool cancelled = false;
+  std::string error;
+  ImuErrors estimate;
+  // Reported 1-sigma: the filter covariance after the first complete pass,
+  // when the data had been used once (later passes reuse the same data and
+  // make P optimistic; docs/filter.md).
+  ImuErrors sigma;
+  ImuErrors filter_sigma;  // the final covariance as the filter has it
+  std::vector<PassSummary> passes;
+  std::vector<HistoryPoint> history;
+  NavState final_nav;
+  double alignment_heading_sigma_rad = 0.0;
+};
+
+class CalibrationObserver {
+ public:
+  virtual ~CalibrationObserver() = default;
+  virtual void on_progress(const CalibrationProgress&) {}
+  virtual void on_history(const HistoryPoint&) {}
+};
+
+class Calibrator {
+ public:
+  Calibrator(const Site& site, CalibrationSettings settings);
+
+  void push(const ImuSample& s) { samples_.push_back(s); }
+  void reserve(std::size_t n) { samples_.reserve(n); }
+  const std::vector<ImuSample>& samples() const { return samples_; }
+
+  // Runs the scheme over everything pushed so far. `stop`, when set, is polled
+  // between samples; a stopped run returns cancelled with what it had.
+  CalibrationResult run(CalibrationObserver* observer = nullptr,
+                        const std::atomic<bool>* stop = nullptr) const;
+
+ private:
+  Site site_;
+  CalibrationSettings settings_;
+  std::vector<ImuSample> samples_;
+};
+
+// Sample index ranges of the static dwell at the start ([0, end)) and of the
+// dwell that ends at the last sample ([begin, size)), from the data itself.
+std::size_t static_dwell_end(const std::vector<ImuSample>& s, double threshold_rad_s);
+std::size_t static_dwell_begin_before_end(const std::vector<ImuSample>& s, double threshold_rad_s);
+
+}  // namespace rinscal

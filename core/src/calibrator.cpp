@@ -1,0 +1,176 @@
+#include "rinscal/calibrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rinscal/alignment.h"
+
+namespace rinscal {
+namespace {
+
+std::size_t window_length(const std::vector<ImuSample>& s) {
+  const double dt = (s.back().t_s - s.front().t_s) / static_cast<double>(s.size() - 1);
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(0.1 / dt)));
+}
+
+bool window_moving(const std::vector<ImuSample>& s, std::size_t a, std::size_t b, double threshold) {
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t k = a; k < b; ++k) sum += s[k].dtheta_rad;
+  const double T = s[b - 1].t_s - (a == 0 ? 2 * s[0].t_s - s[1].t_s : s[a - 1].t_s);
+  return sum.norm() / T > threshold;
+}
+
+double interval_s(const std::vector<ImuSample>& s, std::size_t k) {
+  return k == 0 ? s[1].t_s - s[0].t_s : s[k].t_s - s[k - 1].t_s;
+}
+
+StateVector sigma_of(const StateMatrix& P) { return P.diagonal().cwiseMax(0.0).cwiseSqrt(); }
+
+}  // namespace
+
+std::size_t static_dwell_end(const std::vector<ImuSample>& s, double threshold) {
+  const std::size_t n = window_length(s);
+  for (std::size_t a = 0; a + n <= s.size(); a += n)
+    if (window_moving(s, a, a + n, threshold)) return a >= n ? a - n : 0;  // one window of margin
+  return s.size();
+}
+
+std::size_t static_dwell_begin_before_end(const std::vector<ImuSample>& s, double threshold) {
+  const std::size_t n = window_length(s);
+  for (std::size_t b = s.size(); b >= n; b -= n)
+    if (window_moving(s, b - n, b, threshold)) return std::min(s.size(), b + n);
+  return 0;
+}
+
+Calibrator::Calibrator(const Site& site, CalibrationSettings settings)
+    : site_(site), settings_(std::move(settings)) {}
+
+CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atomic<bool>* stop) const {
+  CalibrationResult result;
+  const auto& s = samples_;
+  const std::size_t N = s.size();
+  if (N < 100) {
+    result.error = "too few samples to calibrate (" + std::to_string(N) + ")";
+    return result;
+  }
+  const bool backtracking = settings_.scheme == Scheme::Backtracking;
+  const int rounds = backtracking ? std::max(1, settings_.rounds) : 1;
+  const int passes = backtracking ? 2 * rounds : 1;
+  const double total = static_cast<double>(passes) * static_cast<double>(N);
+  const std::size_t progress_every = std::max<std::size_t>(1, N / 500);
+
+  CalibrationProgress progress;
+  progress.rounds = rounds;
+  progress.phase = Phase::Alignment;
+  if (observer) observer->on_progress(progress);
+
+  // Coarse alignment on the dwell that starts the first pass: at t_c (the
+  // end) for backtracking, at the start for the traditional scheme.
+  std::size_t a = 0, b = 0;
+  if (backtracking) {
+    a = static_dwell_begin_before_end(s, settings_.static_rate_threshold_rad_s);
+    b = N;
+  } else {
+    b = static_dwell_end(s, settings_.static_rate_threshold_rad_s);
+  }
+  if (b < a + 10) {
+    result.error = std::string("no static dwell at the ") + (backtracking ? "end" : "start") +
+                   " of the data to align on (needed: at least 10 samples without gimbal motion)";
+    return result;
+  }
+  const Compensation comp0(settings_.initial_estimate);
+  Vec3 sum_w = Vec3::Zero(), sum_f = Vec3::Zero();
+  for (std::size_t k = a; k < b; ++k) {
+    Vec3 dth, dv;
+    comp0.apply(s[k].dtheta_rad, s[k].dv_m_s, interval_s(s, k), dth, dv);
+    sum_w += dth;
+    sum_f += dv;
+  }
+  const double T_align = s[b - 1].t_s - s[a].t_s + interval_s(s, a);
+  const FilterSettings& fs = settings_.filter;
+  const double L = site_.latitude_rad;
+  const double level_sigma = std::hypot(fs.prior_sigma.accel_bias.head<2>().norm() / std::sqrt(2.0),
+                                        fs.accel_vrw_m_s_sqrt_s / std::sqrt(T_align)) /
+                             normal_gravity(L, site_.height_m);
+  const double heading_sigma = std::hypot(fs.prior_sigma.gyro_bias.head<2>().norm() / std::sqrt(2.0),
+                                          fs.gyro_arw_rad_sqrt_s / std::sqrt(T_align)) /
+                               (wgs84::kOmegaIe * std::cos(L));
+  result.alignment_heading_sigma_rad = heading_sigma;
+
+  NavState nav;
+  nav.q_n_I = Quat(align_from_means(sum_f / T_align, sum_w / T_align, L));
+  nav.position = site_;
+  {
+    // The IMU centre sits on the outer lever arm from the rotation centre.
+    const double rm = meridian_radius(L) + site_.height_m, rn = prime_vertical_radius(L) + site_.height_m;
+    const Vec3 Cl = nav.C_n_I() * settings_.initial_estimate.outer_lever_arm;
+    nav.position.latitude_rad += Cl.y() / rm;
+    nav.position.longitude_rad += Cl.x() / (rn * std::cos(L));
+    nav.position.height_m += Cl.z();
+  }
+  CalibrationFilter filter(fs, site_, nav, settings_.initial_estimate, level_sigma, heading_sigma,
+                           backtracking ? TimeDirection::Reverse : TimeDirection::Forward);
+
+  double done = 0.0;
+  auto history_point = [&](double t, int pass) {
+    HistoryPoint h;
+    h.t_s = t;
+    h.pass = pass;
+    h.direction = filter.direction();
+    h.estimate.head<idx::CALIB>() = filter.last_correction().head<idx::CALIB>();
+    h.estimate.tail<kNumCalibParams>() = filter.estimate().to_vector();
+    h.sigma = sigma_of(filter.covariance());
+    result.history.push_back(h);
+    if (observer) observer->on_history(h);
+  };
+
+  for (int pass = 0; pass < passes; ++pass) {
+    const bool reverse = backtracking && pass % 2 == 0;
+    filter.set_direction(reverse ? TimeDirection::Reverse : TimeDirection::Forward);
+    progress.phase = reverse ? Phase::Reverse : Phase::Forward;
+    progress.round = pass / 2 + 1;
+    double next_history = reverse ? s.back().t_s : s.front().t_s;
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::size_t k = reverse ? N - 1 - i : i;
+      if (!filter.process(s[k].dtheta_rad, s[k].dv_m_s, interval_s(s, k))) {
+        result.error = "filter diverged at t = " + std::to_string(s[k].t_s) + " s: " + filter.error();
+        return result;
+      }
+      const double t = reverse ? (k == 0 ? 0.0 : s[k - 1].t_s) : s[k].t_s;
+      if (reverse ? t <= next_history : t >= next_history) {
+        history_point(t, pass);
+        next_history += reverse ? -settings_.history_interval_s : settings_.history_interval_s;
+      }
+      if (i % progress_every == 0) {
+        if (stop && stop->load(std::memory_order_relaxed)) {
+          result.cancelled = true;
+          result.estimate = filter.estimate();
+          result.filter_sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
+          result.sigma = result.filter_sigma;
+          result.final_nav = filter.nav();
+          return result;
+        }
+        if (observer) {
+          progress.fraction = (done + static_cast<double>(i)) / total;
+          progress.data_time_s = t;
+          observer->on_progress(progress);
+        }
+      }
+    }
+    done += static_cast<double>(N);
+    const auto nis = filter.take_nis();
+    result.passes.push_back(
+        {pass / 2 + 1, filter.direction(), nis.count, nis.count ? nis.sum / nis.count : 0.0});
+    if (pass == 0)
+      result.sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
+  }
+  result.ok = true;
+  result.estimate = filter.estimate();
+  result.filter_sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
+  result.final_nav = filter.nav();
+  progress.fraction = 1.0;
+  if (observer) observer->on_progress(progress);
+  return result;
+}
+
+}  // namespace rinscal

@@ -1,0 +1,2 @@
+add_executable(accuracy_probe accuracy_probe.cpp)
+target_link_libraries(accuracy_probe PRIVATE rinscal_core)
