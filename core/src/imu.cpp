@@ -1,5 +1,7 @@
 #include "rinscal/imu.h"
 
+#include "rinscal/units.h"
+
 namespace rinscal {
 
 Mat3 ImuErrors::gyro_matrix() const {
@@ -61,6 +63,23 @@ const std::array<const char*, kNumCalibParams>& calib_param_names() {
       "accel.bias.x",          "accel.bias.y",         "accel.bias.z",          "outer_lever.x",
       "outer_lever.y",         "outer_lever.z"};
   return names;
+}
+
+const std::array<ParamUnit, kNumCalibParams>& calib_param_units() {
+  static const std::array<ParamUnit, kNumCalibParams> table = [] {
+    using G = ParamGroup;
+    const ParamUnit scale_g{G::GyroScale, "ppm", units::ppm(1)},
+        mis_g{G::GyroMisalignment, "arcsec", units::arcsec(1)},
+        bias_g{G::GyroBias, "deg/h", units::deg_per_h(1)}, scale_a{G::AccelScale, "ppm", units::ppm(1)},
+        mis_a{G::AccelMisalignment, "arcsec", units::arcsec(1)},
+        quad{G::AccelQuadratic, "ug/g^2", units::ug_per_g2(1)}, inner{G::InnerLever, "mm", units::mm(1)},
+        bias_a{G::AccelBias, "ug", units::ug(1)}, outer{G::OuterLever, "mm", units::mm(1)};
+    return std::array<ParamUnit, kNumCalibParams>{
+        scale_g, mis_g, mis_g, scale_g, mis_g,  scale_g, bias_g, bias_g,  bias_g, scale_a,
+        mis_a,   mis_a, mis_a, scale_a, mis_a,  mis_a,   mis_a,  scale_a, quad,   quad,
+        quad,    inner, inner, inner,   bias_a, bias_a,  bias_a, outer,   outer,  outer};
+  }();
+  return table;
 }
 
 Vec3 inner_lever_arm_force(const Vec3& w, const Vec3& r) {

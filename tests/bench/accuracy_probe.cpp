@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   CalibrationSettings cs;
   if (argc > 3) cs.filter.filter_rate_hz = std::atof(argv[3]);
   if (argc > 4) cs.filter.measurement_rate_hz = std::atof(argv[4]);
+  if (argc > 5) cs.filter.meas_velocity_sigma_m_s = std::atof(argv[5]);
+  if (argc > 6) cs.filter.meas_position_sigma_m = std::atof(argv[6]);
   Calibrator cal(sc.site, cs);
   ImuSample s;
   while (sim.next(s)) cal.push(s);

@@ -53,6 +53,26 @@ struct ImuErrors {
 // Names of the 30 parameters in state order, e.g. "gyro.scale.x", "accel.misalignment.yz".
 const std::array<const char*, kNumCalibParams>& calib_param_names();
 
+// Parameter groups, each shown in one user unit (DESIGN.md §3).
+enum class ParamGroup {
+  GyroScale,
+  GyroMisalignment,
+  GyroBias,
+  AccelScale,
+  AccelMisalignment,
+  AccelQuadratic,
+  InnerLever,
+  AccelBias,
+  OuterLever
+};
+struct ParamUnit {
+  ParamGroup group;
+  const char* unit;    // "deg/h", "ppm", "arcsec", "ug", "ug/g^2", "mm"
+  double si_per_unit;  // value_si = value_user * si_per_unit
+};
+// For each parameter in state order.
+const std::array<ParamUnit, kNumCalibParams>& calib_param_units();
+
 // Inner-lever-arm (size effect) specific force, DESIGN.md §4:
 // f_inner_j = -(|w|^2 - w_j^2) r_j with w = w_I_iI.
 Vec3 inner_lever_arm_force(const Vec3& w_I_iI, const Vec3& r_m);

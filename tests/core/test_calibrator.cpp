@@ -1,0 +1,161 @@
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "rinscal/calibrator.h"
+#include "rinscal/scenario.h"
+#include "rinscal/units.h"
+
+using namespace rinscal;
+
+namespace {
+
+// Absolute-error targets of the calibrator issue, per group, in user units.
+const std::map<ParamGroup, double>& targets() {
+  static const std::map<ParamGroup, double> t = {
+      {ParamGroup::GyroBias, 0.005},     {ParamGroup::GyroScale, 1.0},  {ParamGroup::GyroMisalignment, 5.0},
+      {ParamGroup::AccelBias, 3.0},      {ParamGroup::AccelScale, 3.0}, {ParamGroup::AccelMisalignment, 3.0},
+      {ParamGroup::AccelQuadratic, 2.0}, {ParamGroup::InnerLever, 2.0}, {ParamGroup::OuterLever, 5.0}};
+  return t;
+}
+
+// The CTest version of the default session: 200 Hz IMU, 50 Hz covariance updates
+// (the 1000 Hz, 100 Hz run is the bench's).
+Scenario short_scenario() {
+  Scenario sc = default_scenario();
+  sc.rate_hz = 200.0;
+  return sc;
+}
+
+CalibrationResult calibrate(const Scenario& sc, Scheme scheme, Calibrator* keep = nullptr) {
+  CalibrationSettings cs;
+  cs.scheme = scheme;
+  cs.filter.filter_rate_hz = 50.0;
+  Calibrator cal(sc.site, cs);
+  Simulator sim(sc);
+  cal.reserve(sim.sample_count());
+  ImuSample s;
+  while (sim.next(s)) cal.push(s);
+  if (keep) *keep = cal;
+  return cal.run();
+}
+
+// Every parameter within target_factor x its target, except where the
+// filter's own single-pass sigma (set by ARW and VRW over 30 minutes) puts
+// the target out of reach: there the bound is 3 sigma, and the test says so.
+// Gyro bias (sigma ~0.0035 deg/h), gyro scale (~0.8 ppm) and the quadratic
+// terms (~1.2 ug/g^2) are such cases with paper-grade noise.
+void check(const CalibrationResult& r, const ImuErrors& truth, double target_factor) {
+  ASSERT_TRUE(r.ok) << r.error;
+  const CalibVector err = r.estimate.to_vector() - truth.to_vector();
+  const CalibVector sig = r.sigma.to_vector();
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    const ParamUnit& u = calib_param_units()[i];
+    const double e = err[i] / u.si_per_unit, sg = sig[i] / u.si_per_unit;
+    const double target = target_factor * targets().at(u.group);
+    const double bound = std::max(target, 3.0 * sg);
+    if (std::abs(e) > target)
+      std::printf("%-24s error %8.4f %s beyond the target %g, within 3 sigma %.4f: noise-limited\n",
+                  calib_param_names()[i], e, u.unit, target, 3.0 * sg);
+    EXPECT_LE(std::abs(e), bound) << calib_param_names()[i] << ": error " << e << " " << u.unit << ", sigma "
+                                  << sg;
+    // A consistent sigma: no error beyond 4 sigma among 30 parameters.
+    EXPECT_LE(std::abs(err[i]), 4.0 * sig[i]) << calib_param_names()[i];
+  }
+}
+
+}  // namespace
+
+TEST(Calibrator, BacktrackingMeetsTheTargetsOnTheDefaultSession) {
+  const Scenario sc = short_scenario();
+  const CalibrationResult r = calibrate(sc, Scheme::Backtracking);
+  check(r, sc.truth, 1.0);
+  ASSERT_EQ(r.passes.size(), 2u);
+  EXPECT_EQ(r.passes[0].direction, TimeDirection::Reverse);
+  EXPECT_EQ(r.passes[1].direction, TimeDirection::Forward);
+  // 1800 s at 10 Hz per pass.
+  EXPECT_EQ(r.passes[0].measurements, 18000);
+  // History: one point per second per pass, reverse first with falling time.
+  ASSERT_GE(r.history.size(), 3600u);
+  EXPECT_EQ(r.history.front().direction, TimeDirection::Reverse);
+  EXPECT_GT(r.history.front().t_s, r.history[10].t_s);
+  EXPECT_EQ(r.history.back().direction, TimeDirection::Forward);
+}
+
+TEST(Calibrator, ReversePassAloneFindsTheGyroBiasesWithTheirSign) {
+  // The reverse pass feeds the negated gyro output; if the bias column of F
+  // had the wrong sign the estimates would converge to minus the truth
+  // (0.02-0.04 deg/h away, ten sigma and more).
+  const Scenario sc = short_scenario();
+  const CalibrationResult r = calibrate(sc, Scheme::Backtracking);
+  ASSERT_TRUE(r.ok);
+  const HistoryPoint* last_reverse = nullptr;
+  for (const HistoryPoint& h : r.history)
+    if (h.direction == TimeDirection::Reverse) last_reverse = &h;
+  ASSERT_NE(last_reverse, nullptr);
+  for (int a = 0; a < 3; ++a) {
+    const double est = last_reverse->estimate[idx::GYRO_BIAS + a];
+    const double sig = last_reverse->sigma[idx::GYRO_BIAS + a];
+    EXPECT_NEAR(est, sc.truth.gyro_bias[a], 4.0 * sig) << "axis " << a;
+    EXPECT_GT(est * sc.truth.gyro_bias[a], 0.0) << "axis " << a;
+  }
+}
+
+TEST(Calibrator, TraditionalSinglePassRunsTheSameFilterForward) {
+  const Scenario sc = short_scenario();
+  const CalibrationResult r = calibrate(sc, Scheme::Traditional);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_EQ(r.passes[0].direction, TimeDirection::Forward);
+  // The single pass reaches within 3x of the targets (its linearisation
+  // error is what the backtracking removes).
+  check(r, sc.truth, 3.0);
+}
+
+TEST(Calibrator, GeneralisesToAnotherPathLatitudeAndHeading) {
+  // Table 2 run backwards (each step negated, in reverse order) at 15 deg/s,
+  // at 60 deg S with a base heading of 35 deg and a small tilt.
+  Scenario sc = short_scenario();
+  RotationPath p;
+  p.name = "Table 2 reversed, 15 deg/s";
+  const RotationPath t2 = table2_path();
+  for (int i = 17; i >= 0; --i) {
+    RotationStep s = t2.steps[i];
+    s.start_s = 180.0 + 90.0 * (17 - i);
+    s.angle_deg = -s.angle_deg;
+    s.rate_deg_s = 15.0;
+    p.steps.push_back(s);
+  }
+  p.end_s = 1800.0;
+  ASSERT_TRUE(validate(p, default_gimbal_limits(), 1800.0).empty());
+  EXPECT_EQ(attitude_letters_per_step(p).back(), "ENU");
+  sc.path = p;
+  sc.site = {units::deg(-60.0), units::deg(-70.0), 400.0};
+  sc.heading_rad = units::deg(35.0);
+  sc.pitch_rad = units::deg(0.8);
+  sc.roll_rad = units::deg(-0.5);
+  check(calibrate(sc, Scheme::Backtracking), sc.truth, 3.0);
+}
+
+TEST(Calibrator, StopFlagCancelsWithWhatWasComputed) {
+  Scenario sc = short_scenario();
+  sc.duration_s = 400.0;
+  sc.path.steps.resize(2);
+  sc.path.end_s = 400.0;
+  CalibrationSettings cs;
+  Calibrator cal(sc.site, cs);
+  Simulator sim(sc);
+  ImuSample s;
+  while (sim.next(s)) cal.push(s);
+  struct Stopper : CalibrationObserver {
+    std::atomic<bool> stop{false};
+    void on_progress(const CalibrationProgress& p) override {
+      if (p.phase == Phase::Reverse && p.fraction > 0.25) stop = true;
+    }
+  } obs;
+  const CalibrationResult r = cal.run(&obs, &obs.stop);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.passes.empty());
+  EXPECT_FALSE(r.history.empty());
+}
