@@ -11,6 +11,9 @@ add_library(rinscal_core STATIC
   src/earth.cpp
   src/imu.cpp
   src/path.cpp
+  src/imu_log.cpp
+  src/imu_csv.cpp
+  src/native_log.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

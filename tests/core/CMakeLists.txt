@@ -1,5 +1,7 @@
 rinscal_gtest(test_core
   test_rotation.cpp
   test_path.cpp
+  test_imu_csv.cpp
+  test_native_log.cpp
 )
-target_link_libraries(test_core PRIVATE rinscal_core)
+target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)
