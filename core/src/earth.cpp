@@ -37,7 +37,8 @@ Vec3 transport_rate_n(const Vec3& v, double L, double h) {
 Vec3 ecef_from_site(const Site& s) {
   const double rn = prime_vertical_radius(s.latitude_rad);
   const double cl = std::cos(s.latitude_rad), sl = std::sin(s.latitude_rad);
-  return Vec3((rn + s.height_m) * cl * std::cos(s.longitude_rad), (rn + s.height_m) * cl * std::sin(s.longitude_rad),
+  return Vec3((rn + s.height_m) * cl * std::cos(s.longitude_rad),
+              (rn + s.height_m) * cl * std::sin(s.longitude_rad),
               (rn * (1.0 - wgs84::kE2) + s.height_m) * sl);
 }
 
@@ -55,7 +56,8 @@ Site site_from_ecef(const Vec3& r) {
   }
   const double rn = prime_vertical_radius(L);
   s.latitude_rad = L;
-  s.height_m = std::abs(std::cos(L)) > 1e-3 ? p / std::cos(L) - rn : r.z() / std::sin(L) - rn * (1.0 - wgs84::kE2);
+  s.height_m =
+      std::abs(std::cos(L)) > 1e-3 ? p / std::cos(L) - rn : r.z() / std::sin(L) - rn * (1.0 - wgs84::kE2);
   return s;
 }
 
