@@ -15,6 +15,7 @@ add_library(rinscal_core STATIC
   src/imu_csv.cpp
   src/native_log.cpp
   src/params_json.cpp
+  src/compensation_file.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -4,5 +4,6 @@ rinscal_gtest(test_core
   test_imu_csv.cpp
   test_native_log.cpp
   test_params_json.cpp
+  test_compensation_file.cpp
 )
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)
