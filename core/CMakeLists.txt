@@ -18,6 +18,11 @@ add_library(rinscal_core STATIC
   src/calibration_filter.cpp
   src/calibrator.cpp
   src/scenario.cpp
+  src/imu_log.cpp
+  src/imu_csv.cpp
+  src/native_log.cpp
+  src/params_json.cpp
+  src/compensation_file.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

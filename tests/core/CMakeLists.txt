@@ -4,5 +4,9 @@ rinscal_gtest(test_core
   test_navigation.cpp
   test_simulator.cpp
   test_calibrator.cpp
+  test_imu_csv.cpp
+  test_native_log.cpp
+  test_params_json.cpp
+  test_compensation_file.cpp
 )
-target_link_libraries(test_core PRIVATE rinscal_core)
+target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)
