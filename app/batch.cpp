@@ -2,10 +2,19 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
-#include <QTextStream>
-#include <cstring>
+#include <QFileInfo>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
 
+#include "rinscal/calibrator.h"
+#include "rinscal/imu_csv.h"
+#include "rinscal/native_log.h"
+#include "rinscal/params_json.h"
+#include "rinscal/scenario.h"
 #include "rinscal/ui/main_window.h"
+#include "rinscal/units.h"
 #include "rinscal/version.h"
 
 namespace rinscal::app {
@@ -18,22 +27,92 @@ const char* const kExitCodes =
     "  2  bad usage or bad input (the message names the file, line or field)\n"
     "  3  internal error (filter divergence and the like)\n";
 
-QTextStream& out() {
-  static QTextStream s(stdout);
-  return s;
+// A failure that ends the run with an exit code and a message on stderr.
+struct Failure {
+  int code;
+  std::string message;
+};
+
+std::string str(const QString& s) { return s.toStdString(); }
+
+void print_path(const RotationPath& path) {
+  const auto letters = attitude_letters_per_step(path);
+  std::printf("Rotation path: %s (ends at %.0f s)\n", path.name.c_str(), path.end_s);
+  std::printf("%4s %9s %6s %9s %10s %12s %10s %9s\n", "step", "start_s", "axis", "angle_deg", "rate_deg_s",
+              "accel_deg_s2", "duration_s", "attitude");
+  std::printf("%4d %9.1f %6s %9s %10s %12s %10s %9s\n", 0, 0.0, "-", "-", "-", "-", "-", letters[0].c_str());
+  for (std::size_t i = 0; i < path.steps.size(); ++i) {
+    const RotationStep& s = path.steps[i];
+    std::printf("%4zu %9.1f %6s %+9.1f %10.1f %12.1f %10.2f %9s\n", i + 1, s.start_s,
+                s.axis == GimbalAxis::Inner ? "inner" : "outer", s.angle_deg, s.rate_deg_s, s.accel_deg_s2,
+                step_duration_s(s), letters[i + 1].c_str());
+  }
 }
-QTextStream& err() {
-  static QTextStream s(stderr);
-  return s;
+
+// Parameter table in user units; with a truth, its error and error/sigma too.
+void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& truth) {
+  const CalibVector est = r.estimate.to_vector(), sig = r.sigma.to_vector();
+  const CalibVector tru = truth ? truth->to_vector() : CalibVector::Zero();
+  if (truth)
+    std::printf("%-24s %12s %10s %12s %10s %7s  %s\n", "parameter", "estimate", "1-sigma", "truth", "error",
+                "err/sig", "unit");
+  else
+    std::printf("%-24s %12s %10s  %s\n", "parameter", "estimate", "1-sigma", "unit");
+  double sum_z2 = 0.0;
+  int within3 = 0;
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    const ParamUnit& u = calib_param_units()[i];
+    const double k = u.si_per_unit;
+    if (truth) {
+      const double z = (est[i] - tru[i]) / sig[i];
+      sum_z2 += z * z;
+      within3 += std::abs(z) <= 3.0;
+      std::printf("%-24s %12.5f %10.5f %12.5f %10.5f %7.2f  %s\n", calib_param_names()[i], est[i] / k,
+                  sig[i] / k, tru[i] / k, (est[i] - tru[i]) / k, z, u.unit);
+    } else {
+      std::printf("%-24s %12.5f %10.5f  %s\n", calib_param_names()[i], est[i] / k, sig[i] / k, u.unit);
+    }
+  }
+  if (truth)
+    std::printf("summary: %d of %d parameters within 3 sigma of the truth, RMS(error/sigma) = %.2f\n",
+                within3, kNumCalibParams, std::sqrt(sum_z2 / kNumCalibParams));
+}
+
+void write_history(const CalibrationResult& r, const std::string& filename) {
+  std::ofstream out(filename, std::ios::trunc);
+  if (!out) throw Failure{kBadInput, filename + ": cannot write"};
+  out << "# rinscal-history 1: estimates and 1-sigma in the units of each column name\nt_s,pass,direction";
+  for (int i = 0; i < kNumCalibParams; ++i)
+    out << ',' << calib_param_names()[i] << '_' << calib_param_units()[i].unit;
+  for (int i = 0; i < kNumCalibParams; ++i)
+    out << ",sigma." << calib_param_names()[i] << '_' << calib_param_units()[i].unit;
+  out << '\n';
+  char buf[64];
+  for (const HistoryPoint& h : r.history) {
+    out << h.t_s << ',' << h.pass << ',' << (h.direction == TimeDirection::Forward ? "forward" : "reverse");
+    for (int part = 0; part < 2; ++part)
+      for (int i = 0; i < kNumCalibParams; ++i) {
+        const double v =
+            (part == 0 ? h.estimate : h.sigma)[idx::CALIB + i] / calib_param_units()[i].si_per_unit;
+        std::snprintf(buf, sizeof buf, ",%.9g", v);
+        out << buf;
+      }
+    out << '\n';
+  }
+  if (!out.flush()) throw Failure{kBadInput, filename + ": write failed"};
+}
+
+bool is_csv(const std::string& filename) {
+  return QFileInfo(QString::fromStdString(filename)).suffix().toLower() == "csv";
 }
 
 }  // namespace
 
 bool isHeadless(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
-    for (const char* flag : {"--batch", "--help", "-h", "--help-all", "--version", "-v"}) {
-      if (std::strcmp(argv[i], flag) == 0) return true;
-    }
+    const QString a = QString::fromLocal8Bit(argv[i]);
+    for (const char* flag : {"--batch", "--help", "-h", "--help-all", "--version", "-v"})
+      if (a == QLatin1String(flag)) return true;
   }
   return false;
 }
@@ -45,27 +124,178 @@ int runHeadless(QCoreApplication& app) {
                      "Without --batch it opens the workstation window.\n\n") +
       QString::fromLatin1(kExitCodes));
   const QCommandLineOption help = parser.addHelpOption();
+  auto option = [&](const QString& name, const QString& text, const QString& value = QString()) {
+    QCommandLineOption o(name, text, value);
+    parser.addOption(o);
+    return o;
+  };
   const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")},
                                    QStringLiteral("Print the version, git revision and library versions."));
-  const QCommandLineOption batch(QStringLiteral("batch"),
-                                 QStringLiteral("Run headless: no window, no display needed."));
   parser.addOption(version);
-  parser.addOption(batch);
+  const auto batch =
+      option(QStringLiteral("batch"), QStringLiteral("Run headless: no window, no display needed."));
+  const auto simulate =
+      option(QStringLiteral("simulate"),
+             QStringLiteral("Input: a simulated session (the embedded default scenario, or --scenario)."));
+  const auto scenario =
+      option(QStringLiteral("scenario"), QStringLiteral("Simulation scenario (rinscal-scenario/1 JSON)."),
+             QStringLiteral("FILE"));
+  const auto log =
+      option(QStringLiteral("log"), QStringLiteral("Input: a recorded log (native .rlog or IMU CSV)."),
+             QStringLiteral("FILE"));
+  const auto path =
+      option(QStringLiteral("path"), QStringLiteral("Rotation path (rinscal-path/1 JSON); default Table 2."),
+             QStringLiteral("FILE"));
+  const auto showPath =
+      option(QStringLiteral("show-path"),
+             QStringLiteral("Print the rotation path with the attitude after each step, then exit."));
+  const auto rate = option(QStringLiteral("rate"), QStringLiteral("Simulation: IMU rate (Hz, at least 50)."),
+                           QStringLiteral("HZ"));
+  const auto seed =
+      option(QStringLiteral("seed"), QStringLiteral("Simulation: base seed of the noise sources."),
+             QStringLiteral("N"));
+  const auto duration = option(QStringLiteral("duration"), QStringLiteral("Simulation: session length (s)."),
+                               QStringLiteral("S"));
+  const auto saveLog =
+      option(QStringLiteral("save-log"),
+             QStringLiteral("Write the input samples: .csv as IMU CSV, any other name as native log."),
+             QStringLiteral("FILE"));
+  const auto saveTruth = option(QStringLiteral("save-truth"),
+                                QStringLiteral("Simulation: write the true parameters (rinscal-params/1)."),
+                                QStringLiteral("FILE"));
+  const auto scheme =
+      option(QStringLiteral("scheme"), QStringLiteral("backtracking (default) or traditional."),
+             QStringLiteral("NAME"));
+  const auto rounds = option(QStringLiteral("rounds"), QStringLiteral("Backtracking rounds (default 1)."),
+                             QStringLiteral("N"));
+  const auto json =
+      option(QStringLiteral("json"), QStringLiteral("Write the result as rinscal-params/1 with sigma."),
+             QStringLiteral("FILE"));
+  const auto history =
+      option(QStringLiteral("history"), QStringLiteral("Write the convergence history as CSV."),
+             QStringLiteral("FILE"));
+  const auto truth = option(QStringLiteral("truth"),
+                            QStringLiteral("Score the result against this truth (rinscal-params/1)."),
+                            QStringLiteral("FILE"));
+  const auto quiet = option(QStringLiteral("quiet"), QStringLiteral("Print only errors."));
 
   if (!parser.parse(app.arguments())) {
-    err() << parser.errorText() << "\n";
+    std::fprintf(stderr, "rinscal: %s\n", qPrintable(parser.errorText()));
     return kBadInput;
   }
   if (parser.isSet(help)) {
-    out() << parser.helpText();
+    std::fputs(qPrintable(parser.helpText()), stdout);
     return kAccepted;
   }
   if (parser.isSet(version)) {
-    out() << "rinscal " << kVersion << "\nrevision " << kGitRevision << "\n" << ui::libraryVersions() << "\n";
+    std::printf("rinscal %s\nrevision %s\n%s\n", kVersion, kGitRevision, qPrintable(ui::libraryVersions()));
     return kAccepted;
   }
-  err() << "rinscal: --batch needs a job; see rinscal --help\n";
-  return kBadInput;
+  if (!parser.isSet(batch)) {
+    std::fputs("rinscal: headless jobs need --batch; see rinscal --help\n", stderr);
+    return kBadInput;
+  }
+
+  try {
+    auto number = [&](const QCommandLineOption& o, double lo) {
+      bool ok = false;
+      const double v = parser.value(o).toDouble(&ok);
+      if (!ok || !std::isfinite(v) || v < lo)
+        throw Failure{kBadInput, "--" + str(o.names().constLast()) + ": expected a number >= " +
+                                     std::to_string(lo) + ", got \"" + str(parser.value(o)) + "\""};
+      return v;
+    };
+    std::optional<RotationPath> userPath;
+    if (parser.isSet(path)) userPath = load_path(str(parser.value(path)));
+    if (parser.isSet(showPath)) {
+      print_path(userPath ? *userPath : table2_path());
+      return kAccepted;
+    }
+    if (parser.isSet(simulate) == parser.isSet(log))
+      throw Failure{kBadInput, "give exactly one input: --simulate or --log FILE"};
+
+    const bool verbose = !parser.isSet(quiet);
+    ImuLog input;
+    std::optional<ImuErrors> truthValues;
+    CalibrationSettings settings;
+    if (parser.isSet(simulate)) {
+      Scenario sc = parser.isSet(scenario) ? load_scenario(str(parser.value(scenario))) : default_scenario();
+      if (userPath) sc.path = *userPath;
+      if (parser.isSet(rate)) sc.rate_hz = number(rate, 50.0);
+      if (parser.isSet(duration)) sc.duration_s = number(duration, 1.0);
+      if (parser.isSet(seed)) {
+        const auto base = static_cast<std::uint64_t>(number(seed, 0.0));
+        sc.seeds = {4 * base + 1, 4 * base + 2, 4 * base + 3, 4 * base + 4};
+      }
+      for (const PathProblem& p : validate(sc.path, default_gimbal_limits(), sc.duration_s))
+        throw Failure{kBadInput, "rotation path: " + p.message};
+      Simulator sim(sc);
+      input.header.rate_hz = sc.rate_hz;
+      input.header.site = sc.site;
+      input.header.unit_serial = sc.unit_serial;
+      input.header.has_gimbal = true;
+      input.samples.resize(sim.sample_count());
+      for (ImuSample& s : input.samples) sim.next(s);
+      truthValues = sc.truth;
+      settings.filter.gyro_arw_rad_sqrt_s = std::max(sc.sensors.gyro_arw_rad_sqrt_s, 1e-9);
+      settings.filter.accel_vrw_m_s_sqrt_s = std::max(sc.sensors.accel_vrw_m_s_sqrt_s, 1e-7);
+      if (parser.isSet(saveTruth)) save_params({sc.truth, std::nullopt}, str(parser.value(saveTruth)));
+      if (verbose)
+        std::printf("simulated %zu samples at %.0f Hz (%.0f s), unit %s\n", input.samples.size(), sc.rate_hz,
+                    sc.duration_s, sc.unit_serial.c_str());
+    } else {
+      input = read_log(str(parser.value(log)));
+      for (const std::string& w : input.warnings) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
+      if (verbose)
+        std::printf("read %zu samples at %.0f Hz from %s\n", input.samples.size(), input.header.rate_hz,
+                    qPrintable(parser.value(log)));
+    }
+    if (parser.isSet(saveLog)) {
+      const std::string out = str(parser.value(saveLog));
+      if (is_csv(out))
+        write_imu_csv(input, out);
+      else
+        write_native_log(input, out);
+    }
+    if (parser.isSet(truth)) truthValues = load_params(str(parser.value(truth))).value;
+
+    if (parser.isSet(scheme)) {
+      const QString name = parser.value(scheme);
+      if (name == QLatin1String("backtracking"))
+        settings.scheme = Scheme::Backtracking;
+      else if (name == QLatin1String("traditional"))
+        settings.scheme = Scheme::Traditional;
+      else
+        throw Failure{kBadInput, "--scheme: expected backtracking or traditional, got \"" + str(name) + "\""};
+    }
+    if (parser.isSet(rounds)) settings.rounds = static_cast<int>(number(rounds, 1.0));
+    Calibrator calibrator(input.header.site, settings);
+    calibrator.reserve(input.samples.size());
+    for (const ImuSample& s : input.samples) calibrator.push(s);
+    input.samples.clear();
+    input.samples.shrink_to_fit();
+    const CalibrationResult result = calibrator.run();
+    if (!result.ok) throw Failure{kInternalError, "calibration failed: " + result.error};
+    if (verbose) {
+      std::printf("%s calibration, %zu passes:",
+                  settings.scheme == Scheme::Backtracking ? "backtracking" : "traditional",
+                  result.passes.size());
+      for (const PassSummary& p : result.passes)
+        std::printf(" %s NIS %.2f;", p.direction == TimeDirection::Forward ? "forward" : "reverse",
+                    p.mean_nis);
+      std::printf("\n");
+      print_table(result, truthValues);
+    }
+    if (parser.isSet(json)) save_params({result.estimate, result.sigma}, str(parser.value(json)));
+    if (parser.isSet(history)) write_history(result, str(parser.value(history)));
+    return kAccepted;
+  } catch (const Failure& f) {
+    std::fprintf(stderr, "rinscal: %s\n", f.message.c_str());
+    return f.code;
+  } catch (const std::exception& e) {  // file and format errors name their file, line or field
+    std::fprintf(stderr, "rinscal: %s\n", e.what());
+    return kBadInput;
+  }
 }
 
 }  // namespace rinscal::app

@@ -3,6 +3,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rinscal/versio
 include(${PROJECT_SOURCE_DIR}/cmake/RinscalEmbed.cmake)
 rinscal_embed(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
   paths/table2.json
+  scenarios/default.json
 )
 
 add_library(rinscal_core STATIC

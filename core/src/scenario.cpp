@@ -1,43 +1,122 @@
 #include "rinscal/scenario.h"
 
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rinscal/embedded.h"
+#include "rinscal/params_json.h"
 #include "rinscal/units.h"
 
 namespace rinscal {
+namespace {
 
-SensorGrade paper_grade_sensors() {
-  SensorGrade g;
-  g.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(0.0005);
-  g.accel_vrw_m_s_sqrt_s = units::ug_per_sqrt_hz(20);
-  g.gyro_quantum_rad = units::arcsec(0.2);
-  g.accel_quantum_m_s = 1e-5;
-  return g;
+using nlohmann::json;
+
+const json& member(const json& obj, const char* key, const std::string& where) {
+  const auto it = obj.find(key);
+  if (it == obj.end()) throw ScenarioError(where + ": missing field \"" + key + "\"");
+  return *it;
 }
 
-ImuErrors table4_truth() {
-  using namespace units;
-  ImuErrors e;
-  e.gyro_bias = Vec3(deg_per_h(-0.01955), deg_per_h(0.01685), deg_per_h(0.04002));
-  e.accel_bias = Vec3(ug(412.75), ug(-813.74), ug(695.12));
-  e.gyro_misalignment = Vec3(arcmin(3.368), arcmin(-2.674), arcmin(10.941));  // yx, zx, zy
-  e.accel_misalignment << arcmin(9.221), arcmin(7.225), arcmin(1.596), arcmin(-5.625), arcmin(3.171),
-      arcmin(6.128);  // xy, xz, yx, yz, zx, zy
-  e.accel_quadratic = Vec3(ug_per_g2(-5.551), ug_per_g2(21.993), ug_per_g2(30.453));
-  e.gyro_scale = Vec3(ppm(35.0), ppm(-62.0), ppm(88.0));
-  e.accel_scale = Vec3(ppm(-45.0), ppm(71.0), ppm(28.0));
-  e.inner_lever_arm = Vec3(mm(5.0), mm(-3.0), mm(8.0));
-  e.outer_lever_arm = Vec3(mm(32.0), mm(-51.0), mm(75.0));
-  return e;
+double number(const json& obj, const char* key, const std::string& where) {
+  const json& v = member(obj, key, where);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw ScenarioError(where + "." + key + ": expected a finite number");
+  return v.get<double>();
+}
+
+const json& object(const json& obj, const char* key, const std::string& where) {
+  const json& v = member(obj, key, where);
+  if (!v.is_object()) throw ScenarioError(where + "." + key + ": expected an object");
+  return v;
+}
+
+}  // namespace
+
+Scenario scenario_from_json(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw ScenarioError(std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("format") || j["format"] != "rinscal-scenario/1")
+    throw ScenarioError("format: expected \"rinscal-scenario/1\"");
+  Scenario sc;
+  const json& site = object(j, "site", "scenario");
+  sc.site.latitude_rad = units::deg(number(site, "latitude_deg", "site"));
+  sc.site.longitude_rad = units::deg(number(site, "longitude_deg", "site"));
+  sc.site.height_m = number(site, "height_m", "site");
+  if (std::abs(sc.site.latitude_rad) > units::deg(89.0))
+    throw ScenarioError("site.latitude_deg: must lie within +-89 deg (ENU mechanisation)");
+  const json& base = object(j, "base", "scenario");
+  sc.heading_rad = units::deg(number(base, "heading_deg", "base"));
+  sc.pitch_rad = units::deg(number(base, "pitch_deg", "base"));
+  sc.roll_rad = units::deg(number(base, "roll_deg", "base"));
+  sc.rate_hz = number(j, "rate_hz", "scenario");
+  if (sc.rate_hz < 50.0) throw ScenarioError("rate_hz: must be at least 50 Hz");
+  sc.duration_s = number(j, "duration_s", "scenario");
+  if (sc.duration_s <= 0.0) throw ScenarioError("duration_s: must be positive");
+  const json& path = member(j, "path", "scenario");
+  if (path.is_string() && path == "table2") {
+    sc.path = table2_path();
+  } else if (path.is_object()) {
+    try {
+      sc.path = path_from_json(path.dump());
+    } catch (const PathError& e) {
+      throw ScenarioError(std::string("path: ") + e.what());
+    }
+  } else {
+    throw ScenarioError("path: expected \"table2\" or a rinscal-path/1 object");
+  }
+  const json& s = object(j, "sensors", "scenario");
+  SensorGrade& g = sc.sensors;
+  g.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(number(s, "gyro_arw_deg_sqrt_h", "sensors"));
+  g.accel_vrw_m_s_sqrt_s = units::ug_per_sqrt_hz(number(s, "accel_vrw_ug_sqrt_hz", "sensors"));
+  g.gyro_bias_instability_rad_s = units::deg_per_h(number(s, "gyro_bias_instability_dph", "sensors"));
+  g.gyro_bias_tau_s = number(s, "gyro_bias_tau_s", "sensors");
+  g.accel_bias_instability_m_s2 = units::ug(number(s, "accel_bias_instability_ug", "sensors"));
+  g.accel_bias_tau_s = number(s, "accel_bias_tau_s", "sensors");
+  g.gyro_quantum_rad = units::arcsec(number(s, "gyro_quantum_arcsec", "sensors"));
+  g.accel_quantum_m_s = number(s, "accel_quantum_m_s", "sensors");
+  if (j.contains("seeds")) {
+    const json& seeds = object(j, "seeds", "scenario");
+    auto seed = [&](const char* key) {
+      const json& v = member(seeds, key, "seeds");
+      if (!v.is_number_unsigned())
+        throw ScenarioError(std::string("seeds.") + key + ": expected an unsigned integer");
+      return v.get<std::uint64_t>();
+    };
+    sc.seeds = {seed("gyro_white"), seed("accel_white"), seed("gyro_bias"), seed("accel_bias")};
+  }
+  if (j.contains("unit_serial")) {
+    if (!j["unit_serial"].is_string()) throw ScenarioError("unit_serial: expected a string");
+    sc.unit_serial = j["unit_serial"].get<std::string>();
+  }
+  try {
+    sc.truth = params_from_json(object(j, "truth", "scenario").dump()).value;
+  } catch (const ParamsError& e) {
+    throw ScenarioError(std::string("truth: ") + e.what());
+  }
+  return sc;
+}
+
+Scenario load_scenario(const std::string& filename) {
+  std::ifstream in(filename, std::ios::binary);
+  if (!in) throw ScenarioError(filename + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return scenario_from_json(ss.str());
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(filename + ": " + e.what());
+  }
 }
 
 Scenario default_scenario() {
-  Scenario sc;
-  sc.site = {units::deg(39.7), units::deg(116.3), 50.0};
-  sc.path = table2_path();
-  sc.rate_hz = 1000.0;
-  sc.duration_s = 1800.0;
-  sc.sensors = paper_grade_sensors();
-  sc.truth = table4_truth();
-  return sc;
+  return scenario_from_json(std::string(embedded_resource("scenarios/default.json")));
 }
 
 }  // namespace rinscal

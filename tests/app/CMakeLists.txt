@@ -22,3 +22,12 @@ if(DPKG_DEB)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(installer.deb_unpacks_and_runs PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif()
+
+# Batch jobs. Short simulated sessions keep these to seconds.
+add_test(NAME app.show_path_prints_table2_letters COMMAND rinscal --batch --show-path)
+set_tests_properties(app.show_path_prints_table2_letters PROPERTIES
+  PASS_REGULAR_EXPRESSION "   4     450.0  inner     \\+90.0       20.0         20.0       5.50       UWS\n.*  18    1710.0  outer     \\+90.0 .* ENU")
+
+add_test(NAME app.batch_simulate_calibrate_score
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/batch)
+set_tests_properties(app.batch_simulate_calibrate_score PROPERTIES TIMEOUT 300)

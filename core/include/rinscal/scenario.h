@@ -1,18 +1,21 @@
 #pragma once
-// The default simulated session (DESIGN.md §6) and the scenario JSON format
-// "rinscal-scenario/1" (docs/formats.md).
+// Simulated sessions: the scenario JSON format "rinscal-scenario/1"
+// (docs/formats.md) and the embedded default (resources/scenarios/default.json:
+// Table 2 path, paper-grade sensors, Table 4-sized errors, Beijing; DESIGN.md §6).
+
+#include <stdexcept>
+#include <string>
 
 #include "rinscal/simulator.h"
 
 namespace rinscal {
 
-// Paper-grade sensors (Section 5): RLG 0.003 deg/h (100 s, 1 sigma), i.e.
-// ARW 0.0005 deg/sqrt(h); quartz accelerometers 20 ug (1 s, 1 sigma).
-SensorGrade paper_grade_sensors();
-// Error magnitudes of the "Reference Values" column of Table 4 (scale factors,
-// lever arms: DESIGN.md §6 sizes).
-ImuErrors table4_truth();
-// Beijing, Table 2 path, 1000 Hz, 1800 s, paper-grade sensors, Table 4 errors.
+struct ScenarioError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+Scenario scenario_from_json(const std::string& text);
+Scenario load_scenario(const std::string& filename);  // errors name the file
 Scenario default_scenario();
 
 }  // namespace rinscal
