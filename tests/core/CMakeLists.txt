@@ -1,5 +1,6 @@
 rinscal_gtest(test_core
   test_rotation.cpp
+  test_earth_gimbal.cpp
   test_path.cpp
   test_navigation.cpp
   test_simulator.cpp
