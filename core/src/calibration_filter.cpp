@@ -24,6 +24,100 @@ FilterSettings default_filter_settings() {
   return s;
 }
 
+StateMatrix error_dynamics(const LinearisationPoint& p) {
+  const Mat3& C = p.C_n_I;
+  const Vec3& w_I = p.w_I;
+  const Vec3& f_I = p.f_I;
+  const Vec3& w2 = p.w2_I;
+  const double L = p.position.latitude_rad, h = p.position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double sign = p.direction == TimeDirection::Forward ? 1.0 : -1.0;
+  const double tl = std::tan(L), cl = std::cos(L), sl = std::sin(L);
+  const Vec3& v = p.v_n;
+  const Vec3 w_ie = sign * earth_rate_n(L);
+  const Vec3 w_en = transport_rate_n(v, L, h);
+  const Vec3 f_n = C * f_I;
+
+  // Error dynamics in ENU (docs/filter.md; paper Eq. 9 with PSINS's blocks).
+  Mat3 Mav, M1 = Mat3::Zero(), M2 = Mat3::Zero(), Mpv, Mpp = Mat3::Zero();
+  Mav << 0, -1 / rm, 0, 1 / rn, 0, 0, tl / rn, 0, 0;
+  M1(1, 0) = -sign * wgs84::kOmegaIe * sl;
+  M1(2, 0) = sign * wgs84::kOmegaIe * cl;
+  M2(0, 2) = v.y() / (rm * rm);
+  M2(1, 2) = -v.x() / (rn * rn);
+  M2(2, 0) = v.x() / (rn * cl * cl);
+  M2(2, 2) = -v.x() * tl / (rn * rn);
+  Mpv << 0, 1 / rm, 0, 1 / (rn * cl), 0, 0, 0, 0, 1;
+  Mpp(0, 2) = -v.y() / (rm * rm);
+  Mpp(1, 0) = v.x() * tl / (rn * cl);
+  Mpp(1, 2) = -v.x() / (rn * rn * cl);
+
+  StateMatrix F = StateMatrix::Zero();
+  F.block<3, 3>(idx::ATT, idx::ATT) = -skew(w_ie + w_en);
+  F.block<3, 3>(idx::ATT, idx::VEL) = Mav;
+  F.block<3, 3>(idx::ATT, idx::POS) = M1 + M2;
+  F.block<3, 3>(idx::VEL, idx::ATT) = skew(f_n);
+  F.block<3, 3>(idx::VEL, idx::VEL) = skew(v) * Mav - skew(2.0 * w_ie + w_en);
+  F.block<3, 3>(idx::VEL, idx::POS) = skew(v) * (2.0 * M1 + M2);
+  // Gravity falls with height: an error dh feeds back as 2 g / R dh (vertical channel).
+  F(idx::VEL + 2, idx::POS + 2) += 2.0 * normal_gravity(L, h) / std::sqrt(rm * rn);
+  F.block<3, 3>(idx::POS, idx::VEL) = Mpv;
+  F.block<3, 3>(idx::POS, idx::POS) = Mpp;
+
+  // Gyro errors (Eq. 9, M_g; Eq. 20): columns of the rate the mechanisation
+  // was fed; the bias enters with the sign of time.
+  Eigen::Matrix<double, 3, 6> Mg = Eigen::Matrix<double, 3, 6>::Zero();
+  Mg(0, 0) = w_I.x();
+  Mg(1, 1) = w_I.x();
+  Mg(2, 2) = w_I.x();
+  Mg(1, 3) = w_I.y();
+  Mg(2, 4) = w_I.y();
+  Mg(2, 5) = w_I.z();
+  F.block<3, 6>(idx::ATT, idx::GYRO_MATRIX) = -C * Mg;
+  F.block<3, 3>(idx::ATT, idx::GYRO_BIAS) = -sign * C;
+  // Accelerometer errors (M_a): [fx I, fy I, fz I, diag(f^2), -diag(|w|^2 - w_j^2), I].
+  for (int j = 0; j < 3; ++j) F.block<3, 3>(idx::VEL, idx::ACCEL_MATRIX + 3 * j) = C * f_I[j];
+  F.block<3, 3>(idx::VEL, idx::ACCEL_QUAD) = C * f_I.cwiseProduct(f_I).asDiagonal();
+  F.block<3, 3>(idx::VEL, idx::INNER_LEVER) = -C * (Vec3::Constant(w2.sum()) - w2).asDiagonal();
+  F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS) = C;
+
+  return F;
+}
+
+CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l) {
+  const Mat3& C = p.C_n_I;
+  const double L = p.position.latitude_rad, h = p.position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double sign = p.direction == TimeDirection::Forward ? 1.0 : -1.0;
+  const Vec3 w_in = sign * earth_rate_n(L) + transport_rate_n(p.v_n, L, h);
+  const Vec3 w_nI_I = p.w_I - C.transpose() * w_in;
+  const Vec3 u_v = C * w_nI_I.cross(l);
+  const Vec3 Cl = C * l;
+  Mat3 F32;
+  F32 << 0, 1 / rm, 0, 1 / (rn * std::cos(L)), 0, 0, 0, 0, 1;
+  CentreMeasurement m;
+  m.v_centre_n = p.v_n - u_v;
+  m.p_centre = Vec3(L, p.position.longitude_rad, h) - F32 * Cl;
+  // Eq. 12-13 for our sign conventions (docs/filter.md).
+  m.H.setZero();
+  m.H.block<3, 3>(0, idx::ATT) = -skew(u_v);
+  m.H.block<3, 3>(0, idx::VEL) = Mat3::Identity();
+  m.H.block<3, 3>(0, idx::OUTER_LEVER) = C * skew(w_nI_I);
+  m.H.block<3, 3>(3, idx::ATT) = -F32 * skew(Cl);
+  m.H.block<3, 3>(3, idx::POS) = Mat3::Identity();
+  m.H.block<3, 3>(3, idx::OUTER_LEVER) = F32 * C;
+  return m;
+}
+
+Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Site& position) {
+  const double L = position.latitude_rad, h = position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double sv = s.meas_velocity_sigma_m_s, sp = s.meas_position_sigma_m;
+  Eigen::Matrix<double, 6, 1> r;
+  r << sv * sv, sv * sv, sv * sv, std::pow(sp / rm, 2), std::pow(sp / (rn * std::cos(L)), 2), sp * sp;
+  return r;
+}
+
 CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site& site, const NavState& nav,
                                      const ImuErrors& estimate, double level_sigma, double heading_sigma,
                                      TimeDirection direction)
@@ -75,70 +169,15 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
 
 void CalibrationFilter::time_update() {
   const double T = interval_s_;
-  const Vec3 w_I = sum_w_ / T;  // mean rate fed to the mechanisation
-  const Vec3 f_I = sum_f_ / T;
-  const Vec3 w2 = sum_w2_ / T;
-  last_w_I_ = w_I;
+  const NavState& n = nav_.state();
+  LinearisationPoint lp{n.C_n_I(), n.v_n, n.position, sum_w_ / T, sum_f_ / T, sum_w2_ / T, nav_.direction()};
+  last_w_I_ = lp.w_I;
   sum_w_.setZero();
   sum_f_.setZero();
   sum_w2_.setZero();
   interval_s_ = 0.0;
 
-  const NavState& n = nav_.state();
-  const Mat3 C = n.C_n_I();
-  const double L = n.position.latitude_rad, h = n.position.height_m;
-  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
-  const double sign = nav_.direction() == TimeDirection::Forward ? 1.0 : -1.0;
-  const double tl = std::tan(L), cl = std::cos(L), sl = std::sin(L);
-  const Vec3& v = n.v_n;
-  const Vec3 w_ie = sign * earth_rate_n(L);
-  const Vec3 w_en = transport_rate_n(v, L, h);
-  const Vec3 f_n = C * f_I;
-
-  // Error dynamics in ENU (docs/filter.md; paper Eq. 9 with PSINS's blocks).
-  Mat3 Mav, M1 = Mat3::Zero(), M2 = Mat3::Zero(), Mpv, Mpp = Mat3::Zero();
-  Mav << 0, -1 / rm, 0, 1 / rn, 0, 0, tl / rn, 0, 0;
-  M1(1, 0) = -sign * wgs84::kOmegaIe * sl;
-  M1(2, 0) = sign * wgs84::kOmegaIe * cl;
-  M2(0, 2) = v.y() / (rm * rm);
-  M2(1, 2) = -v.x() / (rn * rn);
-  M2(2, 0) = v.x() / (rn * cl * cl);
-  M2(2, 2) = -v.x() * tl / (rn * rn);
-  Mpv << 0, 1 / rm, 0, 1 / (rn * cl), 0, 0, 0, 0, 1;
-  Mpp(0, 2) = -v.y() / (rm * rm);
-  Mpp(1, 0) = v.x() * tl / (rn * cl);
-  Mpp(1, 2) = -v.x() / (rn * rn * cl);
-
-  StateMatrix F = StateMatrix::Zero();
-  F.block<3, 3>(idx::ATT, idx::ATT) = -skew(w_ie + w_en);
-  F.block<3, 3>(idx::ATT, idx::VEL) = Mav;
-  F.block<3, 3>(idx::ATT, idx::POS) = M1 + M2;
-  F.block<3, 3>(idx::VEL, idx::ATT) = skew(f_n);
-  F.block<3, 3>(idx::VEL, idx::VEL) = skew(v) * Mav - skew(2.0 * w_ie + w_en);
-  F.block<3, 3>(idx::VEL, idx::POS) = skew(v) * (2.0 * M1 + M2);
-  // Gravity falls with height: an error dh feeds back as 2 g / R dh (vertical channel).
-  F(idx::VEL + 2, idx::POS + 2) += 2.0 * normal_gravity(L, h) / std::sqrt(rm * rn);
-  F.block<3, 3>(idx::POS, idx::VEL) = Mpv;
-  F.block<3, 3>(idx::POS, idx::POS) = Mpp;
-
-  // Gyro errors (Eq. 9, M_g; Eq. 20): columns of the rate the mechanisation
-  // was fed; the bias enters with the sign of time.
-  Eigen::Matrix<double, 3, 6> Mg = Eigen::Matrix<double, 3, 6>::Zero();
-  Mg(0, 0) = w_I.x();
-  Mg(1, 1) = w_I.x();
-  Mg(2, 2) = w_I.x();
-  Mg(1, 3) = w_I.y();
-  Mg(2, 4) = w_I.y();
-  Mg(2, 5) = w_I.z();
-  F.block<3, 6>(idx::ATT, idx::GYRO_MATRIX) = -C * Mg;
-  F.block<3, 3>(idx::ATT, idx::GYRO_BIAS) = -sign * C;
-  // Accelerometer errors (M_a): [fx I, fy I, fz I, diag(f^2), -diag(|w|^2 - w_j^2), I].
-  for (int j = 0; j < 3; ++j) F.block<3, 3>(idx::VEL, idx::ACCEL_MATRIX + 3 * j) = C * f_I[j];
-  F.block<3, 3>(idx::VEL, idx::ACCEL_QUAD) = C * f_I.cwiseProduct(f_I).asDiagonal();
-  F.block<3, 3>(idx::VEL, idx::INNER_LEVER) = -C * (Vec3::Constant(w2.sum()) - w2).asDiagonal();
-  F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS) = C;
-
-  const StateMatrix FT = F * T;
+  const StateMatrix FT = error_dynamics(lp) * T;
   const StateMatrix Phi = StateMatrix::Identity() + FT + 0.5 * FT * FT;
   P_ = Phi * P_ * Phi.transpose();
   // G W G^T: white rate noise through -C, specific-force noise through C;
@@ -150,37 +189,15 @@ void CalibrationFilter::time_update() {
 }
 
 bool CalibrationFilter::measurement_update() {
-  NavState& n = nav_.state();
-  const Mat3 C = n.C_n_I();
-  const double L = n.position.latitude_rad, h = n.position.height_m;
-  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
-  const double sign = nav_.direction() == TimeDirection::Forward ? 1.0 : -1.0;
-  const Vec3 w_in = sign * earth_rate_n(L) + transport_rate_n(n.v_n, L, h);
-  const Vec3& l = estimate_.outer_lever_arm;
-  // Rotation centre from the IMU solution through the outer lever arm (Eq. 11).
-  const Vec3 w_nI_I = last_w_I_ - C.transpose() * w_in;
-  const Vec3 u_v = C * w_nI_I.cross(l);
-  const Vec3 Cl = C * l;
-  Mat3 F32;
-  F32 << 0, 1 / rm, 0, 1 / (rn * std::cos(L)), 0, 0, 0, 0, 1;
-  const Vec3 p_c = Vec3(L, n.position.longitude_rad, h) - F32 * Cl;
-
+  const NavState& n = nav_.state();
+  const LinearisationPoint lp{n.C_n_I(),    n.v_n,        n.position,      last_w_I_,
+                              Vec3::Zero(), Vec3::Zero(), nav_.direction()};
+  const CentreMeasurement m = centre_measurement(lp, estimate_.outer_lever_arm);
   Eigen::Matrix<double, 6, 1> z;
-  z.head<3>() = n.v_n - u_v;  // the centre is at rest
-  z.tail<3>() = p_c - Vec3(site_.latitude_rad, site_.longitude_rad, site_.height_m);
-
-  // Eq. 12-13 for our sign conventions (docs/filter.md).
-  Eigen::Matrix<double, 6, kNumStates> H = Eigen::Matrix<double, 6, kNumStates>::Zero();
-  H.block<3, 3>(0, idx::ATT) = -skew(u_v);
-  H.block<3, 3>(0, idx::VEL) = Mat3::Identity();
-  H.block<3, 3>(0, idx::OUTER_LEVER) = C * skew(w_nI_I);
-  H.block<3, 3>(3, idx::ATT) = -F32 * skew(Cl);
-  H.block<3, 3>(3, idx::POS) = Mat3::Identity();
-  H.block<3, 3>(3, idx::OUTER_LEVER) = F32 * C;
-
-  const double sv = settings_.meas_velocity_sigma_m_s, sp = settings_.meas_position_sigma_m;
-  Eigen::Matrix<double, 6, 1> r;
-  r << sv * sv, sv * sv, sv * sv, std::pow(sp / rm, 2), std::pow(sp / (rn * std::cos(L)), 2), sp * sp;
+  z.head<3>() = m.v_centre_n;  // the centre is at rest at the site
+  z.tail<3>() = m.p_centre - Vec3(site_.latitude_rad, site_.longitude_rad, site_.height_m);
+  const MeasurementMatrix& H = m.H;
+  const Eigen::Matrix<double, 6, 1> r = measurement_noise(settings_, n.position);
 
   const Eigen::Matrix<double, kNumStates, 6> PHt = P_ * H.transpose();
   Eigen::Matrix<double, 6, 6> S = H * PHt;

@@ -40,6 +40,35 @@ struct FilterSettings {
 // Defaults sized for DESIGN.md §6 (Table 4-like errors) and paper-grade sensors.
 FilterSettings default_filter_settings();
 
+// What the error model is linearised about over one covariance interval:
+// the navigation solution at its end and the means, over the interval, of
+// what the mechanisation was fed.
+struct LinearisationPoint {
+  Mat3 C_n_I;
+  Vec3 v_n;
+  Site position;
+  Vec3 w_I;   // mean rate fed to the mechanisation (negated gyro output in reverse)
+  Vec3 f_I;   // mean specific force
+  Vec3 w2_I;  // mean of the squared rate components (size effect)
+  TimeDirection direction = TimeDirection::Forward;
+};
+
+// F of the continuous error dynamics (docs/filter.md; paper Eq. 9, 20).
+StateMatrix error_dynamics(const LinearisationPoint& p);
+
+// Measurement of the rotation centre through the outer lever arm l_I
+// (docs/filter.md; paper Eq. 11-13): where the IMU solution puts the centre
+// (velocity in n; latitude, longitude, height) and H.
+using MeasurementMatrix = Eigen::Matrix<double, 6, kNumStates>;
+struct CentreMeasurement {
+  Vec3 v_centre_n;
+  Vec3 p_centre;  // (L rad, lambda rad, h m)
+  MeasurementMatrix H;
+};
+CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l_I);
+// Diagonal of R at a position: velocity (m/s)^2, then latitude, longitude (rad^2), height (m^2).
+Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Site& position);
+
 class CalibrationFilter {
  public:
   // Starts at nav (attitude from an alignment with the given 1-sigma level and
