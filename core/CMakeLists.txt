@@ -19,6 +19,7 @@ add_library(rinscal_core STATIC
   src/calibration_filter.cpp
   src/calibrator.cpp
   src/scenario.cpp
+  src/observability.cpp
   src/imu_log.cpp
   src/imu_csv.cpp
   src/native_log.cpp

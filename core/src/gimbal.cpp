@@ -7,9 +7,9 @@
 
 namespace rinscal {
 
-GimbalTrajectory::GimbalTrajectory(const RotationPath& path) {
-  outer_.push_back({-1e300, 0.0, 0.0, 0.0});
-  inner_.push_back({-1e300, 0.0, 0.0, 0.0});
+GimbalTrajectory::GimbalTrajectory(const RotationPath& path, double initial_outer_rad, double initial_inner_rad) {
+  outer_.push_back({-1e300, initial_outer_rad, 0.0, 0.0});
+  inner_.push_back({-1e300, initial_inner_rad, 0.0, 0.0});
   for (const RotationStep& s : path.steps) {
     auto& segs = s.axis == GimbalAxis::Outer ? outer_ : inner_;
     const double angle0 = evaluate(segs, s.start_s).angle_rad;

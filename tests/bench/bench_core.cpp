@@ -1,6 +1,7 @@
 // Google Benchmark: one mechanisation step, forward and reverse.
 #include <benchmark/benchmark.h>
 
+#include "rinscal/observability.h"
 #include "rinscal/scenario.h"
 #include "rinscal/strapdown.h"
 
@@ -40,8 +41,17 @@ void mechanisation(benchmark::State& state, TimeDirection dir) {
 void BM_MechanisationForward(benchmark::State& state) { mechanisation(state, TimeDirection::Forward); }
 void BM_MechanisationReverse(benchmark::State& state) { mechanisation(state, TimeDirection::Reverse); }
 
+// The path editor reruns this after every edit; the target is under 1 s.
+void BM_ObservabilityTable2(benchmark::State& state) {
+  const RotationPath path = table2_path();
+  const Site site = default_scenario().site;
+  for (auto _ : state) benchmark::DoNotOptimize(analyse_observability(path, site));
+  state.SetLabel("Table 2, 1800 s");
+}
+
 }  // namespace
 
+BENCHMARK(BM_ObservabilityTable2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MechanisationForward);
 BENCHMARK(BM_MechanisationReverse);
 BENCHMARK_MAIN();

@@ -5,6 +5,7 @@ rinscal_gtest(test_core
   test_navigation.cpp
   test_simulator.cpp
   test_calibrator.cpp
+  test_observability.cpp
   test_imu_csv.cpp
   test_native_log.cpp
   test_params_json.cpp

@@ -1,0 +1,84 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <set>
+
+#include "rinscal/observability.h"
+#include "rinscal/units.h"
+
+using namespace rinscal;
+
+namespace {
+
+const Site kBeijing{units::deg(39.7), units::deg(116.3), 50.0};
+
+std::string state_name(int k) {
+  static const char* nav[9] = {"att.E", "att.N",   "att.U",   "vel.E", "vel.N",
+                               "vel.U", "pos.lat", "pos.lon", "pos.h"};
+  return k < idx::CALIB ? nav[k] : calib_param_names()[k - idx::CALIB];
+}
+
+void print(const ObservabilityResult& r) {
+  for (int k = 0; k < kNumStates; ++k)
+    std::printf("%-24s degree %9.2e  sigma ratio %8.4f\n", state_name(k).c_str(), r.degree[k],
+                r.sigma_ratio[k]);
+  for (const auto& dir : r.unobservable) {
+    std::printf("unobservable:");
+    for (const auto& [k, c] : dir) std::printf(" %s(%+.2f)", state_name(k).c_str(), c);
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+TEST(Observability, Table2ExcitesEveryCalibrationParameter) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ObservabilityResult r = analyse_observability(table2_path(), kBeijing);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print(r);
+  std::printf("analysis took %.2f s (timed by bench_core, BM_ObservabilityTable2)\n", secs);
+  for (const auto& dir : r.unobservable)
+    for (const auto& [k, c] : dir) EXPECT_LT(k, idx::CALIB) << state_name(k) << " unobservable on Table 2";
+  // Every calibration sigma falls to a fifth of its prior or less (largest:
+  // the gyro biases, about 0.07).
+  for (int k = idx::CALIB; k < kNumStates; ++k) EXPECT_LT(r.sigma_ratio[k], 0.2) << state_name(k);
+}
+
+namespace {
+// The paper's Table 1 case: continuous rotation about the IMU y axis, which
+// points north. The inner axis stands at 90 deg, so the outer axis (base x)
+// is the IMU -y axis; the base is turned to a heading of 90 deg.
+ObservabilityResult y_axis_only() {
+  RotationPath p;
+  p.steps.push_back({0.0, GimbalAxis::Outer, -36000.0, 20, 20});
+  p.end_s = step_duration_s(p.steps[0]);
+  ObservabilitySettings st;
+  st.initial_inner_rad = units::deg(90);
+  st.C_n_b = dcm_n_b_from_hpr(units::deg(90), 0, 0);
+  return analyse_observability(p, kBeijing, st);
+}
+}  // namespace
+
+TEST(Observability, RotationAboutYLeavesTheTable1PairsCoupled) {
+  const ObservabilityResult r = y_axis_only();
+  print(r);
+  // Table 1: rotating about y, gyro zy with accel yz and accel xz with accel zx
+  // propagate alike; nothing else is coupled, though much is not excited.
+  const int gzy = idx::GYRO_MATRIX + 4, ayz = idx::ACCEL_MATRIX + 7, axz = idx::ACCEL_MATRIX + 6,
+            azx = idx::ACCEL_MATRIX + 2;
+  const std::set<std::pair<int, int>> coupled(r.coupled.begin(), r.coupled.end());
+  const std::set<std::pair<int, int>> expected = {{gzy, ayz}, {azx, axz}};
+  EXPECT_EQ(coupled, expected);
+  EXPECT_NEAR(r.correlation(gzy, ayz), -1.0, 1e-3);
+  EXPECT_NEAR(r.correlation(axz, azx), -1.0, 1e-3);
+  // No y-axis specific force: accel y scale, quadratic and size effect unseen.
+  const std::set<int> unseen(r.not_excited.begin(), r.not_excited.end());
+  for (int k : {idx::ACCEL_MATRIX + 4, idx::ACCEL_QUAD + 1, idx::INNER_LEVER + 1})
+    EXPECT_TRUE(unseen.count(k)) << k;
+  // Table 2 separates both pairs.
+  const ObservabilityResult t = analyse_observability(table2_path(), kBeijing);
+  EXPECT_TRUE(t.coupled.empty());
+  EXPECT_TRUE(t.not_excited.empty());
+  EXPECT_LT(t.sigma_ratio[gzy], 0.01);
+  EXPECT_LT(t.sigma_ratio[ayz], 0.01);
+}
