@@ -397,6 +397,17 @@ NativeLogWriter NativeLogWriter::append_to(const std::string& filename, std::siz
   return NativeLogWriter(fd, filename, header, block_samples, found.samples);
 }
 
+NativeLogWriter::NativeLogWriter(NativeLogWriter&& o) noexcept
+    : filename_(std::move(o.filename_)),
+      header_(std::move(o.header_)),
+      block_samples_(o.block_samples_),
+      fd_(o.fd_),
+      pending_(std::move(o.pending_)),
+      bytes_(std::move(o.bytes_)),
+      samples_in_file_(o.samples_in_file_) {
+  o.fd_ = -1;
+}
+
 NativeLogWriter::~NativeLogWriter() {
   if (fd_ < 0) return;
   try {

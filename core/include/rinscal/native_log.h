@@ -95,6 +95,7 @@ class NativeLogWriter {
   static NativeLogWriter append_to(const std::string& filename, std::size_t block_samples = 1000,
                                    RecoveryReport* report = nullptr);
   ~NativeLogWriter();  // flushes and closes; errors are lost, call close() to see them
+  NativeLogWriter(NativeLogWriter&& other) noexcept;
   NativeLogWriter(const NativeLogWriter&) = delete;
   NativeLogWriter& operator=(const NativeLogWriter&) = delete;
 

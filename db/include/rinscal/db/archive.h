@@ -1,0 +1,193 @@
+#pragma once
+// The session archive: one SQLite file (Qt SQL, QSQLITE) holding units,
+// calibration sessions, their parameter sets, acceptance results, convergence
+// histories and an audit trail. The schema is migrated in numbered steps
+// (PRAGMA user_version); every change of several rows is one transaction and
+// writes its audit row in the same transaction.
+//
+// An Archive is one database connection and, like every QSqlDatabase, must be
+// used only in the thread that opened it; open one Archive per thread (WAL
+// lets readers work while a writer commits).
+
+#include <QDateTime>
+#include <QList>
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <vector>
+
+#include "rinscal/params_json.h"
+
+class QSqlQuery;
+
+namespace rinscal::db {
+
+enum class SessionSource { Device, Log, Simulation };
+enum class SessionState { Recording, Complete, Aborted, Failed };
+enum class ParameterKind { Estimate, Reference, Truth, Imported };
+
+// The words stored in the database ("device", "complete", "estimate", ...).
+QString toString(SessionSource source);
+QString toString(SessionState state);
+QString toString(ParameterKind kind);
+
+struct UnitRecord {
+  qint64 id = 0;
+  QString serial;
+  QString model;
+  QString notes;
+};
+
+// What a caller knows when a session starts.
+struct NewSession {
+  QString unitSerial;  // the unit is created when unknown
+  QString operatorName;
+  SessionSource source = SessionSource::Log;
+  QString logPath;           // its SHA-256 is recorded when the file exists
+  QString rotationPathJson;  // rinscal-path/1
+  QString settingsJson;      // calibration settings
+  QString softwareVersion;
+  QString notes;
+  QDateTime startedUtc;  // now when not valid
+};
+
+struct SessionRecord {
+  qint64 id = 0;
+  QString unitSerial;
+  QString operatorName;
+  QDateTime startedUtc;
+  QDateTime endedUtc;  // not valid until the session is finished
+  SessionSource source = SessionSource::Log;
+  QString logPath;
+  QString logSha256;  // lower-case hex, empty when the log was not readable
+  QString rotationPathJson;
+  QString settingsJson;
+  SessionState state = SessionState::Recording;
+  QString softwareVersion;
+  QString notes;
+};
+
+struct SessionFilter {
+  QString unitSerial;  // exact serial; empty for every unit
+  QString text;        // literal substring of operator, notes, unit serial or log path; empty for all
+};
+
+struct ParameterSetRecord {
+  qint64 id = 0;
+  qint64 sessionId = 0;
+  QString unitSerial;
+  ParameterKind kind = ParameterKind::Estimate;
+  QString paramsJson;  // rinscal-params/1, values and sigma
+  QDateTime createdUtc;
+  bool active = false;
+  // The set itself; throws rinscal::ParamsError if the stored text is damaged.
+  rinscal::ParameterSet parameters() const;
+};
+
+struct AcceptanceRecord {
+  qint64 id = 0;
+  qint64 sessionId = 0;
+  QString limitsJson;
+  bool passed = false;       // the overall verdict
+  QString perParameterJson;  // verdict of each parameter
+  QDateTime createdUtc;
+};
+
+// A generic table of convergence history: rows x columns, row-major, e.g. a
+// time column then estimates and sigmas. Stored as qCompress of the layout in
+// docs/formats.md ("Convergence history blob").
+struct History {
+  QStringList columns;
+  std::vector<double> values;  // rows() * columns.size()
+  int rows() const { return columns.isEmpty() ? 0 : static_cast<int>(values.size() / columns.size()); }
+  bool operator==(const History& o) const { return columns == o.columns && values == o.values; }
+};
+
+struct AuditEntry {
+  qint64 id = 0;
+  QDateTime timeUtc;
+  QString who;
+  QString action;  // create, activate, finish, state, delete, migrate, ...
+  QString object;  // e.g. "session 12", "parameter_set 4", "unit RINS-0042"
+  QString details;
+};
+
+class Archive {
+ public:
+  static constexpr int kSchemaVersion = 2;
+
+  Archive();
+  ~Archive();
+  Archive(const Archive&) = delete;
+  Archive& operator=(const Archive&) = delete;
+
+  // QStandardPaths::AppDataLocation + "/archive.sqlite".
+  static QString defaultPath();
+
+  // Opens (creating when missing) and migrates the archive; an empty string
+  // on success, else a message naming the file. A file that is not SQLite,
+  // fails PRAGMA quick_check or has a newer schema is refused without being
+  // modified: both checks run on a read-only connection before anything is written.
+  QString open(const QString& path = defaultPath());
+  void close();
+  bool isOpen() const;
+  QString path() const { return path_; }
+  // Why the last call failed; empty after a call that succeeded.
+  QString lastError() const { return lastError_; }
+  // Who the audit trail names; the login name by default.
+  void setActor(const QString& who) { actor_ = who; }
+
+  int schemaVersion() const;
+  // "ok", or what PRAGMA integrity_check found.
+  QString integrityCheck() const;
+
+  // The id of the unit with this serial, created with model and notes when unknown.
+  std::optional<qint64> ensureUnit(const QString& serial, const QString& model = {},
+                                   const QString& notes = {});
+  QList<UnitRecord> units() const;
+
+  std::optional<qint64> createSession(const NewSession& session);
+  bool updateSessionState(qint64 sessionId, SessionState state);
+  // Records the end time and final state and re-hashes the log, now complete.
+  bool finishSession(qint64 sessionId, SessionState state);
+  std::optional<SessionRecord> session(qint64 sessionId) const;
+  // Newest first.
+  QList<SessionRecord> listSessions(const SessionFilter& filter = {}) const;
+  // Deletes the session with its parameter sets, acceptance results and history.
+  bool deleteSession(qint64 sessionId);
+
+  std::optional<qint64> addParameterSet(qint64 sessionId, ParameterKind kind,
+                                        const rinscal::ParameterSet& set, bool activate = false);
+  // Makes the set the unit's active one and deactivates the unit's others, in one transaction.
+  bool activateParameterSet(qint64 parameterSetId);
+  std::optional<ParameterSetRecord> activeParameterSet(const QString& unitSerial) const;
+  QList<ParameterSetRecord> parameterSets(qint64 sessionId) const;
+
+  std::optional<qint64> storeAcceptance(qint64 sessionId, const QString& limitsJson, bool passed,
+                                        const QString& perParameterJson);
+  QList<AcceptanceRecord> acceptanceResults(qint64 sessionId) const;
+
+  // One history per session; storing again replaces it.
+  bool storeHistory(qint64 sessionId, const History& history);
+  std::optional<History> loadHistory(qint64 sessionId) const;
+
+  // Newest first, at most `limit` entries.
+  QList<AuditEntry> audit(int limit = 1000) const;
+
+ private:
+  class Transaction;
+  bool fail(const QString& message) const;
+  bool exec(QSqlQuery& query) const;
+  // These run inside the caller's transaction.
+  bool addAudit(const QString& action, const QString& object, const QString& details);
+  std::optional<qint64> unitId(const QString& serial, const QString& model, const QString& notes);
+  bool activateInTransaction(qint64 parameterSetId);
+  QString migrate();
+
+  QString connection_;
+  QString path_;
+  QString actor_;
+  mutable QString lastError_;
+};
+
+}  // namespace rinscal::db

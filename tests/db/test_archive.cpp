@@ -1,0 +1,496 @@
+#include <gtest/gtest.h>
+
+#include <QCryptographicHash>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QVariant>
+#include <atomic>
+#include <random>
+#include <thread>
+
+#include "qt_print.h"
+#include "rinscal/db/archive.h"
+
+using namespace rinscal::db;
+
+namespace {
+
+// A connection of the test's own, for fixtures and for looking behind the API.
+class RawDb {
+ public:
+  explicit RawDb(const QString& path) : name_(QStringLiteral("raw-%1").arg(++count_)) {
+    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name_);
+    db.setDatabaseName(path);
+    EXPECT_TRUE(db.open()) << db.lastError().text().toStdString();
+  }
+  ~RawDb() {
+    QSqlDatabase::database(name_, false).close();
+    QSqlDatabase::removeDatabase(name_);
+  }
+  bool exec(const QString& sql) {
+    QSqlQuery q(QSqlDatabase::database(name_, false));
+    const bool ok = q.exec(sql);
+    EXPECT_TRUE(ok) << sql.toStdString() << ": " << q.lastError().text().toStdString();
+    return ok;
+  }
+  bool tryExec(const QString& sql) {
+    QSqlQuery q(QSqlDatabase::database(name_, false));
+    return q.exec(sql);
+  }
+  QVariant scalar(const QString& sql) {
+    QSqlQuery q(QSqlDatabase::database(name_, false));
+    EXPECT_TRUE(q.exec(sql) && q.next()) << sql.toStdString();
+    return q.value(0);
+  }
+
+ private:
+  static inline int count_ = 0;
+  QString name_;
+};
+
+QByteArray fileBytes(const QString& path) {
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+  return f.readAll();
+}
+
+const char* kParams = R"({"format": "rinscal-params/1",
+  "gyro": {"bias_dph": [0.03, -0.02, 0.04], "scale_ppm": [30, -45, 12],
+           "misalignment_arcsec": {"yx": 120, "zx": -300, "zy": 900}},
+  "accel": {"bias_ug": [400, -650, 800], "scale_ppm": [-80, 55, 20],
+            "misalignment_arcsec": {"xy": 10, "xz": -20, "yx": 30, "yz": -40, "zx": 50, "zy": 60},
+            "quadratic_ug_per_g2": [5, 15, 30], "inner_lever_arm_mm": [3, -1.5, 0]},
+  "outer_lever_arm_mm": [50, -20, 100]})";
+
+rinscal::ParameterSet params(double gyro_bias_x_dph = 0.03) {
+  rinscal::ParameterSet p = rinscal::params_from_json(kParams);
+  p.value.gyro_bias.x() = gyro_bias_x_dph * 3.14159265358979323846 / 180.0 / 3600.0;
+  return p;
+}
+
+NewSession newSession(const QString& unit, const QString& op = QStringLiteral("li")) {
+  NewSession s;
+  s.unitSerial = unit;
+  s.operatorName = op;
+  s.source = SessionSource::Simulation;
+  s.rotationPathJson = QStringLiteral(R"({"format": "rinscal-path/1"})");
+  s.settingsJson = QStringLiteral(R"({"rounds": 2})");
+  s.softwareVersion = QStringLiteral("0.1.0");
+  return s;
+}
+
+class ArchiveTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(dir_.isValid());
+    path_ = dir_.filePath(QStringLiteral("archive.sqlite"));
+  }
+  QTemporaryDir dir_;
+  QString path_;
+};
+
+}  // namespace
+
+TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchemaInWalMode) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  EXPECT_TRUE(a.isOpen());
+  EXPECT_EQ(a.schemaVersion(), Archive::kSchemaVersion);
+  EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
+  RawDb raw(path_);
+  EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA journal_mode")).toString(), QStringLiteral("wal"));
+  EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 2);
+}
+
+TEST_F(ArchiveTest, DefaultPathIsInAppData) {
+  EXPECT_EQ(Archive::defaultPath(), QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                                        QStringLiteral("/archive.sqlite"));
+}
+
+TEST_F(ArchiveTest, SessionLifecycleKeepsEveryField) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  const QString log = dir_.filePath(QStringLiteral("run.rlog"));
+  {
+    QFile f(log);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("first part");
+  }
+  NewSession ns = newSession(QStringLiteral("RINS-1"));
+  ns.source = SessionSource::Device;
+  ns.logPath = log;
+  ns.notes = QStringLiteral("marble 2");
+  ns.startedUtc = QDateTime(QDate(2026, 12, 1), QTime(8, 30, 0, 250), Qt::UTC);
+  const std::optional<qint64> id = a.createSession(ns);
+  ASSERT_TRUE(id) << a.lastError().toStdString();
+  std::optional<SessionRecord> s = a.session(*id);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->unitSerial, QStringLiteral("RINS-1"));
+  EXPECT_EQ(s->operatorName, QStringLiteral("li"));
+  EXPECT_EQ(s->startedUtc, ns.startedUtc);
+  EXPECT_FALSE(s->endedUtc.isValid());
+  EXPECT_EQ(s->source, SessionSource::Device);
+  EXPECT_EQ(s->state, SessionState::Recording);
+  EXPECT_EQ(s->logSha256,
+            QString::fromLatin1(QCryptographicHash::hash("first part", QCryptographicHash::Sha256).toHex()));
+  EXPECT_EQ(s->rotationPathJson, ns.rotationPathJson);
+  EXPECT_EQ(s->settingsJson, ns.settingsJson);
+  EXPECT_EQ(s->softwareVersion, QStringLiteral("0.1.0"));
+  EXPECT_EQ(s->notes, QStringLiteral("marble 2"));
+
+  {
+    QFile f(log);
+    ASSERT_TRUE(f.open(QIODevice::Append));
+    f.write(", and the rest");
+  }
+  ASSERT_TRUE(a.finishSession(*id, SessionState::Complete)) << a.lastError().toStdString();
+  s = a.session(*id);
+  EXPECT_EQ(s->state, SessionState::Complete);
+  EXPECT_TRUE(s->endedUtc.isValid());
+  EXPECT_GE(s->endedUtc, s->startedUtc);
+  // The hash is of the finished log.
+  EXPECT_EQ(s->logSha256,
+            QString::fromLatin1(
+                QCryptographicHash::hash("first part, and the rest", QCryptographicHash::Sha256).toHex()));
+  ASSERT_TRUE(a.updateSessionState(*id, SessionState::Failed));
+  EXPECT_EQ(a.session(*id)->state, SessionState::Failed);
+  EXPECT_FALSE(a.updateSessionState(*id + 100, SessionState::Failed));
+  EXPECT_EQ(a.lastError(), QStringLiteral("no session %1").arg(*id + 100));
+}
+
+TEST_F(ArchiveTest, ListSessionsFiltersByUnitAndText) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  NewSession s1 = newSession(QStringLiteral("RINS-1"), QStringLiteral("zhang"));
+  s1.notes = QStringLiteral("after repair");
+  NewSession s2 = newSession(QStringLiteral("RINS-2"), QStringLiteral("li"));
+  NewSession s3 = newSession(QStringLiteral("RINS-1"), QStringLiteral("wang"));
+  const auto id1 = a.createSession(s1), id2 = a.createSession(s2), id3 = a.createSession(s3);
+  ASSERT_TRUE(id1 && id2 && id3);
+  auto ids = [](const QList<SessionRecord>& l) {
+    QList<qint64> out;
+    for (const SessionRecord& s : l) out << s.id;
+    return out;
+  };
+  EXPECT_EQ(ids(a.listSessions()).size(), 3);
+  EXPECT_EQ(ids(a.listSessions({QStringLiteral("RINS-1"), {}})),
+            (QList<qint64>{*id3, *id1}));                                               // newest first
+  EXPECT_EQ(ids(a.listSessions({{}, QStringLiteral("REPAIR")})), QList<qint64>{*id1});  // case-insensitive
+  EXPECT_EQ(ids(a.listSessions({QStringLiteral("RINS-2"), QStringLiteral("zhang")})), QList<qint64>{});
+  EXPECT_EQ(a.units().size(), 2);
+}
+
+TEST_F(ArchiveTest, ExactlyOneActiveParameterSetPerUnit) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  const auto s1 = a.createSession(newSession(QStringLiteral("RINS-1")));
+  const auto s2 = a.createSession(newSession(QStringLiteral("RINS-1")));
+  const auto other = a.createSession(newSession(QStringLiteral("RINS-2")));
+  ASSERT_TRUE(s1 && s2 && other);
+  EXPECT_FALSE(a.activeParameterSet(QStringLiteral("RINS-1")));
+  const auto p1 = a.addParameterSet(*s1, ParameterKind::Estimate, params(0.01), true);
+  const auto p2 = a.addParameterSet(*s2, ParameterKind::Estimate, params(0.02));
+  const auto p3 = a.addParameterSet(*other, ParameterKind::Truth, params(0.03), true);
+  ASSERT_TRUE(p1 && p2 && p3) << a.lastError().toStdString();
+  EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-1"))->id, *p1);
+
+  ASSERT_TRUE(a.activateParameterSet(*p2)) << a.lastError().toStdString();
+  const auto active = a.activeParameterSet(QStringLiteral("RINS-1"));
+  ASSERT_TRUE(active);
+  EXPECT_EQ(active->id, *p2);
+  EXPECT_EQ(active->sessionId, *s2);
+  EXPECT_EQ(active->parameters(), params(0.02));  // stored as rinscal-params/1, read back exactly
+  EXPECT_FALSE(a.parameterSets(*s1).at(0).active);
+  EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-2"))->id, *p3);  // other units untouched
+  EXPECT_EQ(a.parameterSets(*other).at(0).kind, ParameterKind::Truth);
+  EXPECT_FALSE(a.activateParameterSet(*p3 + 10));
+  EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-2"))->id, *p3);  // the failed call changed nothing
+
+  RawDb raw(path_);
+  EXPECT_EQ(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM parameter_sets WHERE active = 1")).toInt(), 2);
+  // The database itself refuses a second active set for a unit.
+  EXPECT_FALSE(raw.tryExec(QStringLiteral("UPDATE parameter_sets SET active = 1 WHERE id = %1").arg(*p1)));
+}
+
+TEST_F(ArchiveTest, AcceptanceAndHistoryRoundTrip) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  const auto s = a.createSession(newSession(QStringLiteral("RINS-1")));
+  ASSERT_TRUE(s);
+  const auto r = a.storeAcceptance(*s, QStringLiteral(R"({"gyro.bias_dph": 0.005})"), false,
+                                   QStringLiteral(R"({"gyro.bias.x": "fail"})"));
+  ASSERT_TRUE(r) << a.lastError().toStdString();
+  const QList<AcceptanceRecord> results = a.acceptanceResults(*s);
+  ASSERT_EQ(results.size(), 1);
+  EXPECT_FALSE(results[0].passed);
+  EXPECT_EQ(results[0].limitsJson, QStringLiteral(R"({"gyro.bias_dph": 0.005})"));
+  EXPECT_EQ(results[0].perParameterJson, QStringLiteral(R"({"gyro.bias.x": "fail"})"));
+
+  History h;
+  h.columns =
+      QStringList{QStringLiteral("t_s"), QStringLiteral("gyro.bias.x"), QStringLiteral("σ gyro.bias.x")};
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n;
+  for (int i = 0; i < 3000; ++i) h.values.insert(h.values.end(), {i * 0.1, n(rng), std::abs(n(rng)) * 1e-9});
+  ASSERT_TRUE(a.storeHistory(*s, h)) << a.lastError().toStdString();
+  const std::optional<History> back = a.loadHistory(*s);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, h);  // every double bit for bit
+  EXPECT_EQ(back->rows(), 3000);
+
+  // The blob is qCompress of the documented layout.
+  RawDb raw(path_);
+  const QByteArray blob = raw.scalar(QStringLiteral("SELECT data FROM convergence_history")).toByteArray();
+  const QByteArray plain = qUncompress(blob);
+  EXPECT_EQ(plain.left(4), QByteArray("RCH1"));
+  const int names = 3 * 2 + 3 + 11 + QStringLiteral("σ gyro.bias.x").toUtf8().size();
+  EXPECT_EQ(plain.size(), 12 + names + 3000 * 3 * 8);
+  EXPECT_EQ(raw.scalar(QStringLiteral("SELECT points FROM convergence_history")).toInt(), 3000);
+  EXPECT_LT(blob.size(), plain.size());
+}
+
+TEST_F(ArchiveTest, DeleteCascadesAndIsAudited) {
+  Archive a;
+  a.setActor(QStringLiteral("qe-wu"));
+  ASSERT_EQ(a.open(path_), QString());
+  const auto keep = a.createSession(newSession(QStringLiteral("RINS-1")));
+  const auto s = a.createSession(newSession(QStringLiteral("RINS-1")));
+  ASSERT_TRUE(keep && s);
+  ASSERT_TRUE(a.addParameterSet(*keep, ParameterKind::Estimate, params()));
+  ASSERT_TRUE(a.addParameterSet(*s, ParameterKind::Estimate, params(), true));
+  ASSERT_TRUE(a.storeAcceptance(*s, QStringLiteral("{}"), true, QStringLiteral("{}")));
+  ASSERT_TRUE(a.storeHistory(*s, History{{QStringLiteral("t")}, {1.0, 2.0}}));
+
+  ASSERT_TRUE(a.deleteSession(*s)) << a.lastError().toStdString();
+  EXPECT_FALSE(a.session(*s));
+  EXPECT_TRUE(a.parameterSets(*s).isEmpty());
+  EXPECT_TRUE(a.acceptanceResults(*s).isEmpty());
+  EXPECT_FALSE(a.loadHistory(*s));
+  EXPECT_FALSE(a.activeParameterSet(QStringLiteral("RINS-1")));
+  EXPECT_EQ(a.parameterSets(*keep).size(), 1);
+  const QList<AuditEntry> audit = a.audit();
+  ASSERT_FALSE(audit.isEmpty());
+  EXPECT_EQ(audit[0].action, QStringLiteral("delete"));
+  EXPECT_EQ(audit[0].object, QStringLiteral("session %1").arg(*s));
+  EXPECT_EQ(audit[0].who, QStringLiteral("qe-wu"));
+  EXPECT_TRUE(audit[0].details.endsWith(QStringLiteral("1 parameter set(s) including the active one")))
+      << audit[0].details.toStdString();
+  EXPECT_LE(qAbs(audit[0].timeUtc.secsTo(QDateTime::currentDateTimeUtc())), 60);
+  // Every change before it is in the trail too: the schema 2 migration of the new
+  // file, unit, 2 sessions, 2 sets, 1 activation, acceptance, history.
+  EXPECT_EQ(audit.size(), 10);
+
+  RawDb raw(path_);
+  for (const char* table : {"parameter_sets", "acceptance_results", "convergence_history"})
+    EXPECT_EQ(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM %1 WHERE session_id = %2")
+                             .arg(QLatin1String(table))
+                             .arg(*s))
+                  .toInt(),
+              0)
+        << table;
+  EXPECT_FALSE(a.deleteSession(*s));
+}
+
+TEST_F(ArchiveTest, HostileTextIsStoredAndReadLiterally) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  const QString evil = QStringLiteral("'); DROP TABLE sessions;--");
+  const QString markup = QStringLiteral("<b>&amp; \"quoted\" 100% _x_ \\");
+  NewSession ns = newSession(QStringLiteral("RINS-'1'"), evil);
+  ns.notes = markup;
+  ns.logPath = QStringLiteral("/tmp/it's here.rlog");
+  const auto id = a.createSession(ns);
+  ASSERT_TRUE(id) << a.lastError().toStdString();
+  const auto plain = a.createSession(newSession(QStringLiteral("RINS-2"), QStringLiteral("li")));
+  ASSERT_TRUE(plain);
+  const std::optional<SessionRecord> s = a.session(*id);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->operatorName, evil);
+  EXPECT_EQ(s->notes, markup);
+  EXPECT_EQ(s->unitSerial, QStringLiteral("RINS-'1'"));
+  EXPECT_EQ(s->logPath, QStringLiteral("/tmp/it's here.rlog"));
+  EXPECT_EQ(a.listSessions().size(), 2);  // the table is still there
+  // Filter text is literal too: % and _ are not wildcards.
+  EXPECT_EQ(a.listSessions({{}, QStringLiteral("DROP TABLE")}).size(), 1);
+  EXPECT_EQ(a.listSessions({{}, QStringLiteral("100%")}).size(), 1);
+  EXPECT_EQ(a.listSessions({{}, QStringLiteral("%")}).size(), 1);
+  EXPECT_EQ(a.listSessions({{}, QStringLiteral("_")}).size(), 1);
+  EXPECT_EQ(a.listSessions({{}, QStringLiteral("\\")}).size(), 1);
+  EXPECT_EQ(a.listSessions({QStringLiteral("RINS-'1'"), {}}).size(), 1);
+  EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
+}
+
+TEST_F(ArchiveTest, NewerSchemaIsRefusedAndLeftUnchanged) {
+  {
+    RawDb raw(path_);
+    raw.exec(QStringLiteral("CREATE TABLE future (x)"));
+    raw.exec(QStringLiteral("PRAGMA user_version = 7"));
+  }
+  const QByteArray before = fileBytes(path_);
+  Archive a;
+  EXPECT_EQ(a.open(path_),
+            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (2); "
+                                   "open it with a newer RINScal. The file was left unchanged."));
+  EXPECT_FALSE(a.isOpen());
+  EXPECT_EQ(a.lastError(), a.open(path_));
+  EXPECT_EQ(fileBytes(path_), before);
+  EXPECT_FALSE(QFile::exists(path_ + QStringLiteral("-wal")));
+}
+
+TEST_F(ArchiveTest, GarbageFileIsRefusedAndLeftUnchanged) {
+  QByteArray garbage(8192, '\0');
+  std::mt19937 rng(5);
+  for (char& c : garbage) c = static_cast<char>(rng());
+  {
+    QFile f(path_);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(garbage);
+  }
+  Archive a;
+  EXPECT_EQ(
+      a.open(path_),
+      path_ + QStringLiteral(": not an SQLite database (no SQLite header); the file was left unchanged"));
+  EXPECT_EQ(fileBytes(path_), garbage);
+}
+
+TEST_F(ArchiveTest, DamagedDatabaseIsRefusedAndLeftUnchanged) {
+  {
+    Archive a;
+    ASSERT_EQ(a.open(path_), QString());
+    for (int i = 0; i < 50; ++i) ASSERT_TRUE(a.createSession(newSession(QStringLiteral("RINS-%1").arg(i))));
+  }  // closing the last connection checkpoints the WAL into the file
+  QByteArray bytes = fileBytes(path_);
+  ASSERT_GE(bytes.size(), 3 * 4096);
+  for (int i = 0; i < 64; ++i) bytes[2 * 4096 + i] = '\x5a';  // the b-tree header of page 3
+  {
+    QFile f(path_);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+  }
+  Archive a;
+  const QString error = a.open(path_);
+  EXPECT_TRUE(error.startsWith(path_ + QStringLiteral(": damaged"))) << error.toStdString();
+  EXPECT_TRUE(error.endsWith(QStringLiteral("the file was left unchanged"))) << error.toStdString();
+  EXPECT_EQ(fileBytes(path_), bytes);
+}
+
+// Schema version 1 as released: the fixture is the DDL of that release, kept
+// here verbatim so that a change to the migration code cannot change it.
+TEST_F(ArchiveTest, Version1ArchiveIsMigratedWithItsData) {
+  {
+    RawDb raw(path_);
+    for (const char* sql :
+         {"CREATE TABLE units (id INTEGER PRIMARY KEY, serial TEXT NOT NULL UNIQUE,"
+          " model TEXT NOT NULL DEFAULT '', notes TEXT NOT NULL DEFAULT '')",
+          "CREATE TABLE sessions (id INTEGER PRIMARY KEY, unit_id INTEGER NOT NULL REFERENCES units(id),"
+          " operator TEXT NOT NULL, started_utc TEXT NOT NULL, ended_utc TEXT,"
+          " source TEXT NOT NULL CHECK (source IN ('device', 'log', 'simulation')),"
+          " log_path TEXT NOT NULL DEFAULT '', log_sha256 TEXT NOT NULL DEFAULT '',"
+          " path_json TEXT NOT NULL DEFAULT '', settings_json TEXT NOT NULL DEFAULT '',"
+          " state TEXT NOT NULL CHECK (state IN ('recording', 'complete', 'aborted', 'failed')),"
+          " software_version TEXT NOT NULL DEFAULT '', notes TEXT NOT NULL DEFAULT '')",
+          "CREATE TABLE parameter_sets (id INTEGER PRIMARY KEY,"
+          " session_id INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,"
+          " kind TEXT NOT NULL CHECK (kind IN ('estimate', 'reference', 'truth', 'imported')),"
+          " params_json TEXT NOT NULL, created_utc TEXT NOT NULL,"
+          " active INTEGER NOT NULL DEFAULT 0 CHECK (active IN (0, 1)))",
+          "CREATE TABLE acceptance_results (id INTEGER PRIMARY KEY,"
+          " session_id INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,"
+          " limits_json TEXT NOT NULL, verdict TEXT NOT NULL CHECK (verdict IN ('pass', 'fail')),"
+          " parameters_json TEXT NOT NULL, created_utc TEXT NOT NULL)",
+          "CREATE TABLE convergence_history (session_id INTEGER PRIMARY KEY"
+          " REFERENCES sessions(id) ON DELETE CASCADE, data BLOB NOT NULL, points INTEGER NOT NULL)",
+          "INSERT INTO units VALUES (1, 'RINS-7', 'dual-axis', '')",
+          "INSERT INTO sessions VALUES (10, 1, 'li', '2025-03-01T08:00:00.000Z', '2025-03-01T08:40:00.000Z',"
+          " 'log', '/data/a.rlog', 'abc', '{}', '{}', 'complete', '0.0.9', 'old session')",
+          "INSERT INTO sessions VALUES (11, 1, 'li', '2025-04-01T08:00:00.000Z', NULL,"
+          " 'device', '', '', '{}', '{}', 'aborted', '0.0.9', '')",
+          // Version 1 did not enforce one active set per unit, and this file has two.
+          "INSERT INTO parameter_sets VALUES (100, 10, 'estimate', '{}', '2025-03-01T08:40:00.000Z', 1)",
+          "INSERT INTO parameter_sets VALUES (101, 11, 'estimate', '{}', '2025-04-01T08:40:00.000Z', 1)",
+          "INSERT INTO acceptance_results VALUES (5, 10, '{}', 'pass', '{}', '2025-03-01T08:41:00.000Z')",
+          "PRAGMA user_version = 1"})
+      raw.exec(QString::fromLatin1(sql));
+  }
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  EXPECT_EQ(a.schemaVersion(), 2);
+  const std::optional<SessionRecord> s = a.session(10);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->unitSerial, QStringLiteral("RINS-7"));
+  EXPECT_EQ(s->notes, QStringLiteral("old session"));
+  EXPECT_EQ(s->endedUtc, QDateTime(QDate(2025, 3, 1), QTime(8, 40), Qt::UTC));
+  EXPECT_EQ(s->logSha256, QStringLiteral("abc"));
+  EXPECT_EQ(a.session(11)->state, SessionState::Aborted);
+  EXPECT_EQ(a.acceptanceResults(10).size(), 1);
+  // Parameter sets got their unit; of the two active sets the newest stays active.
+  ASSERT_EQ(a.parameterSets(10).size(), 1);
+  EXPECT_EQ(a.parameterSets(10)[0].unitSerial, QStringLiteral("RINS-7"));
+  EXPECT_FALSE(a.parameterSets(10)[0].active);
+  EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-7"))->id, 101);
+  ASSERT_TRUE(a.activateParameterSet(100));
+  EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-7"))->id, 100);
+  const QList<AuditEntry> audit = a.audit();
+  ASSERT_EQ(audit.size(), 2);
+  EXPECT_EQ(audit[1].action, QStringLiteral("migrate"));
+  EXPECT_EQ(audit[1].object, QStringLiteral("schema 2"));
+  EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
+  // A second open finds nothing to do.
+  a.close();
+  ASSERT_EQ(a.open(path_), QString());
+  EXPECT_EQ(a.audit().size(), 2);
+}
+
+TEST_F(ArchiveTest, ReaderThreadNeverSeesALockWhileAWriterCommits) {
+  {
+    Archive a;
+    ASSERT_EQ(a.open(path_), QString());
+  }
+  constexpr int kCommits = 200;
+  std::atomic<bool> done{false}, readerOpen{false};
+  QString writerError, readerError;
+  int reads = 0, lastSeen = 0;
+  qint64 writerMs = 0;
+  std::thread writer([&] {
+    Archive a;
+    writerError = a.open(path_);
+    while (!readerOpen) std::this_thread::yield();  // so that the reads overlap the commits
+    QElapsedTimer timer;
+    timer.start();
+    for (int i = 0; i < kCommits && writerError.isEmpty(); ++i) {
+      const auto id = a.createSession(newSession(QStringLiteral("RINS-%1").arg(i % 3)));
+      if (!id) writerError = a.lastError();
+    }
+    writerMs = timer.elapsed();
+    done = true;
+  });
+  std::thread reader([&] {
+    Archive a;
+    readerError = a.open(path_);
+    readerOpen = true;
+    while (readerError.isEmpty() && !done) {
+      const QList<SessionRecord> list = a.listSessions();
+      if (!a.lastError().isEmpty()) readerError = a.lastError();
+      if (list.size() < lastSeen) readerError = QStringLiteral("a commit disappeared");
+      lastSeen = list.size();
+      if (!list.isEmpty() && !a.session(list.front().id)) readerError = a.lastError();
+      ++reads;
+    }
+  });
+  writer.join();
+  reader.join();
+  EXPECT_EQ(writerError, QString());
+  EXPECT_EQ(readerError, QString());
+  EXPECT_GT(reads, 10);
+  // 200 commits (each session with its audit row) in WAL with synchronous=NORMAL
+  // take well under a second here; 2 s is the budget the archive must meet.
+  EXPECT_LT(writerMs, 2000);
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  EXPECT_EQ(a.listSessions().size(), kCommits);
+}
