@@ -63,6 +63,10 @@ Mat3 mat_from_rows(const std::vector<double>& v) {
 }  // namespace
 
 std::string compensation_to_text(const ImuErrors& e) {
+  const CalibVector x = e.to_vector();
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (!std::isfinite(x[i]))
+      throw CompensationError(std::string(calib_param_names()[i]) + ": cannot write a non-finite value");
   const Compensation c(e);
   std::string s = std::string(kMagicLine) + "\n" + kPreamble;
   s += mat_line("gyro_inverse", c.gyro_inverse);

@@ -351,7 +351,12 @@ NativeLogWriter::NativeLogWriter(const std::string& filename, const LogHeader& h
   if (block_samples < 1 || block_samples > kMaxBlockSamples)
     throw LogError(filename + ": block size " + std::to_string(block_samples) + " samples outside [1, " +
                    std::to_string(kMaxBlockSamples) + "]");
-  const std::vector<unsigned char> head = encode_header(header, block_samples);
+  std::vector<unsigned char> head;
+  try {
+    head = encode_header(header, block_samples);
+  } catch (const json::type_error&) {  // JSON text must be UTF-8
+    throw LogError(filename + ": header text (serial or metadata) is not valid UTF-8");
+  }
   if (head.size() > kFixedHeaderBytes + kMaxHeaderBytes + 4)
     throw LogError(filename + ": header longer than " + std::to_string(kMaxHeaderBytes) +
                    " bytes (metadata?)");

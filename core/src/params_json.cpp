@@ -1,6 +1,7 @@
 #include "rinscal/params_json.h"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -137,9 +138,19 @@ class ErrorsReader {
   bool sigma_;
 };
 
+// JSON has no NaN or infinity (nlohmann would write null): refuse rather than write an unreadable file.
+void check_finite(const ImuErrors& e, const char* prefix) {
+  const CalibVector x = e.to_vector();
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (!std::isfinite(x[i]))
+      throw ParamsError(std::string(prefix) + calib_param_names()[i] + ": cannot write a non-finite value");
+}
+
 }  // namespace
 
 std::string params_to_json(const ParameterSet& set) {
+  check_finite(set.value, "");
+  if (set.sigma) check_finite(*set.sigma, "sigma.");
   json j = {{"format", kFormat}};
   j.update(errors_json(set.value));
   if (set.sigma) j["sigma"] = errors_json(*set.sigma);

@@ -293,6 +293,7 @@ void Archive::close() {
   }
   QSqlDatabase::removeDatabase(connection_);
   connection_.clear();
+  path_.clear();
 }
 
 bool Archive::fail(const QString& message) const {
@@ -327,7 +328,6 @@ QString Archive::open(const QString& path) {
     close();
     return lastError_ = e;
   }
-  path_ = path;
   QSqlQuery q(db);
   // WAL: readers never block the writer or each other. synchronous=NORMAL is
   // safe against corruption and keeps every commit across a process crash; a
@@ -353,6 +353,7 @@ QString Archive::open(const QString& path) {
     close();
     return lastError_ = path + QStringLiteral(": ") + migrated;
   }
+  path_ = path;
   return {};
 }
 

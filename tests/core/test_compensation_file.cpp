@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "rinscal/compensation_file.h"
 #include "rinscal/units.h"
@@ -62,6 +63,17 @@ TEST(CompensationFile, FileStartsWithTheFormulaAndUsesSi) {
   EXPECT_EQ(text.rfind("# rinscal-compensation 1\n", 0), 0u);
   EXPECT_NE(text.find("#   w = gyro_inverse * (w~ - gyro_bias_rad_s)\n"), std::string::npos);
   EXPECT_NE(text.find("\ngyro_bias_rad_s = 1.4544410433286078e-07 "), std::string::npos);  // 0.03 deg/h
+}
+
+TEST(CompensationFile, NonFiniteParametersAreNotWritten) {
+  ImuErrors e = table4_like();
+  e.accel_scale.z() = std::numeric_limits<double>::infinity();
+  try {
+    compensation_to_text(e);
+    FAIL() << "no error";
+  } catch (const CompensationError& err) {
+    EXPECT_EQ(std::string(err.what()), "accel.scale.z: cannot write a non-finite value");
+  }
 }
 
 TEST(CompensationFile, ErrorsNameLineAndKey) {

@@ -232,6 +232,21 @@ TEST(NativeLog, AbsurdOrForeignHeadersAreRefused) {
   EXPECT_EQ(error_of(p), p + ": byte 0: not a native RINScal log (no \"RINSLOG\" magic)");
 }
 
+TEST(NativeLog, WriterRefusesHeaderTextThatIsNotUtf8) {
+  const auto dir = test_dir();
+  ImuLog log = test::random_log(1, false);
+  log.header.metadata = {{"site",
+                          "Pr\xfc"
+                          "fstand"}};  // Latin-1, as an old tool might write it
+  const std::string path = (dir / "u.rlog").string();
+  try {
+    NativeLogWriter w(path, log.header);
+    FAIL() << "no error";
+  } catch (const LogError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": header text (serial or metadata) is not valid UTF-8");
+  }
+}
+
 TEST(ReadLog, DispatchesOnContentNotName) {
   const auto dir = test_dir();
   const ImuLog log = test::random_log(50, false);

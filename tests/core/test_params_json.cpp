@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -146,6 +147,17 @@ TEST(ParamsJson, ErrorsNameTheField) {
             0u);
   EXPECT_EQ(error_of("[1]"), "top level: expected an object");
   EXPECT_EQ(error_of("{").rfind("not valid JSON: ", 0), 0u);
+}
+
+TEST(ParamsJson, NonFiniteValuesAreNotWritten) {
+  ParameterSet p = params_from_json(kText);
+  p.sigma->accel_bias.y() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    params_to_json(p);
+    FAIL() << "no error";
+  } catch (const ParamsError& e) {
+    EXPECT_EQ(std::string(e.what()), "sigma.accel.bias.y: cannot write a non-finite value");
+  }
 }
 
 TEST(ParamsJson, SaveAndLoadNameTheFile) {
