@@ -190,15 +190,12 @@ std::optional<History> decodeHistory(const QByteArray& blob) {
 
 // Checks an existing file on a read-only connection so that a refused file
 // stays byte-identical: SQLite header, PRAGMA quick_check, schema version.
-QString checkExisting(const QString& path, int& version) {
+QString checkExisting(const QString& path) {
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly)) return path + QStringLiteral(": cannot read: ") + f.errorString();
   const QByteArray head = f.read(16);
   f.close();
-  if (head.isEmpty()) {
-    version = 0;  // an empty file is an empty database
-    return {};
-  }
+  if (head.isEmpty()) return {};  // an empty file is an empty database
   if (head != QByteArray("SQLite format 3\0", 16))
     return path + QStringLiteral(": not an SQLite database (no SQLite header); the file was left unchanged");
   const QString name = QStringLiteral("rinscal-archive-check-%1").arg(g_connections.fetch_add(1));
@@ -220,7 +217,7 @@ QString checkExisting(const QString& path, int& version) {
       } else if (!q.exec(QStringLiteral("PRAGMA user_version")) || !q.next()) {
         error = path + QStringLiteral(": cannot read the schema version: ") + q.lastError().text();
       } else {
-        version = q.value(0).toInt();
+        const int version = q.value(0).toInt();
         if (version > Archive::kSchemaVersion)
           error = path + QStringLiteral(
                              ": archive schema version %1 is newer than this program's (%2); "
@@ -312,9 +309,8 @@ QString Archive::open(const QString& path) {
   lastError_.clear();
   if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QSQLITE")))
     return lastError_ = QStringLiteral("the Qt SQL driver QSQLITE is not installed");
-  int version = 0;
   if (QFileInfo::exists(path)) {
-    const QString refused = checkExisting(path, version);
+    const QString refused = checkExisting(path);
     if (!refused.isEmpty()) return lastError_ = refused;
   } else if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
     return lastError_ = path + QStringLiteral(": cannot create its folder");
@@ -358,6 +354,8 @@ QString Archive::open(const QString& path) {
 }
 
 QString Archive::migrate() {
+  // Up to date is the common case: see that without taking the write lock.
+  if (schemaVersion() == kSchemaVersion) return {};
   QSqlDatabase db = QSqlDatabase::database(connection_, false);
   QSqlQuery q(db);
   for (;;) {
@@ -704,8 +702,12 @@ QList<AcceptanceRecord> Archive::acceptanceResults(qint64 sessionId) const {
 }
 
 bool Archive::storeHistory(qint64 sessionId, const History& h) {
-  if (!h.columns.isEmpty() && h.values.size() % static_cast<std::size_t>(h.columns.size()) != 0)
+  if (h.columns.isEmpty() ? !h.values.empty()
+                          : h.values.size() % static_cast<std::size_t>(h.columns.size()) != 0)
     return fail(QStringLiteral("history values are not a whole number of rows"));
+  for (const QString& c : h.columns)
+    if (c.toUtf8().size() > 0xffff)
+      return fail(QStringLiteral("history column name longer than 65535 bytes"));
   Transaction t(*this);
   if (!t.ok()) return false;
   QSqlQuery q(QSqlDatabase::database(connection_, false));

@@ -252,6 +252,10 @@ TEST_F(ArchiveTest, AcceptanceAndHistoryRoundTrip) {
   EXPECT_EQ(plain.size(), 12 + names + 3000 * 3 * 8);
   EXPECT_EQ(raw.scalar(QStringLiteral("SELECT points FROM convergence_history")).toInt(), 3000);
   EXPECT_LT(blob.size(), plain.size());
+
+  EXPECT_FALSE(a.storeHistory(*s, History{{QStringLiteral("t"), QStringLiteral("x")}, {1.0, 2.0, 3.0}}));
+  EXPECT_EQ(a.lastError(), QStringLiteral("history values are not a whole number of rows"));
+  EXPECT_EQ(*a.loadHistory(*s), h);  // the refused store changed nothing
 }
 
 TEST_F(ArchiveTest, DeleteCascadesAndIsAudited) {
