@@ -79,6 +79,8 @@ class LineReader {
 
  private:
   bool take(std::size_t end, std::size_t next, std::string_view& line) {
+    // The scan above stops within a chunk past 1 MiB; this makes the limit exact.
+    if (end - pos_ > kMaxLine) error(line_ + 1, "line longer than 1 MiB (not a rinscal-imu-csv file?)");
     line = std::string_view(buf_).substr(pos_, end - pos_);
     pos_ = scan_ = next;
     ++line_;

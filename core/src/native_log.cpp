@@ -89,40 +89,46 @@ std::vector<unsigned char> encode_header(const LogHeader& h, std::size_t block_s
   return out;
 }
 
-// Decodes the header JSON; throws std::string naming the field at fault.
+// What is wrong with a header, naming the field; the reader adds file and offset.
+struct HeaderProblem {
+  std::string message;
+};
+[[noreturn]] void bad(const std::string& message) { throw HeaderProblem{message}; }
+
+// Decodes the header JSON (json::parse without exceptions: syntax errors and
+// overflowing numbers give a discarded value, reported as "not a JSON object").
 LogHeader decode_header(const std::string& text, std::uint32_t& max_block_samples) {
   const json j = json::parse(text, nullptr, false);
-  if (!j.is_object()) throw std::string("header is not a JSON object");
+  if (!j.is_object()) bad(std::string("header is not a JSON object"));
   auto field = [&](const char* key) -> const json& {
     const auto it = j.find(key);
-    if (it == j.end()) throw std::string("header: missing field ") + key;
+    if (it == j.end()) bad(std::string("header: missing field ") + key);
     return *it;
   };
   auto number = [&](const char* key) {
     const json& v = field(key);
-    if (!v.is_number() || !std::isfinite(v.get<double>()))
-      throw std::string("header: ") + key + " must be a finite number";
+    if (!v.is_number()) bad(std::string("header: ") + key + " must be a number");
     return v.get<double>();
   };
   auto string = [&](const char* key) {
     const json& v = field(key);
-    if (!v.is_string()) throw std::string("header: ") + key + " must be a string";
+    if (!v.is_string()) bad(std::string("header: ") + key + " must be a string");
     return v.get<std::string>();
   };
   auto vec = [&](const char* key) {
     const json& v = field(key);
     if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-      throw std::string("header: ") + key + " must be an array of 3 numbers";
+      bad(std::string("header: ") + key + " must be an array of 3 numbers");
     return Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
   };
   LogHeader h;
   h.rate_hz = number("rate_hz");
-  if (!(h.rate_hz > 0.0)) throw std::string("header: rate_hz must be positive");
+  if (!(h.rate_hz > 0.0)) bad(std::string("header: rate_hz must be positive"));
   h.site = {number("latitude_rad"), number("longitude_rad"), number("height_m")};
   h.unit_serial = string("unit_serial");
   h.raw_units = string("raw_units");
   if (h.raw_units != "increments" && h.raw_units != "pulses")
-    throw std::string("header: raw_units must be \"increments\" or \"pulses\"");
+    bad(std::string("header: raw_units must be \"increments\" or \"pulses\""));
   h.gyro_nominal_scale = vec("gyro_nominal_scale");
   h.accel_nominal_scale = vec("accel_nominal_scale");
   const json& cols = field("columns");
@@ -131,17 +137,17 @@ LogHeader decode_header(const std::string& text, std::uint32_t& max_block_sample
   else if (cols == json(columns(true)))
     h.has_gimbal = true;
   else
-    throw std::string("header: unknown column set ") + cols.dump();
+    bad(std::string("header: unknown column set ") + cols.dump());
   const double max_block = number("max_block_samples");
   if (!(max_block >= 1.0 && max_block <= kMaxBlockSamples) || max_block != std::floor(max_block))
-    throw "header: max_block_samples " + field("max_block_samples").dump() + " is absurd (at most " +
-        std::to_string(kMaxBlockSamples) + ")";
+    bad("header: max_block_samples " + field("max_block_samples").dump() + " is absurd (at most " +
+        std::to_string(kMaxBlockSamples) + ")");
   max_block_samples = static_cast<std::uint32_t>(max_block);
   const json& md = field("metadata");
-  if (!md.is_array()) throw std::string("header: metadata must be an array of [key, value] pairs");
+  if (!md.is_array()) bad(std::string("header: metadata must be an array of [key, value] pairs"));
   for (const json& kv : md) {
     if (!kv.is_array() || kv.size() != 2 || !kv[0].is_string() || !kv[1].is_string())
-      throw std::string("header: metadata must be an array of [key, value] pairs");
+      bad(std::string("header: metadata must be an array of [key, value] pairs"));
     h.metadata.emplace_back(kv[0].get<std::string>(), kv[1].get<std::string>());
   }
   return h;
@@ -156,6 +162,15 @@ std::string errno_text() { return std::strerror(errno); }
 NativeLogReader::NativeLogReader(const std::string& filename)
     : filename_(filename), file_(std::fopen(filename.c_str(), "rb")) {
   if (!file_) throw LogError(filename + ": cannot open: " + errno_text());
+  try {
+    read_header();
+  } catch (const LogError&) {
+    std::fclose(file_);  // no destructor runs for a constructor that throws
+    throw;
+  }
+}
+
+void NativeLogReader::read_header() {
   if (std::fseek(file_, 0, SEEK_END) != 0) fail(0, "cannot seek: " + errno_text());
   report_.file_size = static_cast<std::uint64_t>(std::ftell(file_));
 
@@ -181,8 +196,8 @@ NativeLogReader::NativeLogReader(const std::string& filename)
     header_ =
         decode_header(std::string(reinterpret_cast<const char*>(buffer_.data()) + kFixedHeaderBytes, length),
                       max_block_samples_);
-  } catch (const std::string& msg) {
-    fail(kFixedHeaderBytes, msg);
+  } catch (const HeaderProblem& p) {
+    fail(kFixedHeaderBytes, p.message);
   }
   doubles_per_sample_ = columns(header_.has_gimbal).size();
   pos_ = report_.valid_end = kFixedHeaderBytes + length + 4;

@@ -226,6 +226,8 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"MetadataAfterHeader", kHead + kCols + "# late=1\n",
                   "5: metadata line after the header row"},
         Malformed{"LineLongerThan1MiB", kHead + kCols + std::string(3u << 20, '1'),
+                  "5: line longer than 1 MiB (not a rinscal-imu-csv file?)"},
+        Malformed{"LineJustOver1MiB", kHead + kCols + std::string((1u << 20) + 1, '1') + "\n",
                   "5: line longer than 1 MiB (not a rinscal-imu-csv file?)"}),
     [](const ::testing::TestParamInfo<Malformed>& info) { return std::string(info.param.name); });
 

@@ -59,6 +59,7 @@ class NativeLogReader {
   std::uint32_t max_block_samples() const { return max_block_samples_; }
 
  private:
+  void read_header();
   enum class BlockStatus { Valid, Bad };
   BlockStatus try_block(std::uint64_t offset, std::vector<ImuSample>& samples, std::uint32_t& count,
                         std::string& reason);
