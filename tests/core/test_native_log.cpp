@@ -70,6 +70,25 @@ TEST(NativeLog, RoundTripIsBitIdentical) {
   EXPECT_TRUE(back.warnings.empty());
 }
 
+TEST(NativeLog, PulseLogsConvertToIncrementsWithTheNominalScales) {
+  const auto dir = test_dir();
+  ImuLog log = test::random_log(10, false);
+  log.header.raw_units = "pulses";
+  log.header.gyro_nominal_scale = Vec3(1e-6, 2e-6, 4e-6);
+  log.header.accel_nominal_scale = Vec3(1e-5, 2e-5, 4e-5);
+  for (ImuSample& s : log.samples) s.dtheta_rad = s.dv_m_s = Vec3(3, -5, 7);  // counts
+  write_native_log(log, (dir / "p.rlog").string());
+  ImuLog back = read_native_log((dir / "p.rlog").string());
+  EXPECT_EQ(back.samples[4].dtheta_rad, Vec3(3, -5, 7));  // stored as recorded
+  convert_to_increments(back);
+  EXPECT_EQ(back.header.raw_units, "increments");
+  EXPECT_EQ(back.header.gyro_nominal_scale, Vec3::Ones());
+  // One multiplication each, exact to the last bit.
+  EXPECT_EQ(back.samples[4].dtheta_rad, Vec3(3 * 1e-6, -5 * 2e-6, 7 * 4e-6));
+  EXPECT_EQ(back.samples[4].dv_m_s, Vec3(3 * 1e-5, -5 * 2e-5, 7 * 4e-5));
+  EXPECT_EQ(back.samples[4].t_s, log.samples[4].t_s);
+}
+
 TEST(NativeLog, ReaderStreamsBlockByBlock) {
   const auto dir = test_dir();
   const ImuLog log = test::random_log(2500, false);
