@@ -167,6 +167,9 @@ struct Malformed {
   std::string message;  // after "FILE:"
 };
 
+// Test listings show the case name, not the bytes of the struct.
+void PrintTo(const Malformed& m, std::ostream* os) { *os << m.name; }
+
 class ImuCsvMalformed : public ::testing::TestWithParam<Malformed> {};
 
 TEST_P(ImuCsvMalformed, NamesFileLineAndField) {
