@@ -9,6 +9,8 @@
 #include <optional>
 
 #include "rinscal/calibrator.h"
+#include "rinscal/db/archive.h"
+#include "rinscal/db/calibration_history.h"
 #include "rinscal/imu_csv.h"
 #include "rinscal/native_log.h"
 #include "rinscal/params_json.h"
@@ -102,6 +104,28 @@ void write_history(const CalibrationResult& r, const std::string& filename) {
   if (!out.flush()) throw Failure{kBadInput, filename + ": write failed"};
 }
 
+void list_sessions(const QString& dbPath, const QString& unit) {
+  db::Archive archive;
+  const QString err = archive.open(dbPath);
+  if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+  db::SessionFilter filter;
+  filter.unitSerial = unit;
+  const QList<db::SessionRecord> list = archive.listSessions(filter);
+  std::printf("%zu session(s) in %s\n", static_cast<std::size_t>(list.size()), qPrintable(dbPath));
+  std::printf("%6s  %-16s %-20s %-16s %-10s %-9s %s\n", "id", "unit", "started (UTC)", "operator", "source",
+              "state", "log");
+  for (const db::SessionRecord& r : list)
+    std::printf("%6lld  %-16s %-20s %-16s %-10s %-9s %s\n", static_cast<long long>(r.id),
+                qPrintable(r.unitSerial), qPrintable(r.startedUtc.toString(Qt::ISODate)),
+                qPrintable(r.operatorName), qPrintable(db::toString(r.source)),
+                qPrintable(db::toString(r.state)), qPrintable(r.logPath));
+}
+
+QString login_name() {
+  const QString user = qEnvironmentVariable("USER");
+  return user.isEmpty() ? QStringLiteral("unknown") : user;
+}
+
 bool is_csv(const std::string& filename) {
   return QFileInfo(QString::fromStdString(filename)).suffix().toLower() == "csv";
 }
@@ -178,6 +202,23 @@ int runHeadless(QCoreApplication& app) {
                             QStringLiteral("Score the result against this truth (rinscal-params/1)."),
                             QStringLiteral("FILE"));
   const auto quiet = option(QStringLiteral("quiet"), QStringLiteral("Print only errors."));
+  const auto dbFile =
+      option(QStringLiteral("db"),
+             QStringLiteral("Archive the run in this SQLite file (default for --list-sessions: %1).")
+                 .arg(db::Archive::defaultPath()),
+             QStringLiteral("FILE"));
+  const auto unit =
+      option(QStringLiteral("unit"), QStringLiteral("Unit serial (default: from the log or scenario)."),
+             QStringLiteral("SERIAL"));
+  const auto operatorName =
+      option(QStringLiteral("operator"), QStringLiteral("Operator name (default: login name)."),
+             QStringLiteral("NAME"));
+  const auto listSessions =
+      option(QStringLiteral("list-sessions"),
+             QStringLiteral("Print the archived sessions (of --unit, if given), then exit."));
+  const auto exportCsv =
+      option(QStringLiteral("export-csv"), QStringLiteral("Convert the --log file to IMU CSV, then exit."),
+             QStringLiteral("FILE"));
 
   if (!parser.parse(app.arguments())) {
     std::fprintf(stderr, "rinscal: %s\n", qPrintable(parser.errorText()));
@@ -211,8 +252,18 @@ int runHeadless(QCoreApplication& app) {
       print_path(userPath ? *userPath : table2_path());
       return kAccepted;
     }
+    if (parser.isSet(listSessions)) {
+      list_sessions(parser.isSet(dbFile) ? parser.value(dbFile) : db::Archive::defaultPath(),
+                    parser.value(unit));
+      return kAccepted;
+    }
     if (parser.isSet(simulate) == parser.isSet(log))
       throw Failure{kBadInput, "give exactly one input: --simulate or --log FILE"};
+    if (parser.isSet(exportCsv)) {
+      if (!parser.isSet(log)) throw Failure{kBadInput, "--export-csv converts a --log FILE"};
+      write_imu_csv(read_log(str(parser.value(log))), str(parser.value(exportCsv)));
+      return kAccepted;
+    }
 
     const bool verbose = !parser.isSet(quiet);
     ImuLog input;
@@ -258,6 +309,7 @@ int runHeadless(QCoreApplication& app) {
         write_native_log(input, out);
     }
     if (parser.isSet(truth)) truthValues = load_params(str(parser.value(truth))).value;
+    if (parser.isSet(unit)) input.header.unit_serial = str(parser.value(unit));
 
     if (parser.isSet(scheme)) {
       const QString name = parser.value(scheme);
@@ -269,12 +321,48 @@ int runHeadless(QCoreApplication& app) {
         throw Failure{kBadInput, "--scheme: expected backtracking or traditional, got \"" + str(name) + "\""};
     }
     if (parser.isSet(rounds)) settings.rounds = static_cast<int>(number(rounds, 1.0));
+    // The archive is opened before the long computation, so a bad --db fails fast.
+    db::Archive archive;
+    std::optional<qint64> sessionId;
+    if (parser.isSet(dbFile)) {
+      const QString err = archive.open(parser.value(dbFile));
+      if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+      archive.setActor(parser.isSet(operatorName) ? parser.value(operatorName) : login_name());
+      db::NewSession ns;
+      ns.unitSerial =
+          QString::fromStdString(input.header.unit_serial.empty() ? "unknown" : input.header.unit_serial);
+      ns.operatorName = parser.isSet(operatorName) ? parser.value(operatorName) : login_name();
+      ns.source = parser.isSet(simulate) ? db::SessionSource::Simulation : db::SessionSource::Log;
+      ns.logPath = parser.isSet(log)       ? QFileInfo(parser.value(log)).absoluteFilePath()
+                   : parser.isSet(saveLog) ? QFileInfo(parser.value(saveLog)).absoluteFilePath()
+                                           : QString();
+      ns.rotationPathJson = QString::fromStdString(path_to_json(userPath ? *userPath : table2_path()));
+      ns.settingsJson = QString::fromStdString(settings_to_json(settings));
+      ns.softwareVersion =
+          QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
+      sessionId = archive.createSession(ns);
+      if (!sessionId) throw Failure{kBadInput, str(archive.lastError())};
+    }
     Calibrator calibrator(input.header.site, settings);
     calibrator.reserve(input.samples.size());
     for (const ImuSample& s : input.samples) calibrator.push(s);
     input.samples.clear();
     input.samples.shrink_to_fit();
     const CalibrationResult result = calibrator.run();
+    if (sessionId) {
+      if (!result.ok)
+        archive.finishSession(*sessionId, db::SessionState::Failed);
+      else if (!archive.addParameterSet(*sessionId, db::ParameterKind::Estimate,
+                                        {result.estimate, result.sigma}) ||
+               (parser.isSet(simulate) && !archive.addParameterSet(*sessionId, db::ParameterKind::Truth,
+                                                                   {*truthValues, std::nullopt})) ||
+               !archive.storeHistory(*sessionId, db::historyTable(result.history)) ||
+               !archive.finishSession(*sessionId, db::SessionState::Complete))
+        throw Failure{kInternalError, "archive: " + str(archive.lastError())};
+      if (verbose)
+        std::printf("archived as session %lld in %s\n", static_cast<long long>(*sessionId),
+                    qPrintable(archive.path()));
+    }
     if (!result.ok) throw Failure{kInternalError, "calibration failed: " + result.error};
     if (verbose) {
       std::printf("%s calibration, %zu passes:",

@@ -1,5 +1,6 @@
 add_library(rinscal_db STATIC
   src/sqlite_info.cpp
+  src/calibration_history.cpp
   src/archive.cpp
 )
 target_include_directories(rinscal_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,10 @@
 #include <cmath>
 
 #include "rinscal/alignment.h"
+#include "rinscal/params_json.h"
+#include "rinscal/units.h"
+
+#include <nlohmann/json.hpp>
 
 namespace rinscal {
 namespace {
@@ -40,6 +44,25 @@ std::size_t static_dwell_begin_before_end(const std::vector<ImuSample>& s, doubl
   for (std::size_t b = s.size(); b >= n; b -= n)
     if (window_moving(s, b - n, b, threshold)) return std::min(s.size(), b + n);
   return 0;
+}
+
+std::string settings_to_json(const CalibrationSettings& s) {
+  const FilterSettings& f = s.filter;
+  const nlohmann::json j = {
+      {"format", "rinscal-settings/1"},
+      {"scheme", s.scheme == Scheme::Backtracking ? "backtracking" : "traditional"},
+      {"rounds", s.rounds},
+      {"filter_rate_hz", f.filter_rate_hz},
+      {"measurement_rate_hz", f.measurement_rate_hz},
+      {"meas_velocity_sigma_mm_s", units::to_mm(f.meas_velocity_sigma_m_s)},
+      {"meas_position_sigma_mm", units::to_mm(f.meas_position_sigma_m)},
+      {"gyro_arw_deg_sqrt_h", units::to_deg_per_sqrt_h(f.gyro_arw_rad_sqrt_s)},
+      {"accel_vrw_ug_sqrt_hz", units::to_ug(f.accel_vrw_m_s_sqrt_s)},
+      {"initial_velocity_sigma_mm_s", units::to_mm(f.initial_velocity_sigma_m_s)},
+      {"initial_position_sigma_mm", units::to_mm(f.initial_position_sigma_m)},
+      {"prior_sigma", nlohmann::json::parse(params_to_json({f.prior_sigma, std::nullopt}))},
+      {"initial_estimate", nlohmann::json::parse(params_to_json({s.initial_estimate, std::nullopt}))}};
+  return j.dump();
 }
 
 Calibrator::Calibrator(const Site& site, CalibrationSettings settings)

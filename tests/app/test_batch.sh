@@ -8,6 +8,7 @@ work=$2
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 unset DISPLAY QT_QPA_PLATFORM
 fail() { echo "FAIL: $*"; exit 1; }
+expect_exit() { local want=$1; shift; local rc=0; "$@" 2> err.txt || rc=$?; [ "$rc" -eq "$want" ] || fail "exit $rc, not $want: $*"; }
 
 # 600 s of Table 2 at 100 Hz covers the outer and inner rotations of steps 1-4.
 echo '{"format": "rinscal-path/1", "end_s": 600}' > broken.json
@@ -40,8 +41,22 @@ cmp sim.json csv.json || fail "calibration from the CSV differs from the in-memo
 "$rinscal" --batch --log s.rlog --json rlog.json > /dev/null
 cmp sim.json rlog.json || fail "calibration from the native log differs"
 
+# Archive: two runs of unit RINS-7, listed; a native log converts to CSV.
+"$rinscal" --batch --log s.rlog --db a.sqlite --unit RINS-7 --operator "O'Brien <b>&" > db1.txt
+grep -q "archived as session 1 in" db1.txt || fail "first archive run: $(tail -2 db1.txt)"
+"$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --db a.sqlite --unit RINS-8 --quiet
+"$rinscal" --batch --list-sessions --db a.sqlite > list.txt
+grep -q "^2 session(s) in a.sqlite" list.txt || fail "list: $(cat list.txt)"
+grep -Eq "^ +1  RINS-7 .* O'Brien <b>& +log +complete .*s.rlog" list.txt || fail "session 1 row: $(cat list.txt)"
+grep -Eq "^ +2  RINS-8 .* simulation +complete" list.txt || fail "session 2 row: $(cat list.txt)"
+"$rinscal" --batch --list-sessions --db a.sqlite --unit RINS-8 | grep -q "^1 session(s)" || fail "unit filter"
+"$rinscal" --batch --log s.rlog --export-csv back.csv
+cmp <(grep -v '^#' back.csv) <(grep -v '^#' s.csv) || fail "export-csv differs from the original CSV samples"
+echo "garbage" > bad.sqlite
+expect_exit 2 "$rinscal" --batch --log s.rlog --db bad.sqlite
+grep -q "bad.sqlite" err.txt || fail "bad archive message: $(cat err.txt)"
+
 # Bad input: exit 2 with the file named.
-expect_exit() { local want=$1; shift; local rc=0; "$@" 2> err.txt || rc=$?; [ "$rc" -eq "$want" ] || fail "exit $rc, not $want: $*"; }
 expect_exit 2 "$rinscal" --batch --log missing.csv
 grep -q "missing.csv" err.txt || fail "missing log message: $(cat err.txt)"
 expect_exit 2 "$rinscal" --batch --simulate --scheme fastest

@@ -4,6 +4,7 @@ add_executable(test_db
   test_sqlite_info.cpp
   test_archive.cpp
   test_crash_safety.cpp
+  test_calibration_history.cpp
 )
 target_link_libraries(test_db PRIVATE rinscal_db GTest::gtest)
 rinscal_warnings(test_db)

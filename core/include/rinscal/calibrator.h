@@ -91,6 +91,10 @@ class Calibrator {
   std::vector<ImuSample> samples_;
 };
 
+// The settings as JSON ("rinscal-settings/1", user units), for the archive and
+// the report: what exactly a result was computed with.
+std::string settings_to_json(const CalibrationSettings& s);
+
 // Sample index ranges of the static dwell at the start ([0, end)) and of the
 // dwell that ends at the last sample ([begin, size)), from the data itself.
 std::size_t static_dwell_end(const std::vector<ImuSample>& s, double threshold_rad_s);

@@ -1,0 +1,18 @@
+#pragma once
+// The calibrator's convergence history as an archive History table and back,
+// so a past session's plots are redrawn without recomputing.
+
+#include <vector>
+
+#include "rinscal/calibrator.h"
+#include "rinscal/db/archive.h"
+
+namespace rinscal::db {
+
+// Columns: t_s, pass, reverse (1 or 0), then x.<state> and sigma.<state> for
+// the 39 states in DESIGN.md §4 order, SI.
+History historyTable(const std::vector<HistoryPoint>& points);
+// The inverse; an empty vector when the table does not have those columns.
+std::vector<HistoryPoint> historyPoints(const History& table);
+
+}  // namespace rinscal::db
