@@ -290,6 +290,8 @@ int runHeadless(QCoreApplication& app) {
       truthValues = sc.truth;
       settings.filter.gyro_arw_rad_sqrt_s = std::max(sc.sensors.gyro_arw_rad_sqrt_s, 1e-9);
       settings.filter.accel_vrw_m_s_sqrt_s = std::max(sc.sensors.accel_vrw_m_s_sqrt_s, 1e-7);
+      settings.filter.gyro_quantum_rad = sc.sensors.gyro_quantum_rad;
+      settings.filter.accel_quantum_m_s = sc.sensors.accel_quantum_m_s;
       if (parser.isSet(saveTruth)) save_params({sc.truth, std::nullopt}, str(parser.value(saveTruth)));
       if (verbose)
         std::printf("simulated %zu samples at %.0f Hz (%.0f s), unit %s\n", input.samples.size(), sc.rate_hz,

@@ -11,6 +11,8 @@ FilterSettings default_filter_settings() {
   FilterSettings s;
   s.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(0.0005);
   s.accel_vrw_m_s_sqrt_s = units::ug_per_sqrt_hz(20);
+  s.gyro_quantum_rad = units::arcsec(0.2);
+  s.accel_quantum_m_s = 1e-5;
   ImuErrors& p = s.prior_sigma;
   p.gyro_scale.setConstant(units::ppm(100));
   p.gyro_misalignment.setConstant(units::arcsec(600));
@@ -165,6 +167,37 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
     if (!measurement_update() || !covariance_ok()) return false;
   }
   return true;
+}
+
+bool CalibrationFilter::process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt) {
+  P_.diagonal().segment<3>(idx::ATT).array() += 0.5 * settings_.gyro_quantum_rad * settings_.gyro_quantum_rad;
+  P_.diagonal().segment<3>(idx::VEL).array() +=
+      0.5 * settings_.accel_quantum_m_s * settings_.accel_quantum_m_s;
+  return process(dtheta_raw, dv_raw, dt);
+}
+
+void CalibrationFilter::bridge_gap(const Vec3& dtheta_I, double gap_s, double attitude_sigma,
+                                   double velocity_sigma, double position_sigma) {
+  if (interval_s_ > 0.0) time_update();
+  const NavState& n = nav_.state();
+  const Mat3 C = n.C_n_I();
+  const Vec3 earth_I = C.transpose() * earth_rate_n(n.position.latitude_rad);
+  // Specific force at rest: up, averaged over the attitudes at both ends.
+  const Vec3 up_n = -gravity_n(n.position.latitude_rad, n.position.height_m);
+  const Vec3 f_I = 0.5 * (C.transpose() * up_n + (C * dcm_from_rotvec(dtheta_I)).transpose() * up_n);
+  Vec3 dtheta = dtheta_I + earth_I * gap_s;
+  if (nav_.direction() == TimeDirection::Reverse) dtheta = -dtheta;
+  nav_.restart_history();
+  nav_.update(dtheta, f_I * gap_s, gap_s);
+  nav_.restart_history();
+  const double L = n.position.latitude_rad, h = n.position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double qa = settings_.gyro_arw_rad_sqrt_s * settings_.gyro_arw_rad_sqrt_s * gap_s;
+  const double qv = settings_.accel_vrw_m_s_sqrt_s * settings_.accel_vrw_m_s_sqrt_s * gap_s;
+  P_.diagonal().segment<3>(idx::ATT).array() += qa + attitude_sigma * attitude_sigma;
+  P_.diagonal().segment<3>(idx::VEL).array() += qv + velocity_sigma * velocity_sigma;
+  const double sp2 = position_sigma * position_sigma;
+  P_.diagonal().segment<3>(idx::POS) += Vec3(sp2 / (rm * rm), sp2 / std::pow(rn * std::cos(L), 2), sp2);
 }
 
 void CalibrationFilter::time_update() {

@@ -5,6 +5,7 @@
 
 #include "rinscal/alignment.h"
 #include "rinscal/params_json.h"
+#include "rinscal/path.h"
 #include "rinscal/units.h"
 
 #include <nlohmann/json.hpp>
@@ -12,9 +13,16 @@
 namespace rinscal {
 namespace {
 
+// The sample interval: the median of the first intervals (gaps are rare).
+double nominal_interval_s(const std::vector<ImuSample>& s) {
+  std::vector<double> d;
+  for (std::size_t k = 1; k < s.size() && k <= 1001; ++k) d.push_back(s[k].t_s - s[k - 1].t_s);
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
 std::size_t window_length(const std::vector<ImuSample>& s) {
-  const double dt = (s.back().t_s - s.front().t_s) / static_cast<double>(s.size() - 1);
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(0.1 / dt)));
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(0.1 / nominal_interval_s(s))));
 }
 
 bool window_moving(const std::vector<ImuSample>& s, std::size_t a, std::size_t b, double threshold) {
@@ -24,8 +32,15 @@ bool window_moving(const std::vector<ImuSample>& s, std::size_t a, std::size_t b
   return sum.norm() / T > threshold;
 }
 
-double interval_s(const std::vector<ImuSample>& s, std::size_t k) {
-  return k == 0 ? s[1].t_s - s[0].t_s : s[k].t_s - s[k - 1].t_s;
+// Gaps up to this long are filled by interpolation (dropped samples).
+constexpr double kInterpolatedGapS = 0.05;
+
+// Missing time before sample k beyond its own interval dt (0 without a gap);
+// a step over 1.5 intervals is a gap (as find_gaps in imu_log.h).
+double gap_before_s(const std::vector<ImuSample>& s, std::size_t k, double dt) {
+  if (k == 0) return 0.0;
+  const double step = s[k].t_s - s[k - 1].t_s;
+  return step > 1.5 * dt ? step - dt : 0.0;
 }
 
 StateVector sigma_of(const StateMatrix& P) { return P.diagonal().cwiseMax(0.0).cwiseSqrt(); }
@@ -81,6 +96,8 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   const int passes = backtracking ? 2 * rounds : 1;
   const double total = static_cast<double>(passes) * static_cast<double>(N);
   const std::size_t progress_every = std::max<std::size_t>(1, N / 500);
+  const double dt = nominal_interval_s(s);
+  const FilterSettings& fs = settings_.filter;
 
   CalibrationProgress progress;
   progress.rounds = rounds;
@@ -105,12 +122,11 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   Vec3 sum_w = Vec3::Zero(), sum_f = Vec3::Zero();
   for (std::size_t k = a; k < b; ++k) {
     Vec3 dth, dv;
-    comp0.apply(s[k].dtheta_rad, s[k].dv_m_s, interval_s(s, k), dth, dv);
+    comp0.apply(s[k].dtheta_rad, s[k].dv_m_s, dt, dth, dv);
     sum_w += dth;
     sum_f += dv;
   }
-  const double T_align = s[b - 1].t_s - s[a].t_s + interval_s(s, a);
-  const FilterSettings& fs = settings_.filter;
+  const double T_align = static_cast<double>(b - a) * dt;
   const double L = site_.latitude_rad;
   const double level_sigma = std::hypot(fs.prior_sigma.accel_bias.head<2>().norm() / std::sqrt(2.0),
                                         fs.accel_vrw_m_s_sqrt_s / std::sqrt(T_align)) /
@@ -147,6 +163,45 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
     if (observer) observer->on_history(h);
   };
 
+  // A short gap (dropped samples) is filled with raw increments interpolated
+  // between its neighbours, which then go through the compensation and the
+  // filter like any sample. A longer one is crossed with what the gimbal
+  // encoders say happened in it (DESIGN: never integrate across a gap): their
+  // 20 arcsec, and the lever-arm motion (10 cm/s, 10 cm) of a turning gimbal,
+  // go into the covariance. Without encoders the gimbal is taken to have
+  // stood still, which holds in a dwell; the result says so.
+  auto cross_gap = [&](std::size_t before, std::size_t after, int pass) -> bool {
+    const double gap = gap_before_s(s, after, dt);
+    if (gap <= kInterpolatedGapS) {
+      const auto missing = static_cast<int>(std::lround(gap / dt));
+      for (int m = 1; m <= missing; ++m) {
+        const int j = filter.direction() == TimeDirection::Forward ? m : missing + 1 - m;
+        const double w = static_cast<double>(j) / (missing + 1);
+        if (!filter.process_interpolated((1 - w) * s[before].dtheta_rad + w * s[after].dtheta_rad,
+                                         (1 - w) * s[before].dv_m_s + w * s[after].dv_m_s, dt))
+          return false;
+      }
+      return true;
+    }
+    const bool encoders = s[before].has_gimbal() && s[after].has_gimbal();
+    const Vec3 dtheta = encoders
+                            ? rotvec_from_dcm(dcm_b_I(s[before].outer_rad, s[before].inner_rad).transpose() *
+                                              dcm_b_I(s[after].outer_rad, s[after].inner_rad))
+                            : Vec3::Zero();
+    const bool turned = dtheta.norm() > 0.0;
+    filter.bridge_gap(dtheta, gap, turned ? units::arcsec(20.0) : 0.0, turned ? 0.1 : 0.0,
+                      turned ? 0.1 : 0.0);
+    if (pass == 0 && !encoders)
+      result.warnings.push_back("gap of " + std::to_string(gap) +
+                                " s after t = " + std::to_string(s[before].t_s) +
+                                " s crossed without encoder angles, assuming the gimbal stood still");
+    return true;
+  };
+  auto diverged = [&](double t) {
+    result.error = "filter diverged at t = " + std::to_string(t) + " s: " + filter.error();
+    return result;
+  };
+
   for (int pass = 0; pass < passes; ++pass) {
     const bool reverse = backtracking && pass % 2 == 0;
     filter.set_direction(reverse ? TimeDirection::Reverse : TimeDirection::Forward);
@@ -155,11 +210,10 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
     double next_history = reverse ? s.back().t_s : s.front().t_s;
     for (std::size_t i = 0; i < N; ++i) {
       const std::size_t k = reverse ? N - 1 - i : i;
-      if (!filter.process(s[k].dtheta_rad, s[k].dv_m_s, interval_s(s, k))) {
-        result.error = "filter diverged at t = " + std::to_string(s[k].t_s) + " s: " + filter.error();
-        return result;
-      }
-      const double t = reverse ? (k == 0 ? 0.0 : s[k - 1].t_s) : s[k].t_s;
+      if (!reverse && gap_before_s(s, k, dt) > 0.0 && !cross_gap(k - 1, k, pass)) return diverged(s[k].t_s);
+      if (!filter.process(s[k].dtheta_rad, s[k].dv_m_s, dt)) return diverged(s[k].t_s);
+      if (reverse && gap_before_s(s, k, dt) > 0.0 && !cross_gap(k - 1, k, pass)) return diverged(s[k].t_s);
+      const double t = reverse ? s[k].t_s - dt : s[k].t_s;
       if (reverse ? t <= next_history : t >= next_history) {
         history_point(t, pass);
         next_history += reverse ? -settings_.history_interval_s : settings_.history_interval_s;

@@ -54,7 +54,7 @@ void check(const CalibrationResult& r, const ImuErrors& truth, double target_fac
     const double e = err[i] / u.si_per_unit, sg = sig[i] / u.si_per_unit;
     const double target = target_factor * targets().at(u.group);
     const double bound = std::max(target, 3.0 * sg);
-    if (std::abs(e) > target)
+    if (std::abs(e) > target && std::abs(e) <= bound)
       std::printf("%-24s error %8.4f %s beyond the target %g, within 3 sigma %.4f: noise-limited\n",
                   calib_param_names()[i], e, u.unit, target, 3.0 * sg);
     EXPECT_LE(std::abs(e), bound) << calib_param_names()[i] << ": error " << e << " " << u.unit << ", sigma "
@@ -158,4 +158,52 @@ TEST(Calibrator, StopFlagCancelsWithWhatWasComputed) {
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(r.passes.empty());
   EXPECT_FALSE(r.history.empty());
+}
+
+TEST(Calibrator, GapsAreCrossedNotIntegratedOver) {
+  // 0.5 s missing in a dwell and 2 s in the middle of the 180 deg turn of
+  // step 2 (270-280 s): the encoders give the rotation over the gap.
+  const Scenario sc = short_scenario();
+  Calibrator full(sc.site, {});
+  calibrate(sc, Scheme::Backtracking, &full);
+  CalibrationSettings cs;
+  cs.filter.filter_rate_hz = 50.0;
+  Calibrator gappy(sc.site, cs);
+  for (const ImuSample& s : full.samples())
+    if (!(s.t_s > 100.0 && s.t_s <= 100.5) && !(s.t_s > 274.0 && s.t_s <= 276.0)) gappy.push(s);
+  ASSERT_EQ(gappy.samples().size(), full.samples().size() - 500);
+  const CalibrationResult r = gappy.run();
+  EXPECT_TRUE(r.warnings.empty());
+  check(r, sc.truth, 3.0);
+
+  // Without encoder angles a dwell gap is crossed assuming rest, and said so.
+  Calibrator blind(sc.site, cs);
+  for (ImuSample s : full.samples()) {
+    s.outer_rad = s.inner_rad = std::numeric_limits<double>::quiet_NaN();
+    if (!(s.t_s > 100.0 && s.t_s <= 100.5)) blind.push(s);
+  }
+  const CalibrationResult rb = blind.run();
+  ASSERT_EQ(rb.warnings.size(), 1u);
+  EXPECT_NE(rb.warnings[0].find("crossed without encoder angles"), std::string::npos) << rb.warnings[0];
+  check(rb, sc.truth, 3.0);
+}
+
+TEST(Calibrator, DroppedSamplesAreInterpolated) {
+  // One sample in 200 lost (the device link's 0.5 % drop rate): each hole is
+  // filled from its neighbours. With pulse-quantised output the lost
+  // remainders are a real loss (a random walk of about 1e-6 rad per hole, more
+  // than the ARW here), which the filter's covariance takes in: the result
+  // stays within the loose limits and within 3 of its own sigmas of the truth
+  // (check()).
+  const Scenario sc = short_scenario();
+  Calibrator full(sc.site, {});
+  calibrate(sc, Scheme::Backtracking, &full);
+  CalibrationSettings cs;
+  cs.filter.filter_rate_hz = 50.0;
+  Calibrator dropped(sc.site, cs);
+  for (std::size_t i = 0; i < full.samples().size(); ++i)
+    if (i % 200 != 137) dropped.push(full.samples()[i]);
+  const CalibrationResult r = dropped.run();
+  EXPECT_TRUE(r.warnings.empty());
+  check(r, sc.truth, 3.0);
 }

@@ -31,6 +31,10 @@ struct FilterSettings {
   // Process noise: white rate and specific-force noise of the sensors.
   double gyro_arw_rad_sqrt_s = 0.0;
   double accel_vrw_m_s_sqrt_s = 0.0;
+  // Output resolution (pulse quantum) of the sensors: what an interpolated
+  // sample in place of a lost one can be wrong by.
+  double gyro_quantum_rad = 0.0;
+  double accel_quantum_m_s = 0.0;
   // A-priori 1-sigma of the calibration parameters and the initial navigation errors.
   ImuErrors prior_sigma;
   double initial_velocity_sigma_m_s = 0.01;
@@ -80,6 +84,22 @@ class CalibrationFilter {
   // One raw sample over dt_s, in the filter's current time direction.
   // Returns false when the covariance lost positiveness or finiteness (see error()).
   bool process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s);
+  // The same for a sample interpolated in place of a lost one: the lost
+  // increment's pulse remainder is unknown, so the attitude and velocity
+  // variances grow by quantum^2 / 2 per axis (a difference of two uniform
+  // remainders, rounded up).
+  bool process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s);
+
+  // Crosses a gap in the data of gap_s seconds, in the current direction.
+  // dtheta_I is the rotation of I over the gap in forward time (from the
+  // gimbal encoders; zero when the gimbal stood still); the Earth rate is
+  // added here. The navigation moves on with the rate and specific force of
+  // a gimbal at rest, turned by dtheta_I: increments free of sensor errors,
+  // so the covariance grows only by the sensor noise over the gap and by what
+  // the encoders do not tell (attitude_sigma_rad, and velocity and position
+  // sigmas for the lever-arm motion of a turning gimbal).
+  void bridge_gap(const Vec3& dtheta_I, double gap_s, double attitude_sigma_rad, double velocity_sigma_m_s,
+                  double position_sigma_m);
 
   // Switches time direction, keeping the filter state (paper Section 4).
   void set_direction(TimeDirection d);

@@ -63,6 +63,7 @@ struct CalibrationResult {
   std::vector<HistoryPoint> history;
   NavState final_nav;
   double alignment_heading_sigma_rad = 0.0;
+  std::vector<std::string> warnings;  // e.g. gaps crossed on an assumption
 };
 
 class CalibrationObserver {
