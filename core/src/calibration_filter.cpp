@@ -120,6 +120,69 @@ Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Sit
   return r;
 }
 
+void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense) {
+  if (dense) {
+    const StateMatrix FT = F * T;
+    const StateMatrix Phi = StateMatrix::Identity() + FT + 0.5 * FT * FT;
+    P = Phi * P * Phi.transpose();
+    return;
+  }
+  // The calibration states are constant: F = [Fnn Fnc; 0 0], so
+  // Phi = I + F T + (F T)^2 / 2 = [Phi_nn Phi_nc; 0 I] with
+  // Phi_nn = I + A + A^2 / 2, Phi_nc = B + A B / 2 (A = Fnn T, B = Fnc T),
+  // and Phi P Phi^T leaves P_cc alone:
+  //   P_nc' = Phi_nn P_nc + Phi_nc P_cc
+  //   P_nn' = (Phi_nn P_nn + Phi_nc P_cn) Phi_nn^T + P_nc' Phi_nc^T.
+  constexpr int n = idx::CALIB, c = kNumCalibParams;
+  const Eigen::Matrix<double, n, n> A = F.topLeftCorner<n, n>() * T;
+  const Eigen::Matrix<double, n, c> B = F.topRightCorner<n, c>() * T;
+  const Eigen::Matrix<double, n, n> phi_nn = Eigen::Matrix<double, n, n>::Identity() + A + 0.5 * A * A;
+  const Eigen::Matrix<double, n, c> phi_nc = B + 0.5 * A * B;
+  const Eigen::Matrix<double, n, c> p_nc =
+      phi_nn * P.topRightCorner<n, c>() + phi_nc * P.bottomRightCorner<c, c>();
+  const Eigen::Matrix<double, n, n> m =
+      phi_nn * P.topLeftCorner<n, n>() + phi_nc * P.bottomLeftCorner<c, n>();
+  P.topLeftCorner<n, n>() = m * phi_nn.transpose() + p_nc * phi_nc.transpose();
+  P.topRightCorner<n, c>() = p_nc;
+  P.bottomLeftCorner<c, n>() = p_nc.transpose();
+}
+
+bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
+                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& ldlt) {
+  // H has non-zero columns only for the navigation states and the outer
+  // lever arm; the structured products skip the 27 zero columns.
+  constexpr int nav = idx::CALIB, lever = idx::OUTER_LEVER;
+  GainMatrix PHt;
+  Eigen::Matrix<double, 6, 6> S;
+  if (dense) {
+    PHt = P * H.transpose();
+    S = H * PHt;
+  } else {
+    PHt = P.leftCols<nav>() * H.leftCols<nav>().transpose() +
+          P.middleCols<3>(lever) * H.middleCols<3>(lever).transpose();
+    S = H.leftCols<nav>() * PHt.topRows<nav>() + H.middleCols<3>(lever) * PHt.middleRows<3>(lever);
+  }
+  S.diagonal() += r;
+  ldlt.compute(S);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
+  K = ldlt.solve(PHt.transpose()).transpose();
+  // Joseph form, (I - K H) P (I - K H)^T + K R K^T; structured, the same
+  // expression multiplied out into rank-6 terms: P - K (P H^T)^T - (P H^T) K^T + K S K^T.
+  if (dense) {
+    StateMatrix IKH = StateMatrix::Identity();
+    IKH.noalias() -= K * H;
+    P = IKH * P * IKH.transpose();
+    P.noalias() += K * r.asDiagonal() * K.transpose();
+  } else {
+    const GainMatrix KS = K * S;
+    P.noalias() -= K * PHt.transpose();
+    P.noalias() -= PHt * K.transpose();
+    P.noalias() += KS * K.transpose();
+  }
+  P = 0.5 * (P + P.transpose()).eval();
+  return true;
+}
+
 CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site& site, const NavState& nav,
                                      const ImuErrors& estimate, double level_sigma, double heading_sigma,
                                      TimeDirection direction)
@@ -210,9 +273,7 @@ void CalibrationFilter::time_update() {
   sum_w2_.setZero();
   interval_s_ = 0.0;
 
-  const StateMatrix FT = error_dynamics(lp) * T;
-  const StateMatrix Phi = StateMatrix::Identity() + FT + 0.5 * FT * FT;
-  P_ = Phi * P_ * Phi.transpose();
+  propagate_covariance(P_, error_dynamics(lp), T, settings_.dense_reference);
   // G W G^T: white rate noise through -C, specific-force noise through C;
   // C is orthonormal, so both stay isotropic.
   const double qa = settings_.gyro_arw_rad_sqrt_s * settings_.gyro_arw_rad_sqrt_s * T;
@@ -232,24 +293,15 @@ bool CalibrationFilter::measurement_update() {
   const MeasurementMatrix& H = m.H;
   const Eigen::Matrix<double, 6, 1> r = measurement_noise(settings_, n.position);
 
-  const Eigen::Matrix<double, kNumStates, 6> PHt = P_ * H.transpose();
-  Eigen::Matrix<double, 6, 6> S = H * PHt;
-  S.diagonal() += r;
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(S);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
+  GainMatrix K;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+  if (!update_covariance(P_, H, r, settings_.dense_reference, K, ldlt)) {
     error_ = "innovation covariance is not positive definite";
     return false;
   }
-  const Eigen::Matrix<double, kNumStates, 6> K = ldlt.solve(PHt.transpose()).transpose();
   const StateVector x = K * z;
   nis_.sum += z.dot(ldlt.solve(z));
   ++nis_.count;
-  // Joseph form keeps P symmetric and positive under round-off.
-  StateMatrix IKH = StateMatrix::Identity();
-  IKH.noalias() -= K * H;
-  P_ = IKH * P_ * IKH.transpose();
-  P_.noalias() += K * r.asDiagonal() * K.transpose();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
   feed_back(x);
   return true;
 }

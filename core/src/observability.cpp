@@ -78,15 +78,9 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
     const MeasurementMatrix H = centre_measurement(p, Vec3::Zero()).H;
     const MeasurementMatrix rows = (r / n_meas).cwiseSqrt().cwiseInverse().asDiagonal() * H * phi_total * S;
     gram.noalias() += rows.transpose() * rows;
-    const Eigen::Matrix<double, kNumStates, 6> PHt = P * H.transpose();
-    Eigen::Matrix<double, 6, 6> Sm = H * PHt;
-    Sm.diagonal() += r / n_meas;
-    const Eigen::Matrix<double, kNumStates, 6> K = Sm.ldlt().solve(PHt.transpose()).transpose();
-    StateMatrix IKH = StateMatrix::Identity();
-    IKH.noalias() -= K * H;
-    P = IKH * P * IKH.transpose();
-    P.noalias() += K * (r / n_meas).asDiagonal() * K.transpose();
-    P = 0.5 * (P + P.transpose()).eval();
+    GainMatrix K;
+    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+    update_covariance(P, H, r / n_meas, false, K, ldlt);
   }
   const Eigen::SelfAdjointEigenSolver<StateMatrix> eig(gram);
   const StateVector sv = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();

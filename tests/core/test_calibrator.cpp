@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "rinscal/calibrator.h"
 #include "rinscal/scenario.h"
@@ -206,4 +207,94 @@ TEST(Calibrator, DroppedSamplesAreInterpolated) {
   const CalibrationResult r = dropped.run();
   EXPECT_TRUE(r.warnings.empty());
   check(r, sc.truth, 3.0);
+}
+
+namespace {
+// A covariance with the filter's scales and random correlations, and F and H
+// of a turning gimbal.
+struct StepFixture {
+  StateMatrix P;
+  StateMatrix F;
+  MeasurementMatrix H;
+  Eigen::Matrix<double, 6, 1> r;
+  StepFixture() {
+    const FilterSettings fs = default_filter_settings();
+    StateVector sig;
+    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector();
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g;
+    StateMatrix L = StateMatrix::Identity();
+    for (int i = 0; i < kNumStates; ++i)
+      for (int j = 0; j < i; ++j) L(i, j) = 0.3 * g(rng);
+    P = sig.asDiagonal() * (L * L.transpose()) * sig.asDiagonal();
+    LinearisationPoint lp;
+    lp.C_n_I = dcm_from_rotvec(Vec3(0.3, -1.1, 0.7));
+    lp.v_n = Vec3(0.01, -0.02, 0.005);
+    lp.position = {units::deg(39.7), units::deg(116.3), 50.0};
+    lp.w_I = Vec3(0.35, 0.01, -0.002);
+    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
+    lp.w2_I = lp.w_I.cwiseAbs2();
+    F = error_dynamics(lp);
+    H = centre_measurement(lp, Vec3(0.03, -0.05, 0.07)).H;
+    r = measurement_noise(fs, lp.position);
+  }
+  // Largest difference of two covariances, relative to sqrt(P_ii P_jj).
+  static double difference(const StateMatrix& a, const StateMatrix& b) {
+    const StateVector d = a.diagonal().cwiseSqrt();
+    return ((a - b).cwiseQuotient(d * d.transpose())).cwiseAbs().maxCoeff();
+  }
+};
+}  // namespace
+
+TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
+  // One time update and one measurement update: the same arithmetic with the
+  // exact zeros skipped, so equal to round-off: 1e-12 of each entry's scale
+  // for the time update; 1e-9 for the multiplied-out Joseph form, whose
+  // terms cancel to the posterior (the prior entries are 1e3 times larger).
+  StepFixture f;
+  StateMatrix Pd = f.P, Ps = f.P;
+  propagate_covariance(Pd, f.F, 0.01, true);
+  propagate_covariance(Ps, f.F, 0.01, false);
+  EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-12);
+  GainMatrix Kd, Ks;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Sd, Ss;
+  ASSERT_TRUE(update_covariance(Pd, f.H, f.r, true, Kd, Sd));
+  ASSERT_TRUE(update_covariance(Ps, f.H, f.r, false, Ks, Ss));
+  EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-9);
+  EXPECT_LT((Kd - Ks).norm() / Kd.norm(), 1e-12);
+}
+
+TEST(Calibrator, StructuredCovarianceUpdatesMatchTheDenseReference) {
+  // A whole closed-loop run, structured against dense: round-off of 1e-16 per
+  // step, fed back through 36000 updates of a covariance whose entries span
+  // 20 orders of magnitude, grows to about 1e-8 of the estimates (measured:
+  // 1e-8 relative, 2e-8 of a sigma at most). The bound, 1e-6 of a sigma, is
+  // far below anything that matters and far above that round-off.
+  Scenario sc = short_scenario();
+  sc.duration_s = 600.0;
+  sc.path.steps.resize(6);
+  sc.path.end_s = 600.0;
+  Simulator sim(sc);
+  std::vector<ImuSample> samples(sim.sample_count());
+  for (auto& s : samples) sim.next(s);
+  CalibrationResult r[2];
+  for (int dense = 0; dense < 2; ++dense) {
+    CalibrationSettings cs;
+    cs.filter.filter_rate_hz = 50.0;
+    cs.filter.dense_reference = dense == 1;
+    Calibrator cal(sc.site, cs);
+    for (const auto& s : samples) cal.push(s);
+    r[dense] = cal.run();
+    ASSERT_TRUE(r[dense].ok) << r[dense].error;
+  }
+  const CalibVector a = r[0].estimate.to_vector(), b = r[1].estimate.to_vector();
+  const CalibVector sa = r[0].sigma.to_vector(), sb = r[1].sigma.to_vector();
+  double worst_rel = 0.0, worst_sigma = 0.0;
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    worst_rel = std::max(worst_rel, std::abs(a[i] - b[i]) / std::max(std::abs(b[i]), sb[i]));
+    worst_sigma = std::max(worst_sigma, std::abs(a[i] - b[i]) / sb[i]);
+    EXPECT_LE(std::abs(a[i] - b[i]), 1e-6 * sb[i]) << calib_param_names()[i];
+    EXPECT_LE(std::abs(sa[i] - sb[i]), 1e-6 * sb[i]) << calib_param_names()[i];
+  }
+  std::printf("structured vs dense: %.2g relative, %.2g sigma at most\n", worst_rel, worst_sigma);
 }

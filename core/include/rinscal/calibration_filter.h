@@ -4,6 +4,7 @@
 // measurement update and calibration errors folded into the compensation of
 // the raw increments. docs/filter.md derives F, G and H for our error model.
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
 
@@ -39,6 +40,10 @@ struct FilterSettings {
   ImuErrors prior_sigma;
   double initial_velocity_sigma_m_s = 0.01;
   double initial_position_sigma_m = 0.1;
+  // Covariance updates: false exploits the model's structure (constant
+  // calibration states, H on 12 columns); true runs the plain dense 39x39
+  // products, kept as the reference the structured ones are tested against.
+  bool dense_reference = false;
 };
 
 // Defaults sized for DESIGN.md §6 (Table 4-like errors) and paper-grade sensors.
@@ -70,6 +75,18 @@ struct CentreMeasurement {
   MeasurementMatrix H;
 };
 CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l_I);
+// Covariance time update P <- Phi P Phi^T over T with Phi = I + F T + (F T)^2 / 2
+// (process noise not included). `dense` selects the plain 39x39 reference;
+// otherwise the structure F = [Fnn Fnc; 0 0] is used (docs/filter.md).
+void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense);
+
+// Measurement update of P for H and noise r (diagonal of R), Joseph form.
+// Returns the gain K and fills the innovation covariance factorisation;
+// false when S is not positive definite (P untouched then).
+using GainMatrix = Eigen::Matrix<double, kNumStates, 6>;
+bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
+                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& S);
+
 // Diagonal of R at a position: velocity (m/s)^2, then latitude, longitude (rad^2), height (m^2).
 Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Site& position);
 
