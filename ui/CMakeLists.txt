@@ -13,15 +13,31 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingAnnotation InteractionStyle GUISupportQt IOImage)
 
 add_library(rinscal_ui STATIC
+  include/rinscal/ui/dialog_provider.h
+  include/rinscal/ui/gimbal_scene.h
+  include/rinscal/ui/gimbal_view.h
+  include/rinscal/ui/log_loader.h
   include/rinscal/ui/main_window.h
+  include/rinscal/ui/observability_panel.h
+  include/rinscal/ui/path_editor.h
+  include/rinscal/ui/path_table_model.h
+  include/rinscal/ui/playback_controller.h
+  src/dialog_provider.cpp
+  src/gimbal_scene.cpp
+  src/gimbal_view.cpp
+  src/log_loader.cpp
   src/main_window.cpp
+  src/observability_panel.cpp
+  src/path_editor.cpp
+  src/path_table_model.cpp
+  src/playback_controller.cpp
   src/library_versions.cpp
   ${PROJECT_SOURCE_DIR}/resources/rinscal.qrc
 )
 target_include_directories(rinscal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rinscal_ui
   PUBLIC rinscal_db Qt5::Widgets
-  PRIVATE Qwt::Qwt ${VTK_LIBRARIES} Qt5::OpenGL)
+  PRIVATE Qwt::Qwt ${VTK_LIBRARIES} Qt5::OpenGL Qt5::Concurrent)
 set_target_properties(rinscal_ui PROPERTIES AUTORCC ON)
 rinscal_warnings(rinscal_ui)
 rinscal_qt_defaults(rinscal_ui)

@@ -2,18 +2,44 @@ set(RINSCAL_SCREENSHOT_DIR ${CMAKE_BINARY_DIR}/screenshots)
 file(MAKE_DIRECTORY ${RINSCAL_SCREENSHOT_DIR})
 find_program(XVFB_RUN xvfb-run REQUIRED)
 
-# A Qt Test executable, run offscreen and, when it draws with OpenGL/VTK, under Xvfb.
-function(rinscal_qtest name)
+function(rinscal_qtest_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rinscal_ui Qt5::Test Qt5::Widgets)
   rinscal_warnings(${name})
   rinscal_qt_defaults(${name})
+endfunction()
+
+function(rinscal_qtest_add_offscreen name)
   add_test(NAME ${name}.offscreen COMMAND ${name})
   set_tests_properties(${name}.offscreen PROPERTIES TIMEOUT 300
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RINSCAL_SCREENSHOT_DIR=${RINSCAL_SCREENSHOT_DIR};RINSCAL_SCREENSHOT_TAG=offscreen")
+endfunction()
+
+function(rinscal_qtest_add_xvfb name)
   add_test(NAME ${name}.xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:${name}>)
   set_tests_properties(${name}.xvfb PROPERTIES TIMEOUT 300
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RINSCAL_SCREENSHOT_DIR=${RINSCAL_SCREENSHOT_DIR};RINSCAL_SCREENSHOT_TAG=xvfb")
 endfunction()
 
+# A Qt Test executable, run offscreen and, when it draws with OpenGL/VTK, under Xvfb.
+function(rinscal_qtest name)
+  rinscal_qtest_executable(${name} ${ARGN})
+  rinscal_qtest_add_offscreen(${name})
+  rinscal_qtest_add_xvfb(${name})
+endfunction()
+
+# Models and pure functions: no display, run once (offscreen).
+function(rinscal_qtest_nodisplay name)
+  rinscal_qtest_executable(${name} ${ARGN})
+  rinscal_qtest_add_offscreen(${name})
+endfunction()
+
+# Renders with VTK: Xvfb only (Debian's VTK has no offscreen GL, PLATFORM.md).
+function(rinscal_qtest_xvfb name)
+  rinscal_qtest_executable(${name} ${ARGN})
+  rinscal_qtest_add_xvfb(${name})
+endfunction()
+
 rinscal_qtest(test_main_window test_main_window.cpp)
+rinscal_qtest_nodisplay(test_path_model test_path_model.cpp)
+rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)

@@ -1,18 +1,114 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QStringList>
+#include <memory>
+
+#include "rinscal/imu_log.h"
+#include "rinscal/ui/dialog_provider.h"
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QToolBar;
+class QToolButton;
 
 namespace rinscal::ui {
+
+class GimbalPanel;
+class LogLoader;
+class ObservabilityPanel;
+class PathEditor;
+class PathTableModel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  // Dialogs go through `dialogs` (QtDialogProvider when null).
+  explicit MainWindow(QWidget* parent = nullptr, std::unique_ptr<DialogProvider> dialogs = nullptr);
+  ~MainWindow() override;
+
+  DialogProvider* dialogs() { return dialogs_.get(); }
+  PathTableModel* pathModel() { return model_; }
+  PathEditor* pathEditor() { return editor_; }
+  ObservabilityPanel* observabilityPanel() { return observability_; }
+  GimbalPanel* gimbalPanel() { return gimbal_; }
+  LogLoader* logLoader() { return loader_; }
+  const std::shared_ptr<const ImuLog>& currentLog() const { return log_; }
+  const QString& pathFile() const { return pathFile_; }
+  QStringList recentFiles() const;
+
+  // Layout and geometry in QSettings (saved on close, restored on construction).
+  void saveLayout() const;
+  bool restoreLayout();
+
+ public Q_SLOTS:
+  // A path (rinscal-path/1 JSON) or a log (.rlog / CSV), told apart by content.
+  void openFile(const QString& fileName);
+  void openPathFile(const QString& fileName);
+  void openLogFile(const QString& fileName);
+  void newSession();
+  void newPathFromTable2();
+  bool savePath();
+  bool savePathAs();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
+  void createPanels();
+  void createActions();
   void createMenus();
+  void createStatusBar();
+  void connectPanels();
+  void addRecentFile(const QString& fileName);
+  void rebuildRecentMenu();
+  bool confirmDiscardPath();
+  void updateTitle();
+  void updateSource();
   void showAbout();
+  void showShortcuts();
+  void promptOpenLog();
+  void promptOpenPath();
+
+  std::unique_ptr<DialogProvider> dialogs_;
+  PathTableModel* model_ = nullptr;
+  PathEditor* editor_ = nullptr;
+  ObservabilityPanel* observability_ = nullptr;
+  GimbalPanel* gimbal_ = nullptr;
+  LogLoader* loader_ = nullptr;
+  QDockWidget* editorDock_ = nullptr;
+  QDockWidget* observabilityDock_ = nullptr;
+  QDockWidget* gimbalDock_ = nullptr;
+  QToolBar* toolbar_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QLabel* sourceLabel_ = nullptr;
+  QLabel* unitLabel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QToolButton* cancelLoad_ = nullptr;
+  QByteArray defaultState_;
+
+  QAction* newSessionAction_ = nullptr;
+  QAction* openLogAction_ = nullptr;
+  QAction* openPathAction_ = nullptr;
+  QAction* savePathAction_ = nullptr;
+  QAction* savePathAsAction_ = nullptr;
+  QAction* table2Action_ = nullptr;
+  QAction* exportReportAction_ = nullptr;
+  QAction* quitAction_ = nullptr;
+  QAction* undoAction_ = nullptr;
+  QAction* redoAction_ = nullptr;
+  QAction* playAction_ = nullptr;
+  QAction* resetLayoutAction_ = nullptr;
+
+  QString pathFile_;
+  QString logFile_;
+  std::shared_ptr<const ImuLog> log_;
 };
 
 // One line per library RINScal is built with, for --version and the About box.
