@@ -7,7 +7,8 @@
 
 namespace rinscal {
 
-GimbalTrajectory::GimbalTrajectory(const RotationPath& path, double initial_outer_rad, double initial_inner_rad) {
+GimbalTrajectory::GimbalTrajectory(const RotationPath& path, double initial_outer_rad,
+                                   double initial_inner_rad) {
   outer_.push_back({-1e300, initial_outer_rad, 0.0, 0.0});
   inner_.push_back({-1e300, initial_inner_rad, 0.0, 0.0});
   for (const RotationStep& s : path.steps) {

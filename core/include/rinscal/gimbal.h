@@ -27,7 +27,8 @@ class GimbalTrajectory {
   GimbalTrajectory() = default;
   // The gimbal stands at (initial_outer_rad, initial_inner_rad) before the
   // first step; sessions start at home (0, 0).
-  explicit GimbalTrajectory(const RotationPath& path, double initial_outer_rad = 0.0, double initial_inner_rad = 0.0);
+  explicit GimbalTrajectory(const RotationPath& path, double initial_outer_rad = 0.0,
+                            double initial_inner_rad = 0.0);
 
   GimbalMotion at(double t_s) const;
   AxisMotion axis_at(GimbalAxis axis, double t_s) const;
