@@ -69,8 +69,9 @@ class TestGimbalView : public QObject {
     const QRect centre(start.width() * 3 / 8, start.height() * 3 / 8, start.width() / 4, start.height() / 4);
     const int changed = changedPixels(start, step4, centre);
     QVERIFY2(changed > centre.width() * centre.height() / 20, qPrintable(QString::number(changed)));
-    // The base in the bottom corners does not move.
-    const QRect corner(0, start.height() * 9 / 10, start.width() / 10, start.height() / 10 - 1);
+    // The bottom-right corner (base and background) does not move; the time overlay is bottom-left.
+    const QRect corner(start.width() * 9 / 10, start.height() * 9 / 10, start.width() / 10 - 1,
+                       start.height() / 10 - 1);
     QVERIFY(changedPixels(start, step4, corner) < corner.width() * corner.height() / 50);
   }
 

@@ -6,6 +6,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 
 #include "rinscal/gimbal.h"
 #include "rinscal/imu.h"
@@ -254,8 +255,10 @@ class TestPathModel : public QObject {
     QCOMPARE(s.bars[1].name, n1);
     QVERIFY(!s.bars[1].excited);
     QVERIFY(s.bars[0].excited);
-    QCOMPARE(s.bars[0].value, 0.99);
-    QVERIFY(qAbs(s.bars[1].value - 0.2) < 1e-12);
+    QVERIFY(qAbs(s.bars[0].value - 2.0) < 1e-12);  // -log10(0.01)
+    QVERIFY(qAbs(s.bars[1].value + std::log10(0.8)) < 1e-12);
+    r.sigma_ratio[idx::CALIB + 2] = 1e-9;
+    QCOMPARE(summarise_observability(r).bars[2].value, kMaxObservability);
     QCOMPARE(s.notExcitedText, QStringLiteral("not excited: %1").arg(n1));
     QCOMPARE(s.coupledText, QStringLiteral("coupled: %1 ~ %2")
                                 .arg(QString::fromLatin1(calib_param_names()[4]),

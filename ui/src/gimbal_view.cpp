@@ -126,7 +126,7 @@ struct GimbalView::Scene {
 
     // Marble / base slab with the two pedestals of the outer axis (fixed in b).
     const Matrix4 I = make_matrix4(Mat3::Identity());
-    base.push_back(cube(0.95, 0.75, 0.05, translate(0, 0, -0.445), 0.50, 0.52, 0.55));
+    base.push_back(cube(0.95, 0.75, 0.05, translate(0, 0, -0.445), 0.68, 0.70, 0.72));
     for (double sx : {-1.0, 1.0}) {
       base.push_back(cube(0.06, 0.12, 0.42, translate(sx * 0.42, 0, -0.21), 0.30, 0.34, 0.40));
       base.push_back(
@@ -173,7 +173,8 @@ struct GimbalView::Scene {
       c->GetCaptionTextProperty()->SetColor(0.1, 0.12, 0.15);
       c->GetCaptionTextProperty()->ShadowOff();
       c->GetCaptionTextProperty()->ItalicOff();
-      c->GetCaptionTextProperty()->SetFontSize(16);
+      c->GetCaptionTextProperty()->SetFontSize(14);
+      c->GetTextActor()->SetTextScaleModeToNone();
     }
     renderer->AddActor(enu);
     // Rotation centre and outer lever arm (to scale, shown when set).
@@ -196,11 +197,10 @@ struct GimbalView::Scene {
       t->GetTextProperty()->SetFontFamilyToArial();
       renderer->AddViewProp(t);
     }
-    info->GetTextProperty()->SetFontSize(15);
+    info->GetTextProperty()->SetFontSize(13);
     info->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    info->GetPositionCoordinate()->SetValue(0.02, 0.90);
-    info->GetTextProperty()->SetVerticalJustificationToTop();
-    letters->GetTextProperty()->SetFontSize(30);
+    info->GetPositionCoordinate()->SetValue(0.02, 0.02);
+    letters->GetTextProperty()->SetFontSize(26);
     letters->GetTextProperty()->BoldOn();
     letters->GetTextProperty()->SetJustificationToRight();
     letters->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -208,7 +208,7 @@ struct GimbalView::Scene {
 
     auto* cam = renderer->GetActiveCamera();
     cam->SetFocalPoint(0, 0, -0.08);
-    cam->SetPosition(1.35, -1.75, 0.85);
+    cam->SetPosition(1.65, -2.15, 1.05);
     cam->SetViewUp(0, 0, 1);
     cam->SetViewAngle(30);
   }

@@ -14,6 +14,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QTableView>
 #include <QToolBar>
@@ -83,7 +84,7 @@ MainWindow::MainWindow(QWidget* parent, std::unique_ptr<DialogProvider> dialogs)
   createStatusBar();
   connectPanels();
   defaultState_ = saveState(kLayoutVersion);
-  restoreLayout();
+  sizeDocksOnShow_ = !restoreLayout();
   rebuildRecentMenu();
   updateTitle();
   updateSource();
@@ -116,7 +117,6 @@ void MainWindow::createPanels() {
   addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
   addDockWidget(Qt::RightDockWidgetArea, gimbalDock_);
   splitDockWidget(gimbalDock_, observabilityDock_, Qt::Horizontal);
-  resizeDocks({editorDock_, gimbalDock_, observabilityDock_}, {560, 440, 280}, Qt::Horizontal);
 }
 
 void MainWindow::createActions() {
@@ -466,6 +466,16 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   gimbal_->controller()->pause();
   saveLayout();
   event->accept();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // Dock sizes only take once the window has its size; a restored layout keeps its own.
+  if (!sizeDocksOnShow_) return;
+  sizeDocksOnShow_ = false;
+  const int w = width();
+  resizeDocks({editorDock_, gimbalDock_, observabilityDock_}, {w * 44 / 100, w * 31 / 100, w * 25 / 100},
+              Qt::Horizontal);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <cmath>
 
 #include "rinscal/imu.h"
 
@@ -19,10 +20,10 @@ QString paramName(int state) {
 }
 
 const char* kExplain =
-    "Observability = 1 - sigma ratio: the share of the a-priori 1-sigma uncertainty of the parameter\n"
-    "that this path removes (covariance study of the 39-state filter with noise only, paper §3.3).\n"
-    "1: fully determined, 0: the path tells nothing about it. Parameters with a sigma ratio above 0.5\n"
-    "are not excited by the path (red).";
+    "Observability = -log10(sigma ratio), sigma ratio = posterior / prior 1-sigma of the parameter after\n"
+    "this path (covariance study of the 39-state filter with noise only, paper §3.3).\n"
+    "0: the path tells nothing about it, 1: its uncertainty shrinks ten times, 2: a hundred times, 3+: a\n"
+    "thousand times or more. Red: not excited (sigma ratio above 0.5); amber: less than tenfold.";
 
 }  // namespace
 
@@ -33,7 +34,8 @@ ObservabilitySummary summarise_observability(const ObservabilityResult& result) 
     const double ratio = result.sigma_ratio[state];
     const bool excited =
         std::find(result.not_excited.begin(), result.not_excited.end(), state) == result.not_excited.end();
-    s.bars.append({paramName(state), ratio, std::clamp(1.0 - ratio, 0.0, 1.0), excited});
+    const double decades = ratio > 0.0 ? -std::log10(ratio) : kMaxObservability;
+    s.bars.append({paramName(state), ratio, std::clamp(decades, 0.0, kMaxObservability), excited});
   }
   for (int state : result.not_excited) s.notExcited << paramName(state);
   for (const auto& [i, j] : result.coupled)
@@ -91,7 +93,7 @@ void ObservabilityRunner::onFinished() {
 ObservabilityBars::ObservabilityBars(QWidget* parent) : QWidget(parent) {
   setToolTip(QString::fromLatin1(kExplain));
   setMouseTracking(true);
-  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
 }
 
 void ObservabilityBars::setBars(const QVector<ObservabilityBar>& bars) {
@@ -105,8 +107,8 @@ void ObservabilityBars::setStale(bool stale) {
   update();
 }
 
-QSize ObservabilityBars::sizeHint() const { return {420, 30 * 15 + 30}; }
-QSize ObservabilityBars::minimumSizeHint() const { return {260, 30 * 9 + 24}; }
+QSize ObservabilityBars::sizeHint() const { return {300, 30 * 15 + 30}; }
+QSize ObservabilityBars::minimumSizeHint() const { return {220, 30 * 9 + 24}; }
 
 namespace {
 struct BarGeometry {
@@ -139,8 +141,8 @@ bool ObservabilityBars::event(QEvent* e) {
       const ObservabilityBar& b = bars_[i];
       QToolTip::showText(
           he->globalPos(),
-          tr("%1: observability %2 (sigma ratio %3)%4\n\n%5")
-              .arg(b.name, QString::number(b.value, 'f', 3), QString::number(b.sigma_ratio, 'f', 3),
+          tr("%1: observability %2 decades (sigma ratio %3)%4\n\n%5")
+              .arg(b.name, QString::number(b.value, 'f', 2), QString::number(b.sigma_ratio, 'f', 3),
                    b.excited ? QString() : tr(", not excited"), QString::fromLatin1(kExplain)),
           this);
       return true;
@@ -164,13 +166,15 @@ void ObservabilityBars::paintEvent(QPaintEvent*) {
   }
   const BarGeometry g = geometryFor(this, bars_.size(), fm);
   const int axisY = g.top + g.rowH * bars_.size();
-  // Grid at 0, 0.25, ... 1.
-  for (int k = 0; k <= 4; ++k) {
-    const int x = g.barX + g.barW * k / 4;
+  // Grid at every decade.
+  const int decades = static_cast<int>(kMaxObservability);
+  for (int k = 0; k <= decades; ++k) {
+    const int x = g.barX + g.barW * k / decades;
     p.setPen(QPen(QColor(222, 227, 234), 1));
     p.drawLine(x, g.top, x, axisY);
     p.setPen(QColor(110, 118, 130));
-    p.drawText(QRect(x - 20, axisY + 2, 40, fm.height()), Qt::AlignCenter, QString::number(k * 0.25));
+    p.drawText(QRect(x - 20, axisY + 2, 40, fm.height()), Qt::AlignCenter,
+               QStringLiteral("×%1").arg(std::pow(10.0, k)));
   }
   for (int i = 0; i < bars_.size(); ++i) {
     const ObservabilityBar& b = bars_[i];
@@ -178,13 +182,13 @@ void ObservabilityBars::paintEvent(QPaintEvent*) {
     if (!b.excited) p.fillRect(QRect(0, y, width(), g.rowH), QColor(253, 232, 230));
     p.setPen(b.excited ? QColor(40, 46, 56) : QColor(170, 30, 20));
     p.drawText(QRect(4, y, g.labelW - 8, g.rowH), Qt::AlignVCenter | Qt::AlignRight, b.name);
-    QColor c = !b.excited ? QColor(214, 69, 56) : b.value > 0.9 ? QColor(46, 139, 87) : QColor(222, 160, 40);
+    QColor c = !b.excited ? QColor(214, 69, 56) : b.value >= 1.0 ? QColor(46, 139, 87) : QColor(222, 160, 40);
     if (stale_) c.setAlpha(90);
     const int h = std::max(3, g.rowH - 4);
-    p.fillRect(QRectF(g.barX, y + (g.rowH - h) / 2.0, g.barW * b.value, h), c);
+    p.fillRect(QRectF(g.barX, y + (g.rowH - h) / 2.0, g.barW * b.value / kMaxObservability, h), c);
     p.setPen(QColor(70, 78, 90));
     p.drawText(QRect(g.barX + g.barW + 4, y, 60, g.rowH), Qt::AlignVCenter | Qt::AlignLeft,
-               QString::number(b.value, 'f', 3));
+               QString::number(b.value, 'f', 2));
   }
 }
 
@@ -192,8 +196,9 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(8, 6, 8, 8);
   layout->setSpacing(4);
-  status_ = new QLabel(tr("Observability per parameter: 1 - posterior/prior sigma"), this);
+  status_ = new QLabel(tr("Observability per parameter: -log10(posterior/prior sigma)"), this);
   status_->setObjectName(QStringLiteral("observabilityStatus"));
+  status_->setWordWrap(true);
   status_->setToolTip(QString::fromLatin1(kExplain));
   bars_ = new ObservabilityBars(this);
   bars_->setObjectName(QStringLiteral("observabilityBars"));
@@ -223,7 +228,8 @@ void ObservabilityPanel::showResult(const ObservabilityResult& result) {
   summary_ = summarise_observability(result);
   hasResult_ = true;
   bars_->setBars(summary_.bars);
-  status_->setText(tr("Observability per parameter: 1 - posterior/prior sigma (hover for details)"));
+  status_->setText(
+      tr("Uncertainty reduction per parameter, -log10(posterior/prior sigma); hover for details"));
   notExcited_->setText(summary_.notExcitedText);
   notExcited_->setStyleSheet(summary_.notExcited.isEmpty()
                                  ? QStringLiteral("color: #2e7d4f;")

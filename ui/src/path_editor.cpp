@@ -135,7 +135,10 @@ PathEditor::PathEditor(PathTableModel* model, QWidget* parent) : QWidget(parent)
   table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                           QAbstractItemView::AnyKeyPressed);
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  table_->setWordWrap(false);
   table_->horizontalHeader()->setHighlightSections(false);
   constexpr double big = 1e7;
   table_->setItemDelegateForColumn(PathTableModel::StartColumn,
@@ -168,14 +171,14 @@ PathEditor::PathEditor(PathTableModel* model, QWidget* parent) : QWidget(parent)
   auto* endRow = new QHBoxLayout;
   endRow->addWidget(new QLabel(tr("Session end:"), this));
   endRow->addWidget(endTime_);
-  endRow->addSpacing(12);
-  endRow->addWidget(summary_, 1);
+  endRow->addStretch(1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 4, 6, 6);
   layout->setSpacing(4);
   layout->addWidget(toolbar_);
   layout->addWidget(table_, 1);
   layout->addLayout(endRow);
+  layout->addWidget(summary_);
   layout->addWidget(validLabel_);
   layout->addWidget(problems_);
 

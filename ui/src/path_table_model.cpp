@@ -154,27 +154,47 @@ QVariant PathTableModel::headerData(int section, Qt::Orientation orientation, in
   if (role == Qt::DisplayRole) {
     switch (section) {
       case StartColumn:
-        return tr("Start (s)");
+        return tr("Start s");
       case AxisColumn:
         return tr("Axis");
       case AngleColumn:
-        return tr("Angle (deg)");
+        return tr("Angle °");
       case RateColumn:
-        return tr("Rate (deg/s)");
+        return tr("Rate °/s");
       case AccelColumn:
-        return tr("Accel. (deg/s²)");
+        return tr("Accel °/s²");
       case DurationColumn:
-        return tr("Duration (s)");
+        return tr("Duration s");
       case DwellColumn:
-        return tr("Dwell after (s)");
+        return tr("Dwell s");
       case AttitudeColumn:
-        return tr("Attitude after");
+        return tr("Attitude");
       default:
         return {};
     }
   }
-  if (role == Qt::ToolTipRole && section == AttitudeColumn)
-    return tr("IMU x, y, z axes in East-North-Up after the step (paper Table 2)");
+  if (role == Qt::ToolTipRole) {
+    switch (section) {
+      case StartColumn:
+        return tr("Start time of the rotation (s)");
+      case AxisColumn:
+        return tr("Gimbal axis: outer (base x) or inner (IMU z)");
+      case AngleColumn:
+        return tr("Rotation angle, signed (deg)");
+      case RateColumn:
+        return tr("Cruise rate (deg/s)");
+      case AccelColumn:
+        return tr("Angular acceleration and braking (deg/s²)");
+      case DurationColumn:
+        return tr("Duration of the rotation (s), from angle, rate and acceleration");
+      case DwellColumn:
+        return tr("Dwell after the rotation until the next one or the end (s)");
+      case AttitudeColumn:
+        return tr("IMU x, y, z axes in East-North-Up after the step (paper Table 2)");
+      default:
+        return {};
+    }
+  }
   return {};
 }
 
@@ -221,7 +241,7 @@ bool PathTableModel::setData(const QModelIndex& index, const QVariant& value, in
   }
   if (next == path_) return true;
   setPath(next, tr("Edit %1 of step %2")
-                    .arg(headerData(col, Qt::Horizontal).toString().toLower())
+                    .arg(QString::fromLatin1(col == AxisColumn ? "axis" : kFieldOfColumn[col]))
                     .arg(index.row() + 1));
   return true;
 }

@@ -63,6 +63,7 @@ class GimbalPanel : public QWidget {
   explicit GimbalPanel(QWidget* parent = nullptr);
   GimbalView* view() { return view_; }
   PlaybackController* controller() { return controller_; }
+  QSize sizeHint() const override { return {380, 520}; }
 
  private:
   void showTime(double t_s);

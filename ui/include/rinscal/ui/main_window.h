@@ -57,6 +57,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -92,6 +93,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QToolButton* cancelLoad_ = nullptr;
   QByteArray defaultState_;
+  bool sizeDocksOnShow_ = true;  // false when a saved layout was restored
 
   QAction* newSessionAction_ = nullptr;
   QAction* openLogAction_ = nullptr;

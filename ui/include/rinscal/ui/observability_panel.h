@@ -18,11 +18,14 @@ class QLabel;
 namespace rinscal::ui {
 
 // What the panel draws, from a result (pure, tested without a display).
+inline constexpr double kMaxObservability = 3.0;
 struct ObservabilityBar {
   QString name;        // calib_param_names(), e.g. "accel.scale.y"
   double sigma_ratio;  // posterior / prior sigma (1: nothing learnt)
-  double value;        // 1 - sigma_ratio, clamped to [0, 1]: the share of the prior uncertainty removed
-  bool excited;        // not in not_excited
+  // -log10(sigma_ratio), clamped to [0, kMaxObservability]: decades by which the
+  // path shrinks the a-priori uncertainty (1: ten times, 2: a hundred times).
+  double value;
+  bool excited;  // not in not_excited
 };
 struct ObservabilitySummary {
   QVector<ObservabilityBar> bars;  // the 30 calibration parameters in state order

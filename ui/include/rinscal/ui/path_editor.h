@@ -61,6 +61,7 @@ class PathEditor : public QWidget {
   QAction* downAction_ = nullptr;
   QAction* duplicateAction_ = nullptr;
   QList<QAction*> stepActions() const;
+  QSize sizeHint() const override { return {640, 600}; }
 
  public Q_SLOTS:
   // Selects a row without emitting stepSelected (playback drives this).
