@@ -172,8 +172,13 @@ void ObservabilityBars::paintEvent(QPaintEvent*) {
     const int x = g.barX + g.barW * k / decades;
     p.setPen(QPen(QColor(222, 227, 234), 1));
     p.drawLine(x, g.top, x, axisY);
+    // Every label when they fit, else the ends only.
+    const bool fits = g.barW / decades > fm.horizontalAdvance(QStringLiteral("×1000")) + 6;
+    if (!fits && k != 0 && k != decades) continue;
     p.setPen(QColor(110, 118, 130));
-    p.drawText(QRect(x - 20, axisY + 2, 40, fm.height()), Qt::AlignCenter,
+    const int labelW = fm.horizontalAdvance(QStringLiteral("×1000")) + 4;
+    const int left = k == decades && !fits ? x - labelW + 4 : x - labelW / 2;
+    p.drawText(QRect(left, axisY + 2, labelW, fm.height()), Qt::AlignCenter,
                QStringLiteral("×%1").arg(std::pow(10.0, k)));
   }
   for (int i = 0; i < bars_.size(); ++i) {
