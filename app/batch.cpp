@@ -346,7 +346,6 @@ int runHeadless(QCoreApplication& app) {
       if (!sessionId) throw Failure{kBadInput, str(archive.lastError())};
     }
     Calibrator calibrator(input.header.site, settings);
-    calibrator.reserve(input.samples.size());
     for (const ImuSample& s : input.samples) calibrator.push(s);
     input.samples.clear();
     input.samples.shrink_to_fit();

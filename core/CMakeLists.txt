@@ -18,6 +18,7 @@ add_library(rinscal_core STATIC
   src/alignment.cpp
   src/calibration_filter.cpp
   src/calibrator.cpp
+  src/sample_store.cpp
   src/scenario.cpp
   src/observability.cpp
   src/imu_log.cpp

@@ -1,7 +1,9 @@
 #include "rinscal/calibrator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "rinscal/alignment.h"
 #include "rinscal/params_json.h"
@@ -14,18 +16,18 @@ namespace rinscal {
 namespace {
 
 // The sample interval: the median of the first intervals (gaps are rare).
-double nominal_interval_s(const std::vector<ImuSample>& s) {
+double nominal_interval_s(const SampleStore& s) {
   std::vector<double> d;
   for (std::size_t k = 1; k < s.size() && k <= 1001; ++k) d.push_back(s[k].t_s - s[k - 1].t_s);
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return d[d.size() / 2];
 }
 
-std::size_t window_length(const std::vector<ImuSample>& s) {
+std::size_t window_length(const SampleStore& s) {
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(0.1 / nominal_interval_s(s))));
 }
 
-bool window_moving(const std::vector<ImuSample>& s, std::size_t a, std::size_t b, double threshold) {
+bool window_moving(const SampleStore& s, std::size_t a, std::size_t b, double threshold) {
   Vec3 sum = Vec3::Zero();
   for (std::size_t k = a; k < b; ++k) sum += s[k].dtheta_rad;
   const double T = s[b - 1].t_s - (a == 0 ? 2 * s[0].t_s - s[1].t_s : s[a - 1].t_s);
@@ -37,7 +39,7 @@ constexpr double kInterpolatedGapS = 0.05;
 
 // Missing time before sample k beyond its own interval dt (0 without a gap);
 // a step over 1.5 intervals is a gap (as find_gaps in imu_log.h).
-double gap_before_s(const std::vector<ImuSample>& s, std::size_t k, double dt) {
+double gap_before_s(const SampleStore& s, std::size_t k, double dt) {
   if (k == 0) return 0.0;
   const double step = s[k].t_s - s[k - 1].t_s;
   return step > 1.5 * dt ? step - dt : 0.0;
@@ -45,21 +47,24 @@ double gap_before_s(const std::vector<ImuSample>& s, std::size_t k, double dt) {
 
 StateVector sigma_of(const StateMatrix& P) { return P.diagonal().cwiseMax(0.0).cwiseSqrt(); }
 
-}  // namespace
-
-std::size_t static_dwell_end(const std::vector<ImuSample>& s, double threshold) {
-  const std::size_t n = window_length(s);
-  for (std::size_t a = 0; a + n <= s.size(); a += n)
-    if (window_moving(s, a, a + n, threshold)) return a >= n ? a - n : 0;  // one window of margin
-  return s.size();
+// End of the static dwell that starts the data ([0, end)), and start of the
+// one that ends at sample n ([begin, n)), from the data itself, with one
+// window of margin.
+std::size_t static_dwell_end(const SampleStore& s, std::size_t n, double threshold) {
+  const std::size_t w = window_length(s);
+  for (std::size_t a = 0; a + w <= n; a += w)
+    if (window_moving(s, a, a + w, threshold)) return a >= w ? a - w : 0;
+  return n;
 }
 
-std::size_t static_dwell_begin_before_end(const std::vector<ImuSample>& s, double threshold) {
-  const std::size_t n = window_length(s);
-  for (std::size_t b = s.size(); b >= n; b -= n)
-    if (window_moving(s, b - n, b, threshold)) return std::min(s.size(), b + n);
+std::size_t static_dwell_begin(const SampleStore& s, std::size_t n, double threshold) {
+  const std::size_t w = window_length(s);
+  for (std::size_t b = n; b >= w; b -= w)
+    if (window_moving(s, b - w, b, threshold)) return std::min(n, b + w);
   return 0;
 }
+
+}  // namespace
 
 std::string settings_to_json(const CalibrationSettings& s) {
   const FilterSettings& f = s.filter;
@@ -85,8 +90,25 @@ Calibrator::Calibrator(const Site& site, CalibrationSettings settings)
 
 CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atomic<bool>* stop) const {
   CalibrationResult result;
-  const auto& s = samples_;
-  const std::size_t N = s.size();
+  const SampleStore& s = samples_;
+  const bool online = settings_.online;
+  auto stopped = [&] { return stop && stop->load(std::memory_order_relaxed); };
+  auto finished = [&] { return !online || finished_.load(std::memory_order_acquire); };
+  // Online the data arrive at the live rate: a short sleep while waiting.
+  auto wait = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
+  if (online) {
+    while (!finished() && !(settings_.t_c_s > 0.0 && s.size() > 0 && s.back().t_s >= settings_.t_c_s)) {
+      if (stopped()) {
+        result.cancelled = true;
+        return result;
+      }
+      wait();
+    }
+  }
+  // The first pass covers the data up to t_c (online, when set), else all.
+  std::size_t N = s.size();
+  if (online && settings_.t_c_s > 0.0)
+    while (N > 0 && s[N - 1].t_s > settings_.t_c_s) --N;
   if (N < 100) {
     result.error = "too few samples to calibrate (" + std::to_string(N) + ")";
     return result;
@@ -94,7 +116,6 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   const bool backtracking = settings_.scheme == Scheme::Backtracking;
   const int rounds = backtracking ? std::max(1, settings_.rounds) : 1;
   const int passes = backtracking ? 2 * rounds : 1;
-  const double total = static_cast<double>(passes) * static_cast<double>(N);
   const std::size_t progress_every = std::max<std::size_t>(1, N / 500);
   const double dt = nominal_interval_s(s);
   const FilterSettings& fs = settings_.filter;
@@ -108,10 +129,10 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   // end) for backtracking, at the start for the traditional scheme.
   std::size_t a = 0, b = 0;
   if (backtracking) {
-    a = static_dwell_begin_before_end(s, settings_.static_rate_threshold_rad_s);
+    a = static_dwell_begin(s, N, settings_.static_rate_threshold_rad_s);
     b = N;
   } else {
-    b = static_dwell_end(s, settings_.static_rate_threshold_rad_s);
+    b = static_dwell_end(s, N, settings_.static_rate_threshold_rad_s);
   }
   if (b < a + 10) {
     result.error = std::string("no static dwell at the ") + (backtracking ? "end" : "start") +
@@ -202,13 +223,32 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
     return result;
   };
 
+  auto cancel = [&] {
+    result.cancelled = true;
+    result.estimate = filter.estimate();
+    result.filter_sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
+    result.sigma = result.filter_sigma;
+    result.final_nav = filter.nav();
+    return result;
+  };
   for (int pass = 0; pass < passes; ++pass) {
     const bool reverse = backtracking && pass % 2 == 0;
     filter.set_direction(reverse ? TimeDirection::Reverse : TimeDirection::Forward);
     progress.phase = reverse ? Phase::Reverse : Phase::Forward;
     progress.round = pass / 2 + 1;
-    double next_history = reverse ? s.back().t_s : s.front().t_s;
-    for (std::size_t i = 0; i < N; ++i) {
+    // A later reverse pass covers the data there are when it starts; a
+    // forward pass runs on as long as data arrive (online).
+    if (reverse && pass > 0) N = s.size();
+    double next_history = reverse ? s[N - 1].t_s : s[0].t_s;
+    for (std::size_t i = 0;; ++i) {
+      if (reverse ? i == N : i >= N) {
+        if (reverse) break;
+        while ((N = s.size()) <= i && !finished()) {
+          if (stopped()) return cancel();
+          wait();
+        }
+        if (i >= N) break;
+      }
       const std::size_t k = reverse ? N - 1 - i : i;
       if (!reverse && gap_before_s(s, k, dt) > 0.0 && !cross_gap(k - 1, k, pass)) return diverged(s[k].t_s);
       if (!filter.process(s[k].dtheta_rad, s[k].dv_m_s, dt)) return diverged(s[k].t_s);
@@ -219,17 +259,12 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
         next_history += reverse ? -settings_.history_interval_s : settings_.history_interval_s;
       }
       if (i % progress_every == 0) {
-        if (stop && stop->load(std::memory_order_relaxed)) {
-          result.cancelled = true;
-          result.estimate = filter.estimate();
-          result.filter_sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
-          result.sigma = result.filter_sigma;
-          result.final_nav = filter.nav();
-          return result;
-        }
+        if (stopped()) return cancel();
         if (observer) {
-          progress.fraction = (done + static_cast<double>(i)) / total;
+          const double total = static_cast<double>(passes) * static_cast<double>(s.size());
+          progress.fraction = std::min(1.0, (done + static_cast<double>(i)) / total);
           progress.data_time_s = t;
+          progress.behind_s = s.back().t_s - t;
           observer->on_progress(progress);
         }
       }

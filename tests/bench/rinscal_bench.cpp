@@ -39,7 +39,6 @@ CalibrationResult calibrate(const Site& site, Scheme scheme, const std::vector<I
   CalibrationSettings cs;
   cs.scheme = scheme;
   Calibrator cal(site, cs);
-  cal.reserve(n);
   for (std::size_t i = 0; i < n; ++i) cal.push(samples[i]);
   const auto t0 = std::chrono::steady_clock::now();
   CalibrationResult r = cal.run();

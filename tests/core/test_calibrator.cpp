@@ -2,6 +2,7 @@
 
 #include <map>
 #include <random>
+#include <thread>
 
 #include "rinscal/calibrator.h"
 #include "rinscal/scenario.h"
@@ -28,16 +29,17 @@ Scenario short_scenario() {
   return sc;
 }
 
-CalibrationResult calibrate(const Scenario& sc, Scheme scheme, Calibrator* keep = nullptr) {
+CalibrationResult calibrate(const Scenario& sc, Scheme scheme, std::vector<ImuSample>* samples = nullptr) {
   CalibrationSettings cs;
   cs.scheme = scheme;
   cs.filter.filter_rate_hz = 50.0;
   Calibrator cal(sc.site, cs);
   Simulator sim(sc);
-  cal.reserve(sim.sample_count());
   ImuSample s;
-  while (sim.next(s)) cal.push(s);
-  if (keep) *keep = cal;
+  while (sim.next(s)) {
+    cal.push(s);
+    if (samples) samples->push_back(s);
+  }
   return cal.run();
 }
 
@@ -165,21 +167,21 @@ TEST(Calibrator, GapsAreCrossedNotIntegratedOver) {
   // 0.5 s missing in a dwell and 2 s in the middle of the 180 deg turn of
   // step 2 (270-280 s): the encoders give the rotation over the gap.
   const Scenario sc = short_scenario();
-  Calibrator full(sc.site, {});
-  calibrate(sc, Scheme::Backtracking, &full);
+  std::vector<ImuSample> all;
+  calibrate(sc, Scheme::Backtracking, &all);
   CalibrationSettings cs;
   cs.filter.filter_rate_hz = 50.0;
   Calibrator gappy(sc.site, cs);
-  for (const ImuSample& s : full.samples())
+  for (const ImuSample& s : all)
     if (!(s.t_s > 100.0 && s.t_s <= 100.5) && !(s.t_s > 274.0 && s.t_s <= 276.0)) gappy.push(s);
-  ASSERT_EQ(gappy.samples().size(), full.samples().size() - 500);
+  ASSERT_EQ(gappy.samples().size(), all.size() - 500);
   const CalibrationResult r = gappy.run();
   EXPECT_TRUE(r.warnings.empty());
   check(r, sc.truth, 3.0);
 
   // Without encoder angles a dwell gap is crossed assuming rest, and said so.
   Calibrator blind(sc.site, cs);
-  for (ImuSample s : full.samples()) {
+  for (ImuSample s : all) {
     s.outer_rad = s.inner_rad = std::numeric_limits<double>::quiet_NaN();
     if (!(s.t_s > 100.0 && s.t_s <= 100.5)) blind.push(s);
   }
@@ -197,13 +199,13 @@ TEST(Calibrator, DroppedSamplesAreInterpolated) {
   // stays within the loose limits and within 3 of its own sigmas of the truth
   // (check()).
   const Scenario sc = short_scenario();
-  Calibrator full(sc.site, {});
-  calibrate(sc, Scheme::Backtracking, &full);
+  std::vector<ImuSample> all;
+  calibrate(sc, Scheme::Backtracking, &all);
   CalibrationSettings cs;
   cs.filter.filter_rate_hz = 50.0;
   Calibrator dropped(sc.site, cs);
-  for (std::size_t i = 0; i < full.samples().size(); ++i)
-    if (i % 200 != 137) dropped.push(full.samples()[i]);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (i % 200 != 137) dropped.push(all[i]);
   const CalibrationResult r = dropped.run();
   EXPECT_TRUE(r.warnings.empty());
   check(r, sc.truth, 3.0);
@@ -297,4 +299,43 @@ TEST(Calibrator, StructuredCovarianceUpdatesMatchTheDenseReference) {
     EXPECT_LE(std::abs(sa[i] - sb[i]), 1e-6 * sb[i]) << calib_param_names()[i];
   }
   std::printf("structured vs dense: %.2g relative, %.2g sigma at most\n", worst_rel, worst_sigma);
+}
+
+TEST(Calibrator, OnlineBacktrackingCatchesUpWithLiveData) {
+  // Section 4 online: samples arrive from another thread while the calibrator
+  // works; the reverse pass starts when the data reach t_c = 1000 s and the
+  // forward pass then follows the live stream to its end.
+  const Scenario sc = short_scenario();
+  Simulator sim(sc);
+  std::vector<ImuSample> all(sim.sample_count());
+  for (auto& s : all) sim.next(s);
+  CalibrationSettings cs;
+  cs.filter.filter_rate_hz = 50.0;
+  cs.online = true;
+  cs.t_c_s = 1000.0;
+  Calibrator cal(sc.site, cs);
+  struct Watch : CalibrationObserver {
+    double most_behind = 0.0;
+    void on_progress(const CalibrationProgress& p) override {
+      if (p.phase == Phase::Forward) most_behind = std::max(most_behind, p.behind_s);
+    }
+  } watch;
+  std::thread producer([&] {
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      cal.push(all[i]);
+      // After t_c, 1000 samples (5 s of data) per millisecond: faster than
+      // real time, slow enough that the forward pass waits for data.
+      if (all[i].t_s > 1000.0 && i % 1000 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    cal.finish();
+  });
+  const CalibrationResult r = cal.run(&watch);
+  producer.join();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.passes.size(), 2u);
+  // Reverse over the 1000 s there were at t_c, forward over all 1800 s.
+  EXPECT_EQ(r.passes[0].measurements, 10000);
+  EXPECT_EQ(r.passes[1].measurements, 18000);
+  EXPECT_GT(watch.most_behind, 1.0);
+  check(r, sc.truth, 3.0);
 }

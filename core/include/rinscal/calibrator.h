@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rinscal/calibration_filter.h"
+#include "rinscal/sample_store.h"
 
 namespace rinscal {
 
@@ -25,13 +26,20 @@ struct CalibrationSettings {
   // A window of 0.1 s whose mean rate exceeds this is gimbal motion; the
   // alignments use the static dwells at the start and at t_c.
   double static_rate_threshold_rad_s = 0.05 * 3.14159265358979323846 / 180.0;
+  // Online (paper Section 4): samples keep arriving while run() works. The
+  // reverse pass starts once the data reach t_c_s (0: when finish() is
+  // called), the forward pass then catches up with the live data and ends
+  // when finish() has been called and every sample is processed.
+  bool online = false;
+  double t_c_s = 0.0;
 };
 
 struct CalibrationProgress {
   Phase phase = Phase::Alignment;
   int round = 1, rounds = 1;
-  double fraction = 0.0;  // of the whole job, 0..1
+  double fraction = 0.0;  // of the whole job, 0..1 (online: of the data so far)
   double data_time_s = 0.0;
+  double behind_s = 0.0;  // newest sample time minus the filter's time (online catching up)
 };
 
 struct HistoryPoint {
@@ -77,11 +85,14 @@ class Calibrator {
  public:
   Calibrator(const Site& site, CalibrationSettings settings);
 
-  void push(const ImuSample& s) { samples_.push_back(s); }
-  void reserve(std::size_t n) { samples_.reserve(n); }
-  const std::vector<ImuSample>& samples() const { return samples_; }
+  // From one producer thread, also while run() works (online).
+  void push(const ImuSample& s) { samples_.push(s); }
+  // No more samples will come (online: lets the forward pass end).
+  void finish() { finished_.store(true, std::memory_order_release); }
+  const SampleStore& samples() const { return samples_; }
 
-  // Runs the scheme over everything pushed so far. `stop`, when set, is polled
+  // Runs the scheme over the samples: offline everything pushed so far,
+  // online as described in CalibrationSettings. `stop`, when set, is polled
   // between samples; a stopped run returns cancelled with what it had.
   CalibrationResult run(CalibrationObserver* observer = nullptr,
                         const std::atomic<bool>* stop = nullptr) const;
@@ -89,16 +100,12 @@ class Calibrator {
  private:
   Site site_;
   CalibrationSettings settings_;
-  std::vector<ImuSample> samples_;
+  SampleStore samples_;
+  std::atomic<bool> finished_{false};
 };
 
 // The settings as JSON ("rinscal-settings/1", user units), for the archive and
 // the report: what exactly a result was computed with.
 std::string settings_to_json(const CalibrationSettings& s);
-
-// Sample index ranges of the static dwell at the start ([0, end)) and of the
-// dwell that ends at the last sample ([begin, size)), from the data itself.
-std::size_t static_dwell_end(const std::vector<ImuSample>& s, double threshold_rad_s);
-std::size_t static_dwell_begin_before_end(const std::vector<ImuSample>& s, double threshold_rad_s);
 
 }  // namespace rinscal

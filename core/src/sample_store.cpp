@@ -1,0 +1,17 @@
+#include "rinscal/sample_store.h"
+
+#include <stdexcept>
+
+namespace rinscal {
+
+void SampleStore::push(const ImuSample& s) {
+  const std::size_t n = size_.load(std::memory_order_relaxed);
+  if (n >= kCapacity)
+    throw std::length_error("sample store full (" + std::to_string(kCapacity) + " samples)");
+  auto& chunk = chunks_[n / kChunk];
+  if (!chunk) chunk = std::make_unique<ImuSample[]>(kChunk);
+  chunk[n % kChunk] = s;
+  size_.store(n + 1, std::memory_order_release);
+}
+
+}  // namespace rinscal
