@@ -129,20 +129,34 @@ void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool d
   }
   // The calibration states are constant: F = [Fnn Fnc; 0 0], so
   // Phi = I + F T + (F T)^2 / 2 = [Phi_nn Phi_nc; 0 I] with
-  // Phi_nn = I + A + A^2 / 2, Phi_nc = B + A B / 2 (A = Fnn T, B = Fnc T),
-  // and Phi P Phi^T leaves P_cc alone:
-  //   P_nc' = Phi_nn P_nc + Phi_nc P_cc
-  //   P_nn' = (Phi_nn P_nn + Phi_nc P_cn) Phi_nn^T + P_nc' Phi_nc^T.
+  // Phi_nn = I + A + A^2 / 2 and Phi_nc = G B, G = I + A / 2 (A = Fnn T,
+  // B = Fnc T), and Phi P Phi^T leaves P_cc alone:
+  //   P_nc' = Phi_nn P_nc + G (B P_cc)
+  //   P_nn' = (Phi_nn P_nn + G (B P_cn)) Phi_nn^T + (P_nc' B^T) G^T.
+  // B has two non-zero blocks (error_dynamics): attitude rows x the 9 gyro
+  // states, velocity rows x the 18 accelerometer states.
   constexpr int n = idx::CALIB, c = kNumCalibParams;
+  constexpr int gyro = idx::GYRO_MATRIX - idx::CALIB, accel = idx::ACCEL_MATRIX - idx::CALIB;
+  constexpr int ng = 9, na = 18;
   const Eigen::Matrix<double, n, n> A = F.topLeftCorner<n, n>() * T;
-  const Eigen::Matrix<double, n, c> B = F.topRightCorner<n, c>() * T;
+  const Eigen::Matrix<double, 3, ng> Bg = F.block<3, ng>(idx::ATT, idx::CALIB + gyro) * T;
+  const Eigen::Matrix<double, 3, na> Ba = F.block<3, na>(idx::VEL, idx::CALIB + accel) * T;
   const Eigen::Matrix<double, n, n> phi_nn = Eigen::Matrix<double, n, n>::Identity() + A + 0.5 * A * A;
-  const Eigen::Matrix<double, n, c> phi_nc = B + 0.5 * A * B;
-  const Eigen::Matrix<double, n, c> p_nc =
-      phi_nn * P.topRightCorner<n, c>() + phi_nc * P.bottomRightCorner<c, c>();
-  const Eigen::Matrix<double, n, n> m =
-      phi_nn * P.topLeftCorner<n, n>() + phi_nc * P.bottomLeftCorner<c, n>();
-  P.topLeftCorner<n, n>() = m * phi_nn.transpose() + p_nc * phi_nc.transpose();
+  const Eigen::Matrix<double, n, 6> G6 = Eigen::Matrix<double, n, 6>::Identity() + 0.5 * A.leftCols<6>();
+  const auto Pcc = P.bottomRightCorner<c, c>();
+  const auto Pcn = P.bottomLeftCorner<c, n>();
+  Eigen::Matrix<double, 6, c> BPcc;
+  BPcc.topRows<3>() = Bg * Pcc.middleRows<ng>(gyro);
+  BPcc.bottomRows<3>() = Ba * Pcc.middleRows<na>(accel);
+  Eigen::Matrix<double, 6, n> BPcn;
+  BPcn.topRows<3>() = Bg * Pcn.middleRows<ng>(gyro);
+  BPcn.bottomRows<3>() = Ba * Pcn.middleRows<na>(accel);
+  const Eigen::Matrix<double, n, c> p_nc = phi_nn * P.topRightCorner<n, c>() + G6 * BPcc;
+  const Eigen::Matrix<double, n, n> m = phi_nn * P.topLeftCorner<n, n>() + G6 * BPcn;
+  Eigen::Matrix<double, n, 6> pBt;
+  pBt.leftCols<3>() = p_nc.middleCols<ng>(gyro) * Bg.transpose();
+  pBt.rightCols<3>() = p_nc.middleCols<na>(accel) * Ba.transpose();
+  P.topLeftCorner<n, n>() = m * phi_nn.transpose() + pBt * G6.transpose();
   P.topRightCorner<n, c>() = p_nc;
   P.bottomLeftCorner<c, n>() = p_nc.transpose();
 }
@@ -174,10 +188,10 @@ bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::
     P = IKH * P * IKH.transpose();
     P.noalias() += K * r.asDiagonal() * K.transpose();
   } else {
-    const GainMatrix KS = K * S;
-    P.noalias() -= K * PHt.transpose();
-    P.noalias() -= PHt * K.transpose();
-    P.noalias() += KS * K.transpose();
+    // K (P H^T)^T and (P H^T) K^T are transposes of each other.
+    const StateMatrix X = K * PHt.transpose();
+    P -= X + X.transpose();
+    P.noalias() += (K * S) * K.transpose();
   }
   P = 0.5 * (P + P.transpose()).eval();
   return true;

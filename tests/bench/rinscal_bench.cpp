@@ -3,16 +3,28 @@
 // seed, printing a Table 4-shaped table for the first seed and, over all
 // seeds, the RMS error and RMS(error/sigma) per parameter for both schemes.
 //
+// rinscal-bench perf: per-step covariance update times dense and structured
+// (ratio in the same run), the 30-minute 1000 Hz session end to end
+// (simulator throughput, backtracking and traditional wall time, samples per
+// second, real-time factor, peak resident memory), log reader speeds, and
+// the scaling of processing time with session length and IMU rate.
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
 // error per parameter group over the seeds.
+#include <sys/resource.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
+#include <utility>
+
+#include "rinscal/imu_csv.h"
+#include "rinscal/native_log.h"
 
 #include "rinscal/calibrator.h"
 #include "rinscal/scenario.h"
@@ -22,8 +34,149 @@ using namespace rinscal;
 namespace {
 
 int usage() {
-  std::fprintf(stderr, "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ]\n");
+  std::fprintf(stderr, "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n");
   return 2;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in kB on Linux
+}
+
+// Simulates `sc` straight into a calibrator (no copy) and runs it.
+struct EndToEnd {
+  double simulate_s = 0.0, calibrate_s = 0.0;
+  std::size_t samples = 0;
+  int passes = 0;
+};
+EndToEnd end_to_end(const Scenario& sc, Scheme scheme) {
+  EndToEnd e;
+  CalibrationSettings cs;
+  cs.scheme = scheme;
+  Calibrator cal(sc.site, cs);
+  Simulator sim(sc);
+  auto t0 = std::chrono::steady_clock::now();
+  ImuSample s;
+  while (sim.next(s)) cal.push(s);
+  e.simulate_s = seconds_since(t0);
+  e.samples = cal.samples().size();
+  t0 = std::chrono::steady_clock::now();
+  const CalibrationResult r = cal.run();
+  e.calibrate_s = seconds_since(t0);
+  if (!r.ok) {
+    std::fprintf(stderr, "%s\n", r.error.c_str());
+    std::exit(3);
+  }
+  e.passes = static_cast<int>(r.passes.size());
+  return e;
+}
+
+template <class F>
+double per_call_us(int calls, F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < calls; ++i) f();
+  return seconds_since(t0) / calls * 1e6;
+}
+
+int perf() {
+  // Per step: a covariance with the filter's scales, F and H of a turning gimbal.
+  {
+    const FilterSettings fs = default_filter_settings();
+    StateVector sig;
+    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector();
+    const StateMatrix P0 = StateMatrix(sig.cwiseAbs2().asDiagonal());
+    LinearisationPoint lp;
+    lp.C_n_I = dcm_from_rotvec(Vec3(0.3, -1.1, 0.7));
+    lp.position = default_scenario().site;
+    lp.w_I = Vec3(0.35, 0.01, -0.002);
+    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
+    lp.w2_I = lp.w_I.cwiseAbs2();
+    const StateMatrix F = error_dynamics(lp);
+    const MeasurementMatrix H = centre_measurement(lp, Vec3(0.03, -0.05, 0.07)).H;
+    const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, lp.position);
+    double t[2][2];
+    for (int dense = 0; dense < 2; ++dense) {
+      StateMatrix P = P0;
+      // Over a 1 ms step P stays in range for the 20000 repetitions.
+      t[dense][0] = per_call_us(20000, [&] { propagate_covariance(P, F, 1e-3, dense == 1); });
+      GainMatrix K;
+      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
+      t[dense][1] = per_call_us(20000, [&] {
+        P = P0;
+        update_covariance(P, H, r, dense == 1, K, S);
+      });
+    }
+    std::printf(
+        "covariance time update:        dense %7.2f us, structured %7.2f us, structured/dense %.3f (%.1fx)\n",
+        t[1][0], t[0][0], t[0][0] / t[1][0], t[1][0] / t[0][0]);
+    std::printf(
+        "covariance measurement update: dense %7.2f us, structured %7.2f us, structured/dense %.3f (%.1fx)\n",
+        t[1][1], t[0][1], t[0][1] / t[1][1], t[1][1] / t[0][1]);
+  }
+
+  // End to end: the default 30-minute session at 1000 Hz.
+  const Scenario base = default_scenario();
+  const EndToEnd bt = end_to_end(base, Scheme::Backtracking);
+  const double rss = peak_rss_mb();
+  const EndToEnd tr = end_to_end(base, Scheme::Traditional);
+  std::printf("\n30-minute 1000 Hz session (%zu samples, %.0f MB of samples):\n", bt.samples,
+              static_cast<double>(bt.samples * sizeof(ImuSample)) / 1e6);
+  std::printf("  simulator:    %6.2f s, %.2f M samples/s\n", bt.simulate_s, bt.samples / bt.simulate_s / 1e6);
+  for (const auto& [name, e] : {std::pair{"backtracking", bt}, std::pair{"traditional ", tr}})
+    std::printf("  %s: %6.2f s for %d pass(es), %.2f M samples/s, %.0fx real time\n", name, e.calibrate_s,
+                e.passes, e.passes * e.samples / e.calibrate_s / 1e6, base.duration_s / e.calibrate_s);
+  std::printf("  peak resident memory after the backtracking run: %.0f MB\n", rss);
+
+  // Log readers on the same session.
+  {
+    Simulator sim(base);
+    ImuLog log;
+    log.header.rate_hz = base.rate_hz;
+    log.header.site = base.site;
+    log.header.has_gimbal = true;
+    log.samples.resize(sim.sample_count());
+    for (auto& s : log.samples) sim.next(s);
+    const std::string dir = std::filesystem::temp_directory_path().string();
+    const std::string rlog = dir + "/rinscal-bench.rlog", csv = dir + "/rinscal-bench.csv";
+    write_native_log(log, rlog);
+    write_imu_csv(log, csv);
+    for (const auto& [name, file] : {std::pair{"native log", rlog}, std::pair{"IMU CSV   ", csv}}) {
+      const double mb = static_cast<double>(std::filesystem::file_size(file)) / 1e6;
+      const auto t0 = std::chrono::steady_clock::now();
+      const ImuLog back = read_log(file);
+      const double secs = seconds_since(t0);
+      std::printf("  %s reader: %.0f MB in %.2f s, %.0f MB/s (%zu samples)\n", name, mb, secs, mb / secs,
+                  back.samples.size());
+      std::filesystem::remove(file);
+    }
+  }
+
+  // Scaling: processing time must grow linearly with samples.
+  std::printf("\nscaling (backtracking, one round)\n%10s %8s %12s %10s %14s\n", "length", "rate", "samples",
+              "time_s", "us_per_sample");
+  const RotationPath t2 = table2_path();
+  for (const auto& [minutes, rate] : {std::pair{10, 1000.0}, std::pair{30, 1000.0}, std::pair{60, 1000.0},
+                                      std::pair{30, 200.0}, std::pair{30, 2000.0}}) {
+    Scenario sc = base;
+    sc.rate_hz = rate;
+    sc.duration_s = sc.path.end_s = 60.0 * minutes;
+    sc.path.steps.clear();
+    // Table 2's steps, repeated or cut to the length.
+    for (int rep = 0; rep * 1800.0 < sc.duration_s; ++rep)
+      for (RotationStep st : t2.steps) {
+        st.start_s += 1800.0 * rep;
+        if (st.start_s + step_duration_s(st) < sc.duration_s - 60.0) sc.path.steps.push_back(st);
+      }
+    const EndToEnd e = end_to_end(sc, Scheme::Backtracking);
+    std::printf("%7d min %6.0f Hz %12zu %10.2f %14.3f\n", minutes, rate, e.samples, e.calibrate_s,
+                e.calibrate_s / (e.passes * e.samples) * 1e6);
+  }
+  return 0;
 }
 
 Scenario seeded(const Scenario& base, int seed, double rate_hz) {
@@ -178,6 +331,7 @@ int accuracy(int seeds, double rate_hz) {
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string command = argv[1];
+  if (command == "perf") return argc == 2 ? perf() : usage();
   if (command != "accuracy" && command != "traditional-time") return usage();
   int seeds = 1;
   double rate = 1000.0;
