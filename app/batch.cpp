@@ -1,14 +1,23 @@
 #include "batch.h"
 
+#include <unistd.h>
+
+#include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QFile>
 #include <QFileInfo>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
+#include <sstream>
 
+#include "rinscal/acceptance.h"
 #include "rinscal/calibrator.h"
+#include "rinscal/compensation_file.h"
 #include "rinscal/db/archive.h"
 #include "rinscal/db/calibration_history.h"
 #include "rinscal/imu_csv.h"
@@ -16,6 +25,7 @@
 #include "rinscal/params_json.h"
 #include "rinscal/scenario.h"
 #include "rinscal/ui/main_window.h"
+#include "rinscal/ui/report.h"
 #include "rinscal/units.h"
 #include "rinscal/version.h"
 
@@ -51,33 +61,117 @@ void print_path(const RotationPath& path) {
   }
 }
 
-// Parameter table in user units; with a truth, its error and error/sigma too.
-void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& truth) {
+// Parameter table in user units; with a truth, its error and error/sigma too;
+// with a previous active set, the change; and the acceptance verdict of each row.
+void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& truth,
+                 const AcceptanceResult& acceptance) {
   const CalibVector est = r.estimate.to_vector(), sig = r.sigma.to_vector();
   const CalibVector tru = truth ? truth->to_vector() : CalibVector::Zero();
+  const char* change = acceptance.has_previous ? "change" : "";
   if (truth)
-    std::printf("%-24s %12s %10s %12s %10s %7s  %s\n", "parameter", "estimate", "1-sigma", "truth", "error",
-                "err/sig", "unit");
+    std::printf("%-24s %12s %10s %12s %10s %7s  %-6s %10s  %s\n", "parameter", "estimate", "1-sigma", "truth",
+                "error", "err/sig", "unit", change, "verdict");
   else
-    std::printf("%-24s %12s %10s  %s\n", "parameter", "estimate", "1-sigma", "unit");
+    std::printf("%-24s %12s %10s  %-6s %10s  %s\n", "parameter", "estimate", "1-sigma", "unit", change,
+                "verdict");
   double sum_z2 = 0.0;
   int within3 = 0;
   for (int i = 0; i < kNumCalibParams; ++i) {
     const ParamUnit& u = calib_param_units()[i];
     const double k = u.si_per_unit;
+    const ParamVerdict& v = acceptance.parameters[i];
+    char delta[32] = "";
+    if (v.change) std::snprintf(delta, sizeof delta, "%+10.5f", *v.change / k);
+    const char* verdict = v.passed ? "PASS" : "FAIL";
     if (truth) {
       const double z = (est[i] - tru[i]) / sig[i];
       sum_z2 += z * z;
       within3 += std::abs(z) <= 3.0;
-      std::printf("%-24s %12.5f %10.5f %12.5f %10.5f %7.2f  %s\n", calib_param_names()[i], est[i] / k,
-                  sig[i] / k, tru[i] / k, (est[i] - tru[i]) / k, z, u.unit);
+      std::printf("%-24s %12.5f %10.5f %12.5f %10.5f %7.2f  %-6s %10s  %s\n", calib_param_names()[i],
+                  est[i] / k, sig[i] / k, tru[i] / k, (est[i] - tru[i]) / k, z, u.unit, delta, verdict);
     } else {
-      std::printf("%-24s %12.5f %10.5f  %s\n", calib_param_names()[i], est[i] / k, sig[i] / k, u.unit);
+      std::printf("%-24s %12.5f %10.5f  %-6s %10s  %s\n", calib_param_names()[i], est[i] / k, sig[i] / k,
+                  u.unit, delta, verdict);
     }
   }
   if (truth)
     std::printf("summary: %d of %d parameters within 3 sigma of the truth, RMS(error/sigma) = %.2f\n",
                 within3, kNumCalibParams, std::sqrt(sum_z2 / kNumCalibParams));
+}
+
+void print_acceptance(const AcceptanceResult& a, const std::string& limits_name) {
+  if (a.passed) {
+    std::printf("acceptance: ACCEPTED against %s\n", limits_name.c_str());
+    return;
+  }
+  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed:\n", limits_name.c_str(),
+              a.failed_count());
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (!a.parameters[i].passed)
+      std::printf("  %-24s FAIL: %s\n", calib_param_names()[i], a.parameters[i].reason.c_str());
+}
+
+// The progress line on stderr (--progress; on by default on a terminal): phase,
+// percent and ETA, at most four updates a second. On a terminal the line is
+// rewritten in place; otherwise each update is a line of its own.
+class ProgressLine : public CalibrationObserver {
+ public:
+  explicit ProgressLine(bool terminal) : terminal_(terminal) {}
+  ~ProgressLine() override {
+    if (terminal_ && printed_) std::fputc('\n', stderr);
+  }
+  void on_progress(const CalibrationProgress& p) override {
+    using namespace std::chrono;
+    const auto now = steady_clock::now();
+    const bool last = p.fraction >= 1.0;
+    if (printed_ && !last && now - last_ < milliseconds(250)) return;
+    last_ = now;
+    printed_ = true;
+    const double elapsed_s = duration<double>(now - start_).count();
+    const char* phase = p.phase == Phase::Alignment ? "alignment"
+                        : p.phase == Phase::Reverse ? "reverse pass"
+                                                    : "forward pass";
+    const char* cr = terminal_ ? "\r" : "";
+    const char* end = terminal_ ? "\x1b[K" : "\n";  // on a terminal: clear the rest of the line
+    if (last) {
+      const long s = std::lround(elapsed_s);
+      std::fprintf(stderr, "%scalibrating: done, 100%%, in %ld:%02ld%s", cr, s / 60, s % 60, end);
+    } else {
+      char eta[32] = "ETA --:--";
+      if (p.fraction > 0.01) {
+        const long s = std::lround(elapsed_s * (1.0 - p.fraction) / p.fraction);
+        std::snprintf(eta, sizeof eta, "ETA %ld:%02ld", s / 60, s % 60);
+      }
+      std::fprintf(stderr, "%scalibrating: %s, round %d/%d, %3.0f%%, %s, data t = %.0f s%s", cr, phase,
+                   p.round, p.rounds, 100.0 * p.fraction, eta, p.data_time_s, end);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool terminal_;
+  bool printed_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
+};
+
+QString sha256_of(const QString& filename) {
+  QFile f(filename);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  QCryptographicHash hash(QCryptographicHash::Sha256);
+  if (!hash.addData(&f)) return {};
+  return QString::fromLatin1(hash.result().toHex());
+}
+
+std::string read_text(const std::string& filename) {
+  std::ifstream in(filename, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_text(const std::string& text, const std::string& filename) {
+  std::ofstream out(filename, std::ios::binary | std::ios::trunc);
+  if (!out || !(out << text) || !out.flush()) throw Failure{kBadInput, filename + ": cannot write"};
 }
 
 void write_history(const CalibrationResult& r, const std::string& filename) {
@@ -132,6 +226,14 @@ bool is_csv(const std::string& filename) {
 
 }  // namespace
 
+bool needsWidgets(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QString a = QString::fromLocal8Bit(argv[i]);
+    if (a == QLatin1String("--report") || a.startsWith(QLatin1String("--report="))) return true;
+  }
+  return false;
+}
+
 bool isHeadless(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const QString a = QString::fromLocal8Bit(argv[i]);
@@ -144,8 +246,15 @@ bool isHeadless(int argc, char** argv) {
 int runHeadless(QCoreApplication& app) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
-      QStringLiteral("RINScal: self-calibration of the IMU inside a dual-axis RINS.\n"
-                     "Without --batch it opens the workstation window.\n\n") +
+      QStringLiteral(
+          "RINScal: self-calibration of the IMU inside a dual-axis RINS.\n"
+          "Without --batch it opens the workstation window.\n\n"
+          "Calibration:  rinscal --batch (--log FILE | --simulate [--scenario FILE]) [--path FILE]\n"
+          "                [--scheme NAME] [--rounds N] [--unit SERIAL] [--operator NAME]\n"
+          "                [--limits FILE] [--truth FILE] [--db FILE] [--json FILE]\n"
+          "                [--acceptance FILE] [--report FILE.pdf] [--compensation FILE]\n"
+          "                [--history FILE.csv] [--progress] [--quiet]\n"
+          "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +
       QString::fromLatin1(kExitCodes));
   const QCommandLineOption help = parser.addHelpOption();
   auto option = [&](const QString& name, const QString& text, const QString& value = QString()) {
@@ -201,6 +310,27 @@ int runHeadless(QCoreApplication& app) {
   const auto truth = option(QStringLiteral("truth"),
                             QStringLiteral("Score the result against this truth (rinscal-params/1)."),
                             QStringLiteral("FILE"));
+  const auto compensation =
+      option(QStringLiteral("compensation"),
+             QStringLiteral("Write the compensation for the navigation computer (rinscal-compensation 1)."),
+             QStringLiteral("FILE"));
+  const auto report = option(QStringLiteral("report"),
+                             QStringLiteral("Write the acceptance report as PDF (A4; no display needed)."),
+                             QStringLiteral("FILE.pdf"));
+  const auto limits =
+      option(QStringLiteral("limits"),
+             QStringLiteral("Acceptance limits (rinscal-limits/1 JSON); default: the shipped defaults."),
+             QStringLiteral("FILE"));
+  const auto acceptanceFile =
+      option(QStringLiteral("acceptance"),
+             QStringLiteral("Write the verdict, change and limit of every parameter (rinscal-acceptance/1)."),
+             QStringLiteral("FILE"));
+  const auto notes =
+      option(QStringLiteral("notes"), QStringLiteral("Free text for the archive and the report."),
+             QStringLiteral("TEXT"));
+  const auto progress =
+      option(QStringLiteral("progress"),
+             QStringLiteral("Show a progress line (phase, percent, ETA) on stderr; default on a terminal."));
   const auto quiet = option(QStringLiteral("quiet"), QStringLiteral("Print only errors."));
   const auto dbFile =
       option(QStringLiteral("db"),
@@ -269,9 +399,11 @@ int runHeadless(QCoreApplication& app) {
     ImuLog input;
     std::optional<ImuErrors> truthValues;
     CalibrationSettings settings;
+    RotationPath sessionPath = userPath ? *userPath : table2_path();
     if (parser.isSet(simulate)) {
       Scenario sc = parser.isSet(scenario) ? load_scenario(str(parser.value(scenario))) : default_scenario();
       if (userPath) sc.path = *userPath;
+      sessionPath = sc.path;
       if (parser.isSet(rate)) sc.rate_hz = number(rate, 50.0);
       if (parser.isSet(duration)) sc.duration_s = number(duration, 1.0);
       if (parser.isSet(seed)) {
@@ -323,49 +455,66 @@ int runHeadless(QCoreApplication& app) {
         throw Failure{kBadInput, "--scheme: expected backtracking or traditional, got \"" + str(name) + "\""};
     }
     if (parser.isSet(rounds)) settings.rounds = static_cast<int>(number(rounds, 1.0));
+    const std::string limitsText =
+        parser.isSet(limits) ? read_text(str(parser.value(limits))) : default_limits_json();
+    const AcceptanceLimits acceptanceLimits =
+        parser.isSet(limits) ? load_limits(str(parser.value(limits))) : default_limits();
+    const std::string limitsName = !acceptanceLimits.name.empty() ? acceptanceLimits.name
+                                   : parser.isSet(limits) ? str(QFileInfo(parser.value(limits)).fileName())
+                                                          : std::string("the default limits");
+    const QString unitSerial =
+        QString::fromStdString(input.header.unit_serial.empty() ? "unknown" : input.header.unit_serial);
+    const QString operatorText = parser.isSet(operatorName) ? parser.value(operatorName) : login_name();
     // The archive is opened before the long computation, so a bad --db fails fast.
     db::Archive archive;
-    std::optional<qint64> sessionId;
+    std::optional<qint64> sessionId, previousSession;
+    std::optional<ImuErrors> previous;
     if (parser.isSet(dbFile)) {
       const QString err = archive.open(parser.value(dbFile));
       if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
-      archive.setActor(parser.isSet(operatorName) ? parser.value(operatorName) : login_name());
+      archive.setActor(operatorText);
+      // The unit's active set before this run: what the change is measured against.
+      if (const auto active = archive.activeParameterSet(unitSerial)) {
+        previous = active->parameters().value;
+        previousSession = active->sessionId;
+      }
       db::NewSession ns;
-      ns.unitSerial =
-          QString::fromStdString(input.header.unit_serial.empty() ? "unknown" : input.header.unit_serial);
-      ns.operatorName = parser.isSet(operatorName) ? parser.value(operatorName) : login_name();
+      ns.unitSerial = unitSerial;
+      ns.operatorName = operatorText;
+      ns.notes = parser.value(notes);
       ns.source = parser.isSet(simulate) ? db::SessionSource::Simulation : db::SessionSource::Log;
       ns.logPath = parser.isSet(log)       ? QFileInfo(parser.value(log)).absoluteFilePath()
                    : parser.isSet(saveLog) ? QFileInfo(parser.value(saveLog)).absoluteFilePath()
                                            : QString();
-      ns.rotationPathJson = QString::fromStdString(path_to_json(userPath ? *userPath : table2_path()));
+      ns.rotationPathJson = QString::fromStdString(path_to_json(sessionPath));
       ns.settingsJson = QString::fromStdString(settings_to_json(settings));
       ns.softwareVersion =
           QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
       sessionId = archive.createSession(ns);
       if (!sessionId) throw Failure{kBadInput, str(archive.lastError())};
     }
+    const double rateHz = input.header.rate_hz;
+    const double durationS =
+        input.samples.empty() ? 0.0 : input.samples.back().t_s - input.samples.front().t_s + 1.0 / rateHz;
+    const Site site = input.header.site;
     Calibrator calibrator(input.header.site, settings);
     calibrator.reserve(input.samples.size());
     for (const ImuSample& s : input.samples) calibrator.push(s);
     input.samples.clear();
     input.samples.shrink_to_fit();
-    const CalibrationResult result = calibrator.run();
-    if (sessionId) {
-      if (!result.ok)
-        archive.finishSession(*sessionId, db::SessionState::Failed);
-      else if (!archive.addParameterSet(*sessionId, db::ParameterKind::Estimate,
-                                        {result.estimate, result.sigma}) ||
-               (parser.isSet(simulate) && !archive.addParameterSet(*sessionId, db::ParameterKind::Truth,
-                                                                   {*truthValues, std::nullopt})) ||
-               !archive.storeHistory(*sessionId, db::historyTable(result.history)) ||
-               !archive.finishSession(*sessionId, db::SessionState::Complete))
-        throw Failure{kInternalError, "archive: " + str(archive.lastError())};
-      if (verbose)
-        std::printf("archived as session %lld in %s\n", static_cast<long long>(*sessionId),
-                    qPrintable(archive.path()));
+    const bool terminal = isatty(fileno(stderr)) != 0;
+    std::optional<ProgressLine> progressLine;
+    if (parser.isSet(progress) || (verbose && terminal)) progressLine.emplace(terminal);
+    const CalibrationResult result = calibrator.run(progressLine ? &*progressLine : nullptr);
+    progressLine.reset();
+    for (const std::string& w : result.warnings) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
+    if (!result.ok) {
+      if (sessionId) archive.finishSession(*sessionId, db::SessionState::Failed);
+      throw Failure{kInternalError, "calibration failed: " + result.error};
     }
-    if (!result.ok) throw Failure{kInternalError, "calibration failed: " + result.error};
+    const ParameterSet estimate{result.estimate, result.sigma};
+    const AcceptanceResult acceptance = evaluate_acceptance(acceptanceLimits, estimate, previous);
+    const std::string acceptanceJson = acceptance_to_json(acceptance, limitsName);
     if (verbose) {
       std::printf("%s calibration, %zu passes:",
                   settings.scheme == Scheme::Backtracking ? "backtracking" : "traditional",
@@ -374,11 +523,67 @@ int runHeadless(QCoreApplication& app) {
         std::printf(" %s NIS %.2f;", p.direction == TimeDirection::Forward ? "forward" : "reverse",
                     p.mean_nis);
       std::printf("\n");
-      print_table(result, truthValues);
+      if (previous)
+        std::printf("compared with the active parameter set of unit %s (session %lld)\n",
+                    qPrintable(unitSerial), static_cast<long long>(previousSession.value_or(0)));
+      print_table(result, truthValues, acceptance);
+      print_acceptance(acceptance, limitsName);
     }
-    if (parser.isSet(json)) save_params({result.estimate, result.sigma}, str(parser.value(json)));
+    if (parser.isSet(json)) save_params(estimate, str(parser.value(json)));
+    if (parser.isSet(acceptanceFile)) write_text(acceptanceJson, str(parser.value(acceptanceFile)));
+    if (parser.isSet(compensation)) save_compensation(result.estimate, str(parser.value(compensation)));
     if (parser.isSet(history)) write_history(result, str(parser.value(history)));
-    return kAccepted;
+    if (sessionId) {
+      // An accepted estimate becomes the unit's active set; a rejected one is kept, inactive.
+      if (!archive.addParameterSet(*sessionId, db::ParameterKind::Estimate, estimate, acceptance.passed) ||
+          (parser.isSet(simulate) &&
+           !archive.addParameterSet(*sessionId, db::ParameterKind::Truth, {*truthValues, std::nullopt})) ||
+          !archive.storeHistory(*sessionId, db::historyTable(result.history)) ||
+          !archive.storeAcceptance(*sessionId, QString::fromStdString(limitsText), acceptance.passed,
+                                   QString::fromStdString(acceptanceJson)) ||
+          !archive.finishSession(*sessionId, db::SessionState::Complete))
+        throw Failure{kInternalError, "archive: " + str(archive.lastError())};
+      if (verbose)
+        std::printf("archived as session %lld in %s%s\n", static_cast<long long>(*sessionId),
+                    qPrintable(archive.path()),
+                    acceptance.passed ? ", now the active parameter set of the unit" : "");
+    }
+    if (parser.isSet(report)) {
+      if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
+        throw Failure{kInternalError, "--report needs the widget application (start rinscal with --report)"};
+      ui::ReportData rd;
+      rd.unitSerial = unitSerial;
+      rd.operatorName = operatorText;
+      rd.notes = parser.value(notes);
+      rd.softwareVersion = QStringLiteral("rinscal %1 (%2)")
+                               .arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
+      rd.createdUtc = QDateTime::currentDateTimeUtc();
+      rd.site = site;
+      if (parser.isSet(log)) {
+        rd.logName = QFileInfo(parser.value(log)).fileName();
+        rd.logSha256 = sha256_of(parser.value(log));
+      } else {
+        rd.logName = parser.isSet(saveLog)
+                         ? QFileInfo(parser.value(saveLog)).fileName() + QStringLiteral(" (simulated)")
+                         : QStringLiteral("simulated session, not recorded");
+        if (parser.isSet(saveLog)) rd.logSha256 = sha256_of(parser.value(saveLog));
+      }
+      rd.durationS = durationS;
+      rd.rateHz = rateHz;
+      rd.path = sessionPath;
+      rd.scheme = settings.scheme == Scheme::Backtracking
+                      ? QStringLiteral("backtracking, %1 round(s)").arg(settings.rounds)
+                      : QStringLiteral("traditional (one forward pass)");
+      rd.result = &result;
+      rd.acceptance = acceptance;
+      rd.limitsName = QString::fromStdString(limitsName);
+      rd.previousSession = previousSession;
+      rd.sessionId = sessionId;
+      const QString err = ui::writeReportPdf(rd, parser.value(report));
+      if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+      if (verbose) std::printf("report written to %s\n", qPrintable(parser.value(report)));
+    }
+    return acceptance.passed ? kAccepted : kRejected;
   } catch (const Failure& f) {
     std::fprintf(stderr, "rinscal: %s\n", f.message.c_str());
     return f.code;

@@ -10,6 +10,10 @@ enum ExitCode { kAccepted = 0, kRejected = 1, kBadInput = 2, kInternalError = 3 
 // True when argv asks for a run that needs no display (--batch, --help, --version).
 bool isHeadless(int argc, char** argv);
 
+// True when the headless job draws (--report): it then needs a QApplication
+// (on the "offscreen" platform) instead of a QCoreApplication.
+bool needsWidgets(int argc, char** argv);
+
 // Parses the command line of app and runs the headless job; returns the exit code.
 int runHeadless(QCoreApplication& app);
 

@@ -4,6 +4,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/RinscalEmbed.cmake)
 rinscal_embed(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
   paths/table2.json
   scenarios/default.json
+  limits/default.json
 )
 
 add_library(rinscal_core STATIC
@@ -25,6 +26,7 @@ add_library(rinscal_core STATIC
   src/native_log.cpp
   src/params_json.cpp
   src/compensation_file.cpp
+  src/acceptance.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -26,3 +26,11 @@ set_target_properties(rinscal_ui PROPERTIES AUTORCC ON)
 rinscal_warnings(rinscal_ui)
 rinscal_qt_defaults(rinscal_ui)
 vtk_module_autoinit(TARGETS rinscal_ui MODULES ${VTK_LIBRARIES})
+
+# The acceptance report and the convergence plots (batch --report, later the GUI).
+target_sources(rinscal_ui PRIVATE
+  include/rinscal/ui/convergence_plot.h
+  src/convergence_plot.cpp
+  include/rinscal/ui/report.h
+  src/report.cpp
+)

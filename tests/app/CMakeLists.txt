@@ -31,3 +31,16 @@ set_tests_properties(app.show_path_prints_table2_letters PROPERTIES
 add_test(NAME app.batch_simulate_calibrate_score
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/batch)
 set_tests_properties(app.batch_simulate_calibrate_score PROPERTIES TIMEOUT 300)
+
+# Acceptance limits, the PDF report (pdftotext, pdftoppm) and the archive comparison.
+find_program(PDFTOTEXT pdftotext REQUIRED)
+find_program(JQ jq REQUIRED)
+add_test(NAME app.batch_report_acceptance
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/report
+          ${CMAKE_BINARY_DIR}/screenshots)
+set_tests_properties(app.batch_report_acceptance PROPERTIES TIMEOUT 300)
+
+# --help lists the whole batch interface.
+add_test(NAME app.batch_help_lists_the_batch_options COMMAND rinscal --batch --help)
+set_tests_properties(app.batch_help_lists_the_batch_options PROPERTIES
+  PASS_REGULAR_EXPRESSION "--simulate.*--scenario <FILE>.*--log <FILE>.*--path <FILE>.*--scheme <NAME>.*--rounds <N>.*--json <FILE>.*--history <FILE>.*--truth <FILE>.*--compensation <FILE>.*--report <FILE.pdf>.*--limits <FILE>.*--acceptance <FILE>.*--progress.*--quiet.*--db <FILE>.*--unit <SERIAL>.*--operator <NAME>")

@@ -26,7 +26,9 @@ cat > short.json <<'JSON'
  {"start_s": 420, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
  {"start_s": 480, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20}]}
 JSON
-"$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --seed 7 \
+# A 10-minute session is not held to the 30-minute default limits (test_report.sh checks those).
+echo '{"format": "rinscal-limits/1", "name": "short test session"}' > loose.json
+"$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --seed 7 --limits loose.json \
   --save-log s.csv --save-truth truth.json --json sim.json --history hist.csv > sim.txt
 grep -q "simulated 60000 samples at 100 Hz" sim.txt || fail "simulation summary: $(head -3 sim.txt)"
 grep -q "^summary: .* within 3 sigma" sim.txt || fail "no summary line"
@@ -36,15 +38,15 @@ grep -q '"sigma"' sim.json || fail "json lacks sigma"
 head -1 s.csv | grep -q "^# rinscal-imu-csv 1" || fail "csv header"
 
 # The CSV round trip gives the same samples, so the same estimate.
-"$rinscal" --batch --log s.csv --json csv.json --truth truth.json --save-log s.rlog > csv.txt
+"$rinscal" --batch --log s.csv --limits loose.json --json csv.json --truth truth.json --save-log s.rlog > csv.txt
 cmp sim.json csv.json || fail "calibration from the CSV differs from the in-memory run"
-"$rinscal" --batch --log s.rlog --json rlog.json > /dev/null
+"$rinscal" --batch --log s.rlog --limits loose.json --json rlog.json > /dev/null
 cmp sim.json rlog.json || fail "calibration from the native log differs"
 
 # Archive: two runs of unit RINS-7, listed; a native log converts to CSV.
-"$rinscal" --batch --log s.rlog --db a.sqlite --unit RINS-7 --operator "O'Brien <b>&" > db1.txt
+"$rinscal" --batch --log s.rlog --limits loose.json --db a.sqlite --unit RINS-7 --operator "O'Brien <b>&" > db1.txt
 grep -q "archived as session 1 in" db1.txt || fail "first archive run: $(tail -2 db1.txt)"
-"$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --db a.sqlite --unit RINS-8 --quiet
+"$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --db a.sqlite --unit RINS-8 --quiet --limits loose.json
 "$rinscal" --batch --list-sessions --db a.sqlite > list.txt
 grep -q "^2 session(s) in a.sqlite" list.txt || fail "list: $(cat list.txt)"
 grep -Eq "^ +1  RINS-7 .* O'Brien <b>& +log +complete .*s.rlog" list.txt || fail "session 1 row: $(cat list.txt)"

@@ -1,0 +1,84 @@
+#pragma once
+// Convergence plot of calibration parameters: estimate and 1-sigma band over
+// data time, one curve per parameter and pass, the reverse pass dotted and
+// the forward pass solid (the paper's Figures 6-9). The series are zero-copy
+// views of the calibrator's history (STYLE.md principle 9), so the same
+// widget serves the live GUI (call refresh() as points arrive) and the report.
+
+#include <qwt_plot.h>
+#include <qwt_samples.h>
+#include <qwt_series_data.h>
+
+#include <QString>
+#include <cstddef>
+#include <vector>
+
+#include "rinscal/calibrator.h"
+
+class QwtPlotCurve;
+class QwtPlotIntervalCurve;
+
+namespace rinscal::ui {
+
+// Points [begin, end) of a history as (t_s, estimate of `state` in user units).
+class HistoryEstimateSeries : public QwtSeriesData<QPointF> {
+ public:
+  HistoryEstimateSeries(const std::vector<HistoryPoint>& history, std::size_t begin, std::size_t end,
+                        int state, double si_per_unit);
+  void setEnd(std::size_t end) { end_ = end; }
+  size_t size() const override { return end_ - begin_; }
+  QPointF sample(size_t i) const override;
+  QRectF boundingRect() const override;
+
+ private:
+  const std::vector<HistoryPoint>& history_;
+  std::size_t begin_, end_;
+  int state_;
+  double si_per_unit_;
+  mutable std::size_t bounded_size_ = 0;  // size when d_boundingRect was computed
+};
+
+// The same points as (t_s, estimate - sigma, estimate + sigma).
+class HistorySigmaSeries : public QwtSeriesData<QwtIntervalSample> {
+ public:
+  HistorySigmaSeries(const std::vector<HistoryPoint>& history, std::size_t begin, std::size_t end, int state,
+                     double si_per_unit);
+  void setEnd(std::size_t end) { end_ = end; }
+  size_t size() const override { return end_ - begin_; }
+  QwtIntervalSample sample(size_t i) const override;
+  QRectF boundingRect() const override;
+
+ private:
+  const std::vector<HistoryPoint>& history_;
+  std::size_t begin_, end_;
+  int state_;
+  double si_per_unit_;
+  mutable std::size_t bounded_size_ = 0;
+};
+
+class ConvergencePlot : public QwtPlot {
+ public:
+  // `parameters`: indices into calib_param_names() (state idx::CALIB + i), all of one unit.
+  // `history` must outlive the plot; it may grow between refresh() calls.
+  ConvergencePlot(const std::vector<HistoryPoint>& history, std::vector<int> parameters, const QString& title,
+                  QWidget* parent = nullptr);
+
+  // Picks up points appended to the history since the last call and replots.
+  void refresh();
+  // Fonts in points, for print (the report) or screen.
+  void setBaseFontSize(double points);
+
+ private:
+  struct Pass {
+    std::size_t begin, end;
+    std::vector<HistoryEstimateSeries*> estimates;  // owned by the curves
+    std::vector<HistorySigmaSeries*> sigmas;
+  };
+  void addPass(std::size_t begin, std::size_t end, int pass, TimeDirection direction);
+
+  const std::vector<HistoryPoint>& history_;
+  std::vector<int> parameters_;
+  std::vector<Pass> passes_;
+};
+
+}  // namespace rinscal::ui
