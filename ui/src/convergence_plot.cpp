@@ -137,6 +137,7 @@ void ConvergencePlot::addPass(std::size_t begin, std::size_t end, int pass, Time
     pen.setCapStyle(Qt::FlatCap);
     curve->setPen(pen);
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
     // The legend names each parameter once, by its curve of the first forward pass.
     curve->setItemAttribute(QwtPlotItem::Legend, !reverse && !hasForward);
     auto* estimate = new HistoryEstimateSeries(history_, begin, end, state, unit);
