@@ -17,3 +17,8 @@ function(rinscal_qtest name)
 endfunction()
 
 rinscal_qtest(test_main_window test_main_window.cpp)
+
+# The convergence plot includes Qwt headers (rinscal_ui links Qwt privately).
+rinscal_qtest(test_convergence_plot test_convergence_plot.cpp)
+target_include_directories(test_convergence_plot PRIVATE ${QWT_INCLUDE_DIR})
+target_link_libraries(test_convergence_plot PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
