@@ -465,6 +465,13 @@ int runHeadless(QCoreApplication& app) {
     const QString unitSerial =
         QString::fromStdString(input.header.unit_serial.empty() ? "unknown" : input.header.unit_serial);
     const QString operatorText = parser.isSet(operatorName) ? parser.value(operatorName) : login_name();
+    // A report that could not be written fails before the long computation, as a bad --db does.
+    if (parser.isSet(report)) {
+      const QFileInfo dir(QFileInfo(parser.value(report)).absolutePath());
+      if (!dir.isDir() || !dir.isWritable())
+        throw Failure{kBadInput, str(parser.value(report)) + ": cannot write (no writable folder " +
+                                     str(dir.filePath()) + ")"};
+    }
     // The archive is opened before the long computation, so a bad --db fails fast.
     db::Archive archive;
     std::optional<qint64> sessionId, previousSession;

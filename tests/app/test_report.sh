@@ -119,7 +119,7 @@ cat > tight.json <<'JSON'
  "groups": {"gyro_bias": {"unit": "deg/h", "max_sigma": 0.0001}},
  "parameters": {"outer_lever.z": {"max_sigma": 0.001}}}
 JSON
-run 1 "${sim[@]}" --seed 7 --limits tight.json --json r3.json --report r3.pdf
+run 1 "${sim[@]}" --seed 7 --limits tight.json --json r3.json --report r3.pdf --save-log s.rlog
 [ -s r3.json ] || fail "no json for a rejected run"
 grep -q "acceptance: REJECTED against tight test limits, 4 parameter(s) failed" out.txt || fail "$(grep acceptance out.txt)"
 pdftotext -layout r3.pdf r3.txt
@@ -130,6 +130,13 @@ done
 grep -Eq "^ *outer_lever\.x .* PASS" r3.txt || fail "outer_lever.x not PASS"
 pdftoppm -r 60 -png -f 1 -l 1 -singlefile r3.pdf "$shots/report-rejected-page1"
 pdftoppm -r 60 -png -f 2 -l 2 -singlefile r3.pdf "$shots/report-rejected-parameters"
+# 3b. From the recorded log: the report names the file and its SHA-256.
+run 1 --log s.rlog --limits tight.json --report r4.pdf
+pdftotext -layout r4.pdf r4.txt
+grep -q "Log file  *s.rlog" r4.txt || fail "log name: $(grep 'Log file' r4.txt)"
+grep -q "$(sha256sum s.rlog | cut -d' ' -f1)" r4.txt || fail "log SHA-256: $(grep 'SHA-256' r4.txt)"
+run 2 --log s.rlog --report /nonexistent-dir/r.pdf
+grep -q "/nonexistent-dir/r.pdf: cannot write" err.txt || fail "unwritable report: $(cat err.txt)"
 
 # 4. Bad limits: exit 2, the file and the field named.
 echo '{"format": "rinscal-limits/1", "groups": {"gyro_bias": {"max_sigma": "small"}}}' > bad.json

@@ -44,11 +44,14 @@ class Document {
   Document(QPdfWriter& writer, const ReportData& data, int pages)
       : writer_(writer), data_(data), pages_(pages), painter_(&writer) {
     scale_ = writer.resolution() / 25.4;
+    if (!painter_.isActive()) return;  // cannot write the file: ok() says so
     painter_.setRenderHint(QPainter::Antialiasing, true);
     painter_.setRenderHint(QPainter::TextAntialiasing, true);
     beginPage();
   }
-  ~Document() { finishPage(); }
+  ~Document() {
+    if (painter_.isActive()) finishPage();
+  }
 
   bool ok() const { return painter_.isActive(); }
   QPainter& painter() { return painter_; }
