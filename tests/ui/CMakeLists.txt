@@ -43,3 +43,8 @@ endfunction()
 rinscal_qtest(test_main_window test_main_window.cpp)
 rinscal_qtest_nodisplay(test_path_model test_path_model.cpp)
 rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)
+
+# The convergence plot includes Qwt headers (rinscal_ui links Qwt privately).
+rinscal_qtest(test_convergence_plot test_convergence_plot.cpp)
+target_include_directories(test_convergence_plot PRIVATE ${QWT_INCLUDE_DIR})
+target_link_libraries(test_convergence_plot PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
