@@ -20,6 +20,7 @@ add_library(rinscal_core STATIC
   src/calibration_filter.cpp
   src/calibrator.cpp
   src/sample_store.cpp
+  src/document_file.cpp
   src/scenario.cpp
   src/observability.cpp
   src/imu_log.cpp

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "decimal.h"
+#include "rinscal/document_file.h"
 #include "rinscal/embedded.h"
 #include "rinscal/units.h"
 
@@ -146,15 +147,7 @@ AcceptanceLimits limits_from_json(const std::string& text) {
 }
 
 AcceptanceLimits load_limits(const std::string& filename) {
-  std::ifstream in(filename, std::ios::binary);
-  if (!in) throw LimitsError(filename + ": cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return limits_from_json(text.str());
-  } catch (const LimitsError& e) {
-    throw LimitsError(filename + ": " + e.what());
-  }
+  return load_document<LimitsError>(filename, limits_from_json);
 }
 
 std::string default_limits_json() { return std::string(embedded_resource("limits/default.json")); }

@@ -85,6 +85,30 @@ std::string settings_to_json(const CalibrationSettings& s) {
   return j.dump();
 }
 
+void Calibrator::push(const ImuSample& s) {
+  constexpr double kMaxRate = 1000.0 * units::kDeg;  // rad/s
+  constexpr double kMaxForce = 50.0 * units::kG0;    // m/s^2
+  std::string why;
+  const std::size_t n = samples_.size();
+  const double dt = n > 0 ? s.t_s - samples_.back().t_s : 0.0;
+  if (!std::isfinite(s.t_s) || !s.dtheta_rad.allFinite() || !s.dv_m_s.allFinite())
+    why = "non-finite value";
+  else if (n > 0 && !(dt > 0.0))
+    why = "time not increasing";
+  else if (n > 0 && s.dtheta_rad.norm() > kMaxRate * dt)
+    why = "angular rate " + std::to_string(s.dtheta_rad.norm() / dt) + " rad/s beyond 1000 deg/s";
+  else if (n > 0 && s.dv_m_s.norm() > kMaxForce * dt)
+    why = "specific force " + std::to_string(s.dv_m_s.norm() / dt) + " m/s^2 beyond 50 g";
+  if (why.empty()) {
+    samples_.push(s);
+    return;
+  }
+  const std::lock_guard<std::mutex> lock(rejected_mutex_);
+  ++rejected_count_;
+  // The first 20 are named; the rest are counted.
+  if (rejected_.size() < 20) rejected_.push_back("t = " + std::to_string(s.t_s) + " s: " + why);
+}
+
 Calibrator::Calibrator(const Site& site, CalibrationSettings settings)
     : site_(site), settings_(std::move(settings)) {}
 
@@ -106,6 +130,15 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
     }
   }
   // The first pass covers the data up to t_c (online, when set), else all.
+  if (finished()) {
+    const std::lock_guard<std::mutex> lock(rejected_mutex_);
+    if (rejected_count_ * 100 > s.size() + rejected_count_) {
+      result.error = "the data are not usable: " + std::to_string(rejected_count_) + " of " +
+                     std::to_string(s.size() + rejected_count_) + " samples are invalid, the first at " +
+                     rejected_.front();
+      return result;
+    }
+  }
   std::size_t N = s.size();
   if (online && settings_.t_c_s > 0.0)
     while (N > 0 && s[N - 1].t_s > settings_.t_c_s) --N;
@@ -275,6 +308,13 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
         {pass / 2 + 1, filter.direction(), nis.count, nis.count ? nis.sum / nis.count : 0.0});
     if (pass == 0)
       result.sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
+  }
+  {
+    const std::lock_guard<std::mutex> lock(rejected_mutex_);
+    for (const std::string& r : rejected_) result.warnings.push_back("sample rejected at " + r);
+    if (rejected_count_ > rejected_.size())
+      result.warnings.push_back("and " + std::to_string(rejected_count_ - rejected_.size()) +
+                                " more samples rejected");
   }
   result.ok = true;
   result.estimate = filter.estimate();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "decimal.h"
+#include "rinscal/document_file.h"
 
 namespace rinscal {
 namespace {
@@ -150,11 +151,10 @@ Compensation compensation_from_text(const std::string& text, const std::string& 
 }
 
 Compensation load_compensation(const std::string& filename) {
-  std::ifstream in(filename, std::ios::binary);
-  if (!in) throw CompensationError(filename + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return compensation_from_text(ss.str(), filename);
+  // compensation_from_text names the file in its own messages.
+  std::string text;
+  if (const char* why = read_document(filename, text)) throw CompensationError(filename + ": " + why);
+  return compensation_from_text(text, filename);
 }
 
 }  // namespace rinscal

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "decimal.h"
+#include "rinscal/document_file.h"
 #include "rinscal/units.h"
 
 namespace rinscal {
@@ -185,15 +186,7 @@ ParameterSet params_from_json(const std::string& text) {
 }
 
 ParameterSet load_params(const std::string& filename) {
-  std::ifstream in(filename, std::ios::binary);
-  if (!in) throw ParamsError(filename + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return params_from_json(ss.str());
-  } catch (const ParamsError& e) {
-    throw ParamsError(filename + ": " + e.what());
-  }
+  return load_document<ParamsError>(filename, params_from_json);
 }
 
 void save_params(const ParameterSet& set, const std::string& filename) {

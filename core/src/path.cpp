@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "rinscal/document_file.h"
 #include "rinscal/embedded.h"
 #include "rinscal/units.h"
 
@@ -173,15 +174,7 @@ std::string path_to_json(const RotationPath& p) {
 }
 
 RotationPath load_path(const std::string& filename) {
-  std::ifstream in(filename, std::ios::binary);
-  if (!in) throw PathError(filename + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return path_from_json(ss.str());
-  } catch (const PathError& e) {
-    throw PathError(filename + ": " + e.what());
-  }
+  return load_document<PathError>(filename, path_from_json);
 }
 
 void save_path(const RotationPath& p, const std::string& filename) {

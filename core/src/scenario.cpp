@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "rinscal/document_file.h"
 #include "rinscal/embedded.h"
 #include "rinscal/params_json.h"
 #include "rinscal/units.h"
@@ -104,15 +105,7 @@ Scenario scenario_from_json(const std::string& text) {
 }
 
 Scenario load_scenario(const std::string& filename) {
-  std::ifstream in(filename, std::ios::binary);
-  if (!in) throw ScenarioError(filename + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return scenario_from_json(ss.str());
-  } catch (const ScenarioError& e) {
-    throw ScenarioError(filename + ": " + e.what());
-  }
+  return load_document<ScenarioError>(filename, scenario_from_json);
 }
 
 Scenario default_scenario() {

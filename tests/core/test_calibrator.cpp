@@ -339,3 +339,41 @@ TEST(Calibrator, OnlineBacktrackingCatchesUpWithLiveData) {
   EXPECT_GT(watch.most_behind, 1.0);
   check(r, sc.truth, 3.0);
 }
+
+TEST(Calibrator, AbsurdSamplesAreExcludedAndReported) {
+  // A spike of 1e6 rad/s and a NaN mid-log: both kept out, named with their
+  // time, crossed as gaps; the parameters stay finite and within the loose limits.
+  const Scenario sc = short_scenario();
+  std::vector<ImuSample> all;
+  calibrate(sc, Scheme::Backtracking, &all);
+  CalibrationSettings cs;
+  cs.filter.filter_rate_hz = 50.0;
+  Calibrator cal(sc.site, cs);
+  for (ImuSample s : all) {
+    if (std::abs(s.t_s - 500.0) < 1e-9) s.dtheta_rad.x() = 1e6 * 0.005;
+    if (std::abs(s.t_s - 900.0) < 1e-9) s.dv_m_s.z() = std::numeric_limits<double>::quiet_NaN();
+    cal.push(s);
+  }
+  const CalibrationResult r = cal.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_EQ(r.warnings[0].rfind("sample rejected at t = 500.000000 s: angular rate 1000000", 0), 0u)
+      << r.warnings[0];
+  EXPECT_EQ(r.warnings[1], "sample rejected at t = 900.000000 s: non-finite value");
+  EXPECT_TRUE(r.estimate.to_vector().allFinite());
+  check(r, sc.truth, 3.0);
+
+  // Mostly garbage: rejected with a message, not calibrated.
+  Calibrator bad(sc.site, cs);
+  for (std::size_t i = 0; i < 20000; ++i) {
+    ImuSample s = all[i];
+    if (i % 50 == 0) s.dtheta_rad.setConstant(std::numeric_limits<double>::infinity());
+    bad.push(s);
+  }
+  const CalibrationResult rb = bad.run();
+  EXPECT_FALSE(rb.ok);
+  EXPECT_EQ(rb.error.rfind(
+                "the data are not usable: 400 of 20000 samples are invalid, the first at t = 0.005000 s", 0),
+            0u)
+      << rb.error;
+}

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "rinscal/path.h"
 #include "rinscal/units.h"
@@ -92,4 +93,20 @@ TEST(RotationPath, JsonErrorsNameTheField) {
   } catch (const PathError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/dir/p.json: cannot open");
   }
+}
+
+TEST(Documents, OversizedFilesAreRefusedNotRead) {
+  // A 2 GB sparse file: refused from its size before anything is allocated.
+  const auto file = std::filesystem::temp_directory_path() / "rinscal_test_huge.json";
+  {
+    std::ofstream out(file, std::ios::binary);
+  }
+  std::filesystem::resize_file(file, std::uintmax_t{2} << 30);
+  try {
+    load_path(file.string());
+    FAIL() << "accepted a 2 GB path file";
+  } catch (const PathError& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() + ": larger than 16 MB, not a RINScal document");
+  }
+  std::filesystem::remove(file);
 }

@@ -6,6 +6,7 @@
 // through a plain observer, cancellable.
 
 #include <atomic>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -85,8 +86,12 @@ class Calibrator {
  public:
   Calibrator(const Site& site, CalibrationSettings settings);
 
-  // From one producer thread, also while run() works (online).
-  void push(const ImuSample& s) { samples_.push(s); }
+  // From one producer thread, also while run() works (online). Samples that
+  // cannot be real (non-finite values, time not increasing, a rate above
+  // 1000 deg/s or a specific force above 50 g) are kept out of the store:
+  // they become a gap, crossed like any other, and the result reports each
+  // with its time. A log with more than 1 % of them is rejected.
+  void push(const ImuSample& s);
   // No more samples will come (online: lets the forward pass end).
   void finish() { finished_.store(true, std::memory_order_release); }
   const SampleStore& samples() const { return samples_; }
@@ -102,6 +107,9 @@ class Calibrator {
   CalibrationSettings settings_;
   SampleStore samples_;
   std::atomic<bool> finished_{false};
+  mutable std::mutex rejected_mutex_;
+  std::vector<std::string> rejected_;  // "t = ... s: why", in arrival order
+  std::size_t rejected_count_ = 0;
 };
 
 // The settings as JSON ("rinscal-settings/1", user units), for the archive and
