@@ -98,9 +98,7 @@ TEST(RotationPath, JsonErrorsNameTheField) {
 TEST(Documents, OversizedFilesAreRefusedNotRead) {
   // A 2 GB sparse file: refused from its size before anything is allocated.
   const auto file = std::filesystem::temp_directory_path() / "rinscal_test_huge.json";
-  {
-    std::ofstream out(file, std::ios::binary);
-  }
+  { std::ofstream out(file, std::ios::binary); }
   std::filesystem::resize_file(file, std::uintmax_t{2} << 30);
   try {
     load_path(file.string());
