@@ -30,6 +30,24 @@ if(CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+# Sanitizers for the whole build (scripts/check-sanitizers.sh): "address;undefined" or "thread".
+set(RINSCAL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined or thread")
+if(RINSCAL_SANITIZE)
+  string(REPLACE ";" "," _sanitizers "${RINSCAL_SANITIZE}")
+  add_compile_options(-fsanitize=${_sanitizers} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${_sanitizers})
+  if("undefined" IN_LIST RINSCAL_SANITIZE)
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+# libFuzzer targets (scripts/check-fuzz.sh; needs clang): the libraries get
+# the coverage instrumentation, the targets in tests/fuzz the fuzzer main.
+option(RINSCAL_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(RINSCAL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(cmake/RinscalWarnings.cmake)
 include(cmake/RinscalVersion.cmake)
 
@@ -59,7 +77,9 @@ if(RINSCAL_BUILD_GUI)
   add_subdirectory(installer)
 endif()
 
-if(BUILD_TESTING)
+if(RINSCAL_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -8,6 +8,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(db)
+add_subdirectory(fuzz)
 if(RINSCAL_BUILD_GUI)
   add_subdirectory(ui)
   add_subdirectory(app)

@@ -106,7 +106,7 @@ AcceptanceLimits limits_from_json(const std::string& text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and overflow such as 1e999
     throw LimitsError(std::string("invalid JSON: ") + e.what());
   }
   if (!j.is_object()) throw LimitsError("expected a JSON object");

@@ -126,7 +126,7 @@ RotationPath path_from_json(const std::string& text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and overflow such as 1e999
     throw PathError(std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw PathError("top level must be an object");

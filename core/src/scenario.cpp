@@ -40,7 +40,7 @@ Scenario scenario_from_json(const std::string& text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and overflow such as 1e999
     throw ScenarioError(std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("format") || j["format"] != "rinscal-scenario/1")

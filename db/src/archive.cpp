@@ -248,7 +248,14 @@ class Archive::Transaction {
  public:
   explicit Transaction(const Archive& a) : a_(a), q_(QSqlDatabase::database(a.connection_, false)) {
     ok_ = q_.exec(QStringLiteral("BEGIN IMMEDIATE"));
-    if (!ok_) a_.fail(QStringLiteral("cannot start a transaction: ") + q_.lastError().text());
+    if (ok_) return;
+    // SQLITE_BUSY after the busy timeout: another program holds the write lock.
+    if (q_.lastError().nativeErrorCode() == QLatin1String("5"))
+      a_.fail(a_.path_ + QStringLiteral(": the archive is locked by another program (its write transaction "
+                                        "outlasted the %1 s wait); nothing was written")
+                             .arg(kBusyTimeoutMs / 1000));
+    else
+      a_.fail(a_.path_ + QStringLiteral(": cannot start a transaction: ") + q_.lastError().text());
   }
   ~Transaction() {
     if (ok_ && !done_) q_.exec(QStringLiteral("ROLLBACK"));
@@ -310,6 +317,13 @@ QString Archive::open(const QString& path) {
   if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QSQLITE")))
     return lastError_ = QStringLiteral("the Qt SQL driver QSQLITE is not installed");
   if (QFileInfo::exists(path)) {
+    // Without any write permission bit the file is meant to be read only;
+    // honoured even for root, whom the file system would let write.
+    constexpr QFileDevice::Permissions kWrite =
+        QFileDevice::WriteOwner | QFileDevice::WriteGroup |
+        QFileDevice::WriteOther;  // mode bits; WriteUser asks access()
+    if (!(QFileInfo(path).permissions() & kWrite))
+      return lastError_ = path + QStringLiteral(": the archive file is read-only; nothing was changed");
     const QString refused = checkExisting(path);
     if (!refused.isEmpty()) return lastError_ = refused;
   } else if (!QDir().mkpath(QFileInfo(path).absolutePath())) {

@@ -5,8 +5,10 @@ add_executable(test_db
   test_archive.cpp
   test_crash_safety.cpp
   test_calibration_history.cpp
+  test_archive_faults.cpp
 )
-target_link_libraries(test_db PRIVATE rinscal_db GTest::gtest)
+find_package(SQLite3 REQUIRED)  # the lock test's second program uses SQLite directly
+target_link_libraries(test_db PRIVATE rinscal_db GTest::gtest SQLite::SQLite3)
 rinscal_warnings(test_db)
 rinscal_qt_defaults(test_db)
 gtest_discover_tests(test_db DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

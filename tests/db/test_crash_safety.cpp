@@ -25,7 +25,9 @@ struct ChildReport {
   std::string errors;            // "E" lines
 };
 
-// Runs the child for `ms` milliseconds, kills it with SIGKILL and returns what it reported.
+// Runs the child until its first report plus `ms` milliseconds (the kill
+// lands mid-work however slow the start under load), kills it with SIGKILL
+// and returns what it reported.
 ChildReport runAndKill(const std::string& log, const std::string& db, int ms) {
   int fds[2];
   EXPECT_EQ(::pipe(fds), 0);
@@ -40,14 +42,19 @@ ChildReport runAndKill(const std::string& log, const std::string& db, int ms) {
   EXPECT_EQ(posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
   ::close(fds[1]);
+  std::string out;
+  char buf[4096];
+  while (out.find('\n') == std::string::npos) {
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n <= 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(ms));
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child ended by itself";
 
-  std::string out;
-  char buf[4096];
   for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
   ::close(fds[0]);
   ChildReport r;

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for
+# RINSCAL_FUZZ_SECONDS (default 60) on a copy of its committed corpus. A crash,
+# leak, timeout or uncaught exception fails the run; the reproducer is left in
+# build-fuzz/crashes/<target>/ to be added to tests/fuzz/corpus/<target>/.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${RINSCAL_FUZZ_SECONDS:-60}
+build="$root/build-fuzz"
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRINSCAL_FUZZ=ON \
+  -DRINSCAL_BUILD_GUI=OFF -DBUILD_TESTING=OFF -DRINSCAL_BUILD_BENCH=OFF > "$build-configure.log" \
+  || { cat "$build-configure.log"; exit 1; }
+targets=$(cd "$root/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
+# shellcheck disable=SC2086
+cmake --build "$build" --target $targets
+export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+status=0
+for t in $targets; do
+  work="$build/work/$t" crashes="$build/crashes/$t"
+  rm -rf "$work" && mkdir -p "$work" "$crashes"
+  cp "$root/tests/fuzz/corpus/$t/"* "$work/"
+  log="$build/$t.log"
+  if "$build/tests/fuzz/$t" "$work" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+       -artifact_prefix="$crashes/" -print_final_stats=1 > "$log" 2>&1; then
+    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+    echo "fuzz $t: ${seconds} s, $execs executions, no failure"
+  else
+    echo "fuzz $t: FAILED, reproducer in $crashes"; tail -40 "$log"; status=1
+  fi
+done
+exit $status

@@ -1,0 +1,107 @@
+// Fault injection on the archive: a read-only file, a file locked by another
+// process's write transaction, a truncated file. Each gives a clear message
+// naming the file and changes nothing.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <QCryptographicHash>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include "qt_print.h"
+#include "rinscal/db/archive.h"
+
+using namespace rinscal::db;
+
+namespace {
+
+QByteArray sha256(const QString& path) {
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+  return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
+}
+
+// An archive with two sessions, closed (the WAL checkpointed into the file).
+QString makeArchive(const QTemporaryDir& dir) {
+  const QString path = dir.filePath(QStringLiteral("archive.sqlite"));
+  Archive a;
+  EXPECT_EQ(a.open(path), QString());
+  for (const char* unit : {"RINS-1", "RINS-2"}) {
+    NewSession s;
+    s.unitSerial = QString::fromLatin1(unit);
+    EXPECT_TRUE(a.createSession(s));
+  }
+  return path;
+}
+
+}  // namespace
+
+TEST(ArchiveFaults, ReadOnlyFileIsRefusedAndLeftAlone) {
+  QTemporaryDir dir;
+  const QString path = makeArchive(dir);
+  ASSERT_EQ(::chmod(path.toLocal8Bit().constData(), 0444), 0);
+  const QByteArray before = sha256(path);
+  Archive a;
+  EXPECT_EQ(a.open(path), path + QStringLiteral(": the archive file is read-only; nothing was changed"));
+  EXPECT_FALSE(a.isOpen());
+  EXPECT_EQ(sha256(path), before);
+}
+
+TEST(ArchiveFaults, TruncatedFileIsRefusedAndLeftAlone) {
+  QTemporaryDir dir;
+  const QString path = makeArchive(dir);
+  {
+    QFile f(path);
+    ASSERT_TRUE(f.resize(f.size() / 2));
+  }
+  const QByteArray before = sha256(path);
+  Archive a;
+  const QString err = a.open(path);
+  EXPECT_TRUE(err.startsWith(path + QStringLiteral(": damaged"))) << err.toStdString();
+  EXPECT_TRUE(err.endsWith(QStringLiteral("the file was left unchanged"))) << err.toStdString();
+  EXPECT_EQ(sha256(path), before);
+}
+
+TEST(ArchiveFaults, LockedByAnotherProcessGivesAClearMessage) {
+  QTemporaryDir dir;
+  const QString path = makeArchive(dir);
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // Another program: plain SQLite, holding a write transaction open.
+    sqlite3* db = nullptr;
+    if (sqlite3_open(path.toLocal8Bit().constData(), &db) != SQLITE_OK ||
+        sqlite3_exec(db, "BEGIN IMMEDIATE; INSERT INTO units(serial) VALUES('LOCKER');", nullptr, nullptr,
+                     nullptr) != SQLITE_OK)
+      _exit(2);
+    if (::write(ready[1], "x", 1) != 1) _exit(3);
+    ::sleep(60);  // killed by the parent long before
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  Archive a;
+  // Reading needs no write lock (WAL): opening and listing work.
+  ASSERT_EQ(a.open(path), QString());
+  EXPECT_EQ(a.listSessions().size(), 2);
+  // Writing waits the busy timeout (5 s), then says why.
+  NewSession s;
+  s.unitSerial = QStringLiteral("RINS-3");
+  EXPECT_FALSE(a.createSession(s));
+  EXPECT_TRUE(a.lastError().contains(QStringLiteral("locked by another program"))) << a.lastError().toStdString();
+  EXPECT_TRUE(a.lastError().startsWith(path)) << a.lastError().toStdString();
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  ::close(ready[0]);
+  ::close(ready[1]);
+  // Nothing of either writer got in: the killed transaction rolled back.
+  EXPECT_EQ(a.listSessions().size(), 2);
+  EXPECT_TRUE(a.createSession(s)) << a.lastError().toStdString();
+  for (const UnitRecord& u : a.units()) EXPECT_NE(u.serial, QStringLiteral("LOCKER"));
+}

@@ -1,0 +1,14 @@
+// Fuzz target: scenario_from_json. Every input must parse or end in a ScenarioError naming the
+// field, never in a crash, a leak or another exception.
+#include <cstdint>
+#include <string>
+
+#include "rinscal/scenario.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    (void)rinscal::scenario_from_json(std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const rinscal::ScenarioError&) {
+  }
+  return 0;
+}
