@@ -26,6 +26,7 @@ add_library(rinscal_core STATIC
   src/native_log.cpp
   src/params_json.cpp
   src/compensation_file.cpp
+  src/protocol.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

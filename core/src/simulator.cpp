@@ -72,6 +72,14 @@ void Simulator::integrate(double t0, double t1, Vec3& dtheta, Vec3& dv) const {
   }
 }
 
+bool Simulator::append_step(const RotationStep& step) {
+  if (step.start_s < time_s()) return false;
+  if (!sc_.path.steps.empty() && step.start_s < sc_.path.steps.back().start_s) return false;
+  sc_.path.steps.push_back(step);
+  gimbal_ = GimbalTrajectory(sc_.path);
+  return true;
+}
+
 bool Simulator::next(ImuSample& out) {
   if (index_ >= count_) return false;
   const double dt = 1.0 / sc_.rate_hz;

@@ -10,5 +10,6 @@ rinscal_gtest(test_core
   test_native_log.cpp
   test_params_json.cpp
   test_compensation_file.cpp
+  test_protocol.cpp
 )
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)

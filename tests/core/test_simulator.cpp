@@ -153,3 +153,30 @@ TEST(Simulator, EachErrorParameterActsExactlyAsTheModelSays) {
     }
   }
 }
+
+TEST(Simulator, PathGrownLiveEqualsThePathGivenUpFront) {
+  // The emulator appends each gimbal command when it arrives; steps appended
+  // at their start times give bit for bit the samples of the whole path.
+  Scenario full = noisy(base_scenario(560.0));
+  full.rate_hz = 200.0;
+  full.path.steps.resize(4);
+  Scenario live = full;
+  live.path.steps.clear();
+  Simulator a(full), b(live);
+  std::size_t next_step = 0;
+  ImuSample sa, sb;
+  bool all_equal = true;
+  while (a.next(sa)) {
+    while (next_step < full.path.steps.size() && full.path.steps[next_step].start_s <= b.time_s())
+      ASSERT_TRUE(b.append_step(full.path.steps[next_step++]));
+    ASSERT_TRUE(b.next(sb));
+    all_equal =
+        all_equal && identical({sa}, {sb}) && sa.outer_rad == sb.outer_rad && sa.inner_rad == sb.inner_rad;
+  }
+  EXPECT_EQ(next_step, 4u);
+  EXPECT_TRUE(all_equal);
+  // A step in the past is refused.
+  RotationStep late = full.path.steps[0];
+  late.start_s = 10.0;
+  EXPECT_FALSE(b.append_step(late));
+}

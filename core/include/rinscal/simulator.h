@@ -66,6 +66,14 @@ class Simulator {
   // [t0, t1] by Gauss-Legendre quadrature split at the path's breakpoints.
   void integrate(double t0_s, double t1_s, Vec3& dtheta, Vec3& dv) const;
 
+  // A gimbal driven live (the emulator): the path grows as commands arrive.
+  // The step must start at or after time_s(), the end of the last sample
+  // produced, so that no sample already out changes; otherwise nothing
+  // changes and the result is false.
+  bool append_step(const RotationStep& step);
+  double time_s() const { return static_cast<double>(index_) * (1.0 / sc_.rate_hz); }
+  const GimbalTrajectory& gimbal() const { return gimbal_; }
+
  private:
   Scenario sc_;
   GimbalTrajectory gimbal_;
