@@ -1,5 +1,7 @@
 #include "batch.h"
 
+#include "device_job.h"  // --device (device session)
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -216,6 +218,16 @@ int runHeadless(QCoreApplication& app) {
   const auto listSessions =
       option(QStringLiteral("list-sessions"),
              QStringLiteral("Print the archived sessions (of --unit, if given), then exit."));
+  // --- device session (app/device_job.h): options ---
+  const auto device = option(QStringLiteral("device"),
+                             QStringLiteral("Input: a live RINS, tcp://HOST:PORT or serial:///dev/X?baud=N&parity=none;"
+                                            " runs a whole session (--path, --unit, --db, --json, --save-log)."),
+                             QStringLiteral("URL"));
+  const auto tc = option(QStringLiteral("tc"),
+                         QStringLiteral("Device: start the reverse pass when the data reach this time (s);"
+                                        " default the end of the path."),
+                         QStringLiteral("S"));
+  // --- device session: end of options ---
   const auto exportCsv =
       option(QStringLiteral("export-csv"), QStringLiteral("Convert the --log file to IMU CSV, then exit."),
              QStringLiteral("FILE"));
@@ -257,6 +269,26 @@ int runHeadless(QCoreApplication& app) {
                     parser.value(unit));
       return kAccepted;
     }
+    // --- device session (app/device_job.h) ---
+    if (parser.isSet(device)) {
+      if (parser.isSet(simulate) || parser.isSet(log))
+        throw Failure{kBadInput, "give exactly one input: --simulate, --log FILE or --device URL"};
+      DeviceJob job;
+      job.url = parser.value(device);
+      job.pathFile = parser.value(path);
+      job.unitSerial = parser.value(unit);
+      job.dbFile = parser.value(dbFile);
+      job.operatorName = parser.isSet(operatorName) ? parser.value(operatorName) : login_name();
+      job.jsonFile = parser.value(json);
+      job.logFile = parser.value(saveLog);
+      job.truthFile = parser.value(truth);
+      job.historyFile = parser.value(history);
+      job.verbose = !parser.isSet(quiet);
+      if (parser.isSet(rounds)) job.calibration.rounds = static_cast<int>(number(rounds, 1.0));
+      if (parser.isSet(tc)) job.tcS = number(tc, 0.0);
+      return runDeviceJob(job, print_table, write_history);
+    }
+    // --- device session: end ---
     if (parser.isSet(simulate) == parser.isSet(log))
       throw Failure{kBadInput, "give exactly one input: --simulate or --log FILE"};
     if (parser.isSet(exportCsv)) {

@@ -13,6 +13,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingAnnotation InteractionStyle GUISupportQt IOImage)
 
 add_library(rinscal_ui STATIC
+  include/rinscal/ui/device_link.h
+  include/rinscal/ui/device_session.h
   include/rinscal/ui/dialog_provider.h
   include/rinscal/ui/gimbal_scene.h
   include/rinscal/ui/gimbal_view.h
@@ -22,6 +24,8 @@ add_library(rinscal_ui STATIC
   include/rinscal/ui/path_editor.h
   include/rinscal/ui/path_table_model.h
   include/rinscal/ui/playback_controller.h
+  src/device_link.cpp
+  src/device_session.cpp
   src/dialog_provider.cpp
   src/gimbal_scene.cpp
   src/gimbal_view.cpp
@@ -36,7 +40,7 @@ add_library(rinscal_ui STATIC
 )
 target_include_directories(rinscal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rinscal_ui
-  PUBLIC rinscal_db Qt5::Widgets
+  PUBLIC rinscal_db Qt5::Widgets Qt5::Network Qt5::SerialPort
   PRIVATE Qwt::Qwt ${VTK_LIBRARIES} Qt5::OpenGL Qt5::Concurrent)
 set_target_properties(rinscal_ui PROPERTIES AUTORCC ON)
 rinscal_warnings(rinscal_ui)

@@ -31,3 +31,21 @@ set_tests_properties(app.show_path_prints_table2_letters PROPERTIES
 add_test(NAME app.batch_simulate_calibrate_score
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/batch)
 set_tests_properties(app.batch_simulate_calibrate_score PROPERTIES TIMEOUT 300)
+
+# Device sessions against rins-emulator (docs/protocol.md): loopback and a pty
+# only; each emulator is killed by the test and exits by itself when idle.
+add_executable(test_device_session test_device_session.cpp)
+target_link_libraries(test_device_session PRIVATE rinscal_ui Qt5::Test)
+target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
+add_dependencies(test_device_session rins-emulator)
+rinscal_warnings(test_device_session)
+rinscal_qt_defaults(test_device_session)
+foreach(fn tcpTable2Online ptyTable2 tcpFaults unitLostIsArchivedAsAborted endpointUrls)
+  add_test(NAME device.${fn} COMMAND test_device_session ${fn})
+  set_tests_properties(device.${fn} PROPERTIES TIMEOUT 150 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+
+add_test(NAME app.batch_device_session
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_device_batch.sh $<TARGET_FILE:rinscal>
+          $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/device_batch)
+set_tests_properties(app.batch_device_session PROPERTIES TIMEOUT 120)

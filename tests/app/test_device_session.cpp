@@ -1,0 +1,329 @@
+// End to end, headless: rins-emulator on 127.0.0.1 (a free port it picks and
+// prints) or a pseudo-terminal, a DeviceSession recording and calibrating
+// online, the recording compared with what the emulator sent, the result
+// scored against the emulator's truth. Every emulator started here is killed
+// when the test ends (also on failure), and exits by itself when no host has
+// talked to it for 20 s.
+
+#include <QDir>
+#include <QEventLoop>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <map>
+
+#include "rinscal/db/archive.h"
+#include "rinscal/native_log.h"
+#include "rinscal/params_json.h"
+#include "rinscal/ui/device_session.h"
+
+using namespace rinscal;
+using namespace rinscal::ui;
+
+namespace {
+
+// Absolute-error targets of the calibrator issue (tests/core/test_calibrator.cpp).
+const std::map<ParamGroup, double>& targets() {
+  static const std::map<ParamGroup, double> t = {
+      {ParamGroup::GyroBias, 0.005},     {ParamGroup::GyroScale, 1.0},  {ParamGroup::GyroMisalignment, 5.0},
+      {ParamGroup::AccelBias, 3.0},      {ParamGroup::AccelScale, 3.0}, {ParamGroup::AccelMisalignment, 3.0},
+      {ParamGroup::AccelQuadratic, 2.0}, {ParamGroup::InnerLever, 2.0}, {ParamGroup::OuterLever, 5.0}};
+  return t;
+}
+
+// As check() there: every parameter within factor x its target, or within 3
+// sigma where the filter's own sigma puts the target out of reach; and no
+// error beyond 4 sigma. Returns the failures, empty when it passes.
+QStringList check(const CalibrationResult& r, const ImuErrors& truth, double factor) {
+  QStringList bad;
+  if (!r.ok) return {QStringLiteral("not ok: %1").arg(QString::fromStdString(r.error))};
+  const CalibVector err = r.estimate.to_vector() - truth.to_vector();
+  const CalibVector sig = r.sigma.to_vector();
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    const ParamUnit& u = calib_param_units()[i];
+    const double e = err[i] / u.si_per_unit, sg = sig[i] / u.si_per_unit;
+    const double bound = std::max(factor * targets().at(u.group), 3.0 * sg);
+    if (std::abs(e) > bound || std::abs(e) > 4.0 * sg)
+      bad << QStringLiteral("%1: error %2 %3, bound %4, sigma %5")
+                 .arg(QLatin1String(calib_param_names()[i]))
+                 .arg(e)
+                 .arg(QLatin1String(u.unit))
+                 .arg(bound)
+                 .arg(sg);
+  }
+  return bad;
+}
+
+// The emulator as a child process, killed when this goes out of scope.
+class Emulator {
+ public:
+  explicit Emulator(const QStringList& args) {
+    proc_.setProgram(QStringLiteral(RINS_EMULATOR));
+    proc_.setArguments(args + QStringList{QStringLiteral("--idle-exit"), QStringLiteral("20")});
+    proc_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    proc_.start();
+  }
+  ~Emulator() {
+    if (proc_.state() != QProcess::NotRunning) {
+      proc_.kill();
+      proc_.waitForFinished(5000);
+    }
+  }
+  // The first line of stdout matching `re` (capture group 1), within 10 s.
+  QString waitFor(const QRegularExpression& re) {
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < 10000) {
+      while (proc_.canReadLine()) {
+        const QString line = QString::fromLocal8Bit(proc_.readLine());
+        output_ += line;
+        const auto m = re.match(line);
+        if (m.hasMatch()) return m.captured(1);
+      }
+      if (!proc_.waitForReadyRead(200) && proc_.state() == QProcess::NotRunning) break;
+    }
+    return {};
+  }
+  // Lets it finish (it exits with --once after the session), then its output.
+  QString finish() {
+    proc_.waitForFinished(10000);
+    output_ += QString::fromLocal8Bit(proc_.readAll());
+    return output_;
+  }
+  void kill() {
+    proc_.kill();
+    proc_.waitForFinished(5000);
+  }
+
+ private:
+  QProcess proc_;
+  QString output_;
+};
+
+struct Run {
+  DeviceSessionProgress progress;
+  CalibrationResult result;
+  std::vector<LogGap> gaps;
+  QStringList messages;
+  double mostBehindS = 0.0;
+  std::optional<qint64> archiveId;
+};
+
+// Runs a session to its end (at most timeoutMs), optionally calling `during`
+// once when the data reach t_during.
+Run runSession(DeviceSessionSettings s, int timeoutMs, double t_during = -1.0,
+               const std::function<void()>& during = {}) {
+  s.autoStart = true;
+  DeviceSession session(s);
+  Run run;
+  bool called = false;
+  QObject::connect(&session, &DeviceSession::message, &session, [&](const QString& m) { run.messages << m; });
+  QObject::connect(&session, &DeviceSession::progressChanged, &session, [&](const DeviceSessionProgress& p) {
+    if (p.calibration.phase == Phase::Forward) run.mostBehindS = std::max(run.mostBehindS, p.calibration.behind_s);
+    if (during && !called && t_during >= 0.0 && p.dataTimeS >= t_during) {
+      called = true;
+      during();
+    }
+  });
+  QEventLoop loop;
+  QObject::connect(&session, &DeviceSession::finished, &loop, &QEventLoop::quit);
+  QTimer::singleShot(timeoutMs, &loop, [&] { session.abort(QStringLiteral("test time bound reached")); });
+  session.connectDevice();
+  loop.exec();
+  run.progress = session.progress();
+  run.result = session.result();
+  run.gaps = session.gaps();
+  run.archiveId = session.archiveSessionId();
+  return run;
+}
+
+// The samples recorded equal those the emulator sent intact, up to the end of the path.
+void compareLogs(const QString& recorded, const QString& sent, double end_s, std::size_t* compared) {
+  RecoveryReport rr, sr;
+  const ImuLog rec = read_native_log(recorded.toStdString(), &rr);
+  const ImuLog snt = read_native_log(sent.toStdString(), &sr);
+  QVERIFY(rr.clean());  // no damaged block: the gaps are in time, not in the file
+  QVERIFY(sr.clean());
+  std::vector<ImuSample> want;
+  for (const ImuSample& s : snt.samples)
+    if (s.t_s <= end_s + 1e-9) want.push_back(s);
+  QCOMPARE(rec.samples.size(), want.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    const ImuSample &a = rec.samples[i], &b = want[i];
+    differ += !(a.t_s == b.t_s && a.dtheta_rad == b.dtheta_rad && a.dv_m_s == b.dv_m_s && a.outer_rad == b.outer_rad &&
+                a.inner_rad == b.inner_rad);
+  }
+  QCOMPARE(differ, std::size_t{0});
+  *compared = want.size();
+}
+
+}  // namespace
+
+class TestDeviceSession : public QObject {
+  Q_OBJECT
+
+ private Q_SLOTS:
+  void initTestCase() { QVERIFY(dir_.isValid()); }
+
+  // The whole Table 2 session (1800 s) at 200 Hz, 100x real time over TCP:
+  // the online scheme with t_c = 1000 s, so the forward pass follows live data.
+  void tcpTable2Online() {
+    const QString truth = dir_.filePath(QStringLiteral("tcp-truth.json")),
+                  sent = dir_.filePath(QStringLiteral("tcp-sent.rlog"));
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"), QStringLiteral("200"),
+                  QStringLiteral("--once"), QStringLiteral("--save-truth"), truth, QStringLiteral("--save-sent"),
+                  sent});
+    const QString port = emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    QVERIFY(!port.isEmpty());
+    DeviceSessionSettings s;
+    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.logFile = dir_.filePath(QStringLiteral("tcp.rlog"));
+    s.archivePath = dir_.filePath(QStringLiteral("archive.sqlite"));
+    s.operatorName = QStringLiteral("test");
+    s.tcS = 1000.0;
+    const Run r = runSession(s, 100000);
+    emu.finish();
+    QCOMPARE(toString(r.progress.state), QStringLiteral("complete"));
+    QCOMPARE(r.progress.samples, quint64{360000});
+    QCOMPARE(r.progress.timeGaps, 0);
+    QCOMPARE(r.progress.link.crcErrors, quint64{0});
+    QCOMPARE(r.progress.stepsSent, 18);
+    std::size_t n = 0;
+    compareLogs(s.logFile, sent, 1800.0, &n);
+    QCOMPARE(n, std::size_t{360000});
+    // Reverse over the 1000 s there were at t_c, forward over all 1800 s (10 Hz measurements).
+    QCOMPARE(r.result.passes.size(), std::size_t{2});
+    QCOMPARE(r.result.passes[0].measurements, 10000L);
+    QCOMPARE(r.result.passes[1].measurements, 18000L);
+    qInfo("forward pass at most %.1f s behind the live data", r.mostBehindS);
+    QVERIFY(r.mostBehindS > 0.0);
+    const QStringList bad = check(r.result, load_params(truth.toStdString()).value, 3.0);
+    QVERIFY2(bad.isEmpty(), qPrintable(bad.join(QLatin1Char('\n'))));
+    db::Archive a;
+    QVERIFY(a.open(s.archivePath).isEmpty());
+    QVERIFY(r.archiveId);
+    const auto rec = a.session(*r.archiveId);
+    QVERIFY(rec);
+    QVERIFY(rec->state == db::SessionState::Complete);
+    QVERIFY(rec->source == db::SessionSource::Device);
+    QCOMPARE(a.parameterSets(*r.archiveId).size(), 1);
+  }
+
+  // The same session over a pseudo-terminal with the serial transport; t_c at the end.
+  void ptyTable2() {
+    const QString truth = dir_.filePath(QStringLiteral("pty-truth.json")),
+                  sent = dir_.filePath(QStringLiteral("pty-sent.rlog"));
+    Emulator emu({QStringLiteral("--pty"), QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
+                  QStringLiteral("200"), QStringLiteral("--save-truth"), truth, QStringLiteral("--save-sent"), sent});
+    const QString pty = emu.waitFor(QRegularExpression(QStringLiteral("pty (/dev/\\S+)")));
+    QVERIFY(!pty.isEmpty());
+    DeviceSessionSettings s;
+    s.endpoint = *parseEndpoint(QStringLiteral("serial://%1?baud=921600&parity=none").arg(pty));
+    QVERIFY(s.endpoint.kind == LinkEndpoint::Kind::Serial);
+    s.logFile = dir_.filePath(QStringLiteral("pty.rlog"));
+    const Run r = runSession(s, 100000);
+    QCOMPARE(toString(r.progress.state), QStringLiteral("complete"));
+    QCOMPARE(r.progress.timeGaps, 0);
+    QCOMPARE(r.progress.samples, quint64{360000});
+    emu.kill();  // a pty has no hang-up for --once; the sent log is synced at the stream stop
+    std::size_t n = 0;
+    compareLogs(s.logFile, sent, 1800.0, &n);
+    QCOMPARE(n, std::size_t{360000});
+    const QStringList bad = check(r.result, load_params(truth.toStdString()).value, 3.0);
+    QVERIFY2(bad.isEmpty(), qPrintable(bad.join(QLatin1Char('\n'))));
+  }
+
+  // Corrupted and dropped frames and a disconnection at 900 s: the session
+  // completes on the reconnected link, the log holds every frame that arrived
+  // intact, the gaps are reported and the result still meets 3x the targets.
+  void tcpFaults() {
+    const QString truth = dir_.filePath(QStringLiteral("faults-truth.json")),
+                  sent = dir_.filePath(QStringLiteral("faults-sent.rlog"));
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"), QStringLiteral("200"),
+                  QStringLiteral("--once"), QStringLiteral("--corrupt"), QStringLiteral("0.01"), QStringLiteral("--drop"),
+                  QStringLiteral("0.005"), QStringLiteral("--disconnect-at"), QStringLiteral("900:3"),
+                  QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--save-truth"), truth,
+                  QStringLiteral("--save-sent"), sent});
+    const QString port = emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    QVERIFY(!port.isEmpty());
+    DeviceSessionSettings s;
+    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.logFile = dir_.filePath(QStringLiteral("faults.rlog"));
+    const Run r = runSession(s, 100000);
+    const QString out = emu.finish();
+    QCOMPARE(toString(r.progress.state), QStringLiteral("complete"));
+    QCOMPARE(r.progress.link.connects, 2);
+    QVERIFY(r.progress.link.crcErrors > 0);
+    QVERIFY(r.progress.link.sequenceGaps > 0);
+    QVERIFY(r.progress.link.missingFrames > 0);
+    QVERIFY(r.progress.timeGaps > 100);
+    // The outage: at least the 3 s the emulator refused connections.
+    QVERIFY2(r.progress.largestGapS >= 3.0, qPrintable(QString::number(r.progress.largestGapS)));
+    QCOMPARE(r.progress.samples + r.progress.missingSamples, quint64{360000});
+    QVERIFY(std::any_of(r.messages.begin(), r.messages.end(),
+                        [](const QString& m) { return m.startsWith(QLatin1String("reconnected; resuming")); }));
+    std::size_t n = 0;
+    compareLogs(s.logFile, sent, 1800.0, &n);
+    QCOMPARE(n, static_cast<std::size_t>(r.progress.samples));
+    qInfo("faults: %llu samples recorded, %d gaps, %llu missing, %llu CRC errors, %llu sequence gaps",
+          static_cast<unsigned long long>(r.progress.samples), r.progress.timeGaps,
+          static_cast<unsigned long long>(r.progress.missingSamples),
+          static_cast<unsigned long long>(r.progress.link.crcErrors),
+          static_cast<unsigned long long>(r.progress.link.sequenceGaps));
+    const QStringList bad = check(r.result, load_params(truth.toStdString()).value, 3.0);
+    QVERIFY2(bad.isEmpty(), qPrintable(bad.join(QLatin1Char('\n'))));
+    Q_UNUSED(out);
+  }
+
+  // The unit vanishes mid-session and does not come back: the session ends
+  // aborted after the give-up time, archived as aborted with its log, which
+  // holds everything received.
+  void unitLostIsArchivedAsAborted() {
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("50"), QStringLiteral("--rate"), QStringLiteral("200")});
+    const QString port = emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    QVERIFY(!port.isEmpty());
+    DeviceSessionSettings s;
+    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.logFile = dir_.filePath(QStringLiteral("lost.rlog"));
+    s.archivePath = dir_.filePath(QStringLiteral("lost.sqlite"));
+    s.giveUpMs = 1500;
+    const Run r = runSession(s, 30000, 60.0, [&] { emu.kill(); });
+    QCOMPARE(toString(r.progress.state), QStringLiteral("aborted"));
+    QVERIFY(r.progress.samples > 60 * 200);
+    const ImuLog log = read_native_log(s.logFile.toStdString());
+    QCOMPARE(log.samples.size(), static_cast<std::size_t>(r.progress.samples));
+    db::Archive a;
+    QVERIFY(a.open(s.archivePath).isEmpty());
+    QVERIFY(r.archiveId);
+    const auto rec = a.session(*r.archiveId);
+    QVERIFY(rec);
+    QVERIFY(rec->state == db::SessionState::Aborted);
+    QCOMPARE(rec->logPath, QFileInfo(s.logFile).absoluteFilePath());
+    QVERIFY(!rec->logSha256.isEmpty());
+  }
+
+  void endpointUrls() {
+    QString err;
+    auto e = parseEndpoint(QStringLiteral("serial:///dev/ttyUSB0?baud=57600&parity=even"), &err);
+    QVERIFY(e);
+    QCOMPARE(e->device, QStringLiteral("/dev/ttyUSB0"));
+    QCOMPARE(e->baud, 57600);
+    QCOMPARE(e->parity, QStringLiteral("even"));
+    e = parseEndpoint(QStringLiteral("tcp://127.0.0.1:4001"), &err);
+    QVERIFY(e);
+    QCOMPARE(e->port, quint16{4001});
+    QVERIFY(!parseEndpoint(QStringLiteral("tcp://127.0.0.1"), &err));
+    QVERIFY(err.contains(QLatin1String("tcp://HOST:PORT")));
+    QVERIFY(!parseEndpoint(QStringLiteral("serial:///dev/ttyS0?parity=mark"), &err));
+    QVERIFY(!parseEndpoint(QStringLiteral("udp://x:1"), &err));
+  }
+
+ private:
+  QTemporaryDir dir_;
+};
+
+QTEST_GUILESS_MAIN(TestDeviceSession)
+#include "test_device_session.moc"
