@@ -219,10 +219,11 @@ int runHeadless(QCoreApplication& app) {
       option(QStringLiteral("list-sessions"),
              QStringLiteral("Print the archived sessions (of --unit, if given), then exit."));
   // --- device session (app/device_job.h): options ---
-  const auto device = option(QStringLiteral("device"),
-                             QStringLiteral("Input: a live RINS, tcp://HOST:PORT or serial:///dev/X?baud=N&parity=none;"
-                                            " runs a whole session (--path, --unit, --db, --json, --save-log)."),
-                             QStringLiteral("URL"));
+  const auto device =
+      option(QStringLiteral("device"),
+             QStringLiteral("Input: a live RINS, tcp://HOST:PORT or serial:///dev/X?baud=N&parity=none;"
+                            " runs a whole session (--path, --unit, --db, --json, --save-log)."),
+             QStringLiteral("URL"));
   const auto tc = option(QStringLiteral("tc"),
                          QStringLiteral("Device: start the reverse pass when the data reach this time (s);"
                                         " default the end of the path."),

@@ -39,15 +39,16 @@ int runDeviceJob(const DeviceJob& job, const PrintTable& printTable, const Write
   s.tcS = job.tcS;
   s.giveUpMs = static_cast<int>(job.giveUpS * 1000.0);
   s.autoStart = true;
-  s.logFile = job.logFile.isEmpty() ? QStringLiteral("device-%1.rlog").arg(QDateTime::currentDateTimeUtc().toString(
-                                                                            QStringLiteral("yyyyMMdd-HHmmss")))
-                                     : job.logFile;
+  s.logFile = job.logFile.isEmpty()
+                  ? QStringLiteral("device-%1.rlog")
+                        .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss")))
+                  : job.logFile;
   DeviceSession session(s);
   QObject::connect(&session, &DeviceSession::identified, &session,
                    [&](const QString& serial, const QString& model, double rateHz) {
                      if (job.verbose)
-                       std::printf("device %s: unit %s (%s), %.0f Hz\n", qPrintable(job.url), qPrintable(serial),
-                                   qPrintable(model), rateHz);
+                       std::printf("device %s: unit %s (%s), %.0f Hz\n", qPrintable(job.url),
+                                   qPrintable(serial), qPrintable(model), rateHz);
                    });
   QObject::connect(&session, &DeviceSession::message, &session, [&](const QString& text) {
     if (job.verbose) std::printf("device: %s\n", qPrintable(text));
@@ -58,10 +59,11 @@ int runDeviceJob(const DeviceJob& job, const PrintTable& printTable, const Write
                    [&](const ui::DeviceSessionProgress& p) {
                      if (!job.verbose || p.dataTimeS - lastPrinted < 60.0) return;
                      lastPrinted = p.dataTimeS;
-                     std::printf("device: t = %6.0f / %.0f s, %llu samples, %d gap(s), link %s, %.0f frames/s, "
-                                 "filter %.1f s behind\n",
-                                 p.dataTimeS, p.endS, static_cast<unsigned long long>(p.samples), p.timeGaps,
-                                 p.linkUp ? "up" : "down", p.link.framesPerSecond, p.calibration.behind_s);
+                     std::printf(
+                         "device: t = %6.0f / %.0f s, %llu samples, %d gap(s), link %s, %.0f frames/s, "
+                         "filter %.1f s behind\n",
+                         p.dataTimeS, p.endS, static_cast<unsigned long long>(p.samples), p.timeGaps,
+                         p.linkUp ? "up" : "down", p.link.framesPerSecond, p.calibration.behind_s);
                      std::fflush(stdout);
                    });
   QEventLoop loop;
@@ -72,18 +74,20 @@ int runDeviceJob(const DeviceJob& job, const PrintTable& printTable, const Write
   const ui::DeviceSessionProgress p = session.progress();
   const ui::LinkStats& l = p.link;
   if (job.verbose) {
-    std::printf("device session %s: %llu samples recorded to %s, %d gap(s) with %llu sample(s) missing "
-                "(largest %.3f s)\n",
-                qPrintable(ui::toString(p.state)), static_cast<unsigned long long>(p.samples),
-                qPrintable(session.settings().logFile), p.timeGaps,
-                static_cast<unsigned long long>(p.missingSamples), p.largestGapS);
-    std::printf("link: %llu frames, %llu CRC errors, %llu garbage bytes, %llu oversize, %llu malformed, "
-                "%llu sequence gaps (%llu frames missing), %d connection(s)%s%s\n",
-                static_cast<unsigned long long>(l.frames), static_cast<unsigned long long>(l.crcErrors),
-                static_cast<unsigned long long>(l.garbageBytes), static_cast<unsigned long long>(l.oversize),
-                static_cast<unsigned long long>(l.malformed), static_cast<unsigned long long>(l.sequenceGaps),
-                static_cast<unsigned long long>(l.missingFrames), l.connects,
-                l.lastError.isEmpty() ? "" : ", last error: ", qPrintable(l.lastError));
+    std::printf(
+        "device session %s: %llu samples recorded to %s, %d gap(s) with %llu sample(s) missing "
+        "(largest %.3f s)\n",
+        qPrintable(ui::toString(p.state)), static_cast<unsigned long long>(p.samples),
+        qPrintable(session.settings().logFile), p.timeGaps, static_cast<unsigned long long>(p.missingSamples),
+        p.largestGapS);
+    std::printf(
+        "link: %llu frames, %llu CRC errors, %llu garbage bytes, %llu oversize, %llu malformed, "
+        "%llu sequence gaps (%llu frames missing), %d connection(s)%s%s\n",
+        static_cast<unsigned long long>(l.frames), static_cast<unsigned long long>(l.crcErrors),
+        static_cast<unsigned long long>(l.garbageBytes), static_cast<unsigned long long>(l.oversize),
+        static_cast<unsigned long long>(l.malformed), static_cast<unsigned long long>(l.sequenceGaps),
+        static_cast<unsigned long long>(l.missingFrames), l.connects,
+        l.lastError.isEmpty() ? "" : ", last error: ", qPrintable(l.lastError));
     if (session.archiveSessionId())
       std::printf("archived as session %lld in %s\n", static_cast<long long>(*session.archiveSessionId()),
                   qPrintable(job.dbFile));
@@ -98,7 +102,8 @@ int runDeviceJob(const DeviceJob& job, const PrintTable& printTable, const Write
     if (job.verbose) {
       std::printf("backtracking calibration online, %zu passes:", r.passes.size());
       for (const PassSummary& ps : r.passes)
-        std::printf(" %s NIS %.2f;", ps.direction == TimeDirection::Forward ? "forward" : "reverse", ps.mean_nis);
+        std::printf(" %s NIS %.2f;", ps.direction == TimeDirection::Forward ? "forward" : "reverse",
+                    ps.mean_nis);
       std::printf("\n");
       for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
       printTable(r, truth);

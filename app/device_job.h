@@ -12,18 +12,18 @@
 namespace rinscal::app {
 
 struct DeviceJob {
-  QString url;          // tcp://HOST:PORT or serial:///dev/X?baud=N&parity=none
-  QString pathFile;     // rinscal-path/1; empty: Table 2
-  QString unitSerial;   // empty: the unit's
-  QString dbFile;       // archive; empty: none
+  QString url;         // tcp://HOST:PORT or serial:///dev/X?baud=N&parity=none
+  QString pathFile;    // rinscal-path/1; empty: Table 2
+  QString unitSerial;  // empty: the unit's
+  QString dbFile;      // archive; empty: none
   QString operatorName;
   QString jsonFile;     // result (rinscal-params/1 with sigma)
   QString logFile;      // recording; empty: device-SERIAL-UTCTIME.rlog in the working directory
   QString truthFile;    // score against this truth
   QString historyFile;  // convergence history CSV
   CalibrationSettings calibration;
-  double tcS = 0.0;        // 0: end of the path
-  double giveUpS = 30.0;   // link down this long: the session is aborted
+  double tcS = 0.0;       // 0: end of the path
+  double giveUpS = 30.0;  // link down this long: the session is aborted
   bool verbose = true;
 };
 

@@ -49,15 +49,33 @@ void EmulatedUnit::receive(const std::uint8_t* data, std::size_t size) {
   while (parser_.next(f)) handle(f);
 }
 
+namespace {
+// splitmix64: a counter-based generator, so that the fault of a sample depends
+// only on the seed and the sample's index, not on what else was sent before.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+double unit_interval(std::uint64_t x) { return static_cast<double>(x >> 11) * 0x1.0p-53; }
+}  // namespace
+
+// Fault injection: samples by their index (reproducible whatever the timing
+// of commands and heartbeats), other frames from their own generator.
 void EmulatedUnit::emit(Bytes frame, const ImuSample* sample) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  // Both draws always happen, so a run's faults do not depend on which fired.
-  const double drop = u(fault_rng_), corrupt = u(fault_rng_);
-  const std::size_t where = static_cast<std::size_t>(fault_rng_() % frame.size());
-  const auto flip = static_cast<std::uint8_t>(1u + fault_rng_() % 255u);
-  if (drop < faults_.drop_probability) return;
+  std::uint64_t r[4];
+  if (sample) {
+    const std::uint64_t key = mix(faults_.seed ^ mix(samples_));
+    for (int i = 0; i < 4; ++i) r[i] = mix(key + static_cast<std::uint64_t>(i));
+  } else {
+    for (auto& x : r) x = fault_rng_();
+  }
+  const std::size_t where = static_cast<std::size_t>(r[2] % frame.size());
+  const auto flip = static_cast<std::uint8_t>(1u + r[3] % 255u);
+  if (unit_interval(r[0]) < faults_.drop_probability) return;
   bool intact = true;
-  if (corrupt < faults_.corrupt_probability) {
+  if (unit_interval(r[1]) < faults_.corrupt_probability) {
     frame[where] ^= flip;
     intact = false;
   }
@@ -75,7 +93,8 @@ void EmulatedUnit::handle(const link::Frame& f) {
       const auto h = decode_hello(f);
       if (!h) break;
       if (h->min_version > kProtocolVersion || h->max_version < kProtocolVersion) {
-        emit(encode(Error{ErrorCode::UnsupportedVersion, "this unit speaks rinscal-link/1 only"}, sequence_++));
+        emit(encode(Error{ErrorCode::UnsupportedVersion, "this unit speaks rinscal-link/1 only"},
+                    sequence_++));
         break;
       }
       emit(encode(identity(), sequence_++));
@@ -116,8 +135,10 @@ void EmulatedUnit::handle(const link::Frame& f) {
       run_queue();
       return;
     }
-    case MessageType::Status: return;  // the host's keep-alive
-    default: break;
+    case MessageType::Status:
+      return;  // the host's keep-alive
+    default:
+      break;
   }
   emit(encode(Error{ErrorCode::BadMessage, std::string("unexpected or malformed ") + to_string(f.type)},
               sequence_++));
@@ -195,9 +216,9 @@ void EmulatedUnit::advance(double t_s) {
 
 void EmulatedUnit::send_status() {
   const GimbalMotion m = sim_.gimbal().at(sim_.time_s());
-  emit(link::encode(link::Status{sim_.time_s(), status_bits(), m.outer.angle_rad, m.inner.angle_rad, 2500,
-                                 sequence_},
-                    sequence_++));
+  emit(link::encode(
+      link::Status{sim_.time_s(), status_bits(), m.outer.angle_rad, m.inner.angle_rad, 2500, sequence_},
+      sequence_++));
 }
 
 }  // namespace rinscal::emulator

@@ -95,7 +95,8 @@ class TcpTransport : public Transport {
       std::fflush(stdout);
       QObject::connect(s, &QTcpSocket::readyRead, s, [this, s] {
         const QByteArray in = s->readAll();
-        unit_->receive(reinterpret_cast<const std::uint8_t*>(in.constData()), static_cast<std::size_t>(in.size()));
+        unit_->receive(reinterpret_cast<const std::uint8_t*>(in.constData()),
+                       static_cast<std::size_t>(in.size()));
       });
       QObject::connect(s, &QTcpSocket::disconnected, s, [this, s] {
         if (client_ == s) client_ = nullptr;
@@ -119,7 +120,8 @@ class PtyTransport : public Transport {
  public:
   explicit PtyTransport(EmulatedUnit* unit) : unit_(unit) {
     master_ = posix_openpt(O_RDWR | O_NOCTTY);
-    if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0) die("cannot create a pseudo-terminal");
+    if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0)
+      die("cannot create a pseudo-terminal");
     const char* name = ptsname(master_);
     if (!name) die("ptsname failed");
     path_ = name;
@@ -206,7 +208,8 @@ int main(int argc, char** argv) {
   const auto bind = opt("bind", "Address to listen on (default 127.0.0.1).", "ADDR");
   const auto pty = opt("pty", "Serve on a pseudo-terminal instead of TCP (its path is printed).");
   const auto speed = opt("speed", "Emulated seconds per wall-clock second (default 1).", "N");
-  const auto scenarioFile = opt("scenario", "Scenario (rinscal-scenario/1); default the embedded one.", "FILE");
+  const auto scenarioFile =
+      opt("scenario", "Scenario (rinscal-scenario/1); default the embedded one.", "FILE");
   const auto rate = opt("rate", "IMU output rate (Hz), overrides the scenario's.", "HZ");
   const auto seed = opt("seed", "Base seed of the sensor noise and of the fault injection (default 1).", "N");
   const auto serial = opt("serial", "Unit serial number (default the scenario's).", "SERIAL");
@@ -216,11 +219,13 @@ int main(int argc, char** argv) {
   const auto drop = opt("drop", "Probability that a frame is not sent.", "P");
   const auto corrupt = opt("corrupt", "Probability that a frame has one byte changed.", "P");
   const auto disconnectAt =
-      opt("disconnect-at", "At emulated T, drop the client (TCP) or go silent (pty) for S s (default 2).", "T[:S]");
-  const auto stallAt = opt("stall-at", "At emulated T, hold transmission for S s, then send the backlog.", "T:S");
+      opt("disconnect-at", "At emulated T, drop the client (TCP) or go silent (pty) for S s (default 2).",
+          "T[:S]");
+  const auto stallAt =
+      opt("stall-at", "At emulated T, hold transmission for S s, then send the backlog.", "T:S");
   const auto once = opt("once", "Exit when the client disconnects after stopping the stream.");
-  const auto idleExit =
-      opt("idle-exit", "Exit when nothing has been received from a host for S wall-clock seconds (tests).", "S");
+  const auto idleExit = opt(
+      "idle-exit", "Exit when nothing has been received from a host for S wall-clock seconds (tests).", "S");
   p.process(app);
 
   auto number = [&](const QCommandLineOption& o, double lo, double hi, double def) {
@@ -228,8 +233,8 @@ int main(int argc, char** argv) {
     bool ok = false;
     const double v = p.value(o).toDouble(&ok);
     if (!ok || !(v >= lo && v <= hi))
-      die("--" + o.names().constFirst().toStdString() + ": expected a number in [" + std::to_string(lo) + ", " +
-          std::to_string(hi) + "], got \"" + p.value(o).toStdString() + "\"");
+      die("--" + o.names().constFirst().toStdString() + ": expected a number in [" + std::to_string(lo) +
+          ", " + std::to_string(hi) + "], got \"" + p.value(o).toStdString() + "\"");
     return v;
   };
 
@@ -312,7 +317,8 @@ int main(int argc, char** argv) {
     });
     std::printf("rins-emulator: listening on tcp://%s:%u\n", qPrintable(addr), server.serverPort());
   }
-  std::printf("rins-emulator: unit %s, %.0f Hz, speed %g\n", sc.unit_serial.c_str(), sc.rate_hz, speed_factor);
+  std::printf("rins-emulator: unit %s, %.0f Hz, speed %g\n", sc.unit_serial.c_str(), sc.rate_hz,
+              speed_factor);
   std::fflush(stdout);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
@@ -325,7 +331,8 @@ int main(int argc, char** argv) {
   idle_wall.start();
   status_wall.start();
   sync_wall.start();
-  bool clock_running = false, disconnect_done = false, outage = false, stall_done = false, stop_synced = false;
+  bool clock_running = false, disconnect_done = false, outage = false, stall_done = false,
+       stop_synced = false;
   double stall_until = 0.0, outage_until = 0.0;
   QTimer tick;
   tick.setTimerType(Qt::PreciseTimer);
@@ -387,6 +394,7 @@ int main(int argc, char** argv) {
   if (sent) sent->close();
   std::printf("rins-emulator: %llu samples produced, %llu sent intact, %llu frames\n",
               static_cast<unsigned long long>(unit.samples_produced()),
-              static_cast<unsigned long long>(sent_intact), static_cast<unsigned long long>(unit.frames_produced()));
+              static_cast<unsigned long long>(sent_intact),
+              static_cast<unsigned long long>(unit.frames_produced()));
   return rc;
 }

@@ -121,7 +121,8 @@ Run runSession(DeviceSessionSettings s, int timeoutMs, double t_during = -1.0,
   bool called = false;
   QObject::connect(&session, &DeviceSession::message, &session, [&](const QString& m) { run.messages << m; });
   QObject::connect(&session, &DeviceSession::progressChanged, &session, [&](const DeviceSessionProgress& p) {
-    if (p.calibration.phase == Phase::Forward) run.mostBehindS = std::max(run.mostBehindS, p.calibration.behind_s);
+    if (p.calibration.phase == Phase::Forward)
+      run.mostBehindS = std::max(run.mostBehindS, p.calibration.behind_s);
     if (during && !called && t_during >= 0.0 && p.dataTimeS >= t_during) {
       called = true;
       during();
@@ -153,8 +154,8 @@ void compareLogs(const QString& recorded, const QString& sent, double end_s, std
   std::size_t differ = 0;
   for (std::size_t i = 0; i < want.size(); ++i) {
     const ImuSample &a = rec.samples[i], &b = want[i];
-    differ += !(a.t_s == b.t_s && a.dtheta_rad == b.dtheta_rad && a.dv_m_s == b.dv_m_s && a.outer_rad == b.outer_rad &&
-                a.inner_rad == b.inner_rad);
+    differ += !(a.t_s == b.t_s && a.dtheta_rad == b.dtheta_rad && a.dv_m_s == b.dv_m_s &&
+                a.outer_rad == b.outer_rad && a.inner_rad == b.inner_rad);
   }
   QCOMPARE(differ, std::size_t{0});
   *compared = want.size();
@@ -173,10 +174,11 @@ class TestDeviceSession : public QObject {
   void tcpTable2Online() {
     const QString truth = dir_.filePath(QStringLiteral("tcp-truth.json")),
                   sent = dir_.filePath(QStringLiteral("tcp-sent.rlog"));
-    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"), QStringLiteral("200"),
-                  QStringLiteral("--once"), QStringLiteral("--save-truth"), truth, QStringLiteral("--save-sent"),
-                  sent});
-    const QString port = emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
+                  QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--save-truth"), truth,
+                  QStringLiteral("--save-sent"), sent});
+    const QString port =
+        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
     QVERIFY(!port.isEmpty());
     DeviceSessionSettings s;
     s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
@@ -216,8 +218,9 @@ class TestDeviceSession : public QObject {
   void ptyTable2() {
     const QString truth = dir_.filePath(QStringLiteral("pty-truth.json")),
                   sent = dir_.filePath(QStringLiteral("pty-sent.rlog"));
-    Emulator emu({QStringLiteral("--pty"), QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
-                  QStringLiteral("200"), QStringLiteral("--save-truth"), truth, QStringLiteral("--save-sent"), sent});
+    Emulator emu({QStringLiteral("--pty"), QStringLiteral("--speed"), QStringLiteral("100"),
+                  QStringLiteral("--rate"), QStringLiteral("200"), QStringLiteral("--save-truth"), truth,
+                  QStringLiteral("--save-sent"), sent});
     const QString pty = emu.waitFor(QRegularExpression(QStringLiteral("pty (/dev/\\S+)")));
     QVERIFY(!pty.isEmpty());
     DeviceSessionSettings s;
@@ -236,18 +239,21 @@ class TestDeviceSession : public QObject {
     QVERIFY2(bad.isEmpty(), qPrintable(bad.join(QLatin1Char('\n'))));
   }
 
-  // Corrupted and dropped frames and a disconnection at 900 s: the session
+  // Corrupted and dropped frames, a disconnection at 900 s and a 30 s stall
+  // (held back, then sent in a burst) at 1200 s: the session
   // completes on the reconnected link, the log holds every frame that arrived
   // intact, the gaps are reported and the result still meets 3x the targets.
   void tcpFaults() {
     const QString truth = dir_.filePath(QStringLiteral("faults-truth.json")),
                   sent = dir_.filePath(QStringLiteral("faults-sent.rlog"));
-    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"), QStringLiteral("200"),
-                  QStringLiteral("--once"), QStringLiteral("--corrupt"), QStringLiteral("0.01"), QStringLiteral("--drop"),
-                  QStringLiteral("0.005"), QStringLiteral("--disconnect-at"), QStringLiteral("900:3"),
-                  QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--save-truth"), truth,
-                  QStringLiteral("--save-sent"), sent});
-    const QString port = emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
+                  QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--corrupt"),
+                  QStringLiteral("0.01"), QStringLiteral("--drop"), QStringLiteral("0.005"),
+                  QStringLiteral("--disconnect-at"), QStringLiteral("900:3"), QStringLiteral("--stall-at"),
+                  QStringLiteral("1200:30"), QStringLiteral("--seed"), QStringLiteral("3"),
+                  QStringLiteral("--save-truth"), truth, QStringLiteral("--save-sent"), sent});
+    const QString port =
+        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
     QVERIFY(!port.isEmpty());
     DeviceSessionSettings s;
     s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
@@ -263,8 +269,9 @@ class TestDeviceSession : public QObject {
     // The outage: at least the 3 s the emulator refused connections.
     QVERIFY2(r.progress.largestGapS >= 3.0, qPrintable(QString::number(r.progress.largestGapS)));
     QCOMPARE(r.progress.samples + r.progress.missingSamples, quint64{360000});
-    QVERIFY(std::any_of(r.messages.begin(), r.messages.end(),
-                        [](const QString& m) { return m.startsWith(QLatin1String("reconnected; resuming")); }));
+    QVERIFY(std::any_of(r.messages.begin(), r.messages.end(), [](const QString& m) {
+      return m.startsWith(QLatin1String("reconnected; resuming"));
+    }));
     std::size_t n = 0;
     compareLogs(s.logFile, sent, 1800.0, &n);
     QCOMPARE(n, static_cast<std::size_t>(r.progress.samples));
@@ -282,8 +289,10 @@ class TestDeviceSession : public QObject {
   // aborted after the give-up time, archived as aborted with its log, which
   // holds everything received.
   void unitLostIsArchivedAsAborted() {
-    Emulator emu({QStringLiteral("--speed"), QStringLiteral("50"), QStringLiteral("--rate"), QStringLiteral("200")});
-    const QString port = emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    Emulator emu(
+        {QStringLiteral("--speed"), QStringLiteral("50"), QStringLiteral("--rate"), QStringLiteral("200")});
+    const QString port =
+        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
     QVERIFY(!port.isEmpty());
     DeviceSessionSettings s;
     s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
@@ -303,6 +312,45 @@ class TestDeviceSession : public QObject {
     QVERIFY(rec->state == db::SessionState::Aborted);
     QCOMPARE(rec->logPath, QFileInfo(s.logFile).absoluteFilePath());
     QVERIFY(!rec->logSha256.isEmpty());
+  }
+
+  // Seeded faults hit the same samples in every run, whatever the timing of
+  // commands and heartbeats: two runs record the same sample times (and, up
+  // to the first command, the same values; a command starts when it arrives,
+  // so the rotations may start a sample apart); another seed does not.
+  void faultsAreReproducible() {
+    RotationPath path;
+    path.name = "short";
+    path.end_s = 200.0;
+    path.steps = {{60.0, GimbalAxis::Outer, 90.0, 20.0, 20.0}, {100.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}};
+    std::vector<std::vector<ImuSample>> logs;
+    for (const char* seed : {"5", "5", "6"}) {
+      Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
+                    QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--corrupt"),
+                    QStringLiteral("0.01"), QStringLiteral("--drop"), QStringLiteral("0.005"),
+                    QStringLiteral("--seed"), QLatin1String(seed)});
+      const QString port =
+          emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+      QVERIFY(!port.isEmpty());
+      DeviceSessionSettings s;
+      s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+      s.path = path;
+      s.logFile = dir_.filePath(QStringLiteral("repro-%1.rlog").arg(logs.size()));
+      const Run r = runSession(s, 30000);
+      QCOMPARE(toString(r.progress.state), QStringLiteral("complete"));
+      QVERIFY(r.progress.timeGaps > 10);
+      logs.push_back(read_native_log(s.logFile.toStdString()).samples);
+    }
+    auto same = [](const std::vector<ImuSample>& a, const std::vector<ImuSample>& b) {
+      if (a.size() != b.size()) return false;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].t_s != b[i].t_s ||
+            (a[i].t_s < 59.0 && (a[i].dtheta_rad != b[i].dtheta_rad || a[i].dv_m_s != b[i].dv_m_s)))
+          return false;
+      return true;
+    };
+    QVERIFY(same(logs[0], logs[1]));
+    QVERIFY(!same(logs[0], logs[2]));
   }
 
   void endpointUrls() {

@@ -87,7 +87,8 @@ class SerialTransport : public Transport {
   explicit SerialTransport(const LinkEndpoint& e) : e_(e) {
     connect(&port_, &QSerialPort::errorOccurred, this, [this](QSerialPort::SerialPortError err) {
       if (err == QSerialPort::NoError || closing_ || !port_.isOpen()) return;
-      if (err == QSerialPort::ResourceError || err == QSerialPort::ReadError || err == QSerialPort::WriteError)
+      if (err == QSerialPort::ResourceError || err == QSerialPort::ReadError ||
+          err == QSerialPort::WriteError)
         Q_EMIT failed(port_.errorString());
     });
   }

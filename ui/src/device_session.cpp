@@ -15,14 +15,22 @@ namespace rinscal::ui {
 
 QString toString(DeviceSessionProgress::State s) {
   switch (s) {
-    case DeviceSessionProgress::State::Idle: return QStringLiteral("idle");
-    case DeviceSessionProgress::State::Connecting: return QStringLiteral("connecting");
-    case DeviceSessionProgress::State::Identified: return QStringLiteral("identified");
-    case DeviceSessionProgress::State::Recording: return QStringLiteral("recording");
-    case DeviceSessionProgress::State::Calibrating: return QStringLiteral("calibrating");
-    case DeviceSessionProgress::State::Complete: return QStringLiteral("complete");
-    case DeviceSessionProgress::State::Failed: return QStringLiteral("failed");
-    case DeviceSessionProgress::State::Aborted: return QStringLiteral("aborted");
+    case DeviceSessionProgress::State::Idle:
+      return QStringLiteral("idle");
+    case DeviceSessionProgress::State::Connecting:
+      return QStringLiteral("connecting");
+    case DeviceSessionProgress::State::Identified:
+      return QStringLiteral("identified");
+    case DeviceSessionProgress::State::Recording:
+      return QStringLiteral("recording");
+    case DeviceSessionProgress::State::Calibrating:
+      return QStringLiteral("calibrating");
+    case DeviceSessionProgress::State::Complete:
+      return QStringLiteral("complete");
+    case DeviceSessionProgress::State::Failed:
+      return QStringLiteral("failed");
+    case DeviceSessionProgress::State::Aborted:
+      return QStringLiteral("aborted");
   }
   return {};
 }
@@ -106,13 +114,14 @@ void DeviceSession::connectDevice() {
 void DeviceSession::onLinkConnected() {
   Q_EMIT message(QStringLiteral("connected to %1").arg(settings_.endpoint.toUrl()));
   giveUpTimer_.stop();
-  link_.send(link::encode(link::Hello{link::kProtocolVersion, link::kProtocolVersion,
-                                      std::string("rinscal ") + kVersion},
-                          sequence_++));
+  link_.send(link::encode(
+      link::Hello{link::kProtocolVersion, link::kProtocolVersion, std::string("rinscal ") + kVersion},
+      sequence_++));
 }
 
 void DeviceSession::onLinkDisconnected(const QString& reason) {
-  Q_EMIT message(QStringLiteral("link lost at t = %1 s: %2; reconnecting").arg(lastT_, 0, 'f', 3).arg(reason));
+  Q_EMIT message(
+      QStringLiteral("link lost at t = %1 s: %2; reconnecting").arg(lastT_, 0, 'f', 3).arg(reason));
   if (state_ == State::Recording) giveUpTimer_.start(settings_.giveUpMs);
 }
 
@@ -140,11 +149,13 @@ void DeviceSession::onFrames() {
         const bool first = !identity_;
         identity_ = *id;
         if (first) {
-          Q_EMIT identified(QString::fromStdString(id->serial), QString::fromStdString(id->model), id->rate_hz);
+          Q_EMIT identified(QString::fromStdString(id->serial), QString::fromStdString(id->model),
+                            id->rate_hz);
           setState(State::Identified);
           if (settings_.autoStart) start();
         } else if (state_ == State::Recording) {
-          Q_EMIT message(QStringLiteral("reconnected; resuming the session at t = %1 s").arg(lastT_, 0, 'f', 3));
+          Q_EMIT message(
+              QStringLiteral("reconnected; resuming the session at t = %1 s").arg(lastT_, 0, 'f', 3));
           link_.send(link::encode(link::Stream{true}, sequence_++));
           sendDueCommands();
         }
@@ -171,7 +182,9 @@ void DeviceSession::onFrames() {
         }
         break;
       }
-      default: link_.countMalformed(); break;
+      default:
+        link_.countMalformed();
+        break;
     }
     if (state_ == State::Aborted || state_ == State::Failed) return;
   }
@@ -337,7 +350,8 @@ void DeviceSession::onCalibrationDone() {
   if (worker_.joinable()) worker_.join();
   if (state_ != State::Calibrating) return;  // aborted meanwhile
   if (!result_.ok) {
-    finish(State::Failed, QStringLiteral("calibration failed: %1").arg(QString::fromStdString(result_.error)));
+    finish(State::Failed,
+           QStringLiteral("calibration failed: %1").arg(QString::fromStdString(result_.error)));
     return;
   }
   finish(State::Complete, QString());
@@ -374,7 +388,7 @@ void DeviceSession::finish(State final, const QString& reason) {
                                      {result_.estimate, result_.sigma}) &&
            archive_->storeHistory(*archiveSession_, db::historyTable(result_.history));
     }
-    const db::SessionState st = final == State::Complete ? db::SessionState::Complete
+    const db::SessionState st = final == State::Complete  ? db::SessionState::Complete
                                 : final == State::Aborted ? db::SessionState::Aborted
                                                           : db::SessionState::Failed;
     ok = archive_->finishSession(*archiveSession_, st) && ok;
@@ -383,7 +397,8 @@ void DeviceSession::finish(State final, const QString& reason) {
   syncTimer_.stop();
   giveUpTimer_.stop();
   heartbeatTimer_.stop();
-  if (link_.isConnected() && final != State::Complete) link_.send(link::encode(link::Stream{false}, sequence_++));
+  if (link_.isConnected() && final != State::Complete)
+    link_.send(link::encode(link::Stream{false}, sequence_++));
   link_.close();
   if (!reason.isEmpty()) Q_EMIT message(reason);
   setState(final);

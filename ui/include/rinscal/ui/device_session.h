@@ -55,10 +55,10 @@ struct DeviceSessionProgress {
   double endS = 0.0;       // end of the path
   quint64 samples = 0;     // recorded
   int stepsSent = 0, steps = 0;
-  int timeGaps = 0;              // gaps in the recording
-  quint64 missingSamples = 0;    // nominal samples missing in them
+  int timeGaps = 0;            // gaps in the recording
+  quint64 missingSamples = 0;  // nominal samples missing in them
   double largestGapS = 0.0;
-  quint64 outOfOrder = 0;        // samples refused for a time tag not after the last
+  quint64 outOfOrder = 0;  // samples refused for a time tag not after the last
   bool calibrating = false;
   CalibrationProgress calibration;  // phase, behind_s: how far the filter trails the data
   LinkStats link;
@@ -95,8 +95,8 @@ class DeviceSession : public QObject {
   void stateChanged(rinscal::ui::DeviceSessionProgress::State state);
   void identified(const QString& serial, const QString& model, double rateHz);
   void progressChanged(const rinscal::ui::DeviceSessionProgress& progress);  // about 5 Hz
-  void gimbalAngles(double t, double outerDeg, double innerDeg);        // about 25 Hz
-  void message(const QString& text);                                  // gaps, reconnects, refusals
+  void gimbalAngles(double t, double outerDeg, double innerDeg);             // about 25 Hz
+  void message(const QString& text);                                         // gaps, reconnects, refusals
   void finished(rinscal::ui::DeviceSessionProgress::State state);
 
  private:
