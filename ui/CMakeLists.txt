@@ -14,6 +14,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 add_library(rinscal_ui STATIC
   include/rinscal/ui/device_link.h
+  include/rinscal/ui/device_panel.h
   include/rinscal/ui/device_session.h
   include/rinscal/ui/dialog_provider.h
   include/rinscal/ui/gimbal_scene.h
@@ -25,6 +26,7 @@ add_library(rinscal_ui STATIC
   include/rinscal/ui/path_table_model.h
   include/rinscal/ui/playback_controller.h
   src/device_link.cpp
+  src/device_panel.cpp
   src/device_session.cpp
   src/dialog_provider.cpp
   src/gimbal_scene.cpp

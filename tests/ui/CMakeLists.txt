@@ -43,3 +43,9 @@ endfunction()
 rinscal_qtest(test_main_window test_main_window.cpp)
 rinscal_qtest_nodisplay(test_path_model test_path_model.cpp)
 rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)
+
+# The device dock against rins-emulator on 127.0.0.1 (no OpenGL needed).
+rinscal_qtest_nodisplay(test_device_panel test_device_panel.cpp)
+target_compile_definitions(test_device_panel PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
+add_dependencies(test_device_panel rins-emulator)
+set_tests_properties(test_device_panel.offscreen PROPERTIES TIMEOUT 120)

@@ -38,6 +38,7 @@ QString toString(DeviceSessionProgress::State s) {
 DeviceSession::DeviceSession(DeviceSessionSettings settings, QObject* parent)
     : QObject(parent), settings_(std::move(settings)) {
   qRegisterMetaType<DeviceSessionProgress>();
+  qRegisterMetaType<DeviceSessionProgress::State>();
   connect(&link_, &DeviceLink::connected, this, &DeviceSession::onLinkConnected);
   connect(&link_, &DeviceLink::disconnected, this, &DeviceSession::onLinkDisconnected);
   connect(&link_, &DeviceLink::framesReady, this, &DeviceSession::onFrames);

@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QProgressBar>
@@ -23,6 +24,7 @@
 #include <QUrl>
 
 #include "rinscal/scenario.h"
+#include "rinscal/ui/device_panel.h"
 #include "rinscal/ui/dialog_provider.h"
 #include "rinscal/ui/gimbal_view.h"
 #include "rinscal/ui/log_loader.h"
@@ -100,6 +102,7 @@ void MainWindow::createPanels() {
   observability_ = new ObservabilityPanel(this);
   observability_->runner()->setSite(default_scenario().site);
   gimbal_ = new GimbalPanel(this);
+  device_ = new DevicePanel(this);
 
   auto dock = [this](QWidget* w, const QString& title, const char* name) {
     auto* d = new QDockWidget(title, this);
@@ -112,11 +115,14 @@ void MainWindow::createPanels() {
   editorDock_ = dock(editor_, tr("Rotation path"), "pathEditorDock");
   observabilityDock_ = dock(observability_, tr("Observability"), "observabilityDock");
   gimbalDock_ = dock(gimbal_, tr("Gimbal view"), "gimbalDock");
+  deviceDock_ = dock(device_, tr("Device"), "deviceDock");
   // No central widget: every panel is a dock, so any layout can be made and saved.
   setCentralWidget(nullptr);
   addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
   addDockWidget(Qt::RightDockWidgetArea, gimbalDock_);
   splitDockWidget(gimbalDock_, observabilityDock_, Qt::Horizontal);
+  tabifyDockWidget(observabilityDock_, deviceDock_);
+  observabilityDock_->raise();
 }
 
 void MainWindow::createActions() {
@@ -215,12 +221,16 @@ void MainWindow::createMenus() {
   device->setObjectName(QStringLiteral("menuDevice"));
   QAction* connectDevice = device->addAction(tr("&Connect to RINS..."));
   connectDevice->setObjectName(QStringLiteral("actionConnectDevice"));
-  connectDevice->setEnabled(false);
-  connectDevice->setToolTip(tr("Device links come with a later release"));
+  connectDevice->setToolTip(tr("Show the device panel: connect over TCP or a serial line, start a session"));
+  connect(connectDevice, &QAction::triggered, this, [this] {
+    deviceDock_->show();
+    deviceDock_->raise();
+    device_->endpointEdit()->setFocus();
+  });
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName(QStringLiteral("menuView"));
-  for (QDockWidget* d : {editorDock_, gimbalDock_, observabilityDock_})
+  for (QDockWidget* d : {editorDock_, gimbalDock_, observabilityDock_, deviceDock_})
     view->addAction(d->toggleViewAction());
   view->addAction(toolbar_->toggleViewAction());
   view->addSeparator();
@@ -261,6 +271,12 @@ void MainWindow::createStatusBar() {
 }
 
 void MainWindow::connectPanels() {
+  // Live sessions: the path being edited is the one a session runs; the
+  // gimbal view follows the encoders while a session records.
+  device_->setPath(model_->path());
+  connect(model_, &PathTableModel::pathChanged, device_, [this] { device_->setPath(model_->path()); });
+  connect(device_, &DevicePanel::sessionStarted, gimbal_->controller(), &PlaybackController::pause);
+  connect(device_, &DevicePanel::gimbalAngles, gimbal_->view(), &GimbalView::setGimbalAngles);
   connect(model_, &PathTableModel::pathChanged, this, [this] {
     gimbal_->controller()->setPath(model_->path());
     observability_->setPath(model_->path());

@@ -88,6 +88,12 @@ class DeviceSession : public QObject {
   void connectDevice();
   // Starts recording and calibration; the unit must have identified itself.
   void start();
+  // Chooses the recording before start() (the GUI picks it after identifying).
+  void setRecording(const QString& logFile, const RotationPath& path, double tcS) {
+    settings_.logFile = logFile;
+    settings_.path = path;
+    settings_.tcS = tcS;
+  }
   // Ends the session as aborted (log kept, archived as aborted).
   void abort(const QString& reason);
 
@@ -147,3 +153,4 @@ class DeviceSession : public QObject {
 }  // namespace rinscal::ui
 
 Q_DECLARE_METATYPE(rinscal::ui::DeviceSessionProgress)
+Q_DECLARE_METATYPE(rinscal::ui::DeviceSessionProgress::State)

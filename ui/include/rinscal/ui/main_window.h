@@ -17,6 +17,7 @@ class QToolButton;
 
 namespace rinscal::ui {
 
+class DevicePanel;
 class GimbalPanel;
 class LogLoader;
 class ObservabilityPanel;
@@ -36,6 +37,7 @@ class MainWindow : public QMainWindow {
   PathEditor* pathEditor() { return editor_; }
   ObservabilityPanel* observabilityPanel() { return observability_; }
   GimbalPanel* gimbalPanel() { return gimbal_; }
+  DevicePanel* devicePanel() { return device_; }
   LogLoader* logLoader() { return loader_; }
   const std::shared_ptr<const ImuLog>& currentLog() const { return log_; }
   const QString& pathFile() const { return pathFile_; }
@@ -82,10 +84,12 @@ class MainWindow : public QMainWindow {
   PathEditor* editor_ = nullptr;
   ObservabilityPanel* observability_ = nullptr;
   GimbalPanel* gimbal_ = nullptr;
+  DevicePanel* device_ = nullptr;
   LogLoader* loader_ = nullptr;
   QDockWidget* editorDock_ = nullptr;
   QDockWidget* observabilityDock_ = nullptr;
   QDockWidget* gimbalDock_ = nullptr;
+  QDockWidget* deviceDock_ = nullptr;
   QToolBar* toolbar_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* sourceLabel_ = nullptr;
