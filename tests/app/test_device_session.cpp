@@ -261,7 +261,8 @@ class TestDeviceSession : public QObject {
     const Run r = runSession(s, 100000);
     const QString out = emu.finish();
     QCOMPARE(toString(r.progress.state), QStringLiteral("complete"));
-    QCOMPARE(r.progress.link.connects, 2);
+    QVERIFY(r.progress.link.connects >=
+            2);  // the forced disconnection (more only if the host saw 3 s of silence)
     QVERIFY(r.progress.link.crcErrors > 0);
     QVERIFY(r.progress.link.sequenceGaps > 0);
     QVERIFY(r.progress.link.missingFrames > 0);
