@@ -29,6 +29,7 @@ add_library(rinscal_core STATIC
   src/params_json.cpp
   src/compensation_file.cpp
   src/acceptance.cpp
+  src/protocol.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

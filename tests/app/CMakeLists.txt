@@ -44,3 +44,20 @@ set_tests_properties(app.batch_report_acceptance PROPERTIES TIMEOUT 300)
 add_test(NAME app.batch_help_lists_the_batch_options COMMAND rinscal --batch --help)
 set_tests_properties(app.batch_help_lists_the_batch_options PROPERTIES
   PASS_REGULAR_EXPRESSION "--simulate.*--scenario <FILE>.*--log <FILE>.*--path <FILE>.*--scheme <NAME>.*--rounds <N>.*--json <FILE>.*--history <FILE>.*--truth <FILE>.*--compensation <FILE>.*--report <FILE.pdf>.*--limits <FILE>.*--acceptance <FILE>.*--progress.*--quiet.*--db <FILE>.*--unit <SERIAL>.*--operator <NAME>")
+# Device sessions against rins-emulator (docs/protocol.md): loopback and a pty
+# only; each emulator is killed by the test and exits by itself when idle.
+add_executable(test_device_session test_device_session.cpp)
+target_link_libraries(test_device_session PRIVATE rinscal_ui Qt5::Test)
+target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
+add_dependencies(test_device_session rins-emulator)
+rinscal_warnings(test_device_session)
+rinscal_qt_defaults(test_device_session)
+foreach(fn tcpTable2Online ptyTable2 tcpFaults unitLostIsArchivedAsAborted faultsAreReproducible endpointUrls)
+  add_test(NAME device.${fn} COMMAND test_device_session ${fn})
+  set_tests_properties(device.${fn} PROPERTIES TIMEOUT 150 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+
+add_test(NAME app.batch_device_session
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_device_batch.sh $<TARGET_FILE:rinscal>
+          $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/device_batch)
+set_tests_properties(app.batch_device_session PROPERTIES TIMEOUT 120)

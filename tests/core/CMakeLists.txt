@@ -12,5 +12,6 @@ rinscal_gtest(test_core
   test_params_json.cpp
   test_compensation_file.cpp
   test_acceptance.cpp
+  test_protocol.cpp
 )
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)

@@ -94,7 +94,8 @@ TEST(ArchiveFaults, LockedByAnotherProcessGivesAClearMessage) {
   NewSession s;
   s.unitSerial = QStringLiteral("RINS-3");
   EXPECT_FALSE(a.createSession(s));
-  EXPECT_TRUE(a.lastError().contains(QStringLiteral("locked by another program"))) << a.lastError().toStdString();
+  EXPECT_TRUE(a.lastError().contains(QStringLiteral("locked by another program")))
+      << a.lastError().toStdString();
   EXPECT_TRUE(a.lastError().startsWith(path)) << a.lastError().toStdString();
   ::kill(child, SIGKILL);
   ::waitpid(child, nullptr, 0);

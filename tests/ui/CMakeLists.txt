@@ -48,3 +48,8 @@ rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)
 rinscal_qtest(test_convergence_plot test_convergence_plot.cpp)
 target_include_directories(test_convergence_plot PRIVATE ${QWT_INCLUDE_DIR})
 target_link_libraries(test_convergence_plot PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
+# The device dock against rins-emulator on 127.0.0.1 (no OpenGL needed).
+rinscal_qtest_nodisplay(test_device_panel test_device_panel.cpp)
+target_compile_definitions(test_device_panel PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
+add_dependencies(test_device_panel rins-emulator)
+set_tests_properties(test_device_panel.offscreen PROPERTIES TIMEOUT 120)
