@@ -24,8 +24,10 @@
 #include "rinscal/native_log.h"
 #include "rinscal/params_json.h"
 #include "rinscal/scenario.h"
+#include "rinscal/simulated_session.h"
 #include "rinscal/ui/main_window.h"
 #include "rinscal/ui/report.h"
+#include "rinscal/ui/session_support.h"
 #include "rinscal/units.h"
 #include "rinscal/version.h"
 
@@ -154,14 +156,6 @@ class ProgressLine : public CalibrationObserver {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
 };
 
-QString sha256_of(const QString& filename) {
-  QFile f(filename);
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  QCryptographicHash hash(QCryptographicHash::Sha256);
-  if (!hash.addData(&f)) return {};
-  return QString::fromLatin1(hash.result().toHex());
-}
-
 std::string read_text(const std::string& filename) {
   std::ifstream in(filename, std::ios::binary);
   std::ostringstream text;
@@ -213,11 +207,6 @@ void list_sessions(const QString& dbPath, const QString& unit) {
                 qPrintable(r.unitSerial), qPrintable(r.startedUtc.toString(Qt::ISODate)),
                 qPrintable(r.operatorName), qPrintable(db::toString(r.source)),
                 qPrintable(db::toString(r.state)), qPrintable(r.logPath));
-}
-
-QString login_name() {
-  const QString user = qEnvironmentVariable("USER");
-  return user.isEmpty() ? QStringLiteral("unknown") : user;
 }
 
 bool is_csv(const std::string& filename) {
@@ -406,24 +395,12 @@ int runHeadless(QCoreApplication& app) {
       sessionPath = sc.path;
       if (parser.isSet(rate)) sc.rate_hz = number(rate, 50.0);
       if (parser.isSet(duration)) sc.duration_s = number(duration, 1.0);
-      if (parser.isSet(seed)) {
-        const auto base = static_cast<std::uint64_t>(number(seed, 0.0));
-        sc.seeds = {4 * base + 1, 4 * base + 2, 4 * base + 3, 4 * base + 4};
-      }
+      if (parser.isSet(seed)) sc.seeds = seeds_from_base(static_cast<std::uint64_t>(number(seed, 0.0)));
       for (const PathProblem& p : validate(sc.path, default_gimbal_limits(), sc.duration_s))
         throw Failure{kBadInput, "rotation path: " + p.message};
-      Simulator sim(sc);
-      input.header.rate_hz = sc.rate_hz;
-      input.header.site = sc.site;
-      input.header.unit_serial = sc.unit_serial;
-      input.header.has_gimbal = true;
-      input.samples.resize(sim.sample_count());
-      for (ImuSample& s : input.samples) sim.next(s);
+      input = simulate_log(sc);
       truthValues = sc.truth;
-      settings.filter.gyro_arw_rad_sqrt_s = std::max(sc.sensors.gyro_arw_rad_sqrt_s, 1e-9);
-      settings.filter.accel_vrw_m_s_sqrt_s = std::max(sc.sensors.accel_vrw_m_s_sqrt_s, 1e-7);
-      settings.filter.gyro_quantum_rad = sc.sensors.gyro_quantum_rad;
-      settings.filter.accel_quantum_m_s = sc.sensors.accel_quantum_m_s;
+      match_sensor_noise(settings.filter, sc.sensors);
       if (parser.isSet(saveTruth)) save_params({sc.truth, std::nullopt}, str(parser.value(saveTruth)));
       if (verbose)
         std::printf("simulated %zu samples at %.0f Hz (%.0f s), unit %s\n", input.samples.size(), sc.rate_hz,
@@ -464,7 +441,7 @@ int runHeadless(QCoreApplication& app) {
                                                           : std::string("the default limits");
     const QString unitSerial =
         QString::fromStdString(input.header.unit_serial.empty() ? "unknown" : input.header.unit_serial);
-    const QString operatorText = parser.isSet(operatorName) ? parser.value(operatorName) : login_name();
+    const QString operatorText = parser.isSet(operatorName) ? parser.value(operatorName) : ui::loginName();
     // A report that could not be written fails before the long computation, as a bad --db does.
     if (parser.isSet(report)) {
       const QFileInfo dir(QFileInfo(parser.value(report)).absolutePath());
@@ -495,8 +472,7 @@ int runHeadless(QCoreApplication& app) {
                                            : QString();
       ns.rotationPathJson = QString::fromStdString(path_to_json(sessionPath));
       ns.settingsJson = QString::fromStdString(settings_to_json(settings));
-      ns.softwareVersion =
-          QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
+      ns.softwareVersion = ui::softwareVersion();
       sessionId = archive.createSession(ns);
       if (!sessionId) throw Failure{kBadInput, str(archive.lastError())};
     }
@@ -541,13 +517,16 @@ int runHeadless(QCoreApplication& app) {
     if (parser.isSet(history)) write_history(result, str(parser.value(history)));
     if (sessionId) {
       // An accepted estimate becomes the unit's active set; a rejected one is kept, inactive.
-      if (!archive.addParameterSet(*sessionId, db::ParameterKind::Estimate, estimate, acceptance.passed) ||
-          (parser.isSet(simulate) &&
-           !archive.addParameterSet(*sessionId, db::ParameterKind::Truth, {*truthValues, std::nullopt})) ||
-          !archive.storeHistory(*sessionId, db::historyTable(result.history)) ||
-          !archive.storeAcceptance(*sessionId, QString::fromStdString(limitsText), acceptance.passed,
-                                   QString::fromStdString(acceptanceJson)) ||
-          !archive.finishSession(*sessionId, db::SessionState::Complete))
+      ui::ArchivedRun run;
+      run.estimate = estimate;
+      run.activate = acceptance.passed;
+      if (parser.isSet(simulate)) run.truth = truthValues;
+      run.history = &result.history;
+      run.limitsJson = QString::fromStdString(limitsText);
+      run.acceptanceJson = QString::fromStdString(acceptanceJson);
+      run.passed = acceptance.passed;
+      run.state = db::SessionState::Complete;
+      if (!ui::archiveRun(archive, *sessionId, run))
         throw Failure{kInternalError, "archive: " + str(archive.lastError())};
       if (verbose)
         std::printf("archived as session %lld in %s%s\n", static_cast<long long>(*sessionId),
@@ -561,25 +540,22 @@ int runHeadless(QCoreApplication& app) {
       rd.unitSerial = unitSerial;
       rd.operatorName = operatorText;
       rd.notes = parser.value(notes);
-      rd.softwareVersion = QStringLiteral("rinscal %1 (%2)")
-                               .arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
+      rd.softwareVersion = QStringLiteral("rinscal ") + ui::softwareVersion();
       rd.createdUtc = QDateTime::currentDateTimeUtc();
       rd.site = site;
       if (parser.isSet(log)) {
         rd.logName = QFileInfo(parser.value(log)).fileName();
-        rd.logSha256 = sha256_of(parser.value(log));
+        rd.logSha256 = ui::sha256Of(parser.value(log));
       } else {
         rd.logName = parser.isSet(saveLog)
                          ? QFileInfo(parser.value(saveLog)).fileName() + QStringLiteral(" (simulated)")
                          : QStringLiteral("simulated session, not recorded");
-        if (parser.isSet(saveLog)) rd.logSha256 = sha256_of(parser.value(saveLog));
+        if (parser.isSet(saveLog)) rd.logSha256 = ui::sha256Of(parser.value(saveLog));
       }
       rd.durationS = durationS;
       rd.rateHz = rateHz;
       rd.path = sessionPath;
-      rd.scheme = settings.scheme == Scheme::Backtracking
-                      ? QStringLiteral("backtracking, %1 round(s)").arg(settings.rounds)
-                      : QStringLiteral("traditional (one forward pass)");
+      rd.scheme = ui::schemeDescription(settings);
       rd.result = &result;
       rd.acceptance = acceptance;
       rd.limitsName = QString::fromStdString(limitsName);

@@ -21,6 +21,7 @@ add_library(rinscal_core STATIC
   src/calibrator.cpp
   src/sample_store.cpp
   src/scenario.cpp
+  src/simulated_session.cpp
   src/observability.cpp
   src/imu_log.cpp
   src/imu_csv.cpp

@@ -23,6 +23,8 @@ add_library(rinscal_ui STATIC
   include/rinscal/ui/path_table_model.h
   include/rinscal/ui/playback_controller.h
   src/dialog_provider.cpp
+  src/session_support.cpp
+  include/rinscal/ui/session_support.h
   src/gimbal_scene.cpp
   src/gimbal_view.cpp
   src/log_loader.cpp

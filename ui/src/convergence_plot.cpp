@@ -10,6 +10,7 @@
 
 #include <QPen>
 #include <array>
+#include <initializer_list>
 #include <utility>
 
 namespace rinscal::ui {
@@ -26,7 +27,33 @@ QString shortName(int parameter) {
   return name.mid(name.lastIndexOf(QLatin1Char('.')) + 1);
 }
 
+std::vector<int> range(int first, std::initializer_list<int> offsets) {
+  std::vector<int> v;
+  for (int o : offsets) v.push_back(first + o);
+  return v;
+}
+
 }  // namespace
+
+const std::vector<ConvergenceFigure>& convergenceFigures() {
+  // Parameter indices in state order (calib_param_names()).
+  static const std::vector<ConvergenceFigure> figures = {
+      {QStringLiteral("Biases"),
+       {{QStringLiteral("Gyro bias (deg/h)"), range(6, {0, 1, 2})},
+        {QStringLiteral("Accelerometer bias (ug)"), range(24, {0, 1, 2})}}},
+      {QStringLiteral("Scale factors"),
+       {{QStringLiteral("Gyro scale factor (ppm)"), {0, 3, 5}},
+        {QStringLiteral("Accelerometer scale factor (ppm)"), {9, 13, 17}}}},
+      {QStringLiteral("Misalignments"),
+       {{QStringLiteral("Gyro misalignment (arcsec)"), {1, 2, 4}},
+        {QStringLiteral("Accelerometer misalignment (arcsec)"), {12, 15, 10, 16, 11, 14}}}},
+      {QStringLiteral("Lever arms and quadratic terms"),
+       {{QStringLiteral("Accelerometer quadratic term (ug/g^2)"), range(18, {0, 1, 2})},
+        {QStringLiteral("Inner lever arm (mm)"), range(21, {0, 1, 2})},
+        {QStringLiteral("Outer lever arm (mm)"), range(27, {0, 1, 2})}}},
+  };
+  return figures;
+}
 
 HistoryEstimateSeries::HistoryEstimateSeries(const std::vector<HistoryPoint>& history, std::size_t begin,
                                              std::size_t end, int state, double si_per_unit)
@@ -34,7 +61,12 @@ HistoryEstimateSeries::HistoryEstimateSeries(const std::vector<HistoryPoint>& hi
 
 QPointF HistoryEstimateSeries::sample(size_t i) const {
   const HistoryPoint& h = history_[begin_ + i];
-  return {h.t_s, h.estimate[state_] / si_per_unit_};
+  return {h.t_s, (h.estimate[state_] - offset_si_) / si_per_unit_};
+}
+
+void HistoryEstimateSeries::setOffset(double offset_si) {
+  offset_si_ = offset_si;
+  bounded_size_ = static_cast<std::size_t>(-1);  // the bounds move
 }
 
 QRectF HistoryEstimateSeries::boundingRect() const {
@@ -51,8 +83,13 @@ HistorySigmaSeries::HistorySigmaSeries(const std::vector<HistoryPoint>& history,
 
 QwtIntervalSample HistorySigmaSeries::sample(size_t i) const {
   const HistoryPoint& h = history_[begin_ + i];
-  const double v = h.estimate[state_] / si_per_unit_, s = h.sigma[state_] / si_per_unit_;
+  const double v = (h.estimate[state_] - offset_si_) / si_per_unit_, s = h.sigma[state_] / si_per_unit_;
   return {h.t_s, v - s, v + s};
+}
+
+void HistorySigmaSeries::setOffset(double offset_si) {
+  offset_si_ = offset_si;
+  bounded_size_ = static_cast<std::size_t>(-1);
 }
 
 QRectF HistorySigmaSeries::boundingRect() const {
@@ -74,10 +111,9 @@ ConvergencePlot::ConvergencePlot(const std::vector<HistoryPoint>& history, std::
     canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
     canvas->setLineWidth(1);
   }
-  const QString unit =
-      parameters_.empty() ? QString() : QString::fromLatin1(calib_param_units()[parameters_[0]].unit);
+  unit_ = parameters_.empty() ? QString() : QString::fromLatin1(calib_param_units()[parameters_[0]].unit);
   setAxisTitle(QwtPlot::xBottom, QwtText(QStringLiteral("data time (s)"), QwtText::PlainText));
-  setAxisTitle(QwtPlot::yLeft, QwtText(unit, QwtText::PlainText));
+  setAxisTitle(QwtPlot::yLeft, QwtText(unit_, QwtText::PlainText));
   auto* grid = new QwtPlotGrid;
   grid->setMajorPen(QColor(0xd0, 0xd0, 0xd0), 0.0, Qt::DotLine);
   grid->attach(this);
@@ -107,6 +143,20 @@ void ConvergencePlot::setBaseFontSize(double points) {
   if (legend()) legend()->setFont(f);
 }
 
+void ConvergencePlot::setReference(const std::optional<CalibVector>& reference) {
+  reference_ = reference;
+  for (Pass& p : passes_)
+    for (std::size_t k = 0; k < parameters_.size(); ++k) {
+      const double offset = reference_ ? (*reference_)[parameters_[k]] : 0.0;
+      p.estimates[k]->setOffset(offset);
+      p.sigmas[k]->setOffset(offset);
+    }
+  QwtText t = axisTitle(QwtPlot::yLeft);
+  t.setText(reference_ ? QStringLiteral("error (%1)").arg(unit_) : unit_);
+  setAxisTitle(QwtPlot::yLeft, t);
+  replot();
+}
+
 void ConvergencePlot::addPass(std::size_t begin, std::size_t end, int pass, TimeDirection direction) {
   Pass p{begin, end, {}, {}};
   const bool reverse = direction == TimeDirection::Reverse;
@@ -128,6 +178,7 @@ void ConvergencePlot::addPass(std::size_t begin, std::size_t end, int pass, Time
     band->setItemAttribute(QwtPlotItem::AutoScale, false);  // the prior sigma would dwarf the estimates
     band->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     auto* sigma = new HistorySigmaSeries(history_, begin, end, state, unit);
+    if (reference_) sigma->setOffset((*reference_)[param]);
     band->setData(sigma);
     band->setZ(10 + pass);
     band->attach(this);
@@ -141,6 +192,7 @@ void ConvergencePlot::addPass(std::size_t begin, std::size_t end, int pass, Time
     // The legend names each parameter once, by its curve of the first forward pass.
     curve->setItemAttribute(QwtPlotItem::Legend, !reverse && !hasForward);
     auto* estimate = new HistoryEstimateSeries(history_, begin, end, state, unit);
+    if (reference_) estimate->setOffset((*reference_)[param]);
     curve->setData(estimate);
     curve->setZ(20 + pass);
     curve->attach(this);
@@ -148,6 +200,13 @@ void ConvergencePlot::addPass(std::size_t begin, std::size_t end, int pass, Time
     p.sigmas.push_back(sigma);
   }
   passes_.push_back(std::move(p));
+}
+
+void ConvergencePlot::reset() {
+  detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+  detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
+  passes_.clear();
+  refresh();
 }
 
 void ConvergencePlot::refresh() {

@@ -328,20 +328,6 @@ void diagnosticsBlock(Document& d, const ReportData& r) {
   d.y += 2.0;
 }
 
-// Rows of the parameter table: grouped as in the paper's Table 4 (gyro, then
-// accelerometer, then lever arms), state order inside a group.
-std::vector<int> tableOrder() {
-  const ParamGroup order[] = {
-      ParamGroup::GyroBias,       ParamGroup::GyroScale,  ParamGroup::GyroMisalignment,
-      ParamGroup::AccelBias,      ParamGroup::AccelScale, ParamGroup::AccelMisalignment,
-      ParamGroup::AccelQuadratic, ParamGroup::InnerLever, ParamGroup::OuterLever};
-  std::vector<int> rows;
-  for (ParamGroup g : order)
-    for (int i = 0; i < kNumCalibParams; ++i)
-      if (calib_param_units()[i].group == g) rows.push_back(i);
-  return rows;
-}
-
 // "PASS", or "FAIL" with what failed: σ (1-sigma above its limit), Δ (change above its limit).
 QString verdictText(const ParamVerdict& v, bool sigmaFails, bool changeFails) {
   if (v.passed) return QStringLiteral("PASS");
@@ -349,14 +335,6 @@ QString verdictText(const ParamVerdict& v, bool sigmaFails, bool changeFails) {
   if (sigmaFails) s += QStringLiteral(" \u03c3");
   if (changeFails) s += QStringLiteral(" \u0394");
   return s;
-}
-
-QString limitText(const ParamLimit& l, ParamGroup g) {
-  const double k = param_group_unit(g).si_per_unit;
-  QStringList parts;
-  if (l.max_sigma) parts << QStringLiteral("\u03c3 \u2264 ") + QString::number(*l.max_sigma / k, 'g', 6);
-  if (l.max_change) parts << QStringLiteral("|\u0394| \u2264 ") + QString::number(*l.max_change / k, 'g', 6);
-  return parts.isEmpty() ? dash() : parts.join(QStringLiteral("; "));
 }
 
 void parameterTable(Document& d, const ReportData& r) {
@@ -374,7 +352,7 @@ void parameterTable(Document& d, const ReportData& r) {
   const QFont f = Document::font(7.6), bold = Document::font(7.6, true),
               mono = Document::font(7.4, false, true), group = Document::font(7.6, true);
   int lastGroup = -1;
-  for (int i : tableOrder()) {
+  for (int i : table4Order()) {
     const ParamUnit& u = calib_param_units()[i];
     const ParamVerdict& v = r.acceptance.parameters[i];
     if (static_cast<int>(u.group) != lastGroup) {
@@ -394,7 +372,7 @@ void parameterTable(Document& d, const ReportData& r) {
                                formatUserValue(v.sigma / k, u.group),
                                v.previous ? formatUserValue(*v.previous / k, u.group) : dash(),
                                v.change ? formatUserValue(*v.change / k, u.group) : dash(),
-                               limitText(v.limit, u.group),
+                               formatLimit(v.limit, u.group),
                                verdictText(v, sigmaFails, changeFails)};
     double x = kLeft;
     for (std::size_t c = 0; c < cols.size(); ++c) {
@@ -446,38 +424,7 @@ void signatureBlock(Document& d, const ReportData& r) {
   d.y += h + 2.0;
 }
 
-// One figure: stacked plots of parameter sets, with a caption.
-struct Figure {
-  QString caption;
-  std::vector<std::pair<QString, std::vector<int>>> plots;  // title, parameters
-};
-
-std::vector<int> range(int first, std::initializer_list<int> offsets) {
-  std::vector<int> v;
-  for (int o : offsets) v.push_back(first + o);
-  return v;
-}
-
-std::vector<Figure> figures() {
-  // Parameter indices in state order (calib_param_names()).
-  return {
-      {QStringLiteral("Biases"),
-       {{QStringLiteral("Gyro bias (deg/h)"), range(6, {0, 1, 2})},
-        {QStringLiteral("Accelerometer bias (ug)"), range(24, {0, 1, 2})}}},
-      {QStringLiteral("Scale factors"),
-       {{QStringLiteral("Gyro scale factor (ppm)"), {0, 3, 5}},
-        {QStringLiteral("Accelerometer scale factor (ppm)"), {9, 13, 17}}}},
-      {QStringLiteral("Misalignments"),
-       {{QStringLiteral("Gyro misalignment (arcsec)"), {1, 2, 4}},
-        {QStringLiteral("Accelerometer misalignment (arcsec)"), {12, 15, 10, 16, 11, 14}}}},
-      {QStringLiteral("Lever arms and quadratic terms"),
-       {{QStringLiteral("Accelerometer quadratic term (ug/g^2)"), range(18, {0, 1, 2})},
-        {QStringLiteral("Inner lever arm (mm)"), range(21, {0, 1, 2})},
-        {QStringLiteral("Outer lever arm (mm)"), range(27, {0, 1, 2})}}},
-  };
-}
-
-void figureBlock(Document& d, const ReportData& r, const Figure& fig, int number, double height) {
+void figureBlock(Document& d, const ReportData& r, const ConvergenceFigure& fig, int number, double height) {
   d.heading(QStringLiteral("Figure %1. Convergence: %2").arg(number).arg(fig.caption.toLower()));
   const double captionH = 5.0;
   const double each = (height - captionH - 12.0) / static_cast<double>(fig.plots.size());
@@ -502,6 +449,26 @@ void figureBlock(Document& d, const ReportData& r, const Figure& fig, int number
 }
 
 }  // namespace
+
+std::vector<int> table4Order() {
+  const ParamGroup order[] = {
+      ParamGroup::GyroBias,       ParamGroup::GyroScale,  ParamGroup::GyroMisalignment,
+      ParamGroup::AccelBias,      ParamGroup::AccelScale, ParamGroup::AccelMisalignment,
+      ParamGroup::AccelQuadratic, ParamGroup::InnerLever, ParamGroup::OuterLever};
+  std::vector<int> rows;
+  for (ParamGroup g : order)
+    for (int i = 0; i < kNumCalibParams; ++i)
+      if (calib_param_units()[i].group == g) rows.push_back(i);
+  return rows;
+}
+
+QString formatLimit(const ParamLimit& l, ParamGroup g) {
+  const double k = param_group_unit(g).si_per_unit;
+  QStringList parts;
+  if (l.max_sigma) parts << QStringLiteral("\u03c3 \u2264 ") + QString::number(*l.max_sigma / k, 'g', 6);
+  if (l.max_change) parts << QStringLiteral("|\u0394| \u2264 ") + QString::number(*l.max_change / k, 'g', 6);
+  return parts.isEmpty() ? QStringLiteral("\u2014") : parts.join(QStringLiteral("; "));
+}
 
 QString formatUserValue(double value_user, ParamGroup group) {
   const int decimals = group == ParamGroup::GyroBias ? 5 : 3;
@@ -551,7 +518,7 @@ QString writeReportPdf(const ReportData& r, const QString& filename) {
     parameterTable(d, r);
     diagnosticsBlock(d, r);
     // Two figures a page, the page shared in proportion to their plots.
-    const auto figs = figures();
+    const auto& figs = convergenceFigures();
     const double usable = kPageH - kTop - kBottom - 14.0;
     for (std::size_t i = 0; i + 1 < figs.size(); i += 2) {
       d.newPage();

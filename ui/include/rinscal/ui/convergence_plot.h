@@ -11,6 +11,8 @@
 
 #include <QString>
 #include <cstddef>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "rinscal/calibrator.h"
@@ -26,6 +28,8 @@ class HistoryEstimateSeries : public QwtSeriesData<QPointF> {
   HistoryEstimateSeries(const std::vector<HistoryPoint>& history, std::size_t begin, std::size_t end,
                         int state, double si_per_unit);
   void setEnd(std::size_t end) { end_ = end; }
+  // Subtracted from every estimate (SI), e.g. the truth to show the error.
+  void setOffset(double offset_si);
   size_t size() const override { return end_ - begin_; }
   QPointF sample(size_t i) const override;
   QRectF boundingRect() const override;
@@ -35,6 +39,7 @@ class HistoryEstimateSeries : public QwtSeriesData<QPointF> {
   std::size_t begin_, end_;
   int state_;
   double si_per_unit_;
+  double offset_si_ = 0.0;
   mutable std::size_t bounded_size_ = 0;  // size when d_boundingRect was computed
 };
 
@@ -44,6 +49,7 @@ class HistorySigmaSeries : public QwtSeriesData<QwtIntervalSample> {
   HistorySigmaSeries(const std::vector<HistoryPoint>& history, std::size_t begin, std::size_t end, int state,
                      double si_per_unit);
   void setEnd(std::size_t end) { end_ = end; }
+  void setOffset(double offset_si);
   size_t size() const override { return end_ - begin_; }
   QwtIntervalSample sample(size_t i) const override;
   QRectF boundingRect() const override;
@@ -53,8 +59,17 @@ class HistorySigmaSeries : public QwtSeriesData<QwtIntervalSample> {
   std::size_t begin_, end_;
   int state_;
   double si_per_unit_;
+  double offset_si_ = 0.0;
   mutable std::size_t bounded_size_ = 0;
 };
+
+// The figures of the paper (Figures 6-9), shared by the report and the live
+// view: per figure a caption and its plots (title, parameter indices of one unit).
+struct ConvergenceFigure {
+  QString caption;
+  std::vector<std::pair<QString, std::vector<int>>> plots;
+};
+const std::vector<ConvergenceFigure>& convergenceFigures();
 
 class ConvergencePlot : public QwtPlot {
  public:
@@ -65,8 +80,14 @@ class ConvergencePlot : public QwtPlot {
 
   // Picks up points appended to the history since the last call and replots.
   void refresh();
+  // Drops every curve (the history was cleared or replaced), then refreshes.
+  void reset();
   // Fonts in points, for print (the report) or screen.
   void setBaseFontSize(double points);
+  // With a reference (all 30 parameters, SI) the curves show estimate minus
+  // reference (the error against a known truth); without, the estimate.
+  void setReference(const std::optional<CalibVector>& reference);
+  const std::vector<int>& parameters() const { return parameters_; }
 
  private:
   struct Pass {
@@ -79,6 +100,8 @@ class ConvergencePlot : public QwtPlot {
   const std::vector<HistoryPoint>& history_;
   std::vector<int> parameters_;
   std::vector<Pass> passes_;
+  std::optional<CalibVector> reference_;
+  QString unit_;
 };
 
 }  // namespace rinscal::ui

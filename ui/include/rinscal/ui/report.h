@@ -10,6 +10,7 @@
 #include <QDateTime>
 #include <QString>
 #include <optional>
+#include <vector>
 
 #include "rinscal/acceptance.h"
 #include "rinscal/calibrator.h"
@@ -37,6 +38,13 @@ struct ReportData {
 // A value in user units as the report prints it (fixed decimals per group:
 // 5 for gyro bias in deg/h, 3 for every other group).
 QString formatUserValue(double value_user, ParamGroup group);
+
+// Parameter indices in the row order of the paper's Table 4: gyro, then
+// accelerometer, then lever arms; state order inside a group.
+std::vector<int> table4Order();
+
+// A limit as the report prints it: "σ ≤ 0.01; |Δ| ≤ 0.02" in the group's unit, "—" for none.
+QString formatLimit(const ParamLimit& limit, ParamGroup group);
 
 // Writes the report; an empty string on success, else a message naming the file.
 QString writeReportPdf(const ReportData& data, const QString& filename);
