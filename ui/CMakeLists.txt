@@ -52,3 +52,19 @@ target_sources(rinscal_ui PRIVATE
   include/rinscal/ui/report.h
   src/report.cpp
 )
+
+# Calibration runs in the GUI (issue 8): worker thread, panel, live plots, results, archive browser.
+target_sources(rinscal_ui PRIVATE
+  include/rinscal/ui/archive_browser.h
+  include/rinscal/ui/calibration_panel.h
+  include/rinscal/ui/calibration_run.h
+  include/rinscal/ui/calibration_workbench.h
+  include/rinscal/ui/convergence_view.h
+  include/rinscal/ui/results_view.h
+  src/archive_browser.cpp
+  src/calibration_panel.cpp
+  src/calibration_run.cpp
+  src/calibration_workbench.cpp
+  src/convergence_view.cpp
+  src/results_view.cpp
+)

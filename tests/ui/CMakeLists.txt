@@ -48,3 +48,11 @@ rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)
 rinscal_qtest(test_convergence_plot test_convergence_plot.cpp)
 target_include_directories(test_convergence_plot PRIVATE ${QWT_INCLUDE_DIR})
 target_link_libraries(test_convergence_plot PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
+
+# The calibration docks (issue 8): runs from the GUI, cancel, event-loop latency,
+# the archive browser over sessions written by the rinscal executable. Offscreen only.
+rinscal_qtest_nodisplay(test_calibration_gui test_calibration_gui.cpp)
+target_include_directories(test_calibration_gui PRIVATE ${QWT_INCLUDE_DIR})
+target_link_libraries(test_calibration_gui PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
+target_compile_definitions(test_calibration_gui PRIVATE RINSCAL_EXECUTABLE="$<TARGET_FILE:rinscal>")
+add_dependencies(test_calibration_gui rinscal)

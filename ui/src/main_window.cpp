@@ -23,6 +23,7 @@
 #include <QUrl>
 
 #include "rinscal/scenario.h"
+#include "rinscal/ui/calibration_workbench.h"
 #include "rinscal/ui/dialog_provider.h"
 #include "rinscal/ui/gimbal_view.h"
 #include "rinscal/ui/log_loader.h"
@@ -83,6 +84,7 @@ MainWindow::MainWindow(QWidget* parent, std::unique_ptr<DialogProvider> dialogs)
   createMenus();
   createStatusBar();
   connectPanels();
+  calibration_ = new CalibrationWorkbench(this);  // its docks and actions
   defaultState_ = saveState(kLayoutVersion);
   sizeDocksOnShow_ = !restoreLayout();
   rebuildRecentMenu();

@@ -17,6 +17,7 @@ class QToolButton;
 
 namespace rinscal::ui {
 
+class CalibrationWorkbench;
 class GimbalPanel;
 class LogLoader;
 class ObservabilityPanel;
@@ -37,6 +38,7 @@ class MainWindow : public QMainWindow {
   ObservabilityPanel* observabilityPanel() { return observability_; }
   GimbalPanel* gimbalPanel() { return gimbal_; }
   LogLoader* logLoader() { return loader_; }
+  CalibrationWorkbench* calibration() { return calibration_; }
   const std::shared_ptr<const ImuLog>& currentLog() const { return log_; }
   const QString& pathFile() const { return pathFile_; }
   QStringList recentFiles() const;
@@ -83,6 +85,7 @@ class MainWindow : public QMainWindow {
   ObservabilityPanel* observability_ = nullptr;
   GimbalPanel* gimbal_ = nullptr;
   LogLoader* loader_ = nullptr;
+  CalibrationWorkbench* calibration_ = nullptr;  // calibration docks (calibration_workbench.h)
   QDockWidget* editorDock_ = nullptr;
   QDockWidget* observabilityDock_ = nullptr;
   QDockWidget* gimbalDock_ = nullptr;

@@ -1,0 +1,441 @@
+// The calibration docks of the main window (issue 8), offscreen: a simulated
+// run started by clicking Run, its results and archive session; cancel in the
+// reverse pass (latency, aborted session, no thread left); the event loop's
+// largest gap during a run; the archive browser over sessions written by
+// `rinscal --batch`; screenshots of the panel mid-run and of the results.
+//
+// Runs: the 600 s short path of tests/app/test_batch.sh (outer and inner
+// rotations) simulated at 100 Hz, backtracking 1 round (about 1-2 s each);
+// the cancel test uses Table 2 (1800 s) at 100 Hz so the reverse pass lasts.
+#include <qwt_plot_curve.h>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSortFilterProxyModel>
+#include <QSpinBox>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QThread>
+#include <QTimer>
+#include <QtTest>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "rinscal/db/archive.h"
+#include "rinscal/db/calibration_history.h"
+#include "rinscal/params_json.h"
+#include "rinscal/path.h"
+#include "rinscal/ui/archive_browser.h"
+#include "rinscal/ui/calibration_panel.h"
+#include "rinscal/ui/calibration_run.h"
+#include "rinscal/ui/calibration_workbench.h"
+#include "rinscal/ui/convergence_plot.h"
+#include "rinscal/ui/convergence_view.h"
+#include "rinscal/ui/dialog_provider.h"
+#include "rinscal/ui/main_window.h"
+#include "rinscal/ui/path_table_model.h"
+#include "rinscal/ui/results_view.h"
+#include "rinscal/units.h"
+
+using namespace rinscal;
+using namespace rinscal::ui;
+
+namespace {
+
+const char* const kShortPath = R"({"format": "rinscal-path/1", "name": "short", "end_s": 600, "steps": [
+ {"start_s": 120, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 180, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 240, "axis": "outer", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 300, "axis": "inner", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 360, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 420, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 480, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20}]})";
+
+QString screenshotPath(const QString& name) {
+  const QString dir = qEnvironmentVariable("RINSCAL_SCREENSHOT_DIR", QDir::tempPath());
+  const QString tag = qEnvironmentVariable("RINSCAL_SCREENSHOT_TAG", QStringLiteral("default"));
+  return QDir(dir).filePath(QStringLiteral("%1_%2.png").arg(name, tag));
+}
+
+// Records when the event loop runs: a 0 ms timer fires once per iteration.
+class LoopProbe : public QObject {
+ public:
+  LoopProbe() {
+    timer_.setInterval(0);
+    QObject::connect(&timer_, &QTimer::timeout, this, [this] { stamps_.push_back(clock_.nsecsElapsed()); });
+  }
+  void start() {
+    stamps_.clear();
+    clock_.start();
+    timer_.start();
+  }
+  void stop() { timer_.stop(); }
+  double maxGapMs() const {
+    double gap = 0.0;
+    for (std::size_t i = 1; i < stamps_.size(); ++i) gap = std::max(gap, (stamps_[i] - stamps_[i - 1]) / 1e6);
+    return gap;
+  }
+  std::size_t iterations() const { return stamps_.size(); }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  std::vector<qint64> stamps_;
+};
+
+// Equal to rounding: parameter sets go through user-unit decimals (JSON, spin boxes).
+bool nearlyEqual(const ImuErrors& a, const ImuErrors& b) {
+  const CalibVector x = a.to_vector(), y = b.to_vector();
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (!(std::abs(x[i] - y[i]) <= 1e-9 * std::abs(y[i]) + 1e-300)) return false;
+  return true;
+}
+
+}  // namespace
+
+class TestCalibrationGui : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+  QueuedDialogProvider* dialogs_ = nullptr;
+
+  QString file(const QString& name) const { return QDir(dir_.path()).filePath(name); }
+
+  std::unique_ptr<MainWindow> makeWindow(const QString& archive, bool shortPath = true) {
+    qputenv("RINSCAL_ARCHIVE", QFile::encodeName(archive));
+    auto d = std::make_unique<QueuedDialogProvider>();
+    dialogs_ = d.get();
+    auto w = std::make_unique<MainWindow>(nullptr, std::move(d));
+    if (shortPath) w->pathModel()->resetPath(path_from_json(kShortPath));
+    CalibrationPanel* panel = w->calibration()->panel();
+    panel->findChild<QDoubleSpinBox*>(QStringLiteral("rate"))->setValue(100.0);
+    panel->findChild<QSpinBox*>(QStringLiteral("seed"))->setValue(7);
+    panel->setUnitSerial(QStringLiteral("RINS-0042"));
+    panel->setOperatorName(QStringLiteral("tester"));
+    w->resize(1600, 1000);
+    w->show();
+    return w;
+  }
+
+  static bool waitFinished(QSignalSpy& spy, int ms = 90000) { return spy.count() > 0 || spy.wait(ms); }
+
+ private Q_SLOTS:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QCoreApplication::setOrganizationName(QStringLiteral("RINScalTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("test_calibration_gui"));
+  }
+  void init() { QSettings().clear(); }
+
+  void runFromTheGuiCompletesAndIsArchived() {
+    const QString db = file(QStringLiteral("run.sqlite"));
+    auto w = makeWindow(db);
+    CalibrationWorkbench* wb = w->calibration();
+    wb->docks()[0]->raise();  // the calibration panel in front of the path editor
+    QSignalSpy done(wb->controller(), &CalibrationController::finished);
+    bool grabbed = false;
+    connect(wb->controller(), &CalibrationController::progressChanged, this,
+            [&](const CalibrationProgress& p, double, double) {
+              if (grabbed || p.phase != Phase::Forward || p.fraction < 0.75) return;
+              grabbed = true;
+              wb->convergence()->refreshNow();
+              w->grab().save(screenshotPath(QStringLiteral("calibration_midrun")));
+              wb->panel()->grab().save(screenshotPath(QStringLiteral("calibration_panel_midrun")));
+              wb->convergence()->grab().save(screenshotPath(QStringLiteral("convergence_midrun")));
+            });
+    QTest::mouseClick(wb->panel()->runButton(), Qt::LeftButton);
+    QVERIFY(wb->controller()->isRunning());
+    QVERIFY(!wb->panel()->runButton()->isEnabled());
+    QVERIFY(wb->panel()->cancelButton()->isEnabled());
+    QVERIFY(waitFinished(done));
+    QVERIFY(grabbed);
+    const auto outcome = done.first().first().value<CalibrationOutcome>();
+    QCOMPARE(int(outcome.state), int(db::SessionState::Complete));
+    QVERIFY(outcome.result->ok);
+
+    // The results table holds every parameter once.
+    ResultsTableModel* model = wb->results()->model();
+    QCOMPARE(model->rowCount(), kNumCalibParams);
+    std::set<int> params;
+    for (int r = 0; r < model->rowCount(); ++r) params.insert(model->parameterAt(r));
+    QCOMPARE(int(params.size()), kNumCalibParams);
+    QCOMPARE(model->columnCount(),
+             int(ResultsTableModel::ColumnCount));  // truth known: truth and error columns
+    QVERIFY(!model->data(model->index(0, ResultsTableModel::Estimate)).toString().isEmpty());
+    QVERIFY(!wb->results()->verdictLabel()->text().isEmpty());
+
+    // The archive: one complete session with its estimate, truth and history.
+    db::Archive* archive = wb->archive();
+    const QList<db::SessionRecord> sessions = archive->listSessions();
+    QCOMPARE(sessions.size(), 1);
+    QCOMPARE(int(sessions[0].state), int(db::SessionState::Complete));
+    QCOMPARE(int(sessions[0].source), int(db::SessionSource::Simulation));
+    QCOMPARE(sessions[0].unitSerial, QStringLiteral("RINS-0042"));
+    int estimates = 0, truths = 0;
+    for (const db::ParameterSetRecord& p : archive->parameterSets(sessions[0].id)) {
+      estimates += p.kind == db::ParameterKind::Estimate;
+      truths += p.kind == db::ParameterKind::Truth;
+      if (p.kind == db::ParameterKind::Estimate)
+        QVERIFY(nearlyEqual(p.parameters().value, outcome.result->estimate));
+    }
+    QCOMPARE(estimates, 1);
+    QCOMPARE(truths, 1);
+    const auto history = archive->loadHistory(sessions[0].id);
+    QVERIFY(history);
+    QCOMPARE(std::size_t(history->rows()), outcome.result->history.size());
+    QCOMPARE(wb->convergence()->history().size(), outcome.result->history.size());
+    QCOMPARE(archive->acceptanceResults(sessions[0].id).size(), 1);
+    // The plots show what the GUI received: one forward-pass curve per parameter.
+    QVERIFY(wb->convergence()->refreshCount() > 1);
+
+    // Copy, exports and "make active".
+    wb->results()->copyCsv();
+    QCOMPARE(QApplication::clipboard()->text().count(QLatin1Char('\n')), kNumCalibParams + 1);
+    wb->results()->copyText();
+    QVERIFY(QApplication::clipboard()->text().contains(QStringLiteral("Gyro bias x")));
+    dialogs_->queueFileName(file(QStringLiteral("result.json")));
+    QVERIFY(wb->results()->exportJson());
+    QVERIFY(load_params(QFile::encodeName(file(QStringLiteral("result.json"))).toStdString()).sigma);
+    dialogs_->queueFileName(file(QStringLiteral("result.comp")));
+    QVERIFY(wb->results()->exportCompensation());
+    QVERIFY(QFileInfo(file(QStringLiteral("result.comp"))).size() > 0);
+    dialogs_->queueFileName(file(QStringLiteral("report.pdf")));
+    QVERIFY(wb->results()->exportReport());
+    QVERIFY(QFileInfo(file(QStringLiteral("report.pdf"))).size() > 10000);
+    dialogs_->queueFileName(file(QStringLiteral("plot.svg")));
+    QCOMPARE(wb->convergence()->exportPlot(0, file(QStringLiteral("plot.svg"))), QString());
+    QVERIFY(QFileInfo(file(QStringLiteral("plot.svg"))).size() > 0);
+
+    dialogs_->queueAnswer(QMessageBox::No);
+    QVERIFY(!wb->results()->makeActive());
+    QVERIFY(!archive->activeParameterSet(QStringLiteral("RINS-0042")));
+    dialogs_->queueAnswer(QMessageBox::Yes);
+    QVERIFY(wb->results()->makeActive());
+    QCOMPARE(dialogs_->messages().constLast().kind, QStringLiteral("question"));
+    const auto active = archive->activeParameterSet(QStringLiteral("RINS-0042"));
+    QVERIFY(active);
+    QCOMPARE(active->sessionId, sessions[0].id);
+    bool audited = false;
+    for (const db::AuditEntry& e : archive->audit(20))
+      audited = audited || e.action == QLatin1String("activate");
+    QVERIFY(audited);
+
+    // Error against truth: the plots subtract the truth.
+    auto* plot = wb->convergence()->plots()[0];
+    const auto curves = plot->itemList(QwtPlotItem::Rtti_PlotCurve);
+    QVERIFY(!curves.isEmpty());
+    auto* curve = static_cast<QwtPlotCurve*>(curves.constLast());
+    const double estimate = curve->sample(curve->dataSize() - 1).y();
+    wb->convergence()->setShowError(true);
+    const double error = curve->sample(curve->dataSize() - 1).y();
+    QVERIFY(std::abs(estimate - error) > 1e-6);
+    wb->convergence()->setShowError(false);
+    // Legend toggles hide a parameter's curves.
+    wb->convergence()->setCurveVisible(0, curve->title().text(), false);
+    QVERIFY(!curve->isVisible());
+    wb->convergence()->setCurveVisible(0, curve->title().text(), true);
+    QVERIFY(curve->isVisible());
+
+    wb->docks()[2]->raise();
+    QApplication::processEvents();
+    w->grab().save(screenshotPath(QStringLiteral("calibration_results_window")));
+    wb->results()->grab().save(screenshotPath(QStringLiteral("results_view")));
+  }
+
+  void eventLoopStaysResponsiveDuringARun() {
+    auto w = makeWindow(file(QStringLiteral("latency.sqlite")));
+    CalibrationWorkbench* wb = w->calibration();
+    wb->docks()[1]->raise();  // the plots visible: their redraws count
+    QSignalSpy done(wb->controller(), &CalibrationController::finished);
+    LoopProbe probe;
+    probe.start();
+    QTest::mouseClick(wb->panel()->runButton(), Qt::LeftButton);
+    QVERIFY(waitFinished(done));
+    probe.stop();
+    const double gap = probe.maxGapMs();
+    std::printf(
+        "event loop during a run: %zu iterations, largest gap %.1f ms (limit 250 ms), %d plot refreshes\n",
+        probe.iterations(), gap, wb->convergence()->refreshCount());
+    std::fflush(stdout);
+    QVERIFY(probe.iterations() > 50);
+    QVERIFY2(gap < 250.0, qPrintable(QStringLiteral("largest gap %1 ms").arg(gap)));
+  }
+
+  void cancelInTheReversePassStopsAndArchivesAborted() {
+    auto w = makeWindow(file(QStringLiteral("cancel.sqlite")), false);  // Table 2, 1800 s
+    CalibrationWorkbench* wb = w->calibration();
+    CalibrationController* c = wb->controller();
+    QSignalSpy done(c, &CalibrationController::finished);
+    bool inReverse = false;
+    connect(c, &CalibrationController::progressChanged, this,
+            [&](const CalibrationProgress& p, double, double) {
+              inReverse = inReverse || (p.phase == Phase::Reverse && p.fraction > 0.05);
+            });
+    QElapsedTimer sinceCancel;
+    double toWorkerFinishedMs = -1.0;
+    connect(c, &CalibrationController::workerFinished, this,
+            [&] { toWorkerFinishedMs = sinceCancel.isValid() ? sinceCancel.nsecsElapsed() / 1e6 : -1.0; });
+    QTest::mouseClick(wb->panel()->runButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(inReverse, 60000);
+    QVERIFY(c->isRunning());
+    QVERIFY(wb->panel()->progressBar()->text().contains(QStringLiteral("Reverse pass, round 1 of 1")));
+    LoopProbe probe;
+    probe.start();
+    sinceCancel.start();
+    QTest::mouseClick(wb->panel()->cancelButton(), Qt::LeftButton);
+    QVERIFY(waitFinished(done, 5000));
+    probe.stop();
+    std::printf(
+        "cancel in the reverse pass: %.1f ms to the worker's finished signal (controller: %.1f ms, limit "
+        "200 ms); largest event-loop gap %.1f ms\n",
+        toWorkerFinishedMs, c->lastCancelLatencyMs(), probe.maxGapMs());
+    std::fflush(stdout);
+    QVERIFY(toWorkerFinishedMs >= 0.0);
+    QVERIFY2(toWorkerFinishedMs < 200.0, qPrintable(QStringLiteral("%1 ms").arg(toWorkerFinishedMs)));
+    QVERIFY(probe.maxGapMs() < 250.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!c->workerThread()->isRunning(), 2000);
+    QVERIFY(!c->isRunning());
+    QVERIFY(wb->panel()->runButton()->isEnabled());
+
+    const auto outcome = done.first().first().value<CalibrationOutcome>();
+    QCOMPARE(int(outcome.state), int(db::SessionState::Aborted));
+    const QList<db::SessionRecord> sessions = wb->archive()->listSessions();
+    QCOMPARE(sessions.size(), 1);
+    QCOMPARE(int(sessions[0].state), int(db::SessionState::Aborted));
+    QVERIFY(sessions[0].endedUtc.isValid());
+    // What was computed is kept: the estimate so far and the history of the partial pass.
+    QCOMPARE(wb->archive()->parameterSets(sessions[0].id).size(), 2);  // estimate and truth
+    const auto history = wb->archive()->loadHistory(sessions[0].id);
+    QVERIFY(history && history->rows() > 0);
+    QVERIFY(wb->archive()->acceptanceResults(sessions[0].id).isEmpty());
+    QVERIFY(wb->results()->verdictLabel()->text().startsWith(QStringLiteral("ABORTED")));
+  }
+
+  void archiveBrowserShowsBatchSessions() {
+    const QString db = file(QStringLiteral("batch.sqlite"));
+    std::ofstream(QFile::encodeName(file(QStringLiteral("short.json"))).toStdString()) << kShortPath;
+    std::ofstream(QFile::encodeName(file(QStringLiteral("loose.json"))).toStdString())
+        << R"({"format": "rinscal-limits/1", "name": "short test session"})";
+    for (const char* seed : {"7", "8"}) {
+      QProcess p;
+      p.setProcessChannelMode(QProcess::MergedChannels);
+      p.start(QStringLiteral(RINSCAL_EXECUTABLE),
+              {QStringLiteral("--batch"), QStringLiteral("--simulate"), QStringLiteral("--path"),
+               file(QStringLiteral("short.json")), QStringLiteral("--rate"), QStringLiteral("100"),
+               QStringLiteral("--seed"), QLatin1String(seed), QStringLiteral("--limits"),
+               file(QStringLiteral("loose.json")), QStringLiteral("--db"), db, QStringLiteral("--unit"),
+               QStringLiteral("RINS-0042"), QStringLiteral("--operator"), QStringLiteral("qa-batch"),
+               QStringLiteral("--quiet")});
+      QVERIFY(p.waitForFinished(120000));
+      QVERIFY2(p.exitCode() == 0, p.readAll().constData());
+    }
+    auto w = makeWindow(db);
+    CalibrationWorkbench* wb = w->calibration();
+    ArchiveBrowser* browser = wb->archiveBrowser();
+    QCOMPARE(browser->sessions()->rowCount(), 2);
+    QCOMPARE(browser->proxy()->rowCount(), 2);
+    // Filter by text and by unit, sort by column.
+    browser->textFilter()->setText(QStringLiteral("qa-batch"));
+    QCOMPARE(browser->proxy()->rowCount(), 2);
+    browser->textFilter()->setText(QStringLiteral("nobody"));
+    QCOMPARE(browser->proxy()->rowCount(), 0);
+    browser->textFilter()->clear();
+    QCOMPARE(browser->unitFilter()->count(), 2);  // all units, RINS-0042
+    browser->table()->sortByColumn(SessionListModel::Id, Qt::AscendingOrder);
+    const qint64 first = browser->proxy()->index(0, 0).data(SessionListModel::SortRole).toLongLong();
+    const qint64 second = browser->proxy()->index(1, 0).data(SessionListModel::SortRole).toLongLong();
+    QVERIFY(first < second);
+    QCOMPARE(browser->proxy()->index(0, SessionListModel::State).data().toString(),
+             QStringLiteral("complete"));
+    QCOMPARE(browser->proxy()->index(0, SessionListModel::Source).data().toString(),
+             QStringLiteral("simulation"));
+
+    // Opening redraws the stored history without recomputing.
+    QSignalSpy opened(browser, &ArchiveBrowser::sessionOpened);
+    QVERIFY(browser->openSession(first));
+    QCOMPARE(opened.count(), 1);
+    const auto stored = db::historyPoints(*wb->archive()->loadHistory(first));
+    QVERIFY(!stored.empty());
+    QCOMPARE(wb->convergence()->history().size(), stored.size());
+    std::size_t points = 0;  // curves of the first parameter of plot 0, over both passes
+    const QString name = static_cast<QwtPlotCurve*>(
+                             wb->convergence()->plots()[0]->itemList(QwtPlotItem::Rtti_PlotCurve).first())
+                             ->title()
+                             .text();
+    for (QwtPlotItem* item : wb->convergence()->plots()[0]->itemList(QwtPlotItem::Rtti_PlotCurve))
+      if (item->title().text() == name) points += static_cast<QwtPlotCurve*>(item)->dataSize();
+    QCOMPARE(points, stored.size());
+    QCOMPARE(wb->results()->model()->rowCount(), kNumCalibParams);
+    QVERIFY(wb->results()->verdictLabel()->text().startsWith(QStringLiteral("ACCEPTED")));
+
+    // Comparison: second minus first, per parameter, in user units.
+    QVERIFY(browser->compareSessions(first, second));
+    ParameterComparisonModel* cmp = browser->comparison();
+    QCOMPARE(cmp->rowCount(), kNumCalibParams);
+    auto estimate = [&](qint64 id) {
+      for (const db::ParameterSetRecord& p : wb->archive()->parameterSets(id))
+        if (p.kind == db::ParameterKind::Estimate) return p.parameters().value.to_vector();
+      return CalibVector(CalibVector::Zero());
+    };
+    const CalibVector a = estimate(first), b = estimate(second);
+    double largest = 0.0;
+    for (int i = 0; i < kNumCalibParams; ++i) {
+      const double expected = (b[i] - a[i]) / calib_param_units()[i].si_per_unit;
+      QVERIFY(std::abs(cmp->differenceUser(i) - expected) <= 1e-9 * std::max(1.0, std::abs(expected)));
+      largest = std::max(largest, std::abs(expected));
+    }
+    QVERIFY(largest > 0.0);  // two seeds, two estimates
+    browser->grab().save(screenshotPath(QStringLiteral("archive_browser")));
+
+    // Delete asks first, and the archive audits it.
+    dialogs_->queueAnswer(QMessageBox::No);
+    QVERIFY(!browser->deleteSession(first));
+    QCOMPARE(browser->sessions()->rowCount(), 2);
+    dialogs_->queueAnswer(QMessageBox::Yes);
+    QVERIFY(browser->deleteSession(first));
+    QCOMPARE(browser->sessions()->rowCount(), 1);
+    bool audited = false;
+    for (const db::AuditEntry& e : wb->archive()->audit(20))
+      audited = audited ||
+                (e.action == QLatin1String("delete") && e.object == QStringLiteral("session %1").arg(first));
+    QVERIFY(audited);
+  }
+
+  void panelDefaultsAndProgressText() {
+    CalibrationPanel panel;
+    auto* rounds = panel.findChild<QSpinBox*>(QStringLiteral("rounds"));
+    rounds->setValue(3);
+    auto* prior = panel.findChild<QDoubleSpinBox*>(QStringLiteral("prior_gyro_bias"));
+    prior->setValue(0.2);
+    QVERIFY(std::abs(panel.settings().filter.prior_sigma.gyro_bias.x() - units::deg_per_h(0.2)) < 1e-15);
+    QCOMPARE(panel.settings().rounds, 3);
+    QTest::mouseClick(panel.findChild<QPushButton*>(QStringLiteral("resetDefaultsButton")), Qt::LeftButton);
+    QCOMPARE(panel.settings().rounds, 1);
+    QVERIFY(nearlyEqual(panel.settings().filter.prior_sigma, default_filter_settings().prior_sigma));
+    CalibrationProgress p;
+    p.phase = Phase::Forward;
+    p.round = 2;
+    p.rounds = 3;
+    p.fraction = 0.425;
+    QCOMPARE(progressText(p, 75.0), QStringLiteral("Forward pass, round 2 of 3 \u00b7 42 % \u00b7 ETA 1:15"));
+    p.phase = Phase::Alignment;
+    QVERIFY(progressText(p, -1.0).startsWith(QStringLiteral("Coarse alignment")));
+  }
+};
+
+QTEST_MAIN(TestCalibrationGui)
+#include "test_calibration_gui.moc"

@@ -1,0 +1,364 @@
+#include "rinscal/ui/calibration_run.h"
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QThread>
+#include <chrono>
+
+#include "rinscal/db/calibration_history.h"
+#include "rinscal/simulated_session.h"
+#include "rinscal/ui/session_support.h"
+
+namespace rinscal::ui {
+namespace {
+
+// core's observer as batched queued signals: the worker keeps the newest
+// progress and the history points since the last emission, and emits both at
+// most every kEmitIntervalMs (and at each phase change), so the GUI's event
+// queue holds a few dozen events a second whatever the data rate.
+class SignalObserver : public CalibrationObserver {
+ public:
+  explicit SignalObserver(CalibrationWorker* worker) : worker_(worker) {}
+  void on_progress(const CalibrationProgress& p) override {
+    const bool phaseChanged = p.phase != last_.phase || p.round != last_.round;
+    last_ = p;
+    havePending_ = true;
+    if (phaseChanged || p.fraction >= 1.0 || due()) flush();
+  }
+  void on_history(const HistoryPoint& h) override {
+    points_.push_back(h);
+    if (due()) flush();
+  }
+  void flush() {
+    if (!points_.empty()) {
+      Q_EMIT worker_->historyAppended(points_);
+      points_.clear();
+    }
+    if (havePending_) Q_EMIT worker_->progress(last_);
+    havePending_ = false;
+    lastEmit_ = std::chrono::steady_clock::now();
+  }
+
+ private:
+  bool due() const {
+    return std::chrono::steady_clock::now() - lastEmit_ >=
+           std::chrono::milliseconds(CalibrationWorker::kEmitIntervalMs);
+  }
+  CalibrationWorker* worker_;
+  CalibrationProgress last_;
+  bool havePending_ = false;
+  std::vector<HistoryPoint> points_;
+  std::chrono::steady_clock::time_point lastEmit_ = std::chrono::steady_clock::now();
+};
+
+std::shared_ptr<CalibrationResult> cancelledResult() {
+  auto r = std::make_shared<CalibrationResult>();
+  r->cancelled = true;
+  return r;
+}
+
+}  // namespace
+
+ReportData reportData(const CalibrationOutcome& o) {
+  ReportData rd;
+  rd.unitSerial = o.unitSerial;
+  rd.operatorName = o.operatorName;
+  rd.notes = o.notes;
+  rd.softwareVersion = QStringLiteral("rinscal ") + softwareVersion();
+  rd.createdUtc = QDateTime::currentDateTimeUtc();
+  rd.site = o.site;
+  rd.logName = o.logName;
+  rd.logSha256 = o.logSha256;
+  rd.durationS = o.durationS;
+  rd.rateHz = o.rateHz;
+  rd.path = o.path;
+  rd.scheme = o.scheme;
+  rd.result = o.result.get();
+  rd.acceptance = o.acceptance;
+  rd.limitsName = o.limitsName;
+  rd.previousSession = o.previousSession;
+  rd.sessionId = o.sessionId;
+  return rd;
+}
+
+std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive, qint64 sessionId,
+                                                     QString* error) {
+  auto fail = [&](const QString& message) -> std::optional<CalibrationOutcome> {
+    if (error) *error = message;
+    return std::nullopt;
+  };
+  const auto session = archive.session(sessionId);
+  if (!session) return fail(QStringLiteral("session %1 is not in the archive").arg(sessionId));
+  CalibrationOutcome o;
+  o.sessionId = sessionId;
+  o.state = session->state;
+  o.source = session->source;
+  o.unitSerial = session->unitSerial;
+  o.operatorName = session->operatorName;
+  o.notes = session->notes;
+  o.startedUtc = session->startedUtc;
+  o.logName = session->logPath.isEmpty() ? QStringLiteral("simulated session, not recorded")
+                                         : QFileInfo(session->logPath).fileName();
+  o.logSha256 = session->logSha256;
+  try {
+    if (!session->rotationPathJson.isEmpty())
+      o.path = path_from_json(session->rotationPathJson.toStdString());
+  } catch (const std::exception&) {
+    // The path is shown, not needed: a damaged one leaves the report without it.
+  }
+  const QJsonObject settings = QJsonDocument::fromJson(session->settingsJson.toUtf8()).object();
+  const QString scheme = settings.value(QStringLiteral("scheme")).toString();
+  o.scheme = scheme == QLatin1String("traditional")
+                 ? QStringLiteral("traditional (one forward pass)")
+                 : QStringLiteral("backtracking, %1 round(s)")
+                       .arg(settings.value(QStringLiteral("rounds")).toInt(1));
+
+  auto result = std::make_shared<CalibrationResult>();
+  bool haveEstimate = false;
+  try {
+    for (const db::ParameterSetRecord& p : archive.parameterSets(sessionId)) {
+      if (p.kind == db::ParameterKind::Estimate && !haveEstimate) {
+        const ParameterSet set = p.parameters();
+        result->estimate = set.value;
+        result->sigma = set.sigma.value_or(ImuErrors{});
+        result->filter_sigma = result->sigma;
+        haveEstimate = true;
+      } else if (p.kind == db::ParameterKind::Truth) {
+        o.truth = p.parameters().value;
+      }
+    }
+  } catch (const std::exception& e) {
+    return fail(QStringLiteral("session %1: %2").arg(sessionId).arg(QString::fromStdString(e.what())));
+  }
+  if (!haveEstimate) return fail(QStringLiteral("session %1 has no estimate").arg(sessionId));
+  if (const auto h = archive.loadHistory(sessionId)) result->history = db::historyPoints(*h);
+  result->ok = session->state == db::SessionState::Complete;
+  result->cancelled = session->state == db::SessionState::Aborted;
+  if (!result->history.empty()) {
+    o.durationS = 0.0;
+    for (const HistoryPoint& h : result->history) o.durationS = std::max(o.durationS, h.t_s);
+  }
+
+  const QList<db::AcceptanceRecord> acceptance = archive.acceptanceResults(sessionId);
+  AcceptanceLimits limits = default_limits();
+  if (!acceptance.isEmpty()) {
+    const db::AcceptanceRecord& a = acceptance.constLast();
+    o.limitsJson = a.limitsJson;
+    try {
+      limits = limits_from_json(a.limitsJson.toStdString());
+    } catch (const std::exception&) {
+      // Stored limits that no longer parse: the defaults, and the stored verdict below.
+    }
+    const QJsonObject verdicts = QJsonDocument::fromJson(a.perParameterJson.toUtf8()).object();
+    o.limitsName = verdicts.value(QStringLiteral("limits")).toString();
+    if (verdicts.value(QStringLiteral("compared_with_previous")).toBool()) {
+      CalibVector prev = CalibVector::Zero();
+      const QJsonArray params = verdicts.value(QStringLiteral("parameters")).toArray();
+      for (int i = 0; i < kNumCalibParams && i < params.size(); ++i)
+        prev[i] = params[i].toObject().value(QStringLiteral("previous")).toDouble() *
+                  calib_param_units()[i].si_per_unit;
+      o.previous = ImuErrors::from_vector(prev);
+    }
+    o.hasAcceptance = true;
+  }
+  o.acceptance = evaluate_acceptance(limits, {result->estimate, result->sigma}, o.previous);
+  if (o.limitsName.isEmpty())
+    o.limitsName =
+        limits.name.empty() ? QStringLiteral("the default limits") : QString::fromStdString(limits.name);
+  o.result = std::move(result);
+  return o;
+}
+
+CalibrationWorker::CalibrationWorker(const std::atomic<bool>* stop, QObject* parent)
+    : QObject(parent), stop_(stop) {}
+
+void CalibrationWorker::run(const CalibrationJob& job) {
+  auto stopped = [this] { return stop_->load(std::memory_order_relaxed); };
+  std::shared_ptr<const ImuLog> log = job.log;
+  if (job.scenario) {
+    Q_EMIT stage(tr("Simulating the session"));
+    log = std::make_shared<const ImuLog>(simulate_log(*job.scenario, stop_));
+  }
+  if (!log || stopped()) {
+    Q_EMIT finished(cancelledResult(), log);
+    return;
+  }
+  Q_EMIT stage(tr("Preparing %n sample(s)", nullptr, static_cast<int>(log->samples.size())));
+  Calibrator calibrator(log->header.site, job.settings);
+  for (std::size_t i = 0; i < log->samples.size(); ++i) {
+    if (i % 65536 == 0 && stopped()) {
+      Q_EMIT finished(cancelledResult(), log);
+      return;
+    }
+    calibrator.push(log->samples[i]);
+  }
+  SignalObserver observer(this);
+  auto result = std::make_shared<CalibrationResult>(calibrator.run(&observer, stop_));
+  observer.flush();
+  Q_EMIT finished(result, log);
+}
+
+CalibrationController::CalibrationController(QObject* parent)
+    : QObject(parent), limits_(default_limits()), limitsJson_(QString::fromStdString(default_limits_json())) {
+  qRegisterMetaType<CalibrationProgress>();
+  qRegisterMetaType<std::vector<HistoryPoint>>();
+  qRegisterMetaType<std::shared_ptr<const CalibrationResult>>();
+  qRegisterMetaType<std::shared_ptr<const ImuLog>>("std::shared_ptr<const rinscal::ImuLog>");
+  qRegisterMetaType<CalibrationOutcome>();
+  thread_ = new QThread(this);
+  thread_->setObjectName(QStringLiteral("calibration"));
+}
+
+CalibrationController::~CalibrationController() {
+  stop_.store(true);
+  thread_->quit();
+  thread_->wait();
+  delete worker_.data();  // its thread has ended: no deleteLater would run
+}
+
+void CalibrationController::setLimits(const AcceptanceLimits& limits, const QString& json) {
+  limits_ = limits;
+  limitsJson_ = json;
+}
+
+bool CalibrationController::start(const CalibrationJob& job, QString* error) {
+  auto fail = [&](const QString& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (running_) return fail(tr("A calibration is already running."));
+  if (thread_->isRunning()) thread_->wait();  // the last run's thread is ending
+  if (!job.scenario && (!job.log || job.log->samples.empty()))
+    return fail(tr("There is no data to calibrate: open a log or choose a simulated session."));
+  job_ = job;
+  stop_.store(false);
+  cancelRequested_ = false;
+  cancelLatencyMs_ = -1.0;
+  sessionId_.reset();
+  previous_.reset();
+  previousSession_.reset();
+  startedUtc_ = QDateTime::currentDateTimeUtc();
+  if (archive_ && archive_->isOpen()) {
+    archive_->setActor(job.operatorName);
+    try {
+      if (const auto active = archive_->activeParameterSet(job.unitSerial)) {
+        previous_ = active->parameters().value;
+        previousSession_ = active->sessionId;
+      }
+    } catch (const std::exception&) {
+      // A damaged active set: compared with nothing.
+    }
+    db::NewSession ns;
+    ns.unitSerial = job.unitSerial;
+    ns.operatorName = job.operatorName;
+    ns.notes = job.notes;
+    ns.source = job.source;
+    ns.logPath = job.logPath.isEmpty() ? QString() : QFileInfo(job.logPath).absoluteFilePath();
+    ns.rotationPathJson = QString::fromStdString(path_to_json(job.path));
+    ns.settingsJson = QString::fromStdString(settings_to_json(job.settings));
+    ns.softwareVersion = softwareVersion();
+    ns.startedUtc = startedUtc_;
+    sessionId_ = archive_->createSession(ns);
+    if (!sessionId_) Q_EMIT archiveError(archive_->lastError());
+  }
+
+  auto* worker = new CalibrationWorker(&stop_);
+  worker->moveToThread(thread_);
+  worker_ = worker;
+  connect(worker, &CalibrationWorker::stage, this, &CalibrationController::stageChanged);
+  connect(worker, &CalibrationWorker::progress, this, [this](const CalibrationProgress& p) {
+    const double elapsed = clock_.elapsed() / 1000.0;
+    const double eta = p.fraction > 0.02 ? elapsed * (1.0 - p.fraction) / p.fraction : -1.0;
+    Q_EMIT progressChanged(p, elapsed, eta);
+  });
+  connect(worker, &CalibrationWorker::historyAppended, this, &CalibrationController::historyAppended);
+  connect(worker, &CalibrationWorker::finished, this, &CalibrationController::onWorkerFinished);
+  connect(thread_, &QThread::finished, worker, &QObject::deleteLater);
+  running_ = true;
+  clock_.start();
+  Q_EMIT historyReset();
+  thread_->start();
+  QMetaObject::invokeMethod(
+      worker, [worker, job] { worker->run(job); }, Qt::QueuedConnection);
+  Q_EMIT started();
+  return true;
+}
+
+void CalibrationController::cancel() {
+  if (!running_ || cancelRequested_) return;
+  cancelRequested_ = true;
+  cancelClock_.start();
+  stop_.store(true);
+}
+
+void CalibrationController::onWorkerFinished(const std::shared_ptr<const CalibrationResult>& result,
+                                             const std::shared_ptr<const ImuLog>& log) {
+  if (cancelRequested_) cancelLatencyMs_ = cancelClock_.nsecsElapsed() / 1e6;
+  thread_->quit();
+  Q_EMIT workerFinished();
+
+  CalibrationOutcome o;
+  o.result = result;
+  o.state = result->ok          ? db::SessionState::Complete
+            : result->cancelled ? db::SessionState::Aborted
+                                : db::SessionState::Failed;
+  o.sessionId = sessionId_;
+  o.source = job_.source;
+  o.unitSerial = job_.unitSerial;
+  o.operatorName = job_.operatorName;
+  o.notes = job_.notes;
+  o.startedUtc = startedUtc_;
+  o.path = job_.path;
+  o.scheme = schemeDescription(job_.settings);
+  if (job_.scenario) o.truth = job_.scenario->truth;
+  o.previous = previous_;
+  o.previousSession = previousSession_;
+  if (log) {
+    o.site = log->header.site;
+    o.rateHz = log->header.rate_hz;
+    o.durationS = log->samples.empty()
+                      ? 0.0
+                      : log->samples.back().t_s - log->samples.front().t_s + 1.0 / std::max(1.0, o.rateHz);
+  }
+  if (!job_.logPath.isEmpty()) {
+    o.logName = QFileInfo(job_.logPath).fileName();
+    o.logSha256 = sha256Of(job_.logPath);
+  } else {
+    o.logName = QStringLiteral("simulated session, not recorded");
+  }
+  o.limitsName =
+      limits_.name.empty() ? QStringLiteral("the default limits") : QString::fromStdString(limits_.name);
+  o.limitsJson = limitsJson_;
+  const bool haveEstimate = result->ok || (result->cancelled && !result->history.empty());
+  if (haveEstimate) {
+    o.acceptance = evaluate_acceptance(limits_, {result->estimate, result->sigma}, previous_);
+    o.hasAcceptance = result->ok;
+  }
+  if (archive_ && archive_->isOpen() && sessionId_) {
+    bool ok = true;
+    if (haveEstimate) {
+      ArchivedRun run;
+      run.estimate = {result->estimate, result->sigma};
+      run.truth = o.truth;
+      run.history = &result->history;
+      if (result->ok) {
+        run.limitsJson = limitsJson_;
+        run.acceptanceJson =
+            QString::fromStdString(acceptance_to_json(o.acceptance, o.limitsName.toStdString()));
+        run.passed = o.acceptance.passed;
+      }
+      run.state = o.state;
+      ok = archiveRun(*archive_, *sessionId_, run);
+    } else {
+      ok = archive_->finishSession(*sessionId_, o.state);
+    }
+    if (!ok) Q_EMIT archiveError(archive_->lastError());
+  }
+  running_ = false;
+  outcome_ = o;
+  Q_EMIT finished(o);
+}
+
+}  // namespace rinscal::ui
