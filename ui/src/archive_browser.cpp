@@ -16,15 +16,10 @@
 
 #include "rinscal/ui/dialog_provider.h"
 #include "rinscal/ui/report.h"
+#include "rinscal/ui/results_view.h"
 
 namespace rinscal::ui {
 namespace {
-
-QString parameterLabel(int i) {
-  const QString name = QString::fromLatin1(calib_param_names()[i]);
-  return QStringLiteral("%1 %2").arg(QString::fromLatin1(param_group_title(calib_param_units()[i].group)),
-                                     name.mid(name.lastIndexOf(QLatin1Char('.')) + 1));
-}
 
 const QColor kFailInk(0xa3, 0x16, 0x16), kFailFill(0xfb, 0xe4, 0xe4), kPassInk(0x1b, 0x6e, 0x2e);
 
@@ -163,7 +158,7 @@ QVariant ParameterComparisonModel::data(const QModelIndex& index, int role) cons
     case Qt::DisplayRole:
       switch (index.column()) {
         case Parameter:
-          return parameterLabel(i);
+          return parameterCaption(i);
         case Unit:
           return QString::fromLatin1(u.unit);
         case First:

@@ -4,7 +4,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
-#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -13,6 +12,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QStyle>
 #include <QVBoxLayout>
@@ -56,6 +56,7 @@ QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, in
   s->setSuffix(suffix);
   s->setAlignment(Qt::AlignRight);
   s->setKeyboardTracking(false);
+  s->setMinimumWidth(110);
   return s;
 }
 
@@ -68,9 +69,9 @@ QString minutesSeconds(double s) {
 
 const std::array<SensorGradeChoice, 3>& sensorGradeChoices() {
   static const std::array<SensorGradeChoice, 3> choices = {{
-      {"Navigation grade: RLG 0.0005 deg/\u221ah, quartz 20 ug/\u221aHz (paper)", 1.0},
-      {"Degraded: 5 \u00d7 the paper's noise", 5.0},
-      {"Noise-free (error model only)", 0.0},
+      {"Navigation grade (paper)", 1.0},
+      {"Degraded (5 \u00d7 noise)", 5.0},
+      {"Noise-free", 0.0},
   }};
   return choices;
 }
@@ -118,12 +119,14 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent) {
   logLabel_ = new QLabel(tr("no log open (File \u203a Open log)"), sourceBox);
   logLabel_->setObjectName(QStringLiteral("logDescription"));
   logLabel_->setEnabled(false);
-  auto* sourceLayout = new QGridLayout(sourceBox);
-  sourceLayout->addWidget(logSource_, 0, 0);
-  sourceLayout->addWidget(logLabel_, 0, 1);
-  sourceLayout->addWidget(simSource_, 1, 0);
-  sourceLayout->addWidget(deviceSource_, 2, 0);
-  sourceLayout->setColumnStretch(1, 1);
+  logLabel_->setWordWrap(true);
+  logLabel_->setContentsMargins(22, 0, 0, 0);
+  auto* sourceLayout = new QVBoxLayout(sourceBox);
+  sourceLayout->setSpacing(2);
+  sourceLayout->addWidget(logSource_);
+  sourceLayout->addWidget(logLabel_);
+  sourceLayout->addWidget(simSource_);
+  sourceLayout->addWidget(deviceSource_);
 
   // Scenario.
   scenarioBox_ = new QGroupBox(tr("Simulated session"), this);
@@ -134,31 +137,36 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent) {
   grade_ = new QComboBox(scenarioBox_);
   grade_->setObjectName(QStringLiteral("sensorGrade"));
   for (const SensorGradeChoice& c : sensorGradeChoices()) grade_->addItem(QString::fromUtf8(c.name));
+  grade_->setToolTip(
+      tr("Navigation grade: ring-laser gyros 0.0005 deg/\u221ah, quartz accelerometers "
+         "20 ug/\u221aHz (the paper's Section 5); degraded: five times that noise"));
   seed_ = new QSpinBox(scenarioBox_);
   seed_->setObjectName(QStringLiteral("seed"));
   seed_->setRange(0, 1000000);
   seed_->setToolTip(tr("Base seed of the noise sources (as rinscal --batch --seed)"));
   rate_ = spin(scenarioBox_, "rate", 50.0, 2000.0, 0, tr(" Hz"));
-  auto* siteRow = new QHBoxLayout;
-  siteRow->addWidget(latitude_);
-  siteRow->addWidget(longitude_);
-  siteRow->addWidget(height_);
   auto* scenarioForm = new QFormLayout(scenarioBox_);
-  scenarioForm->addRow(tr("Site (lat, lon, h)"), siteRow);
+  scenarioForm->addRow(tr("Latitude"), latitude_);
+  scenarioForm->addRow(tr("Longitude"), longitude_);
+  scenarioForm->addRow(tr("Height"), height_);
   scenarioForm->addRow(tr("Base heading"), heading_);
   scenarioForm->addRow(tr("Sensor grade"), grade_);
   scenarioForm->addRow(tr("Seed"), seed_);
   scenarioForm->addRow(tr("IMU rate"), rate_);
-  auto* pathNote = new QLabel(tr("Rotation path and length: the path editor's path."), scenarioBox_);
+  auto* pathNote = new QLabel(tr("Rotation path and session length: the path editor's."), scenarioBox_);
   pathNote->setStyleSheet(QStringLiteral("color: #666;"));
+  pathNote->setWordWrap(true);
   scenarioForm->addRow(pathNote);
 
   // Settings.
   auto* settingsBox = new QGroupBox(tr("Calibration"), this);
   scheme_ = new QComboBox(settingsBox);
   scheme_->setObjectName(QStringLiteral("scheme"));
-  scheme_->addItem(tr("Backtracking (reverse, then forward)"), static_cast<int>(Scheme::Backtracking));
-  scheme_->addItem(tr("Traditional (one forward pass)"), static_cast<int>(Scheme::Traditional));
+  scheme_->addItem(tr("Backtracking"), static_cast<int>(Scheme::Backtracking));
+  scheme_->addItem(tr("Traditional"), static_cast<int>(Scheme::Traditional));
+  scheme_->setToolTip(
+      tr("Backtracking: a reverse pass over the stored data, then a forward pass (paper "
+         "Section 4). Traditional: one forward pass."));
   rounds_ = new QSpinBox(settingsBox);
   rounds_->setObjectName(QStringLiteral("rounds"));
   rounds_->setRange(1, 5);
@@ -169,8 +177,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent) {
   settingsForm->addRow(tr("Measurement rate"), measurementRate_);
 
   auto* priorBox = new QGroupBox(tr("A-priori 1-sigma"), this);
-  auto* priorGrid = new QGridLayout(priorBox);
-  priorGrid->setHorizontalSpacing(8);
+  auto* priorGrid = new QFormLayout(priorBox);
   for (std::size_t k = 0; k < kPriorOrder.size(); ++k) {
     const ParamGroup g = kPriorOrder[k];
     const ParamUnit u = param_group_unit(g);
@@ -178,14 +185,14 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent) {
         spin(priorBox, param_group_key(g), 0.0, 1e6, 4, QStringLiteral(" ") + QString::fromLatin1(u.unit));
     s->setObjectName(QStringLiteral("prior_%1").arg(QLatin1String(param_group_key(g))));
     priors_[static_cast<std::size_t>(g)] = s;
-    const int row = static_cast<int>(k % 5), col = static_cast<int>(k / 5) * 2;
-    priorGrid->addWidget(new QLabel(QString::fromLatin1(param_group_title(g)), priorBox), row, col);
-    priorGrid->addWidget(s, row, col + 1);
+    priorGrid->addRow(QString::fromLatin1(param_group_title(g))
+                          .replace(QStringLiteral("Accelerometer"), QStringLiteral("Accel.")),
+                      s);
   }
   auto* resetDefaults = new QPushButton(tr("Reset to defaults"), priorBox);
   resetDefaults->setObjectName(QStringLiteral("resetDefaultsButton"));
   resetDefaults->setToolTip(tr("Scheme, rounds, measurement rate and a-priori sigmas as shipped"));
-  priorGrid->addWidget(resetDefaults, 4, 2, 1, 2, Qt::AlignRight);
+  priorGrid->addRow(resetDefaults);
 
   // Session.
   auto* sessionBox = new QGroupBox(tr("Session"), this);
@@ -235,6 +242,9 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent) {
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // The form is as wide as it needs, never cut: the dock cannot get narrower.
+  scroll->setMinimumWidth(content->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
   scroll->setWidget(content);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 6);

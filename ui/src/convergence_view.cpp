@@ -98,7 +98,7 @@ ConvergenceView::ConvergenceView(DialogProvider* dialogs, QWidget* parent)
       plot->setMinimumHeight(120);
       auto* legend = new QwtLegend;
       legend->setDefaultItemMode(QwtLegendData::Checkable);
-      plot->insertLegend(legend, QwtPlot::RightLegend);
+      plot->insertLegend(legend, QwtPlot::TopLegend);
       legend->setFont(plot->font());
       const int index = static_cast<int>(plots_.size());
       connect(legend, &QwtLegend::checked, this, [this, plot, index](const QVariant& info, bool on, int) {

@@ -25,13 +25,6 @@ const QColor kPassInk(0x1b, 0x6e, 0x2e), kPassFill(0xe3, 0xf2, 0xe6), kFailInk(0
 
 QString dash() { return QStringLiteral("\u2014"); }
 
-// "Gyro bias x": the group's caption and the axis (pair) the name ends with.
-QString parameterLabel(int i) {
-  const QString name = QString::fromLatin1(calib_param_names()[i]);
-  return QStringLiteral("%1 %2").arg(QString::fromLatin1(param_group_title(calib_param_units()[i].group)),
-                                     name.mid(name.lastIndexOf(QLatin1Char('.')) + 1));
-}
-
 QString stateText(db::SessionState s) {
   switch (s) {
     case db::SessionState::Complete:
@@ -47,6 +40,13 @@ QString stateText(db::SessionState s) {
 }
 
 }  // namespace
+
+QString parameterCaption(int i) {
+  const QString name = QString::fromLatin1(calib_param_names()[i]);
+  const QString group = QString::fromLatin1(param_group_title(calib_param_units()[i].group))
+                            .replace(QStringLiteral("Accelerometer"), QStringLiteral("Accel."));
+  return group + QLatin1Char(' ') + name.mid(name.lastIndexOf(QLatin1Char('.')) + 1);
+}
 
 ResultsTableModel::ResultsTableModel(QObject* parent) : QAbstractTableModel(parent), order_(table4Order()) {}
 
@@ -76,7 +76,7 @@ QString ResultsTableModel::cell(int row, int column) const {
   const double estimate = r.estimate.to_vector()[i], sigma = r.sigma.to_vector()[i];
   switch (column) {
     case Parameter:
-      return parameterLabel(i);
+      return parameterCaption(i);
     case Unit:
       return QString::fromLatin1(u.unit);
     case Estimate:
@@ -299,13 +299,12 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
     text = tr("FAILED \u2014 %1").arg(QString::fromStdString(o.result ? o.result->error : std::string()));
     style = QStringLiteral("color: #a31616; background: #fbe4e4; border: 1px solid #d08080;");
   } else if (a.passed) {
-    text = tr("ACCEPTED \u2014 all %1 parameters within %2").arg(kNumCalibParams).arg(o.limitsName);
+    text = tr("ACCEPTED \u2014 all %1 parameters within the limits").arg(kNumCalibParams);
     style = QStringLiteral("color: #1b6e2e; background: #e3f2e6; border: 1px solid #7fbf8f;");
   } else {
-    text = tr("REJECTED \u2014 %1 of %2 parameters outside %3")
+    text = tr("REJECTED \u2014 %1 of %2 parameters outside the limits")
                .arg(a.failed_count())
-               .arg(kNumCalibParams)
-               .arg(o.limitsName);
+               .arg(kNumCalibParams);
     style = QStringLiteral("color: #a31616; background: #fbe4e4; border: 1px solid #d08080;");
   }
   verdict_->setText(text);
@@ -316,6 +315,7 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
   h << (o.sessionId ? tr("archive session %1").arg(*o.sessionId) : tr("not archived"));
   h << (o.previous ? tr("compared with the active set of session %1").arg(o.previousSession.value_or(0))
                    : tr("no active set to compare with"));
+  if (o.state == db::SessionState::Complete) h << tr("limits: %1").arg(o.limitsName);
   header_->setText(h.join(QStringLiteral(" \u00b7 ")));
   table_->resizeColumnsToContents();
   updateButtons();

@@ -20,6 +20,9 @@ namespace rinscal::ui {
 
 class DialogProvider;
 
+// "Gyro bias x", "Accel. misalignment yz": a parameter (state order) for people.
+QString parameterCaption(int i);
+
 class ResultsTableModel : public QAbstractTableModel {
   Q_OBJECT
 
