@@ -233,6 +233,7 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   text_->setObjectName(QStringLiteral("textFilter"));
   text_->setPlaceholderText(tr("Filter: operator, state, source, date..."));
   text_->setClearButtonEnabled(true);
+  text_->setMinimumWidth(80);
   auto* refreshButton = new QPushButton(tr("Refresh"), this);
   refreshButton->setObjectName(QStringLiteral("refreshButton"));
   auto* filters = new QHBoxLayout;
@@ -263,6 +264,8 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   pathLabel_ = new QLabel(this);
   pathLabel_->setObjectName(QStringLiteral("archivePathLabel"));
   pathLabel_->setStyleSheet(QStringLiteral("color: #666;"));
+  pathLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  pathLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(open_);
   buttons->addWidget(compare_);

@@ -80,18 +80,23 @@ void CalibrationWorkbench::createDocks() {
   // editor, the plots, results and archive with the gimbal view.
   auto* editor = window_->findChild<QDockWidget*>(QStringLiteral("pathEditorDock"));
   auto* gimbal = window_->findChild<QDockWidget*>(QStringLiteral("gimbalDock"));
-  window_->addDockWidget(Qt::LeftDockWidgetArea, panelDock_);
-  window_->addDockWidget(Qt::RightDockWidgetArea, plotsDock_);
-  window_->addDockWidget(Qt::RightDockWidgetArea, resultsDock_);
-  window_->addDockWidget(Qt::RightDockWidgetArea, archiveDock_);
-  if (editor) window_->tabifyDockWidget(editor, panelDock_);
-  if (gimbal) {
-    window_->tabifyDockWidget(gimbal, plotsDock_);
-    window_->tabifyDockWidget(plotsDock_, resultsDock_);
-    window_->tabifyDockWidget(resultsDock_, archiveDock_);
-    gimbal->raise();
+  // Tabified straight away: added side by side first, their minimum heights
+  // would add up and grow the window.
+  if (editor) {
+    window_->tabifyDockWidget(editor, panelDock_);
+    editor->raise();
+  } else {
+    window_->addDockWidget(Qt::LeftDockWidgetArea, panelDock_);
   }
-  if (editor) editor->raise();
+  QDockWidget* anchor = gimbal;
+  for (QDockWidget* d : {plotsDock_, resultsDock_, archiveDock_}) {
+    if (anchor)
+      window_->tabifyDockWidget(anchor, d);
+    else
+      window_->addDockWidget(Qt::RightDockWidgetArea, d);
+    anchor = d;
+  }
+  if (gimbal) gimbal->raise();
 
   runAction_ = window_->findChild<QAction*>(QStringLiteral("actionStartCalibration"));
   if (!runAction_) runAction_ = new QAction(tr("&Start calibration"), window_);

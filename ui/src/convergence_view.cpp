@@ -62,6 +62,7 @@ ConvergenceView::ConvergenceView(DialogProvider* dialogs, QWidget* parent)
   auto* top = new QHBoxLayout;
   status_ = new QLabel(tr("No calibration yet: run one, or open a session from the archive."), this);
   status_->setObjectName(QStringLiteral("convergenceStatus"));
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // never widens the dock
   showError_ = new QCheckBox(tr("Error against truth"), this);
   showError_->setObjectName(QStringLiteral("showErrorCheck"));
   showError_->setToolTip(tr("Simulated sessions: plot estimate minus the simulated truth"));

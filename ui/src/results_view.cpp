@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
 #include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -229,6 +230,7 @@ ResultsView::ResultsView(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   verdict_->setObjectName(QStringLiteral("verdictLabel"));
   verdict_->setAlignment(Qt::AlignCenter);
   verdict_->setMinimumHeight(34);
+  verdict_->setWordWrap(true);
   header_ = new QLabel(this);
   header_->setObjectName(QStringLiteral("resultsHeader"));
   header_->setWordWrap(true);
@@ -249,18 +251,31 @@ ResultsView::ResultsView(DialogProvider* dialogs, QWidget* parent) : QWidget(par
     b->setToolTip(tip);
     return b;
   };
-  copyText_ = button("copyTextButton", tr("Copy text"), tr("The table as aligned text, to the clipboard"));
-  copyCsv_ = button("copyCsvButton", tr("Copy CSV"), tr("The table as CSV, to the clipboard"));
-  json_ = button("exportJsonButton", tr("Export JSON..."),
-                 tr("The parameter set with 1-sigma (rinscal-params/1)"));
-  compensation_ = button("exportCompensationButton", tr("Compensation file..."),
-                         tr("The compensation for the navigation computer (rinscal-compensation 1)"));
-  report_ = button("exportReportButton", tr("PDF report..."),
-                   tr("The acceptance report, as rinscal --batch --report"));
+  // Copy and export as menus: the dock may share its width with the gimbal view.
+  copy_ = button("copyButton", tr("Copy"), tr("The table to the clipboard"));
+  auto* copyMenu = new QMenu(copy_);
+  copyText_ = copyMenu->addAction(tr("As aligned &text"), this, &ResultsView::copyText);
+  copyText_->setObjectName(QStringLiteral("actionCopyText"));
+  copyCsv_ = copyMenu->addAction(tr("As &CSV"), this, &ResultsView::copyCsv);
+  copyCsv_->setObjectName(QStringLiteral("actionCopyCsv"));
+  copy_->setMenu(copyMenu);
+  export_ = button("exportButton", tr("Export"), tr("Files for the archive, the navigation computer and QA"));
+  auto* exportMenu = new QMenu(export_);
+  json_ = exportMenu->addAction(tr("Parameter set (&JSON)..."), this, &ResultsView::exportJson);
+  json_->setObjectName(QStringLiteral("actionExportJson"));
+  json_->setToolTip(tr("The parameter set with 1-sigma (rinscal-params/1)"));
+  compensation_ = exportMenu->addAction(tr("&Compensation file..."), this, &ResultsView::exportCompensation);
+  compensation_->setObjectName(QStringLiteral("actionExportCompensation"));
+  compensation_->setToolTip(tr("The compensation for the navigation computer (rinscal-compensation 1)"));
+  report_ = exportMenu->addAction(tr("PDF &report..."), this, &ResultsView::exportReport);
+  report_->setObjectName(QStringLiteral("actionExportPdfReport"));
+  report_->setToolTip(tr("The acceptance report, as rinscal --batch --report"));
+  export_->setMenu(exportMenu);
   activate_ = button("makeActiveButton", tr("Make active for this unit"),
-                     tr("Write this set as the unit's active parameter set (audited)"));
+                     tr("Write this set as the unit's active parameter set (asks first; audited)"));
   auto* buttons = new QHBoxLayout;
-  for (QPushButton* b : {copyText_, copyCsv_, json_, compensation_, report_}) buttons->addWidget(b);
+  buttons->addWidget(copy_);
+  buttons->addWidget(export_);
   buttons->addStretch(1);
   buttons->addWidget(activate_);
 
@@ -271,11 +286,6 @@ ResultsView::ResultsView(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   v->addWidget(table_, 1);
   v->addLayout(buttons);
 
-  connect(copyText_, &QPushButton::clicked, this, &ResultsView::copyText);
-  connect(copyCsv_, &QPushButton::clicked, this, &ResultsView::copyCsv);
-  connect(json_, &QPushButton::clicked, this, &ResultsView::exportJson);
-  connect(compensation_, &QPushButton::clicked, this, &ResultsView::exportCompensation);
-  connect(report_, &QPushButton::clicked, this, &ResultsView::exportReport);
   connect(activate_, &QPushButton::clicked, this, &ResultsView::makeActive);
   clear();
 }
@@ -324,7 +334,9 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
 void ResultsView::updateButtons() {
   const bool have = model_->outcome().has_value();
   const bool complete = have && model_->outcome()->state == db::SessionState::Complete;
-  for (QPushButton* b : {copyText_, copyCsv_, json_, compensation_}) b->setEnabled(have);
+  copy_->setEnabled(have);
+  export_->setEnabled(have);
+  for (QAction* a : {copyText_, copyCsv_, json_, compensation_}) a->setEnabled(have);
   report_->setEnabled(complete);
   activate_->setEnabled(complete && model_->outcome()->sessionId && archive_);
 }

@@ -29,6 +29,8 @@ class ConvergenceView : public QWidget {
 
  public:
   explicit ConvergenceView(DialogProvider* dialogs, QWidget* parent = nullptr);
+  // Modest: the stacked plots would otherwise ask for more than a screen's height.
+  QSize sizeHint() const override { return {640, 480}; }
 
   const std::vector<HistoryPoint>& history() const { return history_; }
   const std::vector<ConvergencePlot*>& plots() const { return plots_; }

@@ -12,6 +12,7 @@
 
 #include "rinscal/ui/calibration_run.h"
 
+class QAction;
 class QLabel;
 class QPushButton;
 class QTableView;
@@ -84,11 +85,13 @@ class ResultsView : public QWidget {
   QTableView* table_ = nullptr;
   QLabel* verdict_ = nullptr;
   QLabel* header_ = nullptr;
-  QPushButton* copyText_ = nullptr;
-  QPushButton* copyCsv_ = nullptr;
-  QPushButton* json_ = nullptr;
-  QPushButton* compensation_ = nullptr;
-  QPushButton* report_ = nullptr;
+  QPushButton* copy_ = nullptr;
+  QPushButton* export_ = nullptr;
+  QAction* copyText_ = nullptr;
+  QAction* copyCsv_ = nullptr;
+  QAction* json_ = nullptr;
+  QAction* compensation_ = nullptr;
+  QAction* report_ = nullptr;
   QPushButton* activate_ = nullptr;
 };
 
