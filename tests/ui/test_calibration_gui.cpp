@@ -146,6 +146,7 @@ class TestCalibrationGui : public QObject {
     auto w = makeWindow(db);
     CalibrationWorkbench* wb = w->calibration();
     wb->docks()[0]->raise();  // the calibration panel in front of the path editor
+    w->resizeDocks({wb->docks()[0], wb->docks()[1]}, {440, 860}, Qt::Horizontal);
     QSignalSpy done(wb->controller(), &CalibrationController::finished);
     bool grabbed = false;
     connect(wb->controller(), &CalibrationController::progressChanged, this,

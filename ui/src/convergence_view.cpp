@@ -163,9 +163,21 @@ void ConvergenceView::setHistory(std::vector<HistoryPoint> history) {
 }
 
 void ConvergenceView::refreshNow() {
+  auto legendItems = [](const ConvergencePlot* p) {
+    int n = 0;
+    for (const QwtPlotItem* item : p->itemList(QwtPlotItem::Rtti_PlotCurve))
+      n += item->testItemAttribute(QwtPlotItem::Legend);
+    return n;
+  };
   for (ConvergencePlot* p : plots_) {
+    const int items = legendItems(p);
     p->refresh();
     syncLegend(p);
+    // New legend items (the first forward pass): lay the plot out now, not at the next layout request.
+    if (legendItems(p) != items) {
+      p->updateLayout();
+      p->replot();
+    }
   }
   ++refreshes_;
   if (history_.empty()) return;
