@@ -37,8 +37,11 @@
 
 #include "rinscal/db/archive.h"
 #include "rinscal/db/calibration_history.h"
+#include "rinscal/native_log.h"
 #include "rinscal/params_json.h"
 #include "rinscal/path.h"
+#include "rinscal/scenario.h"
+#include "rinscal/simulated_session.h"
 #include "rinscal/ui/archive_browser.h"
 #include "rinscal/ui/calibration_panel.h"
 #include "rinscal/ui/calibration_run.h"
@@ -46,6 +49,7 @@
 #include "rinscal/ui/convergence_plot.h"
 #include "rinscal/ui/convergence_view.h"
 #include "rinscal/ui/dialog_provider.h"
+#include "rinscal/ui/log_loader.h"
 #include "rinscal/ui/main_window.h"
 #include "rinscal/ui/path_table_model.h"
 #include "rinscal/ui/results_view.h"
@@ -398,6 +402,11 @@ class TestCalibrationGui : public QObject {
       const double expected = (b[i] - a[i]) / calib_param_units()[i].si_per_unit;
       QVERIFY(std::abs(cmp->differenceUser(i) - expected) <= 1e-9 * std::max(1.0, std::abs(expected)));
       largest = std::max(largest, std::abs(expected));
+      // Highlighted exactly where the difference exceeds the change limit.
+      const ParamLimit limit = default_limits().limit_for(i);
+      QCOMPARE(cmp->beyondLimit(i), limit.max_change && std::abs(b[i] - a[i]) > *limit.max_change);
+      const QModelIndex cell = cmp->index(0, ParameterComparisonModel::Difference);
+      if (cmp->parameterAt(0) == i) QCOMPARE(cell.data(Qt::BackgroundRole).isValid(), cmp->beyondLimit(i));
     }
     QVERIFY(largest > 0.0);  // two seeds, two estimates
     browser->grab().save(screenshotPath(QStringLiteral("archive_browser")));
@@ -414,6 +423,36 @@ class TestCalibrationGui : public QObject {
       audited = audited ||
                 (e.action == QLatin1String("delete") && e.object == QStringLiteral("session %1").arg(first));
     QVERIFY(audited);
+  }
+
+  void runOnTheOpenLog() {
+    // A recorded log (native .rlog, written by core from a simulation) opened in the window.
+    Scenario sc = default_scenario();
+    sc.path = path_from_json(kShortPath);
+    sc.duration_s = sc.path.end_s;
+    sc.rate_hz = 100.0;
+    sc.unit_serial = "RINS-LOG-7";
+    const QString logFile = file(QStringLiteral("session.rlog"));
+    write_native_log(simulate_log(sc), QFile::encodeName(logFile).toStdString());
+    auto w = makeWindow(file(QStringLiteral("log.sqlite")));
+    CalibrationWorkbench* wb = w->calibration();
+    QSignalSpy loaded(w->logLoader(), &LogLoader::loaded);
+    w->openLogFile(logFile);
+    QVERIFY(loaded.wait(30000));
+    QCOMPARE(int(wb->panel()->source()), int(db::SessionSource::Log));
+    QCOMPARE(wb->panel()->unitSerial(), QStringLiteral("RINS-LOG-7"));
+    QSignalSpy done(wb->controller(), &CalibrationController::finished);
+    QTest::mouseClick(wb->panel()->runButton(), Qt::LeftButton);
+    QVERIFY(waitFinished(done));
+    const auto outcome = done.first().first().value<CalibrationOutcome>();
+    QCOMPARE(int(outcome.state), int(db::SessionState::Complete));
+    QVERIFY(!outcome.truth);  // a log carries no truth: no "error against truth"
+    QCOMPARE(wb->results()->model()->columnCount(), int(ResultsTableModel::Truth));
+    const QList<db::SessionRecord> sessions = wb->archive()->listSessions();
+    QCOMPARE(sessions.size(), 1);
+    QCOMPARE(int(sessions[0].source), int(db::SessionSource::Log));
+    QCOMPARE(sessions[0].unitSerial, QStringLiteral("RINS-LOG-7"));
+    QCOMPARE(sessions[0].logSha256.size(), 64);
   }
 
   void panelDefaultsAndProgressText() {
