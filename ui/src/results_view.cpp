@@ -167,8 +167,8 @@ QVariant ResultsTableModel::headerData(int section, Qt::Orientation orientation,
     }
   }
   if (role != Qt::DisplayRole) return {};
-  static const char* const names[] = {"Parameter", "Unit",  "Estimate", "1-sigma", "Active set",
-                                      "Change",    "Limit", "Verdict",  "Truth",   "Error/\u03c3"};
+  static const char* const names[] = {"Parameter", "Unit",    "Estimate", "1-sigma", "Active set",
+                                      "Change",    "Verdict", "Limit",    "Truth",   "Error/\u03c3"};
   return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
 }
 

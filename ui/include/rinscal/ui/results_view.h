@@ -28,7 +28,8 @@ class ResultsTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { Parameter, Unit, Estimate, Sigma, Active, Change, Limit, Verdict, Truth, Error, ColumnCount };
+  // The verdict before the limit, so it stays in view in a narrow dock.
+  enum Column { Parameter, Unit, Estimate, Sigma, Active, Change, Verdict, Limit, Truth, Error, ColumnCount };
   explicit ResultsTableModel(QObject* parent = nullptr);
 
   void setOutcome(const std::optional<CalibrationOutcome>& outcome);
