@@ -5,8 +5,6 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
-#include <QCryptographicHash>
-#include <QFile>
 #include <QFileInfo>
 #include <chrono>
 #include <cmath>
@@ -19,7 +17,6 @@
 #include "rinscal/calibrator.h"
 #include "rinscal/compensation_file.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/db/calibration_history.h"
 #include "rinscal/imu_csv.h"
 #include "rinscal/native_log.h"
 #include "rinscal/params_json.h"
