@@ -22,6 +22,7 @@ add_library(rinscal_core STATIC
   src/sample_store.cpp
   src/document_file.cpp
   src/scenario.cpp
+  src/simulated_session.cpp
   src/observability.cpp
   src/imu_log.cpp
   src/imu_csv.cpp

@@ -53,3 +53,11 @@ rinscal_qtest_nodisplay(test_device_panel test_device_panel.cpp)
 target_compile_definitions(test_device_panel PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
 add_dependencies(test_device_panel rins-emulator)
 set_tests_properties(test_device_panel.offscreen PROPERTIES TIMEOUT 120)
+
+# The calibration docks (issue 8): runs from the GUI, cancel, event-loop latency,
+# the archive browser over sessions written by the rinscal executable. Offscreen only.
+rinscal_qtest_nodisplay(test_calibration_gui test_calibration_gui.cpp)
+target_include_directories(test_calibration_gui PRIVATE ${QWT_INCLUDE_DIR})
+target_link_libraries(test_calibration_gui PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
+target_compile_definitions(test_calibration_gui PRIVATE RINSCAL_EXECUTABLE="$<TARGET_FILE:rinscal>")
+add_dependencies(test_calibration_gui rinscal)

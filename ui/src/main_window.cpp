@@ -25,6 +25,7 @@
 
 #include "rinscal/scenario.h"
 #include "rinscal/ui/device_panel.h"
+#include "rinscal/ui/calibration_workbench.h"
 #include "rinscal/ui/dialog_provider.h"
 #include "rinscal/ui/gimbal_view.h"
 #include "rinscal/ui/log_loader.h"
@@ -85,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent, std::unique_ptr<DialogProvider> dialogs)
   createMenus();
   createStatusBar();
   connectPanels();
+  calibration_ = new CalibrationWorkbench(this);  // its docks and actions
   defaultState_ = saveState(kLayoutVersion);
   sizeDocksOnShow_ = !restoreLayout();
   rebuildRecentMenu();

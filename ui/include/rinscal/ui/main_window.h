@@ -18,6 +18,7 @@ class QToolButton;
 namespace rinscal::ui {
 
 class DevicePanel;
+class CalibrationWorkbench;
 class GimbalPanel;
 class LogLoader;
 class ObservabilityPanel;
@@ -39,6 +40,7 @@ class MainWindow : public QMainWindow {
   GimbalPanel* gimbalPanel() { return gimbal_; }
   DevicePanel* devicePanel() { return device_; }
   LogLoader* logLoader() { return loader_; }
+  CalibrationWorkbench* calibration() { return calibration_; }
   const std::shared_ptr<const ImuLog>& currentLog() const { return log_; }
   const QString& pathFile() const { return pathFile_; }
   QStringList recentFiles() const;
@@ -86,6 +88,7 @@ class MainWindow : public QMainWindow {
   GimbalPanel* gimbal_ = nullptr;
   DevicePanel* device_ = nullptr;
   LogLoader* loader_ = nullptr;
+  CalibrationWorkbench* calibration_ = nullptr;  // calibration docks (calibration_workbench.h)
   QDockWidget* editorDock_ = nullptr;
   QDockWidget* observabilityDock_ = nullptr;
   QDockWidget* gimbalDock_ = nullptr;
