@@ -24,8 +24,8 @@
 #include <QUrl>
 
 #include "rinscal/scenario.h"
-#include "rinscal/ui/device_panel.h"
 #include "rinscal/ui/calibration_workbench.h"
+#include "rinscal/ui/device_panel.h"
 #include "rinscal/ui/dialog_provider.h"
 #include "rinscal/ui/gimbal_view.h"
 #include "rinscal/ui/log_loader.h"
