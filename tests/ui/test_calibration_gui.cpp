@@ -455,6 +455,31 @@ class TestCalibrationGui : public QObject {
     QCOMPARE(sessions[0].logSha256.size(), 64);
   }
 
+  void sessionsCutOffByACrashShowAsInterrupted() {
+    // A session left "recording" by a program that died (started before this
+    // one) is interrupted; one being recorded by this program is recording.
+    QTemporaryDir dir;
+    rinscal::db::Archive a;
+    QCOMPARE(a.open(dir.filePath(QStringLiteral("a.sqlite"))), QString());
+    rinscal::ui::SessionListModel model;
+    rinscal::db::NewSession old;
+    old.unitSerial = QStringLiteral("RINS-OLD");
+    old.startedUtc = rinscal::ui::SessionListModel::programStartUtc().addSecs(-3600);
+    QVERIFY(a.createSession(old));
+    QTest::qWait(20);
+    rinscal::db::NewSession now;
+    now.unitSerial = QStringLiteral("RINS-NOW");
+    QVERIFY(a.createSession(now));
+    model.refresh(a);
+    QCOMPARE(model.rowCount(), 2);
+    QMap<QString, QString> state;
+    for (int r = 0; r < 2; ++r)
+      state[model.index(r, rinscal::ui::SessionListModel::Unit).data().toString()] =
+          model.index(r, rinscal::ui::SessionListModel::State).data().toString();
+    QCOMPARE(state.value(QStringLiteral("RINS-OLD")), QStringLiteral("interrupted"));
+    QCOMPARE(state.value(QStringLiteral("RINS-NOW")), QStringLiteral("recording"));
+  }
+
   void panelDefaultsAndProgressText() {
     CalibrationPanel panel;
     auto* rounds = panel.findChild<QSpinBox*>(QStringLiteral("rounds"));

@@ -31,7 +31,12 @@ std::optional<ImuErrors> estimateOf(const db::Archive& archive, qint64 sessionId
 
 }  // namespace
 
-SessionListModel::SessionListModel(QObject* parent) : QAbstractTableModel(parent) {}
+SessionListModel::SessionListModel(QObject* parent) : QAbstractTableModel(parent) { programStartUtc(); }
+
+QDateTime SessionListModel::programStartUtc() {
+  static const QDateTime start = QDateTime::currentDateTimeUtc();
+  return start;
+}
 
 void SessionListModel::refresh(const db::Archive& archive, const db::SessionFilter& filter) {
   beginResetModel();
@@ -82,7 +87,11 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
       case Source:
         return db::toString(r.source);
       case State:
-        return db::toString(r.state);
+        // A session still "recording" that began before this program started
+        // was cut off (the program or the machine died): say so.
+        return r.state == db::SessionState::Recording && r.startedUtc < programStartUtc()
+                   ? tr("interrupted")
+                   : db::toString(r.state);
       case Verdict:
         return row.passed ? (*row.passed ? tr("accepted") : tr("rejected")) : QStringLiteral("\u2014");
       default:

@@ -39,6 +39,9 @@ class SessionListModel : public QAbstractTableModel {
   void refresh(const db::Archive& archive, const db::SessionFilter& filter = {});
   void clear();
   qint64 sessionId(int row) const { return rows_[row].record.id; }
+  // When this program started (first model made): older sessions still in
+  // state "recording" are shown as interrupted.
+  static QDateTime programStartUtc();
   int rowOf(qint64 sessionId) const;
 
   int rowCount(const QModelIndex& parent = {}) const override;
