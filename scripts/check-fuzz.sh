@@ -5,6 +5,8 @@
 # build-fuzz/crashes/<target>/ to be added to tests/fuzz/corpus/<target>/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+# ccache: paths relative to the tree, so clones in other folders share the cache.
+export CCACHE_BASEDIR="$root"
 seconds=${RINSCAL_FUZZ_SECONDS:-60}
 build="$root/build-fuzz"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRINSCAL_FUZZ=ON \

@@ -5,6 +5,8 @@
 # (suppressions only for third-party libraries: tests/sanitizers/*.supp).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+# ccache: paths relative to the tree, so clones in other folders share the cache.
+export CCACHE_BASEDIR="$root"
 run_suite() {  # name sanitizers ctest-regex targets...
   local name=$1 sanitizers=$2 regex=$3
   shift 3
