@@ -3,6 +3,7 @@
 // observability analysis of Table 2.
 #include <benchmark/benchmark.h>
 
+#include "filter_step.h"
 #include "rinscal/calibration_filter.h"
 #include "rinscal/observability.h"
 #include "rinscal/units.h"
@@ -47,33 +48,7 @@ void mechanisation(benchmark::State& state, TimeDirection dir) {
 void BM_MechanisationForward(benchmark::State& state) { mechanisation(state, TimeDirection::Forward); }
 void BM_MechanisationReverse(benchmark::State& state) { mechanisation(state, TimeDirection::Reverse); }
 
-// A covariance with the filter's scales, F and H of a turning gimbal.
-struct FilterStep {
-  StateMatrix P, F;
-  MeasurementMatrix H;
-  Eigen::Matrix<double, 6, 1> r;
-  FilterStep() {
-    const FilterSettings fs = default_filter_settings();
-    StateVector sig;
-    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector();
-    std::mt19937_64 rng(5);
-    std::normal_distribution<double> g;
-    StateMatrix L = StateMatrix::Identity();
-    for (int i = 0; i < kNumStates; ++i)
-      for (int j = 0; j < i; ++j) L(i, j) = 0.3 * g(rng);
-    P = sig.asDiagonal() * (L * L.transpose()) * sig.asDiagonal();
-    LinearisationPoint lp;
-    lp.C_n_I = dcm_from_rotvec(Vec3(0.3, -1.1, 0.7));
-    lp.v_n = Vec3(0.01, -0.02, 0.005);
-    lp.position = default_scenario().site;
-    lp.w_I = Vec3(0.35, 0.01, -0.002);
-    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
-    lp.w2_I = lp.w_I.cwiseAbs2();
-    F = error_dynamics(lp);
-    H = centre_measurement(lp, Vec3(0.03, -0.05, 0.07)).H;
-    r = measurement_noise(fs, lp.position);
-  }
-};
+using rinscal::testing::FilterStep;
 
 void time_update(benchmark::State& state, bool dense) {
   const FilterStep f;

@@ -26,6 +26,7 @@
 #include "rinscal/imu_csv.h"
 #include "rinscal/native_log.h"
 
+#include "filter_step.h"
 #include "rinscal/calibrator.h"
 #include "rinscal/scenario.h"
 
@@ -86,19 +87,11 @@ double per_call_us(int calls, F&& f) {
 int perf() {
   // Per step: a covariance with the filter's scales, F and H of a turning gimbal.
   {
-    const FilterSettings fs = default_filter_settings();
-    StateVector sig;
-    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector();
-    const StateMatrix P0 = StateMatrix(sig.cwiseAbs2().asDiagonal());
-    LinearisationPoint lp;
-    lp.C_n_I = dcm_from_rotvec(Vec3(0.3, -1.1, 0.7));
-    lp.position = default_scenario().site;
-    lp.w_I = Vec3(0.35, 0.01, -0.002);
-    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
-    lp.w2_I = lp.w_I.cwiseAbs2();
-    const StateMatrix F = error_dynamics(lp);
-    const MeasurementMatrix H = centre_measurement(lp, Vec3(0.03, -0.05, 0.07)).H;
-    const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, lp.position);
+    const rinscal::testing::FilterStep step;
+    const StateMatrix& P0 = step.P;
+    const StateMatrix& F = step.F;
+    const MeasurementMatrix& H = step.H;
+    const Eigen::Matrix<double, 6, 1>& r = step.r;
     double t[2][2];
     for (int dense = 0; dense < 2; ++dense) {
       StateMatrix P = P0;

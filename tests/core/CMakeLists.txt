@@ -15,3 +15,4 @@ rinscal_gtest(test_core
   test_protocol.cpp
 )
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)
+target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

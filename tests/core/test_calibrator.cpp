@@ -4,6 +4,7 @@
 #include <random>
 #include <thread>
 
+#include "filter_step.h"
 #include "rinscal/calibrator.h"
 #include "rinscal/scenario.h"
 #include "rinscal/units.h"
@@ -211,42 +212,7 @@ TEST(Calibrator, DroppedSamplesAreInterpolated) {
   check(r, sc.truth, 3.0);
 }
 
-namespace {
-// A covariance with the filter's scales and random correlations, and F and H
-// of a turning gimbal.
-struct StepFixture {
-  StateMatrix P;
-  StateMatrix F;
-  MeasurementMatrix H;
-  Eigen::Matrix<double, 6, 1> r;
-  StepFixture() {
-    const FilterSettings fs = default_filter_settings();
-    StateVector sig;
-    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector();
-    std::mt19937_64 rng(5);
-    std::normal_distribution<double> g;
-    StateMatrix L = StateMatrix::Identity();
-    for (int i = 0; i < kNumStates; ++i)
-      for (int j = 0; j < i; ++j) L(i, j) = 0.3 * g(rng);
-    P = sig.asDiagonal() * (L * L.transpose()) * sig.asDiagonal();
-    LinearisationPoint lp;
-    lp.C_n_I = dcm_from_rotvec(Vec3(0.3, -1.1, 0.7));
-    lp.v_n = Vec3(0.01, -0.02, 0.005);
-    lp.position = {units::deg(39.7), units::deg(116.3), 50.0};
-    lp.w_I = Vec3(0.35, 0.01, -0.002);
-    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
-    lp.w2_I = lp.w_I.cwiseAbs2();
-    F = error_dynamics(lp);
-    H = centre_measurement(lp, Vec3(0.03, -0.05, 0.07)).H;
-    r = measurement_noise(fs, lp.position);
-  }
-  // Largest difference of two covariances, relative to sqrt(P_ii P_jj).
-  static double difference(const StateMatrix& a, const StateMatrix& b) {
-    const StateVector d = a.diagonal().cwiseSqrt();
-    return ((a - b).cwiseQuotient(d * d.transpose())).cwiseAbs().maxCoeff();
-  }
-};
-}  // namespace
+using StepFixture = rinscal::testing::FilterStep;
 
 TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
   // One time update and one measurement update: the same arithmetic with the

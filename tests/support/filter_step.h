@@ -1,0 +1,48 @@
+#pragma once
+// One covariance step of the 39-state filter to compare and time the dense
+// and structured updates on: a covariance with the filter's scales and random
+// correlations, F and H of a turning gimbal, and the measurement noise.
+
+#include <random>
+
+#include "rinscal/calibration_filter.h"
+#include "rinscal/scenario.h"
+
+namespace rinscal::testing {
+
+struct FilterStep {
+  StateMatrix P;
+  StateMatrix F;
+  MeasurementMatrix H;
+  Eigen::Matrix<double, 6, 1> r;
+
+  FilterStep() {
+    const FilterSettings fs = default_filter_settings();
+    StateVector sig;
+    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector();
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g;
+    StateMatrix L = StateMatrix::Identity();
+    for (int i = 0; i < kNumStates; ++i)
+      for (int j = 0; j < i; ++j) L(i, j) = 0.3 * g(rng);
+    P = sig.asDiagonal() * (L * L.transpose()) * sig.asDiagonal();
+    LinearisationPoint lp;
+    lp.C_n_I = dcm_from_rotvec(Vec3(0.3, -1.1, 0.7));
+    lp.v_n = Vec3(0.01, -0.02, 0.005);
+    lp.position = default_scenario().site;
+    lp.w_I = Vec3(0.35, 0.01, -0.002);
+    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
+    lp.w2_I = lp.w_I.cwiseAbs2();
+    F = error_dynamics(lp);
+    H = centre_measurement(lp, Vec3(0.03, -0.05, 0.07)).H;
+    r = measurement_noise(fs, lp.position);
+  }
+
+  // Largest difference of two covariances, relative to sqrt(P_ii P_jj).
+  static double difference(const StateMatrix& a, const StateMatrix& b) {
+    const StateVector d = a.diagonal().cwiseSqrt();
+    return ((a - b).cwiseQuotient(d * d.transpose())).cwiseAbs().maxCoeff();
+  }
+};
+
+}  // namespace rinscal::testing
