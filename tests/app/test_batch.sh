@@ -3,6 +3,7 @@
 # truth, calibrate from each file against the saved truth, check outputs and
 # the error messages of bad input. No display: DISPLAY is unset.
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)  # the short path fixture lives beside the script
 rinscal=$1
 work=$2
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
@@ -16,16 +17,7 @@ rc=0; "$rinscal" --batch --simulate --path broken.json 2> err.txt || rc=$?
 [ "$rc" -eq 2 ] || fail "broken path: exit $rc"
 grep -q 'broken.json: path: missing array "steps"' err.txt || fail "path error: $(cat err.txt)"
 
-cat > short.json <<'JSON'
-{"format": "rinscal-path/1", "name": "short", "end_s": 600, "steps": [
- {"start_s": 120, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 180, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 240, "axis": "outer", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 300, "axis": "inner", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 360, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 420, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 480, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20}]}
-JSON
+cp "$here/short_path.json" short.json
 # A 10-minute session is not held to the 30-minute default limits (test_report.sh checks those).
 echo '{"format": "rinscal-limits/1", "name": "short test session"}' > loose.json
 "$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --seed 7 --limits loose.json \

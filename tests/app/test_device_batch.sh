@@ -4,6 +4,7 @@
 # the archive row, the JSON result and the recording compared with what the
 # emulator sent. The emulator is killed on exit, whatever happens.
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)  # the short path fixture lives beside the script
 rinscal=$1
 emulator=$2
 work=$3
@@ -14,16 +15,7 @@ emu_pid=
 cleanup() { [ -n "$emu_pid" ] && kill "$emu_pid" 2>/dev/null || true; }
 trap cleanup EXIT
 
-cat > short.json <<'JSON'
-{"format": "rinscal-path/1", "name": "short", "end_s": 600, "steps": [
- {"start_s": 120, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 180, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 240, "axis": "outer", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 300, "axis": "inner", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 360, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 420, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 480, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20}]}
-JSON
+cp "$here/short_path.json" short.json
 
 "$emulator" --speed 100 --rate 200 --once --idle-exit 20 --serial RINS-EMU-7 \
   --save-truth truth.json --save-sent sent.rlog > emu.txt 2>&1 &

@@ -5,6 +5,7 @@
 # Numbers: the report prints 5 decimals for gyro bias, 3 for the rest; each is
 # checked against the --json value to half a unit of its last printed digit.
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)  # the short path fixture lives beside the script
 rinscal=$1
 work=$2
 shots=$3
@@ -13,16 +14,7 @@ unset DISPLAY QT_QPA_PLATFORM WAYLAND_DISPLAY
 fail() { echo "FAIL: $*"; exit 1; }
 run() { local want=$1; shift; local rc=0; "$rinscal" --batch "$@" > out.txt 2> err.txt || rc=$?; [ "$rc" -eq "$want" ] || fail "exit $rc, not $want: $* : $(tail -3 err.txt)"; }
 
-cat > short.json <<'JSON'
-{"format": "rinscal-path/1", "name": "short", "end_s": 600, "steps": [
- {"start_s": 120, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 180, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 240, "axis": "outer", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 300, "axis": "inner", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 360, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 420, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
- {"start_s": 480, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20}]}
-JSON
+cp "$here/short_path.json" short.json
 # Limits a 10-minute session meets; the change limits are loose too.
 cat > short-limits.json <<'JSON'
 {"format": "rinscal-limits/1", "name": "short session limits",
