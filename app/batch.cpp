@@ -202,10 +202,11 @@ void list_sessions(const QString& dbPath, const QString& unit) {
   std::printf("%6s  %-16s %-20s %-16s %-10s %-9s %s\n", "id", "unit", "started (UTC)", "operator", "source",
               "state", "log");
   for (const db::SessionRecord& r : list)
-    std::printf("%6lld  %-16s %-20s %-16s %-10s %-9s %s\n", static_cast<long long>(r.id),
-                qPrintable(r.unitSerial), qPrintable(r.startedUtc.toString(Qt::ISODate)),
-                qPrintable(r.operatorName), qPrintable(db::toString(r.source)),
-                qPrintable(db::toString(r.state)), qPrintable(r.logPath));
+    std::printf(
+        "%6lld  %-16s %-20s %-16s %-10s %-9s %s\n", static_cast<long long>(r.id), qPrintable(r.unitSerial),
+        qPrintable(r.startedUtc.toString(Qt::ISODate)), qPrintable(r.operatorName),
+        qPrintable(db::toString(r.source)), qPrintable(db::toString(r.state)),
+        qPrintable(r.endReason.isEmpty() ? r.logPath : r.logPath + QStringLiteral(" (") + r.endReason + ')'));
 }
 
 bool is_csv(const std::string& filename) {
@@ -528,8 +529,9 @@ int runHeadless(QCoreApplication& app) {
     progressLine.reset();
     for (const std::string& w : result.warnings) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
     if (!result.ok) {
-      if (sessionId) archive.finishSession(*sessionId, db::SessionState::Failed);
-      throw Failure{kInternalError, "calibration failed: " + result.error};
+      const std::string why = "calibration failed: " + result.error;
+      if (sessionId) archive.finishSession(*sessionId, db::SessionState::Failed, QString::fromStdString(why));
+      throw Failure{kInternalError, why};
     }
     const ParameterSet estimate{result.estimate, result.sigma};
     const AcceptanceResult acceptance = evaluate_acceptance(acceptanceLimits, estimate, previous);

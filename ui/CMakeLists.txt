@@ -45,7 +45,7 @@ add_library(rinscal_ui STATIC
 target_include_directories(rinscal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rinscal_ui
   PUBLIC rinscal_db Qt5::Widgets Qt5::Network Qt5::SerialPort
-  PRIVATE Qwt::Qwt ${VTK_LIBRARIES} Qt5::OpenGL Qt5::Concurrent)
+  PRIVATE Qwt::Qwt ${VTK_LIBRARIES} Qt5::OpenGL)
 set_target_properties(rinscal_ui PROPERTIES AUTORCC ON)
 rinscal_warnings(rinscal_ui)
 rinscal_qt_defaults(rinscal_ui)
@@ -64,6 +64,7 @@ target_sources(rinscal_ui PRIVATE
   include/rinscal/ui/archive_browser.h
   include/rinscal/ui/calibration_panel.h
   include/rinscal/ui/calibration_run.h
+  include/rinscal/ui/worker_thread.h
   include/rinscal/ui/calibration_workbench.h
   include/rinscal/ui/convergence_view.h
   include/rinscal/ui/results_view.h

@@ -79,10 +79,16 @@ const QList<QStringList>& migrations() {
        QStringLiteral("CREATE INDEX sessions_by_unit ON sessions(unit_id, started_utc)"),
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
                       " VALUES (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), 'rinscal', 'migrate', 'schema 2',"
-                      " 'audit trail added; one active parameter set per unit enforced')")}};
+                      " 'audit trail added; one active parameter set per unit enforced')")},
+      // 3: why a session ended aborted or failed (a full disk, a lost unit, a
+      // cancel), so the archive shows it with the session.
+      {QStringLiteral("ALTER TABLE sessions ADD COLUMN end_reason TEXT NOT NULL DEFAULT ''"),
+       QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
+                      " VALUES (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), 'rinscal', 'migrate', 'schema 3',"
+                      " 'sessions keep the reason they ended')")}};
   return steps;
 }
-static_assert(Archive::kSchemaVersion == 2, "add the migration step to migrations()");
+static_assert(Archive::kSchemaVersion == 3, "add the migration step to migrations()");
 
 constexpr int kBusyTimeoutMs = 5000;
 
@@ -504,28 +510,32 @@ bool Archive::updateSessionState(qint64 id, SessionState state) {
          t.commit();
 }
 
-bool Archive::finishSession(qint64 id, SessionState state) {
+bool Archive::finishSession(qint64 id, SessionState state, const QString& reason) {
   const std::optional<SessionRecord> s = session(id);
   if (!s) return false;
   const QString sha = fileSha256(s->logPath);  // outside the transaction: hashing can take seconds
   Transaction t(*this);
   if (!t.ok()) return false;
   QSqlQuery q(QSqlDatabase::database(connection_, false));
-  q.prepare(QStringLiteral("UPDATE sessions SET state = ?, ended_utc = ?, log_sha256 = ? WHERE id = ?"));
+  q.prepare(QStringLiteral(
+      "UPDATE sessions SET state = ?, ended_utc = ?, log_sha256 = ?, end_reason = ? WHERE id = ?"));
   bind(q, toString(state));
   bind(q, isoUtc(QDateTime::currentDateTimeUtc()));
   bind(q, sha);
+  bind(q, reason);
   bind(q, id);
   if (!exec(q)) return false;
   if (q.numRowsAffected() != 1) return fail(QStringLiteral("no session %1").arg(id));
-  return addAudit(QStringLiteral("finish"), QStringLiteral("session %1").arg(id), toString(state)) &&
-         t.commit();
+  const QString details =
+      reason.isEmpty() ? toString(state) : toString(state) + QStringLiteral(": ") + reason;
+  return addAudit(QStringLiteral("finish"), QStringLiteral("session %1").arg(id), details) && t.commit();
 }
 
 namespace {
 const char* const kSessionColumns =
     "s.id, u.serial, s.operator, s.started_utc, s.ended_utc, s.source, s.log_path, s.log_sha256, s.path_json,"
-    " s.settings_json, s.state, s.software_version, s.notes FROM sessions s JOIN units u ON u.id = s.unit_id";
+    " s.settings_json, s.state, s.software_version, s.notes, s.end_reason"
+    " FROM sessions s JOIN units u ON u.id = s.unit_id";
 
 SessionRecord sessionFrom(const QSqlQuery& q) {
   SessionRecord r;
@@ -542,6 +552,7 @@ SessionRecord sessionFrom(const QSqlQuery& q) {
   r.state = parse<SessionState>(q.value(10).toString(), kStates);
   r.softwareVersion = q.value(11).toString();
   r.notes = q.value(12).toString();
+  r.endReason = q.value(13).toString();
   return r;
 }
 

@@ -52,7 +52,8 @@ target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_F
 add_dependencies(test_device_session rins-emulator)
 rinscal_warnings(test_device_session)
 rinscal_qt_defaults(test_device_session)
-foreach(fn tcpTable2Online ptyTable2 tcpFaults unitLostIsArchivedAsAborted faultsAreReproducible endpointUrls)
+foreach(fn tcpTable2Online ptyTable2 tcpFaults unitLostIsArchivedAsAborted diskFullAbortsTheSessionAndKeepsTheRecording
+    faultsAreReproducible endpointUrls)
   add_test(NAME device.${fn} COMMAND test_device_session ${fn})
   set_tests_properties(device.${fn} PROPERTIES TIMEOUT 150 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()

@@ -12,7 +12,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <csignal>
 #include <map>
+
+#include <sys/resource.h>
 
 #include "rinscal/db/archive.h"
 #include "rinscal/native_log.h"
@@ -109,6 +112,7 @@ struct Run {
   QStringList messages;
   double mostBehindS = 0.0;
   std::optional<qint64> archiveId;
+  QString endReason;
 };
 
 // Runs a session to its end (at most timeoutMs), optionally calling `during`
@@ -137,6 +141,7 @@ Run runSession(DeviceSessionSettings s, int timeoutMs, double t_during = -1.0,
   run.result = session.result();
   run.gaps = session.gaps();
   run.archiveId = session.archiveSessionId();
+  run.endReason = session.endReason();
   return run;
 }
 
@@ -160,6 +165,29 @@ void compareLogs(const QString& recorded, const QString& sent, double end_s, std
   QCOMPARE(differ, std::size_t{0});
   *compared = want.size();
 }
+
+// Files this process writes are limited to `bytes` while it lives, as on a
+// full disk: write() fails with EFBIG instead of SIGXFSZ killing the process.
+// Children started before keep their limit.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    ::getrlimit(RLIMIT_FSIZE, &saved_);
+    previousHandler_ = std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{bytes, saved_.rlim_max};
+    ok_ = ::setrlimit(RLIMIT_FSIZE, &limit) == 0;
+  }
+  ~FileSizeLimit() {
+    ::setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, previousHandler_);
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  rlimit saved_{};
+  void (*previousHandler_)(int) = SIG_DFL;
+  bool ok_ = false;
+};
 
 }  // namespace
 
@@ -313,6 +341,68 @@ class TestDeviceSession : public QObject {
     QVERIFY(rec->state == db::SessionState::Aborted);
     QCOMPARE(rec->logPath, QFileInfo(s.logFile).absoluteFilePath());
     QVERIFY(!rec->logSha256.isEmpty());
+  }
+
+  // The disk fills while recording: the session ends aborted with the file
+  // named, the archive keeps that reason, and the recording reads back up to
+  // its last complete block, each sample as the unit sent it.
+  void diskFullAbortsTheSessionAndKeepsTheRecording() {
+    const QString sent = dir_.filePath(QStringLiteral("full-sent.rlog"));
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("50"), QStringLiteral("--rate"),
+                  QStringLiteral("200"), QStringLiteral("--save-sent"), sent});
+    const QString port =
+        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    QVERIFY(!port.isEmpty());
+    DeviceSessionSettings s;
+    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.logFile = dir_.filePath(QStringLiteral("full.rlog"));
+    s.archivePath = dir_.filePath(QStringLiteral("full.sqlite"));
+    {
+      db::Archive created;  // the schema is written before the disk fills
+      QVERIFY(created.open(s.archivePath).isEmpty());
+    }
+    constexpr rlim_t kLimit = 256 * 1024;
+    Run r;
+    {
+      const FileSizeLimit full(kLimit);
+      QVERIFY(full.ok());
+      r = runSession(s, 30000);
+    }
+    emu.kill();
+    QCOMPARE(toString(r.progress.state), QStringLiteral("aborted"));
+    const QString why = QStringLiteral("recording: %1: cannot write: File too large").arg(s.logFile);
+    QCOMPARE(r.endReason, why);
+    QVERIFY(r.messages.contains(why));
+
+    RecoveryReport report;
+    const ImuLog back = read_native_log(s.logFile.toStdString(), &report);
+    QVERIFY(QFileInfo(s.logFile).size() <= static_cast<qint64>(kLimit));
+    // Whole one-second blocks; only the block being written when the disk
+    // filled is lost.
+    constexpr std::size_t kBlock = 200;
+    QVERIFY(back.samples.size() >= kBlock);
+    QCOMPARE(back.samples.size() % kBlock, std::size_t{0});
+    QVERIFY(back.samples.size() <= r.progress.samples);
+    QVERIFY(r.progress.samples < back.samples.size() + kBlock);
+    const ImuLog unit = read_native_log(sent.toStdString(), &report);  // killed: complete blocks
+    QVERIFY(unit.samples.size() >= back.samples.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < back.samples.size(); ++i)
+      differ += !(back.samples[i].t_s == unit.samples[i].t_s &&
+                  back.samples[i].dtheta_rad == unit.samples[i].dtheta_rad &&
+                  back.samples[i].dv_m_s == unit.samples[i].dv_m_s);
+    QCOMPARE(differ, std::size_t{0});
+    qInfo("disk full after %llu samples recorded; %zu read back",
+          static_cast<unsigned long long>(r.progress.samples), back.samples.size());
+
+    db::Archive a;
+    QVERIFY(a.open(s.archivePath).isEmpty());
+    QVERIFY(r.archiveId);
+    const auto rec = a.session(*r.archiveId);
+    QVERIFY(rec);
+    QVERIFY(rec->state == db::SessionState::Aborted);
+    QCOMPARE(rec->endReason, why);
+    QCOMPARE(a.parameterSets(*r.archiveId).size(), 0);
   }
 
   // Seeded faults hit the same samples in every run, whatever the timing of

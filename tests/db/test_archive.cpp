@@ -105,7 +105,7 @@ TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchemaInWalMode) {
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
   RawDb raw(path_);
   EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA journal_mode")).toString(), QStringLiteral("wal"));
-  EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 2);
+  EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 3);
 }
 
 TEST_F(ArchiveTest, DefaultPathIsInAppData) {
@@ -162,6 +162,17 @@ TEST_F(ArchiveTest, SessionLifecycleKeepsEveryField) {
   EXPECT_EQ(a.session(*id)->state, SessionState::Failed);
   EXPECT_FALSE(a.updateSessionState(*id + 100, SessionState::Failed));
   EXPECT_EQ(a.lastError(), QStringLiteral("no session %1").arg(*id + 100));
+  EXPECT_EQ(s->endReason, QString());
+
+  // An aborted session keeps why, in the session and in the audit trail.
+  const QString why = QStringLiteral("recording: /data/x.rlog: cannot write: No space left on device");
+  ASSERT_TRUE(a.finishSession(*id, SessionState::Aborted, why));
+  EXPECT_EQ(a.session(*id)->state, SessionState::Aborted);
+  EXPECT_EQ(a.session(*id)->endReason, why);
+  RawDb raw(path_);
+  EXPECT_EQ(raw.scalar(QStringLiteral("SELECT details FROM audit WHERE action = 'finish' ORDER BY id DESC"))
+                .toString(),
+            QStringLiteral("aborted: ") + why);
 }
 
 TEST_F(ArchiveTest, ListSessionsFiltersByUnitAndText) {
@@ -286,9 +297,9 @@ TEST_F(ArchiveTest, DeleteCascadesAndIsAudited) {
   EXPECT_TRUE(audit[0].details.endsWith(QStringLiteral("1 parameter set(s) including the active one")))
       << audit[0].details.toStdString();
   EXPECT_LE(qAbs(audit[0].timeUtc.secsTo(QDateTime::currentDateTimeUtc())), 60);
-  // Every change before it is in the trail too: the schema 2 migration of the new
-  // file, unit, 2 sessions, 2 sets, 1 activation, acceptance, history.
-  EXPECT_EQ(audit.size(), 10);
+  // Every change before it is in the trail too: the schema 2 and 3 migrations of
+  // the new file, unit, 2 sessions, 2 sets, 1 activation, acceptance, history.
+  EXPECT_EQ(audit.size(), 11);
 
   RawDb raw(path_);
   for (const char* table : {"parameter_sets", "acceptance_results", "convergence_history"})
@@ -339,7 +350,7 @@ TEST_F(ArchiveTest, NewerSchemaIsRefusedAndLeftUnchanged) {
   const QByteArray before = fileBytes(path_);
   Archive a;
   EXPECT_EQ(a.open(path_),
-            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (2); "
+            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (3); "
                                    "open it with a newer RINScal. The file was left unchanged."));
   EXPECT_FALSE(a.isOpen());
   EXPECT_EQ(a.lastError(), a.open(path_));
@@ -424,8 +435,9 @@ TEST_F(ArchiveTest, Version1ArchiveIsMigratedWithItsData) {
   }
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.schemaVersion(), 2);
+  EXPECT_EQ(a.schemaVersion(), 3);
   const std::optional<SessionRecord> s = a.session(10);
+  EXPECT_EQ(s->endReason, QString());  // version 3 column, empty for old sessions
   ASSERT_TRUE(s);
   EXPECT_EQ(s->unitSerial, QStringLiteral("RINS-7"));
   EXPECT_EQ(s->notes, QStringLiteral("old session"));
@@ -441,14 +453,16 @@ TEST_F(ArchiveTest, Version1ArchiveIsMigratedWithItsData) {
   ASSERT_TRUE(a.activateParameterSet(100));
   EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-7"))->id, 100);
   const QList<AuditEntry> audit = a.audit();
-  ASSERT_EQ(audit.size(), 2);
+  ASSERT_EQ(audit.size(), 3);
+  EXPECT_EQ(audit[2].action, QStringLiteral("migrate"));
+  EXPECT_EQ(audit[2].object, QStringLiteral("schema 2"));
   EXPECT_EQ(audit[1].action, QStringLiteral("migrate"));
-  EXPECT_EQ(audit[1].object, QStringLiteral("schema 2"));
+  EXPECT_EQ(audit[1].object, QStringLiteral("schema 3"));
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
   // A second open finds nothing to do.
   a.close();
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.audit().size(), 2);
+  EXPECT_EQ(a.audit().size(), 3);
 }
 
 TEST_F(ArchiveTest, ReaderThreadNeverSeesALockWhileAWriterCommits) {

@@ -312,7 +312,7 @@ class TestCalibrationGui : public QObject {
     QVERIFY(toWorkerFinishedMs >= 0.0);
     QVERIFY2(toWorkerFinishedMs < 200.0, qPrintable(QStringLiteral("%1 ms").arg(toWorkerFinishedMs)));
     QVERIFY(probe.maxGapMs() < 250.0);
-    QTRY_VERIFY_WITH_TIMEOUT(!c->workerThread()->isRunning(), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(!c->isWorkerRunning(), 2000);
     QVERIFY(!c->isRunning());
     QVERIFY(wb->panel()->runButton()->isEnabled());
 

@@ -101,9 +101,10 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::ForegroundRole && index.column() == Verdict && row.passed)
     return *row.passed ? kPassInk : kFailInk;
   if (role == Qt::ToolTipRole)
-    return tr("Session %1\nLog: %2\nNotes: %3\nSoftware: %4")
+    return tr("Session %1\nLog: %2\nNotes: %3\nSoftware: %4%5")
         .arg(r.id)
-        .arg(r.logPath.isEmpty() ? tr("none (simulated)") : r.logPath, r.notes, r.softwareVersion);
+        .arg(r.logPath.isEmpty() ? tr("none (simulated)") : r.logPath, r.notes, r.softwareVersion,
+             r.endReason.isEmpty() ? QString() : tr("\nEnded: %1").arg(r.endReason));
   return {};
 }
 

@@ -4,54 +4,15 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QThread>
 #include <chrono>
 
 #include "rinscal/db/calibration_history.h"
 #include "rinscal/simulated_session.h"
 #include "rinscal/ui/session_support.h"
+#include "rinscal/ui/worker_thread.h"
 
 namespace rinscal::ui {
 namespace {
-
-// core's observer as batched queued signals: the worker keeps the newest
-// progress and the history points since the last emission, and emits both at
-// most every kEmitIntervalMs (and at each phase change), so the GUI's event
-// queue holds a few dozen events a second whatever the data rate.
-class SignalObserver : public CalibrationObserver {
- public:
-  explicit SignalObserver(CalibrationWorker* worker) : worker_(worker) {}
-  void on_progress(const CalibrationProgress& p) override {
-    const bool phaseChanged = p.phase != last_.phase || p.round != last_.round;
-    last_ = p;
-    havePending_ = true;
-    if (phaseChanged || p.fraction >= 1.0 || due()) flush();
-  }
-  void on_history(const HistoryPoint& h) override {
-    points_.push_back(h);
-    if (due()) flush();
-  }
-  void flush() {
-    if (!points_.empty()) {
-      Q_EMIT worker_->historyAppended(points_);
-      points_.clear();
-    }
-    if (havePending_) Q_EMIT worker_->progress(last_);
-    havePending_ = false;
-    lastEmit_ = std::chrono::steady_clock::now();
-  }
-
- private:
-  bool due() const {
-    return std::chrono::steady_clock::now() - lastEmit_ >=
-           std::chrono::milliseconds(CalibrationWorker::kEmitIntervalMs);
-  }
-  CalibrationWorker* worker_;
-  CalibrationProgress last_;
-  bool havePending_ = false;
-  std::vector<HistoryPoint> points_;
-  std::chrono::steady_clock::time_point lastEmit_ = std::chrono::steady_clock::now();
-};
 
 std::shared_ptr<CalibrationResult> cancelledResult() {
   auto r = std::make_shared<CalibrationResult>();
@@ -60,6 +21,27 @@ std::shared_ptr<CalibrationResult> cancelledResult() {
 }
 
 }  // namespace
+
+// core's observer into the controller's mailbox; the GUI thread is told at
+// most once per kNotifyIntervalMs (and at each phase change), so its event
+// queue holds a few dozen events a second whatever the data rate.
+class CalibrationController::Observer : public CalibrationObserver {
+ public:
+  explicit Observer(CalibrationController* controller) : controller_(controller) {}
+  void on_progress(const CalibrationProgress& p) override {
+    const bool phaseChanged = p.phase != last_.phase || p.round != last_.round;
+    last_ = p;
+    controller_->post([&](CalibrationController::Mailbox& m) { m.progress = p; },
+                      phaseChanged || p.fraction >= 1.0);
+  }
+  void on_history(const HistoryPoint& h) override {
+    controller_->post([&](CalibrationController::Mailbox& m) { m.points.push_back(h); }, false);
+  }
+
+ private:
+  CalibrationController* controller_;
+  CalibrationProgress last_;
+};
 
 ReportData reportData(const CalibrationOutcome& o) {
   ReportData rd;
@@ -171,51 +153,78 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
   return o;
 }
 
-CalibrationWorker::CalibrationWorker(const std::atomic<bool>* stop, QObject* parent)
-    : QObject(parent), stop_(stop) {}
-
-void CalibrationWorker::run(const CalibrationJob& job) {
-  auto stopped = [this] { return stop_->load(std::memory_order_relaxed); };
+// The worker: simulate (or take the open log), push, run. It touches no Qt
+// object and hands everything over through the mailbox (worker_thread.h).
+CalibrationController::WorkerResult CalibrationController::work(const CalibrationJob& job) {
+  auto stopped = [this] { return stop_.load(std::memory_order_relaxed); };
   std::shared_ptr<const ImuLog> log = job.log;
   if (job.scenario) {
-    Q_EMIT stage(tr("Simulating the session"));
-    log = std::make_shared<const ImuLog>(simulate_log(*job.scenario, stop_));
+    post([](Mailbox& m) { m.stage = tr("Simulating the session"); }, true);
+    log = std::make_shared<const ImuLog>(simulate_log(*job.scenario, &stop_));
   }
-  if (!log || stopped()) {
-    Q_EMIT finished(cancelledResult(), log);
-    return;
-  }
-  Q_EMIT stage(tr("Preparing %n sample(s)", nullptr, static_cast<int>(log->samples.size())));
+  if (!log || stopped()) return {cancelledResult(), log};
+  const int n = static_cast<int>(log->samples.size());
+  post([n](Mailbox& m) { m.stage = tr("Preparing %n sample(s)", nullptr, n); }, true);
   Calibrator calibrator(log->header.site, job.settings);
   for (std::size_t i = 0; i < log->samples.size(); ++i) {
-    if (i % 65536 == 0 && stopped()) {
-      Q_EMIT finished(cancelledResult(), log);
-      return;
-    }
+    if (i % 65536 == 0 && stopped()) return {cancelledResult(), log};
     calibrator.push(log->samples[i]);
   }
-  SignalObserver observer(this);
-  auto result = std::make_shared<CalibrationResult>(calibrator.run(&observer, stop_));
-  observer.flush();
-  Q_EMIT finished(result, log);
+  Observer observer(this);
+  return {std::make_shared<CalibrationResult>(calibrator.run(&observer, &stop_)), log};
+}
+
+void CalibrationController::post(const std::function<void(Mailbox&)>& change, bool urgent) {
+  bool notify = false;
+  {
+    const std::lock_guard<std::mutex> lock(mailboxMutex_);
+    change(mailbox_);
+    const auto now = std::chrono::steady_clock::now();
+    if (!mailbox_.notified &&
+        (urgent || now - mailbox_.lastNotify >= std::chrono::milliseconds(kNotifyIntervalMs))) {
+      mailbox_.notified = true;
+      mailbox_.lastNotify = now;
+      notify = true;
+    }
+  }
+  if (notify) Q_EMIT mailboxFilled();
+}
+
+void CalibrationController::drainMailbox() {
+  Mailbox m;
+  {
+    const std::lock_guard<std::mutex> lock(mailboxMutex_);
+    m.stage = std::move(mailbox_.stage);
+    m.progress = mailbox_.progress;
+    m.points.swap(mailbox_.points);
+    mailbox_.stage.reset();
+    mailbox_.progress.reset();
+    mailbox_.notified = false;
+  }
+  if (!running_) return;  // a notice from the last run, drained after it ended
+  if (m.stage) Q_EMIT stageChanged(*m.stage);
+  if (!m.points.empty()) Q_EMIT historyAppended(m.points);
+  if (m.progress) {
+    const CalibrationProgress& p = *m.progress;
+    const double elapsed = clock_.elapsed() / 1000.0;
+    const double eta = p.fraction > 0.02 ? elapsed * (1.0 - p.fraction) / p.fraction : -1.0;
+    Q_EMIT progressChanged(p, elapsed, eta);
+  }
 }
 
 CalibrationController::CalibrationController(QObject* parent)
     : QObject(parent), limits_(default_limits()), limitsJson_(QString::fromStdString(default_limits_json())) {
   qRegisterMetaType<CalibrationProgress>();
   qRegisterMetaType<std::vector<HistoryPoint>>();
-  qRegisterMetaType<std::shared_ptr<const CalibrationResult>>();
-  qRegisterMetaType<std::shared_ptr<const ImuLog>>("std::shared_ptr<const rinscal::ImuLog>");
   qRegisterMetaType<CalibrationOutcome>();
-  thread_ = new QThread(this);
-  thread_->setObjectName(QStringLiteral("calibration"));
+  // Queued: the worker posts it from its thread.
+  connect(this, &CalibrationController::mailboxFilled, this, &CalibrationController::drainMailbox,
+          Qt::QueuedConnection);
 }
 
 CalibrationController::~CalibrationController() {
   stop_.store(true);
-  thread_->quit();
-  thread_->wait();
-  delete worker_.data();  // its thread has ended: no deleteLater would run
+  delete thread_.data();  // waits for the worker, which uses the mailbox
 }
 
 void CalibrationController::setLimits(const AcceptanceLimits& limits, const QString& json) {
@@ -229,7 +238,6 @@ bool CalibrationController::start(const CalibrationJob& job, QString* error) {
     return false;
   };
   if (running_) return fail(tr("A calibration is already running."));
-  if (thread_->isRunning()) thread_->wait();  // the last run's thread is ending
   if (!job.scenario && (!job.log || job.log->samples.empty()))
     return fail(tr("There is no data to calibrate: open a log or choose a simulated session."));
   job_ = job;
@@ -264,24 +272,15 @@ bool CalibrationController::start(const CalibrationJob& job, QString* error) {
     if (!sessionId_) Q_EMIT archiveError(archive_->lastError());
   }
 
-  auto* worker = new CalibrationWorker(&stop_);
-  worker->moveToThread(thread_);
-  worker_ = worker;
-  connect(worker, &CalibrationWorker::stage, this, &CalibrationController::stageChanged);
-  connect(worker, &CalibrationWorker::progress, this, [this](const CalibrationProgress& p) {
-    const double elapsed = clock_.elapsed() / 1000.0;
-    const double eta = p.fraction > 0.02 ? elapsed * (1.0 - p.fraction) / p.fraction : -1.0;
-    Q_EMIT progressChanged(p, elapsed, eta);
-  });
-  connect(worker, &CalibrationWorker::historyAppended, this, &CalibrationController::historyAppended);
-  connect(worker, &CalibrationWorker::finished, this, &CalibrationController::onWorkerFinished);
-  connect(thread_, &QThread::finished, worker, &QObject::deleteLater);
   running_ = true;
   clock_.start();
   Q_EMIT historyReset();
-  thread_->start();
-  QMetaObject::invokeMethod(
-      worker, [worker, job] { worker->run(job); }, Qt::QueuedConnection);
+  thread_ = startWorker<WorkerResult>(
+      this, [this, job] { return work(job); },
+      [this](WorkerResult r) {
+        drainMailbox();  // what the worker posted last
+        onWorkerFinished(r.first, r.second);
+      });
   Q_EMIT started();
   return true;
 }
@@ -296,7 +295,6 @@ void CalibrationController::cancel() {
 void CalibrationController::onWorkerFinished(const std::shared_ptr<const CalibrationResult>& result,
                                              const std::shared_ptr<const ImuLog>& log) {
   if (cancelRequested_) cancelLatencyMs_ = cancelClock_.nsecsElapsed() / 1e6;
-  thread_->quit();
   Q_EMIT workerFinished();
 
   CalibrationOutcome o;
@@ -337,6 +335,9 @@ void CalibrationController::onWorkerFinished(const std::shared_ptr<const Calibra
     o.hasAcceptance = result->ok;
   }
   if (archive_ && archive_->isOpen() && sessionId_) {
+    const QString endReason = result->ok          ? QString()
+                              : result->cancelled ? tr("cancelled by the operator")
+                                                  : QString::fromStdString(result->error);
     bool ok = true;
     if (haveEstimate) {
       ArchivedRun run;
@@ -350,9 +351,10 @@ void CalibrationController::onWorkerFinished(const std::shared_ptr<const Calibra
         run.passed = o.acceptance.passed;
       }
       run.state = o.state;
+      run.endReason = endReason;
       ok = archiveRun(*archive_, *sessionId_, run);
     } else {
-      ok = archive_->finishSession(*sessionId_, o.state);
+      ok = archive_->finishSession(*sessionId_, o.state, endReason);
     }
     if (!ok) Q_EMIT archiveError(archive_->lastError());
   }

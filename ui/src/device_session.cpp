@@ -42,6 +42,8 @@ DeviceSession::DeviceSession(DeviceSessionSettings settings, QObject* parent)
   connect(&link_, &DeviceLink::connected, this, &DeviceSession::onLinkConnected);
   connect(&link_, &DeviceLink::disconnected, this, &DeviceSession::onLinkDisconnected);
   connect(&link_, &DeviceLink::framesReady, this, &DeviceSession::onFrames);
+  connect(this, &DeviceSession::calibrationDone, this, &DeviceSession::onCalibrationDone,
+          Qt::QueuedConnection);
   // Crash safety: whatever was received is on disk within a second.
   syncTimer_.setInterval(1000);
   connect(&syncTimer_, &QTimer::timeout, this, [this] {
@@ -269,7 +271,7 @@ void DeviceSession::start() {
   stop_.store(false);
   worker_ = std::thread([this] {
     result_ = calibrator_->run(&observer_, &stop_);
-    QMetaObject::invokeMethod(this, &DeviceSession::onCalibrationDone, Qt::QueuedConnection);
+    Q_EMIT calibrationDone();  // queued; the result crosses with the join (worker_thread.h)
   });
   setState(State::Recording);
   syncTimer_.start();
@@ -392,7 +394,7 @@ void DeviceSession::finish(State final, const QString& reason) {
     const db::SessionState st = final == State::Complete  ? db::SessionState::Complete
                                 : final == State::Aborted ? db::SessionState::Aborted
                                                           : db::SessionState::Failed;
-    ok = archive_->finishSession(*archiveSession_, st) && ok;
+    ok = archive_->finishSession(*archiveSession_, st, reason) && ok;
     if (!ok) Q_EMIT message(QStringLiteral("archive: %1").arg(archive_->lastError()));
   }
   syncTimer_.stop();

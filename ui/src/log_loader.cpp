@@ -1,13 +1,16 @@
 #include "rinscal/ui/log_loader.h"
 
 #include <QFile>
-#include <QtConcurrent/QtConcurrentRun>
+
+#include "rinscal/ui/worker_thread.h"
 
 namespace rinscal::ui {
 
-LogLoader::LogLoader(QObject* parent) : QObject(parent) {}
+LogLoader::LogLoader(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<std::shared_ptr<const ImuLog>>("std::shared_ptr<const rinscal::ImuLog>");
+}
 
-LogLoader::~LogLoader() = default;
+LogLoader::~LogLoader() = default;  // the reader threads are children: they are waited for
 
 void LogLoader::load(const QString& fileName) {
   if (loading_) cancel();
@@ -16,25 +19,24 @@ void LogLoader::load(const QString& fileName) {
   const int generation = ++generation_;
   Q_EMIT started(fileName);
   const std::string name = QFile::encodeName(fileName).toStdString();
-  // The watcher lives as long as the read; results of abandoned reads are dropped.
-  auto* watcher = new QFutureWatcher<LogLoadResult>(this);
-  connect(watcher, &QFutureWatcher<LogLoadResult>::finished, this, [this, watcher, generation, fileName] {
-    watcher->deleteLater();
-    if (generation != generation_) return;  // cancelled or superseded
-    loading_ = false;
-    const LogLoadResult r = watcher->result();
-    if (r.log)
-      Q_EMIT loaded(fileName, r.log);
-    else
-      Q_EMIT failed(fileName, r.error);
-  });
-  watcher->setFuture(QtConcurrent::run([name]() -> LogLoadResult {
-    try {
-      return {std::make_shared<const ImuLog>(read_log(name)), QString()};
-    } catch (const std::exception& e) {
-      return {nullptr, QString::fromStdString(e.what())};
-    }
-  }));
+  // Each read has its own thread; results of abandoned reads are dropped.
+  startWorker<LogLoadResult>(
+      this,
+      [name]() -> LogLoadResult {
+        try {
+          return {std::make_shared<const ImuLog>(read_log(name)), QString()};
+        } catch (const std::exception& e) {
+          return {nullptr, QString::fromStdString(e.what())};
+        }
+      },
+      [this, generation, fileName](LogLoadResult r) {
+        if (generation != generation_) return;  // cancelled or superseded
+        loading_ = false;
+        if (r.log)
+          Q_EMIT loaded(fileName, r.log);
+        else
+          Q_EMIT failed(fileName, r.error);
+      });
 }
 
 void LogLoader::cancel() {

@@ -5,11 +5,11 @@
 #include <QPainter>
 #include <QToolTip>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <cmath>
 
 #include "rinscal/imu.h"
+#include "rinscal/ui/worker_thread.h"
 
 namespace rinscal::ui {
 
@@ -53,10 +53,9 @@ ObservabilityRunner::ObservabilityRunner(QObject* parent) : QObject(parent) {
   debounce_.setSingleShot(true);
   debounce_.setInterval(500);
   connect(&debounce_, &QTimer::timeout, this, &ObservabilityRunner::start);
-  connect(&watcher_, &QFutureWatcher<ObservabilityResult>::finished, this, &ObservabilityRunner::onFinished);
 }
 
-ObservabilityRunner::~ObservabilityRunner() { watcher_.waitForFinished(); }
+ObservabilityRunner::~ObservabilityRunner() = default;  // the analysis thread is a child: waited for
 
 void ObservabilityRunner::schedule(const RotationPath& path) {
   pending_ = path;
@@ -77,12 +76,13 @@ void ObservabilityRunner::start() {
   Q_EMIT started();
   const RotationPath path = pending_;
   const Site site = site_;
-  watcher_.setFuture(QtConcurrent::run([path, site] { return analyse_observability(path, site); }));
+  startWorker<ObservabilityResult>(
+      this, [path, site] { return analyse_observability(path, site); },
+      [this](const ObservabilityResult& result) { onFinished(result); });
 }
 
-void ObservabilityRunner::onFinished() {
+void ObservabilityRunner::onFinished(const ObservabilityResult& result) {
   running_ = false;
-  const ObservabilityResult result = watcher_.result();
   if (runGeneration_ == generation_) {
     Q_EMIT finished(result);
   } else if (!debounce_.isActive()) {

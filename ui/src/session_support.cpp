@@ -40,7 +40,7 @@ bool archiveRun(db::Archive& archive, qint64 sessionId, const ArchivedRun& run) 
   if (!run.acceptanceJson.isEmpty() &&
       !archive.storeAcceptance(sessionId, run.limitsJson, run.passed, run.acceptanceJson))
     return false;
-  return archive.finishSession(sessionId, run.state);
+  return archive.finishSession(sessionId, run.state, run.endReason);
 }
 
 }  // namespace rinscal::ui

@@ -65,6 +65,7 @@ struct SessionRecord {
   SessionState state = SessionState::Recording;
   QString softwareVersion;
   QString notes;
+  QString endReason;  // why it ended aborted or failed; empty otherwise
 };
 
 struct SessionFilter {
@@ -114,7 +115,7 @@ struct AuditEntry {
 
 class Archive {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
 
   Archive();
   ~Archive();
@@ -148,8 +149,9 @@ class Archive {
 
   std::optional<qint64> createSession(const NewSession& session);
   bool updateSessionState(qint64 sessionId, SessionState state);
-  // Records the end time and final state and re-hashes the log, now complete.
-  bool finishSession(qint64 sessionId, SessionState state);
+  // Records the end time, the final state and why it ended (aborted or
+  // failed; audited too), and re-hashes the log, now complete.
+  bool finishSession(qint64 sessionId, SessionState state, const QString& reason = {});
   std::optional<SessionRecord> session(qint64 sessionId) const;
   // Newest first.
   QList<SessionRecord> listSessions(const SessionFilter& filter = {}) const;

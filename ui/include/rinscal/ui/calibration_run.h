@@ -1,11 +1,13 @@
 #pragma once
 // A calibration run off the GUI thread (STYLE.md principle 7, after PulseView's
-// session object): CalibrationController owns a QThread with a
-// CalibrationWorker in it. The worker adapts core's CalibrationObserver to
-// queued signals carrying value snapshots (progress, batches of history
-// points), polls a std::atomic<bool> stop flag through Calibrator::run(), and
-// never waits for the GUI. The controller archives the session (recording,
-// then complete, aborted or failed) and hands the outcome to the views.
+// session object): CalibrationController starts a worker thread that pushes
+// the samples and runs Calibrator::run() with a std::atomic<bool> stop flag,
+// and never waits for the GUI. What it reports (stage, progress, batches of
+// history points, the result) goes through a mailbox under a std::mutex,
+// with a queued signal that carries nothing, rather than in the queued
+// signals themselves: Qt's locks are invisible to ThreadSanitizer
+// (worker_thread.h). The controller archives the session (recording, then
+// complete, aborted or failed) and hands the outcome to the views.
 
 #include <QDateTime>
 #include <QElapsedTimer>
@@ -13,8 +15,12 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QThread>
 #include <atomic>
+#include <chrono>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -25,8 +31,6 @@
 #include "rinscal/path.h"
 #include "rinscal/simulator.h"
 #include "rinscal/ui/report.h"
-
-class QThread;
 
 namespace rinscal::ui {
 
@@ -72,30 +76,6 @@ ReportData reportData(const CalibrationOutcome& outcome);
 std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive, qint64 sessionId,
                                                      QString* error = nullptr);
 
-// Lives in the worker thread; one run per object.
-class CalibrationWorker : public QObject {
-  Q_OBJECT
-
- public:
-  explicit CalibrationWorker(const std::atomic<bool>* stop, QObject* parent = nullptr);
-  // Batching interval of progress and history signals (ms).
-  static constexpr int kEmitIntervalMs = 20;
-
- public Q_SLOTS:
-  void run(const rinscal::ui::CalibrationJob& job);
-
- Q_SIGNALS:
-  void stage(const QString& text);  // "Simulating the session", "Preparing the samples"
-  void progress(const rinscal::CalibrationProgress& progress);
-  void historyAppended(const std::vector<rinscal::HistoryPoint>& points);
-  // Also for a cancelled or failed run; `log` is what was calibrated (for its header).
-  void finished(const std::shared_ptr<const rinscal::CalibrationResult>& result,
-                const std::shared_ptr<const rinscal::ImuLog>& log);
-
- private:
-  const std::atomic<bool>* stop_;
-};
-
 class CalibrationController : public QObject {
   Q_OBJECT
 
@@ -114,7 +94,10 @@ class CalibrationController : public QObject {
   // Sets the stop flag; the worker returns within a few samples.
   void cancel();
   bool isRunning() const { return running_; }
-  QThread* workerThread() const { return thread_; }
+  // True from start() until the worker thread has returned.
+  bool isWorkerRunning() const { return thread_ && thread_->isRunning(); }
+  // Most one mailbox notice per this interval (ms), besides phase changes.
+  static constexpr int kNotifyIntervalMs = 20;
   const std::optional<CalibrationOutcome>& lastOutcome() const { return outcome_; }
   // Milliseconds from cancel() to the worker's finished signal, after a cancelled run.
   double lastCancelLatencyMs() const { return cancelLatencyMs_; }
@@ -129,14 +112,31 @@ class CalibrationController : public QObject {
   void workerFinished();  // the worker's result arrived (before archiving)
   void finished(const rinscal::ui::CalibrationOutcome& outcome);
   void archiveError(const QString& message);
+  // Internal: the worker has put something in the mailbox (queued).
+  void mailboxFilled();
 
  private:
+  struct Mailbox {
+    std::optional<QString> stage;
+    std::optional<CalibrationProgress> progress;  // the newest
+    std::vector<HistoryPoint> points;             // since the last drain
+    bool notified = false;                        // a mailboxFilled() is on its way
+    std::chrono::steady_clock::time_point lastNotify;
+  };
+  class Observer;
+  using WorkerResult = std::pair<std::shared_ptr<const CalibrationResult>, std::shared_ptr<const ImuLog>>;
+  WorkerResult work(const CalibrationJob& job);  // in the worker thread
+  // Worker thread: changes the mailbox, notifies when due (or urgent).
+  void post(const std::function<void(Mailbox&)>& change, bool urgent);
+  void drainMailbox();
+
   void onWorkerFinished(const std::shared_ptr<const CalibrationResult>& result,
                         const std::shared_ptr<const ImuLog>& log);
 
   std::atomic<bool> stop_{false};
-  QThread* thread_ = nullptr;
-  QPointer<CalibrationWorker> worker_;
+  QPointer<QThread> thread_;
+  std::mutex mailboxMutex_;
+  Mailbox mailbox_;
   db::Archive* archive_ = nullptr;
   AcceptanceLimits limits_;
   QString limitsJson_;
@@ -155,5 +155,4 @@ class CalibrationController : public QObject {
 
 Q_DECLARE_METATYPE(rinscal::CalibrationProgress)
 Q_DECLARE_METATYPE(std::vector<rinscal::HistoryPoint>)
-Q_DECLARE_METATYPE(std::shared_ptr<const rinscal::CalibrationResult>)
 Q_DECLARE_METATYPE(rinscal::ui::CalibrationOutcome)

@@ -104,6 +104,8 @@ class DeviceSession : public QObject {
   void gimbalAngles(double t, double outerDeg, double innerDeg);             // about 25 Hz
   void message(const QString& text);                                         // gaps, reconnects, refusals
   void finished(rinscal::ui::DeviceSessionProgress::State state);
+  // Internal: the calibration thread has returned (queued, carries nothing).
+  void calibrationDone();
 
  private:
   void setState(State s);

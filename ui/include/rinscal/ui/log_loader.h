@@ -1,12 +1,12 @@
 #pragma once
-// Reads an IMU log (native .rlog or CSV, core read_log) on a worker thread.
+// Reads an IMU log (native .rlog or CSV, core read_log) on a worker thread
+// (worker_thread.h).
 //
 // read_log() has no progress callback and no way to stop it, so progress is
 // indeterminate and cancel() abandons the read: the worker finishes on its
 // own and its result is dropped (a generation counter tells stale results).
 // Adding a callback to core for this alone was judged not worth the change.
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 #include <memory>

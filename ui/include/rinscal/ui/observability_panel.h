@@ -2,7 +2,6 @@
 // Observability of the edited path per calibration parameter (paper §3.3),
 // from core analyse_observability(), recomputed in the background after edits.
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QStringList>
 #include <QTimer>
@@ -60,7 +59,7 @@ class ObservabilityRunner : public QObject {
 
  private:
   void start();
-  void onFinished();
+  void onFinished(const ObservabilityResult& result);
 
   Site site_;
   RotationPath pending_;
@@ -68,7 +67,6 @@ class ObservabilityRunner : public QObject {
   int runGeneration_ = 0;  // of the path being analysed
   bool running_ = false;
   QTimer debounce_;
-  QFutureWatcher<ObservabilityResult> watcher_;
 };
 
 // Horizontal bars, one per parameter, painted with QPainter.

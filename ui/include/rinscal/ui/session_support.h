@@ -31,6 +31,7 @@ struct ArchivedRun {
   QString limitsJson, acceptanceJson;  // both empty: no acceptance stored (aborted runs)
   bool passed = false;
   db::SessionState state = db::SessionState::Complete;
+  QString endReason;  // aborted or failed: why
 };
 
 // Parameter sets, history, acceptance, then the final state; false with
