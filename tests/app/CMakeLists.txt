@@ -52,13 +52,24 @@ target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_F
 add_dependencies(test_device_session rins-emulator)
 rinscal_warnings(test_device_session)
 rinscal_qt_defaults(test_device_session)
+# Under a sanitizer a session may take 6 times longer (test_device_session.cpp, kSlowdown).
+set(_device_timeout 150)
+if(RINSCAL_SANITIZE)
+  set(_device_timeout 900)
+endif()
 foreach(fn tcpTable2Online ptyTable2 tcpFaults unitLostIsArchivedAsAborted diskFullAbortsTheSessionAndKeepsTheRecording
     faultsAreReproducible endpointUrls)
   add_test(NAME device.${fn} COMMAND test_device_session ${fn})
-  set_tests_properties(device.${fn} PROPERTIES TIMEOUT 150 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  set_tests_properties(device.${fn} PROPERTIES TIMEOUT ${_device_timeout} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
 
 add_test(NAME app.batch_device_session
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_device_batch.sh $<TARGET_FILE:rinscal>
           $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/device_batch)
 set_tests_properties(app.batch_device_session PROPERTIES TIMEOUT 120)
+
+# A unit reporting the serial "../../escaped/x": no path is built from it (issue 11).
+add_test(NAME app.hostile_names_build_no_paths
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_names.sh $<TARGET_FILE:rinscal>
+          $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/hostile_names)
+set_tests_properties(app.hostile_names_build_no_paths PROPERTIES TIMEOUT 180)

@@ -115,8 +115,15 @@ struct Run {
   QString endReason;
 };
 
-// Runs a session to its end (at most timeoutMs), optionally calling `during`
-// once when the data reach t_during.
+// ThreadSanitizer slows the calibration 5-15x: the time bounds grow with it.
+#ifdef __SANITIZE_THREAD__
+constexpr int kSlowdown = 6;
+#else
+constexpr int kSlowdown = 1;
+#endif
+
+// Runs a session to its end (at most timeoutMs, times kSlowdown), optionally
+// calling `during` once when the data reach t_during.
 Run runSession(DeviceSessionSettings s, int timeoutMs, double t_during = -1.0,
                const std::function<void()>& during = {}) {
   s.autoStart = true;
@@ -134,7 +141,8 @@ Run runSession(DeviceSessionSettings s, int timeoutMs, double t_during = -1.0,
   });
   QEventLoop loop;
   QObject::connect(&session, &DeviceSession::finished, &loop, &QEventLoop::quit);
-  QTimer::singleShot(timeoutMs, &loop, [&] { session.abort(QStringLiteral("test time bound reached")); });
+  QTimer::singleShot(timeoutMs * kSlowdown, &loop,
+                     [&] { session.abort(QStringLiteral("test time bound reached")); });
   session.connectDevice();
   loop.exec();
   run.progress = session.progress();

@@ -262,6 +262,9 @@ class TestCalibrationGui : public QObject {
   }
 
   void eventLoopStaysResponsiveDuringARun() {
+#ifdef __SANITIZE_THREAD__
+    QSKIP("ThreadSanitizer slows everything 5-15x: the latency bound is checked in the plain build");
+#endif
     auto w = makeWindow(file(QStringLiteral("latency.sqlite")));
     CalibrationWorkbench* wb = w->calibration();
     wb->docks()[1]->raise();  // the plots visible: their redraws count
@@ -321,6 +324,7 @@ class TestCalibrationGui : public QObject {
     const QList<db::SessionRecord> sessions = wb->archive()->listSessions();
     QCOMPARE(sessions.size(), 1);
     QCOMPARE(int(sessions[0].state), int(db::SessionState::Aborted));
+    QCOMPARE(sessions[0].endReason, QStringLiteral("cancelled by the operator"));
     QVERIFY(sessions[0].endedUtc.isValid());
     // What was computed is kept: the estimate so far and the history of the partial pass.
     QCOMPARE(wb->archive()->parameterSets(sessions[0].id).size(), 2);  // estimate and truth
