@@ -191,14 +191,12 @@ void CalibrationController::post(const std::function<void(Mailbox&)>& change, bo
 }
 
 void CalibrationController::drainMailbox() {
-  Mailbox m;
+  Mailbox m;  // takes what is there, leaving the mailbox empty
   {
     const std::lock_guard<std::mutex> lock(mailboxMutex_);
-    m.stage = std::move(mailbox_.stage);
-    m.progress = mailbox_.progress;
+    m.stage.swap(mailbox_.stage);
+    m.progress.swap(mailbox_.progress);
     m.points.swap(mailbox_.points);
-    mailbox_.stage.reset();
-    mailbox_.progress.reset();
     mailbox_.notified = false;
   }
   if (!running_) return;  // a notice from the last run, drained after it ended

@@ -96,7 +96,7 @@ class CalibrationController : public QObject {
   bool isRunning() const { return running_; }
   // True from start() until the worker thread has returned.
   bool isWorkerRunning() const { return thread_ && thread_->isRunning(); }
-  // Most one mailbox notice per this interval (ms), besides phase changes.
+  // At most one mailbox notice per this interval (ms), besides phase changes.
   static constexpr int kNotifyIntervalMs = 20;
   const std::optional<CalibrationOutcome>& lastOutcome() const { return outcome_; }
   // Milliseconds from cancel() to the worker's finished signal, after a cancelled run.
