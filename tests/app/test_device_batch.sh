@@ -11,18 +11,13 @@ work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 unset DISPLAY QT_QPA_PLATFORM
 fail() { echo "FAIL: $*"; exit 1; }
-emu_pid=
-cleanup() { [ -n "$emu_pid" ] && kill "$emu_pid" 2>/dev/null || true; }
-trap cleanup EXIT
+# shellcheck source=emulator.sh
+source "$here/emulator.sh"
 
 cp "$here/short_path.json" short.json
 
-"$emulator" --speed 100 --rate 200 --once --idle-exit 20 --serial RINS-EMU-7 \
-  --save-truth truth.json --save-sent sent.rlog > emu.txt 2>&1 &
-emu_pid=$!
-for _ in $(seq 50); do grep -q "listening on" emu.txt && break; sleep 0.1; done
-port=$(sed -n 's|.*listening on tcp://127\.0\.0\.1:\([0-9]*\).*|\1|p' emu.txt)
-[ -n "$port" ] || fail "emulator did not start: $(cat emu.txt)"
+start_emulator --speed 100 --rate 200 --once --idle-exit 20 --serial RINS-EMU-7 \
+  --save-truth truth.json --save-sent sent.rlog
 
 "$rinscal" --batch --device "tcp://127.0.0.1:$port" --path short.json --db a.sqlite --operator ci \
   --json out.json --save-log rec.rlog --truth truth.json --tc 400 > run.txt 2> err.txt \
@@ -38,8 +33,7 @@ grep -q '"format": "rinscal-params/1"' out.json || fail "json"
 "$rinscal" --batch --list-sessions --db a.sqlite > list.txt
 grep -Eq "^ +1  RINS-EMU-7 .* ci +device +complete .*rec.rlog" list.txt || fail "archive row: $(cat list.txt)"
 
-wait "$emu_pid" || true   # --once: it exits after the session
-emu_pid=
+wait_emulator   # --once: it exits after the session
 grep -q "sent intact" emu.txt || fail "emulator summary: $(cat emu.txt)"
 "$rinscal" --batch --log rec.rlog --export-csv rec.csv
 "$rinscal" --batch --log sent.rlog --export-csv sent.csv

@@ -89,6 +89,13 @@ class Emulator {
     }
     return {};
   }
+  // Its TCP endpoint, from the port it printed; empty when it did not start.
+  std::optional<LinkEndpoint> tcpEndpoint() {
+    const QString port =
+        waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
+    if (port.isEmpty()) return std::nullopt;
+    return parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+  }
   // Lets it finish (it exits with --once after the session), then its output.
   QString finish() {
     proc_.waitForFinished(10000);
@@ -153,6 +160,15 @@ Run runSession(DeviceSessionSettings s, int timeoutMs, double t_during = -1.0,
   return run;
 }
 
+// How many of the first n samples of a and b differ in any field.
+std::size_t differing(const std::vector<ImuSample>& a, const std::vector<ImuSample>& b, std::size_t n) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    count += !(a[i].t_s == b[i].t_s && a[i].dtheta_rad == b[i].dtheta_rad && a[i].dv_m_s == b[i].dv_m_s &&
+               a[i].outer_rad == b[i].outer_rad && a[i].inner_rad == b[i].inner_rad);
+  return count;
+}
+
 // The samples recorded equal those the emulator sent intact, up to the end of the path.
 void compareLogs(const QString& recorded, const QString& sent, double end_s, std::size_t* compared) {
   RecoveryReport rr, sr;
@@ -164,13 +180,7 @@ void compareLogs(const QString& recorded, const QString& sent, double end_s, std
   for (const ImuSample& s : snt.samples)
     if (s.t_s <= end_s + 1e-9) want.push_back(s);
   QCOMPARE(rec.samples.size(), want.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    const ImuSample &a = rec.samples[i], &b = want[i];
-    differ += !(a.t_s == b.t_s && a.dtheta_rad == b.dtheta_rad && a.dv_m_s == b.dv_m_s &&
-                a.outer_rad == b.outer_rad && a.inner_rad == b.inner_rad);
-  }
-  QCOMPARE(differ, std::size_t{0});
+  QCOMPARE(differing(rec.samples, want, want.size()), std::size_t{0});
   *compared = want.size();
 }
 
@@ -213,11 +223,10 @@ class TestDeviceSession : public QObject {
     Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
                   QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--save-truth"), truth,
                   QStringLiteral("--save-sent"), sent});
-    const QString port =
-        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
-    QVERIFY(!port.isEmpty());
+    const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
+    QVERIFY(endpoint);
     DeviceSessionSettings s;
-    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.endpoint = *endpoint;
     s.logFile = dir_.filePath(QStringLiteral("tcp.rlog"));
     s.archivePath = dir_.filePath(QStringLiteral("archive.sqlite"));
     s.operatorName = QStringLiteral("test");
@@ -288,11 +297,10 @@ class TestDeviceSession : public QObject {
                   QStringLiteral("--disconnect-at"), QStringLiteral("900:3"), QStringLiteral("--stall-at"),
                   QStringLiteral("1200:30"), QStringLiteral("--seed"), QStringLiteral("3"),
                   QStringLiteral("--save-truth"), truth, QStringLiteral("--save-sent"), sent});
-    const QString port =
-        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
-    QVERIFY(!port.isEmpty());
+    const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
+    QVERIFY(endpoint);
     DeviceSessionSettings s;
-    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.endpoint = *endpoint;
     s.logFile = dir_.filePath(QStringLiteral("faults.rlog"));
     const Run r = runSession(s, 100000);
     const QString out = emu.finish();
@@ -328,11 +336,10 @@ class TestDeviceSession : public QObject {
   void unitLostIsArchivedAsAborted() {
     Emulator emu(
         {QStringLiteral("--speed"), QStringLiteral("50"), QStringLiteral("--rate"), QStringLiteral("200")});
-    const QString port =
-        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
-    QVERIFY(!port.isEmpty());
+    const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
+    QVERIFY(endpoint);
     DeviceSessionSettings s;
-    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.endpoint = *endpoint;
     s.logFile = dir_.filePath(QStringLiteral("lost.rlog"));
     s.archivePath = dir_.filePath(QStringLiteral("lost.sqlite"));
     s.giveUpMs = 1500;
@@ -358,11 +365,10 @@ class TestDeviceSession : public QObject {
     const QString sent = dir_.filePath(QStringLiteral("full-sent.rlog"));
     Emulator emu({QStringLiteral("--speed"), QStringLiteral("50"), QStringLiteral("--rate"),
                   QStringLiteral("200"), QStringLiteral("--save-sent"), sent});
-    const QString port =
-        emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
-    QVERIFY(!port.isEmpty());
+    const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
+    QVERIFY(endpoint);
     DeviceSessionSettings s;
-    s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+    s.endpoint = *endpoint;
     s.logFile = dir_.filePath(QStringLiteral("full.rlog"));
     s.archivePath = dir_.filePath(QStringLiteral("full.sqlite"));
     {
@@ -394,12 +400,7 @@ class TestDeviceSession : public QObject {
     QVERIFY(r.progress.samples < back.samples.size() + kBlock);
     const ImuLog unit = read_native_log(sent.toStdString(), &report);  // killed: complete blocks
     QVERIFY(unit.samples.size() >= back.samples.size());
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < back.samples.size(); ++i)
-      differ += !(back.samples[i].t_s == unit.samples[i].t_s &&
-                  back.samples[i].dtheta_rad == unit.samples[i].dtheta_rad &&
-                  back.samples[i].dv_m_s == unit.samples[i].dv_m_s);
-    QCOMPARE(differ, std::size_t{0});
+    QCOMPARE(differing(back.samples, unit.samples, back.samples.size()), std::size_t{0});
     qInfo("disk full after %llu samples recorded; %zu read back",
           static_cast<unsigned long long>(r.progress.samples), back.samples.size());
 
@@ -428,11 +429,10 @@ class TestDeviceSession : public QObject {
                     QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--corrupt"),
                     QStringLiteral("0.01"), QStringLiteral("--drop"), QStringLiteral("0.005"),
                     QStringLiteral("--seed"), QLatin1String(seed)});
-      const QString port =
-          emu.waitFor(QRegularExpression(QStringLiteral("listening on tcp://127\\.0\\.0\\.1:(\\d+)")));
-      QVERIFY(!port.isEmpty());
+      const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
+      QVERIFY(endpoint);
       DeviceSessionSettings s;
-      s.endpoint = *parseEndpoint(QStringLiteral("tcp://127.0.0.1:%1").arg(port));
+      s.endpoint = *endpoint;
       s.path = path;
       s.logFile = dir_.filePath(QStringLiteral("repro-%1.rlog").arg(logs.size()));
       const Run r = runSession(s, 30000);

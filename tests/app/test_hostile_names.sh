@@ -12,25 +12,19 @@ work=$3
 rm -rf "$work" && mkdir -p "$work/out"
 unset DISPLAY QT_QPA_PLATFORM
 fail() { echo "FAIL: $*"; exit 1; }
-emu_pid=
-cleanup() { [ -n "$emu_pid" ] && kill "$emu_pid" 2>/dev/null || true; }
-trap cleanup EXIT
+# shellcheck source=emulator.sh
+source "$here/emulator.sh"
 serial='../../escaped/x'
 
 cd "$work"
 cp "$here/short_path.json" short.json
-"$emulator" --speed 100 --rate 200 --once --idle-exit 20 --serial "$serial" > emu.txt 2>&1 &
-emu_pid=$!
-for _ in $(seq 50); do grep -q "listening on" emu.txt && break; sleep 0.1; done
-port=$(sed -n 's|.*listening on tcp://127\.0\.0\.1:\([0-9]*\).*|\1|p' emu.txt)
-[ -n "$port" ] || fail "emulator did not start: $(cat emu.txt)"
+start_emulator --speed 100 --rate 200 --once --idle-exit 20 --serial "$serial"
 
 # Everything the program writes goes to out/ (its working folder) or to named files.
 cd out
 "$rinscal" --batch --device "tcp://127.0.0.1:$port" --path ../short.json --db a.sqlite --tc 400 \
   > ../device.txt 2> ../device-err.txt || fail "device session: $(cat ../device-err.txt)"
-wait "$emu_pid" || true
-emu_pid=
+wait_emulator
 grep -q "unit $serial " ../device.txt || fail "the serial was not reported literally: $(head -3 ../device.txt)"
 recording=$(ls device-*.rlog)
 [ "$(echo "$recording" | wc -l)" -eq 1 ] || fail "recordings: $recording"
