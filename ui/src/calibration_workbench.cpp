@@ -64,18 +64,10 @@ QList<QDockWidget*> CalibrationWorkbench::docks() const {
 }
 
 void CalibrationWorkbench::createDocks() {
-  auto dock = [this](QWidget* w, const QString& title, const char* name) {
-    auto* d = new QDockWidget(title, window_);
-    d->setObjectName(QLatin1String(name));
-    d->setWidget(w);
-    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
-                   QDockWidget::DockWidgetClosable);
-    return d;
-  };
-  panelDock_ = dock(panel_, tr("Calibration"), "calibrationDock");
-  plotsDock_ = dock(convergence_, tr("Convergence"), "convergenceDock");
-  resultsDock_ = dock(results_, tr("Results"), "resultsDock");
-  archiveDock_ = dock(browser_, tr("Archive"), "archiveDock");
+  panelDock_ = newDock(window_, panel_, tr("Calibration"), "calibrationDock");
+  plotsDock_ = newDock(window_, convergence_, tr("Convergence"), "convergenceDock");
+  resultsDock_ = newDock(window_, results_, tr("Results"), "resultsDock");
+  archiveDock_ = newDock(window_, browser_, tr("Archive"), "archiveDock");
   // Beside the panels of the window: the calibration panel with the path
   // editor, the plots, results and archive with the gimbal view.
   auto* editor = window_->findChild<QDockWidget*>(QStringLiteral("pathEditorDock"));

@@ -99,6 +99,15 @@ MainWindow::MainWindow(QWidget* parent, std::unique_ptr<DialogProvider> dialogs)
 
 MainWindow::~MainWindow() = default;
 
+QDockWidget* newDock(QMainWindow* window, QWidget* content, const QString& title, const char* objectName) {
+  auto* d = new QDockWidget(title, window);
+  d->setObjectName(QLatin1String(objectName));
+  d->setWidget(content);
+  d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                 QDockWidget::DockWidgetClosable);
+  return d;
+}
+
 void MainWindow::createPanels() {
   editor_ = new PathEditor(model_, this);
   observability_ = new ObservabilityPanel(this);
@@ -106,18 +115,10 @@ void MainWindow::createPanels() {
   gimbal_ = new GimbalPanel(this);
   device_ = new DevicePanel(this);
 
-  auto dock = [this](QWidget* w, const QString& title, const char* name) {
-    auto* d = new QDockWidget(title, this);
-    d->setObjectName(QLatin1String(name));
-    d->setWidget(w);
-    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
-                   QDockWidget::DockWidgetClosable);
-    return d;
-  };
-  editorDock_ = dock(editor_, tr("Rotation path"), "pathEditorDock");
-  observabilityDock_ = dock(observability_, tr("Observability"), "observabilityDock");
-  gimbalDock_ = dock(gimbal_, tr("Gimbal view"), "gimbalDock");
-  deviceDock_ = dock(device_, tr("Device"), "deviceDock");
+  editorDock_ = newDock(this, editor_, tr("Rotation path"), "pathEditorDock");
+  observabilityDock_ = newDock(this, observability_, tr("Observability"), "observabilityDock");
+  gimbalDock_ = newDock(this, gimbal_, tr("Gimbal view"), "gimbalDock");
+  deviceDock_ = newDock(this, device_, tr("Device"), "deviceDock");
   // No central widget: every panel is a dock, so any layout can be made and saved.
   setCentralWidget(nullptr);
   addDockWidget(Qt::LeftDockWidgetArea, editorDock_);

@@ -120,6 +120,10 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const ImuLog> log_;
 };
 
+// A movable, floatable, closable dock of `window` holding `content`; its
+// object name keys the saved layout.
+QDockWidget* newDock(QMainWindow* window, QWidget* content, const QString& title, const char* objectName);
+
 // One line per library RINScal is built with, for --version and the About box.
 QString libraryVersions();
 
