@@ -55,51 +55,6 @@ const std::vector<ConvergenceFigure>& convergenceFigures() {
   return figures;
 }
 
-HistoryEstimateSeries::HistoryEstimateSeries(const std::vector<HistoryPoint>& history, std::size_t begin,
-                                             std::size_t end, int state, double si_per_unit)
-    : history_(history), begin_(begin), end_(end), state_(state), si_per_unit_(si_per_unit) {}
-
-QPointF HistoryEstimateSeries::sample(size_t i) const {
-  const HistoryPoint& h = history_[begin_ + i];
-  return {h.t_s, (h.estimate[state_] - offset_si_) / si_per_unit_};
-}
-
-void HistoryEstimateSeries::setOffset(double offset_si) {
-  offset_si_ = offset_si;
-  bounded_size_ = static_cast<std::size_t>(-1);  // the bounds move
-}
-
-QRectF HistoryEstimateSeries::boundingRect() const {
-  if (bounded_size_ != size()) {  // recomputed only when the pass has grown
-    d_boundingRect = qwtBoundingRect(*this);
-    bounded_size_ = size();
-  }
-  return d_boundingRect;
-}
-
-HistorySigmaSeries::HistorySigmaSeries(const std::vector<HistoryPoint>& history, std::size_t begin,
-                                       std::size_t end, int state, double si_per_unit)
-    : history_(history), begin_(begin), end_(end), state_(state), si_per_unit_(si_per_unit) {}
-
-QwtIntervalSample HistorySigmaSeries::sample(size_t i) const {
-  const HistoryPoint& h = history_[begin_ + i];
-  const double v = (h.estimate[state_] - offset_si_) / si_per_unit_, s = h.sigma[state_] / si_per_unit_;
-  return {h.t_s, v - s, v + s};
-}
-
-void HistorySigmaSeries::setOffset(double offset_si) {
-  offset_si_ = offset_si;
-  bounded_size_ = static_cast<std::size_t>(-1);
-}
-
-QRectF HistorySigmaSeries::boundingRect() const {
-  if (bounded_size_ != size()) {
-    d_boundingRect = qwtBoundingRect(*this);
-    bounded_size_ = size();
-  }
-  return d_boundingRect;
-}
-
 ConvergencePlot::ConvergencePlot(const std::vector<HistoryPoint>& history, std::vector<int> parameters,
                                  const QString& title, QWidget* parent)
     : QwtPlot(parent), history_(history), parameters_(std::move(parameters)) {

@@ -22,19 +22,34 @@ class QwtPlotIntervalCurve;
 
 namespace rinscal::ui {
 
-// Points [begin, end) of a history as (t_s, estimate of `state` in user units).
-class HistoryEstimateSeries : public QwtSeriesData<QPointF> {
+// Points [begin, end) of a history, one state in user units, as a Qwt
+// series: QPointF (t_s, estimate) for the curve, QwtIntervalSample (t_s,
+// estimate - sigma, estimate + sigma) for its band.
+template <typename Sample>
+class HistorySeries : public QwtSeriesData<Sample> {
  public:
-  HistoryEstimateSeries(const std::vector<HistoryPoint>& history, std::size_t begin, std::size_t end,
-                        int state, double si_per_unit);
+  HistorySeries(const std::vector<HistoryPoint>& history, std::size_t begin, std::size_t end, int state,
+                double si_per_unit)
+      : history_(history), begin_(begin), end_(end), state_(state), si_per_unit_(si_per_unit) {}
   void setEnd(std::size_t end) { end_ = end; }
   // Subtracted from every estimate (SI), e.g. the truth to show the error.
-  void setOffset(double offset_si);
+  void setOffset(double offset_si) {
+    offset_si_ = offset_si;
+    bounded_size_ = static_cast<std::size_t>(-1);  // the bounds move
+  }
   size_t size() const override { return end_ - begin_; }
-  QPointF sample(size_t i) const override;
-  QRectF boundingRect() const override;
+  Sample sample(size_t i) const override;
+  QRectF boundingRect() const override {
+    if (bounded_size_ != size()) {  // recomputed only when the pass has grown
+      this->d_boundingRect = qwtBoundingRect(*this);
+      bounded_size_ = size();
+    }
+    return this->d_boundingRect;
+  }
 
  private:
+  // The estimate in user units, offset removed.
+  double value(const HistoryPoint& h) const { return (h.estimate[state_] - offset_si_) / si_per_unit_; }
   const std::vector<HistoryPoint>& history_;
   std::size_t begin_, end_;
   int state_;
@@ -43,25 +58,21 @@ class HistoryEstimateSeries : public QwtSeriesData<QPointF> {
   mutable std::size_t bounded_size_ = 0;  // size when d_boundingRect was computed
 };
 
-// The same points as (t_s, estimate - sigma, estimate + sigma).
-class HistorySigmaSeries : public QwtSeriesData<QwtIntervalSample> {
- public:
-  HistorySigmaSeries(const std::vector<HistoryPoint>& history, std::size_t begin, std::size_t end, int state,
-                     double si_per_unit);
-  void setEnd(std::size_t end) { end_ = end; }
-  void setOffset(double offset_si);
-  size_t size() const override { return end_ - begin_; }
-  QwtIntervalSample sample(size_t i) const override;
-  QRectF boundingRect() const override;
+template <>
+inline QPointF HistorySeries<QPointF>::sample(size_t i) const {
+  const HistoryPoint& h = history_[begin_ + i];
+  return {h.t_s, value(h)};
+}
 
- private:
-  const std::vector<HistoryPoint>& history_;
-  std::size_t begin_, end_;
-  int state_;
-  double si_per_unit_;
-  double offset_si_ = 0.0;
-  mutable std::size_t bounded_size_ = 0;
-};
+template <>
+inline QwtIntervalSample HistorySeries<QwtIntervalSample>::sample(size_t i) const {
+  const HistoryPoint& h = history_[begin_ + i];
+  const double v = value(h), s = h.sigma[state_] / si_per_unit_;
+  return {h.t_s, v - s, v + s};
+}
+
+using HistoryEstimateSeries = HistorySeries<QPointF>;
+using HistorySigmaSeries = HistorySeries<QwtIntervalSample>;
 
 // The figures of the paper (Figures 6-9), shared by the report and the live
 // view: per figure a caption and its plots (title, parameter indices of one unit).
