@@ -48,6 +48,7 @@ set_tests_properties(app.batch_help_lists_the_batch_options PROPERTIES
 # only; each emulator is killed by the test and exits by itself when idle.
 add_executable(test_device_session test_device_session.cpp)
 target_link_libraries(test_device_session PRIVATE rinscal_ui Qt5::Test)
+target_include_directories(test_device_session PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
 add_dependencies(test_device_session rins-emulator)
 rinscal_warnings(test_device_session)

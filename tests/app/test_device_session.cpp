@@ -13,10 +13,10 @@
 #include <QTest>
 #include <QTimer>
 #include <csignal>
-#include <map>
 
 #include <sys/resource.h>
 
+#include "calibration_targets.h"
 #include "rinscal/db/archive.h"
 #include "rinscal/native_log.h"
 #include "rinscal/params_json.h"
@@ -27,35 +27,12 @@ using namespace rinscal::ui;
 
 namespace {
 
-// Absolute-error targets of the calibrator issue (tests/core/test_calibrator.cpp).
-const std::map<ParamGroup, double>& targets() {
-  static const std::map<ParamGroup, double> t = {
-      {ParamGroup::GyroBias, 0.005},     {ParamGroup::GyroScale, 1.0},  {ParamGroup::GyroMisalignment, 5.0},
-      {ParamGroup::AccelBias, 3.0},      {ParamGroup::AccelScale, 3.0}, {ParamGroup::AccelMisalignment, 3.0},
-      {ParamGroup::AccelQuadratic, 2.0}, {ParamGroup::InnerLever, 2.0}, {ParamGroup::OuterLever, 5.0}};
-  return t;
-}
-
-// As check() there: every parameter within factor x its target, or within 3
-// sigma where the filter's own sigma puts the target out of reach; and no
-// error beyond 4 sigma. Returns the failures, empty when it passes.
+// check_targets() (tests/support/calibration_targets.h) at `factor` x the
+// targets: the failures, empty when it passes.
 QStringList check(const CalibrationResult& r, const ImuErrors& truth, double factor) {
   QStringList bad;
-  if (!r.ok) return {QStringLiteral("not ok: %1").arg(QString::fromStdString(r.error))};
-  const CalibVector err = r.estimate.to_vector() - truth.to_vector();
-  const CalibVector sig = r.sigma.to_vector();
-  for (int i = 0; i < kNumCalibParams; ++i) {
-    const ParamUnit& u = calib_param_units()[i];
-    const double e = err[i] / u.si_per_unit, sg = sig[i] / u.si_per_unit;
-    const double bound = std::max(factor * targets().at(u.group), 3.0 * sg);
-    if (std::abs(e) > bound || std::abs(e) > 4.0 * sg)
-      bad << QStringLiteral("%1: error %2 %3, bound %4, sigma %5")
-                 .arg(QLatin1String(calib_param_names()[i]))
-                 .arg(e)
-                 .arg(QLatin1String(u.unit))
-                 .arg(bound)
-                 .arg(sg);
-  }
+  for (const std::string& failure : test::check_targets(r, truth, factor).failures)
+    bad << QString::fromStdString(failure);
   return bad;
 }
 

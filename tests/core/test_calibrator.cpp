@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include <map>
 #include <random>
 #include <thread>
 
+#include "calibration_targets.h"
 #include "filter_step.h"
 #include "rinscal/calibrator.h"
 #include "rinscal/scenario.h"
@@ -12,15 +12,6 @@
 using namespace rinscal;
 
 namespace {
-
-// Absolute-error targets of the calibrator issue, per group, in user units.
-const std::map<ParamGroup, double>& targets() {
-  static const std::map<ParamGroup, double> t = {
-      {ParamGroup::GyroBias, 0.005},     {ParamGroup::GyroScale, 1.0},  {ParamGroup::GyroMisalignment, 5.0},
-      {ParamGroup::AccelBias, 3.0},      {ParamGroup::AccelScale, 3.0}, {ParamGroup::AccelMisalignment, 3.0},
-      {ParamGroup::AccelQuadratic, 2.0}, {ParamGroup::InnerLever, 2.0}, {ParamGroup::OuterLever, 5.0}};
-  return t;
-}
 
 // The CTest version of the default session: 200 Hz IMU, 50 Hz covariance updates
 // (the 1000 Hz, 100 Hz run is the bench's).
@@ -44,28 +35,13 @@ CalibrationResult calibrate(const Scenario& sc, Scheme scheme, std::vector<ImuSa
   return cal.run();
 }
 
-// Every parameter within target_factor x its target, except where the
-// filter's own single-pass sigma (set by ARW and VRW over 30 minutes) puts
-// the target out of reach: there the bound is 3 sigma, and the test says so.
-// Gyro bias (sigma ~0.0035 deg/h), gyro scale (~0.8 ppm) and the quadratic
-// terms (~1.2 ug/g^2) are such cases with paper-grade noise.
+// check_targets() (tests/support/calibration_targets.h), its noise-limited
+// parameters printed.
 void check(const CalibrationResult& r, const ImuErrors& truth, double target_factor) {
   ASSERT_TRUE(r.ok) << r.error;
-  const CalibVector err = r.estimate.to_vector() - truth.to_vector();
-  const CalibVector sig = r.sigma.to_vector();
-  for (int i = 0; i < kNumCalibParams; ++i) {
-    const ParamUnit& u = calib_param_units()[i];
-    const double e = err[i] / u.si_per_unit, sg = sig[i] / u.si_per_unit;
-    const double target = target_factor * targets().at(u.group);
-    const double bound = std::max(target, 3.0 * sg);
-    if (std::abs(e) > target && std::abs(e) <= bound)
-      std::printf("%-24s error %8.4f %s beyond the target %g, within 3 sigma %.4f: noise-limited\n",
-                  calib_param_names()[i], e, u.unit, target, 3.0 * sg);
-    EXPECT_LE(std::abs(e), bound) << calib_param_names()[i] << ": error " << e << " " << u.unit << ", sigma "
-                                  << sg;
-    // A consistent sigma: no error beyond 4 sigma among 30 parameters.
-    EXPECT_LE(std::abs(err[i]), 4.0 * sig[i]) << calib_param_names()[i];
-  }
+  const test::TargetCheck c = test::check_targets(r, truth, target_factor);
+  for (const std::string& line : c.noise_limited) std::printf("%s\n", line.c_str());
+  for (const std::string& failure : c.failures) ADD_FAILURE() << failure;
 }
 
 }  // namespace
