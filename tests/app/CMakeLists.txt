@@ -49,8 +49,9 @@ set_tests_properties(app.batch_help_lists_the_batch_options PROPERTIES
 add_executable(test_device_session test_device_session.cpp)
 target_link_libraries(test_device_session PRIVATE rinscal_ui Qt5::Test)
 target_include_directories(test_device_session PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
-add_dependencies(test_device_session rins-emulator)
+target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>"
+  RINSCAL_EXECUTABLE="$<TARGET_FILE:rinscal>")
+add_dependencies(test_device_session rins-emulator rinscal)
 rinscal_warnings(test_device_session)
 rinscal_qt_defaults(test_device_session)
 # Under a sanitizer a session may take 6 times longer (test_device_session.cpp, kSlowdown).

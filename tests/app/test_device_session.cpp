@@ -389,6 +389,18 @@ class TestDeviceSession : public QObject {
     QVERIFY(rec->state == db::SessionState::Aborted);
     QCOMPARE(rec->endReason, why);
     QCOMPARE(a.parameterSets(*r.archiveId).size(), 0);
+    // rinscal --list-sessions shows the state and why.
+    QProcess list;
+    list.start(QStringLiteral(RINSCAL_EXECUTABLE),
+               {QStringLiteral("--batch"), QStringLiteral("--list-sessions"), QStringLiteral("--db"),
+                s.archivePath});
+    QVERIFY(list.waitForFinished(30000));
+    QCOMPARE(list.exitCode(), 0);
+    const QString listing = QString::fromLocal8Bit(list.readAllStandardOutput());
+    QVERIFY2(
+        listing.contains(QStringLiteral(" aborted ")) &&
+            listing.contains(QStringLiteral("%1 (%2)").arg(QFileInfo(s.logFile).absoluteFilePath(), why)),
+        qPrintable(listing));
   }
 
   // Seeded faults hit the same samples in every run, whatever the timing of

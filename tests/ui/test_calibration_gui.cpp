@@ -484,6 +484,25 @@ class TestCalibrationGui : public QObject {
     QCOMPARE(state.value(QStringLiteral("RINS-NOW")), QStringLiteral("recording"));
   }
 
+  void abortedSessionsShowWhyTheyEnded() {
+    QTemporaryDir dir;
+    rinscal::db::Archive a;
+    QCOMPARE(a.open(dir.filePath(QStringLiteral("a.sqlite"))), QString());
+    rinscal::db::NewSession ns;
+    ns.unitSerial = QStringLiteral("RINS-FULL");
+    const auto id = a.createSession(ns);
+    QVERIFY(id);
+    const QString why = QStringLiteral("recording: /data/x.rlog: cannot write: File too large");
+    QVERIFY(a.finishSession(*id, rinscal::db::SessionState::Aborted, why));
+    rinscal::ui::SessionListModel model;
+    model.refresh(a);
+    QCOMPARE(model.rowCount(), 1);
+    QCOMPARE(model.index(0, rinscal::ui::SessionListModel::State).data().toString(),
+             QStringLiteral("aborted"));
+    const QString tip = model.index(0, rinscal::ui::SessionListModel::State).data(Qt::ToolTipRole).toString();
+    QVERIFY2(tip.endsWith(QStringLiteral("\nEnded: ") + why), qPrintable(tip));
+  }
+
   void panelDefaultsAndProgressText() {
     CalibrationPanel panel;
     auto* rounds = panel.findChild<QSpinBox*>(QStringLiteral("rounds"));
