@@ -341,7 +341,7 @@ class TestDeviceSession : public QObject {
   void diskFullAbortsTheSessionAndKeepsTheRecording() {
     const QString sent = dir_.filePath(QStringLiteral("full-sent.rlog"));
     Emulator emu({QStringLiteral("--speed"), QStringLiteral("50"), QStringLiteral("--rate"),
-                  QStringLiteral("200"), QStringLiteral("--save-sent"), sent});
+                  QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--save-sent"), sent});
     const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
     QVERIFY(endpoint);
     DeviceSessionSettings s;
@@ -359,7 +359,7 @@ class TestDeviceSession : public QObject {
       QVERIFY(full.ok());
       r = runSession(s, 30000);
     }
-    emu.kill();
+    emu.finish();  // the aborted session stops the stream: --once exits, its log closed
     QCOMPARE(toString(r.progress.state), QStringLiteral("aborted"));
     const QString why = QStringLiteral("recording: %1: cannot write: File too large").arg(s.logFile);
     QCOMPARE(r.endReason, why);
@@ -375,7 +375,8 @@ class TestDeviceSession : public QObject {
     QCOMPARE(back.samples.size() % kBlock, std::size_t{0});
     QVERIFY(back.samples.size() <= r.progress.samples);
     QVERIFY(r.progress.samples < back.samples.size() + kBlock);
-    const ImuLog unit = read_native_log(sent.toStdString(), &report);  // killed: complete blocks
+    const ImuLog unit = read_native_log(sent.toStdString(), &report);
+    QVERIFY(report.clean());
     QVERIFY(unit.samples.size() >= back.samples.size());
     QCOMPARE(differing(back.samples, unit.samples, back.samples.size()), std::size_t{0});
     qInfo("disk full after %llu samples recorded; %zu read back",
