@@ -55,14 +55,19 @@ add_dependencies(test_device_session rins-emulator rinscal)
 rinscal_warnings(test_device_session)
 rinscal_qt_defaults(test_device_session)
 # Under a sanitizer a session may take 6 times longer (test_device_session.cpp, kSlowdown).
+# QTest's own watchdog (300 s by default) must not cut those bounds short.
 set(_device_timeout 150)
+set(_qtest_timeout_ms 300000)
 if(RINSCAL_SANITIZE)
   set(_device_timeout 900)
+  set(_qtest_timeout_ms 850000)
 endif()
 foreach(fn tcpTable2Online ptyTable2 tcpFaults unitLostIsArchivedAsAborted diskFullAbortsTheSessionAndKeepsTheRecording
+    calibrationFailingMidRecordingFailsTheSessionAtTheEnd
     faultsAreReproducible endpointUrls)
   add_test(NAME device.${fn} COMMAND test_device_session ${fn})
-  set_tests_properties(device.${fn} PROPERTIES TIMEOUT ${_device_timeout} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  set_tests_properties(device.${fn} PROPERTIES TIMEOUT ${_device_timeout}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${_qtest_timeout_ms}")
 endforeach()
 
 add_test(NAME app.batch_device_session

@@ -404,6 +404,37 @@ class TestDeviceSession : public QObject {
         qPrintable(listing));
   }
 
+  // t_c in the middle of a rotation: the online calibration finds no static
+  // dwell there and ends while the unit is still streaming. The recording
+  // goes on to the end of the path, then the session fails with the reason
+  // (it used to wait for ever in "calibrating").
+  void calibrationFailingMidRecordingFailsTheSessionAtTheEnd() {
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
+                  QStringLiteral("200"), QStringLiteral("--once")});
+    const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
+    QVERIFY(endpoint);
+    DeviceSessionSettings s;
+    s.endpoint = *endpoint;
+    s.path.name = "short";
+    s.path.end_s = 200.0;
+    s.path.steps = {{60.0, GimbalAxis::Outer, 90.0, 20.0, 20.0},
+                    {100.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}};
+    s.tcS = 62.0;  // the outer rotation runs from 60 s to 65.5 s
+    s.logFile = dir_.filePath(QStringLiteral("midfail.rlog"));
+    s.archivePath = dir_.filePath(QStringLiteral("midfail.sqlite"));
+    const Run r = runSession(s, 30000);
+    QCOMPARE(toString(r.progress.state), QStringLiteral("failed"));
+    QVERIFY2(r.endReason.startsWith(QStringLiteral("calibration failed: no static dwell at the end")),
+             qPrintable(r.endReason));
+    QCOMPARE(r.progress.samples, quint64{40000});
+    QCOMPARE(read_native_log(s.logFile.toStdString()).samples.size(), std::size_t{40000});
+    db::Archive a;
+    QVERIFY(a.open(s.archivePath).isEmpty());
+    QVERIFY(r.archiveId);
+    QVERIFY(a.session(*r.archiveId)->state == db::SessionState::Failed);
+    QCOMPARE(a.session(*r.archiveId)->endReason, r.endReason);
+  }
+
   // Seeded faults hit the same samples in every run, whatever the timing of
   // commands and heartbeats: two runs record the same sample times (and, up
   // to the first command, the same values; a command starts when it arrives,

@@ -347,10 +347,19 @@ void DeviceSession::endRecording() {
   writer_.reset();
   calibrator_->finish();
   setState(State::Calibrating);
+  if (!worker_.joinable()) onCalibrationDone();  // it has already ended
 }
 
 void DeviceSession::onCalibrationDone() {
   if (worker_.joinable()) worker_.join();
+  if (state_ == State::Recording) {
+    // The calibration ended before the data (it failed, e.g. no static dwell
+    // at t_c): the recording goes on to the end of the path, then the
+    // session fails with the reason (endRecording() calls this again).
+    Q_EMIT message(QStringLiteral("calibration failed: %1; recording to the end of the path")
+                       .arg(QString::fromStdString(result_.error)));
+    return;
+  }
   if (state_ != State::Calibrating) return;  // aborted meanwhile
   if (!result_.ok) {
     finish(State::Failed,
