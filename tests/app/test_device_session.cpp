@@ -197,7 +197,11 @@ class TestDeviceSession : public QObject {
   void tcpTable2Online() {
     const QString truth = dir_.filePath(QStringLiteral("tcp-truth.json")),
                   sent = dir_.filePath(QStringLiteral("tcp-sent.rlog"));
-    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
+    // The host must keep up with the unit: a command goes out when the data
+    // reach its start, so a host lagging behind a fast emulator starts the
+    // rotations late and one would cover t_c. Under a sanitizer the unit
+    // runs kSlowdown times slower.
+    Emulator emu({QStringLiteral("--speed"), QString::number(100 / kSlowdown), QStringLiteral("--rate"),
                   QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--save-truth"), truth,
                   QStringLiteral("--save-sent"), sent});
     const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
