@@ -6,6 +6,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries also go into the window's module (app/gui).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -50,6 +52,7 @@ endif()
 
 include(cmake/RinscalWarnings.cmake)
 include(cmake/RinscalVersion.cmake)
+include(cmake/RinscalLayers.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -72,10 +75,19 @@ set(CMAKE_AUTOMOC OFF)
 add_subdirectory(core)
 add_subdirectory(db)
 if(RINSCAL_BUILD_GUI)
+  # Found here: the report names its version (library_versions.cpp) without linking it.
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor CommonComputationalGeometry
+    FiltersSources FiltersCore RenderingCore RenderingOpenGL2 RenderingFreeType
+    RenderingAnnotation InteractionStyle GUISupportQt IOImage)
+  add_subdirectory(device)
+  add_subdirectory(report)
   add_subdirectory(ui)
   add_subdirectory(app)
   add_subdirectory(installer)
 endif()
+
+rinscal_check_layers()
 
 if(RINSCAL_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -9,28 +9,39 @@ rinscal_embed(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
 
 add_library(rinscal_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
-  src/rotation.cpp
-  src/earth.cpp
-  src/imu.cpp
-  src/path.cpp
-  src/gimbal.cpp
-  src/simulator.cpp
-  src/strapdown.cpp
-  src/alignment.cpp
-  src/calibration_filter.cpp
-  src/calibrator.cpp
-  src/sample_store.cpp
-  src/document_file.cpp
-  src/scenario.cpp
-  src/simulated_session.cpp
-  src/observability.cpp
-  src/imu_log.cpp
-  src/imu_csv.cpp
-  src/native_log.cpp
-  src/params_json.cpp
-  src/compensation_file.cpp
-  src/acceptance.cpp
-  src/protocol.cpp
+  # math/: rotations and units
+  src/math/rotation.cpp
+  # nav/: Earth model, IMU error model, strapdown navigation, alignment
+  src/nav/earth.cpp
+  src/nav/imu.cpp
+  src/nav/strapdown.cpp
+  src/nav/alignment.cpp
+  # gimbal/: rotation paths and gimbal kinematics
+  src/gimbal/path.cpp
+  src/gimbal/gimbal.cpp
+  # io/: file formats, the link protocol, the sample store
+  src/io/sample_store.cpp
+  src/io/document_file.cpp
+  src/io/imu_log.cpp
+  src/io/imu_csv.cpp
+  src/io/native_log.cpp
+  src/io/params_json.cpp
+  src/io/settings_file.cpp
+  src/io/compensation_file.cpp
+  src/io/protocol.cpp
+  src/io/noise_file.cpp
+  # simulation/: the RINS simulator and scenarios
+  src/simulation/simulator.cpp
+  src/simulation/scenario.cpp
+  src/simulation/simulated_session.cpp
+  # calibration/: the 39-state filter, the schemes, observability, acceptance
+  src/calibration/calibration_filter.cpp
+  src/calibration/calibrator.cpp
+  src/calibration/observability.cpp
+  src/calibration/acceptance.cpp
+  src/calibration/noise_identification.cpp
+  # noise/: Allan deviation and the IEEE 952 noise terms
+  src/noise/allan.cpp
 )
 target_include_directories(rinscal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

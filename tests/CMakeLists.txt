@@ -6,6 +6,7 @@ function(rinscal_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+add_subdirectory(layers)
 add_subdirectory(core)
 add_subdirectory(db)
 add_subdirectory(fuzz)

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "rinscal/units.h"
+#include "rinscal/math/units.h"
 
 namespace rinscal::emulator {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "rinscal/protocol.h"
-#include "rinscal/simulator.h"
+#include "rinscal/io/protocol.h"
+#include "rinscal/simulation/simulator.h"
 
 namespace rinscal::emulator {
 

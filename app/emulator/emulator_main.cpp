@@ -22,9 +22,9 @@
 #include <optional>
 
 #include "emulated_unit.h"
-#include "rinscal/native_log.h"
-#include "rinscal/params_json.h"
-#include "rinscal/scenario.h"
+#include "rinscal/io/native_log.h"
+#include "rinscal/io/params_json.h"
+#include "rinscal/simulation/scenario.h"
 
 namespace {
 

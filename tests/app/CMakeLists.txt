@@ -47,7 +47,7 @@ set_tests_properties(app.batch_help_lists_the_batch_options PROPERTIES
 # Device sessions against rins-emulator (docs/protocol.md): loopback and a pty
 # only; each emulator is killed by the test and exits by itself when idle.
 add_executable(test_device_session test_device_session.cpp)
-target_link_libraries(test_device_session PRIVATE rinscal_ui Qt5::Test)
+target_link_libraries(test_device_session PRIVATE rinscal_device Qt5::Test)
 target_include_directories(test_device_session PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_device_session PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>"
   RINSCAL_EXECUTABLE="$<TARGET_FILE:rinscal>")
@@ -80,3 +80,15 @@ add_test(NAME app.hostile_names_build_no_paths
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_names.sh $<TARGET_FILE:rinscal>
           $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/hostile_names)
 set_tests_properties(app.hostile_names_build_no_paths PROPERTIES TIMEOUT 180)
+
+# The window is a module the executable loads (app/main.cpp): it opens and keeps
+# running (killed by timeout, 124) instead of failing to load (exit 2).
+add_test(NAME app.window_opens_from_its_module
+  COMMAND bash -c "QT_QPA_PLATFORM=offscreen timeout 6 \"$0\" 2> window.err; rc=$?; cat window.err; [ $rc -eq 124 ] && ! grep -q 'cannot open the window' window.err"
+          $<TARGET_FILE:rinscal>)
+set_tests_properties(app.window_opens_from_its_module PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The batch mode's executable has no VTK and no widget code of the window among its libraries.
+add_test(NAME layers.rinscal_executable_loads_no_vtk
+  COMMAND bash -c "ldd \"$0\" > ldd.txt && ! grep -i vtk ldd.txt && grep -q libQt5Core ldd.txt" $<TARGET_FILE:rinscal>)
+set_tests_properties(layers.rinscal_executable_loads_no_vtk PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

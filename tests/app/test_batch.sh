@@ -20,7 +20,9 @@ grep -q 'broken.json: path: missing array "steps"' err.txt || fail "path error: 
 cp "$here/short_path.json" short.json
 # A 10-minute session is not held to the 30-minute default limits (test_report.sh checks those).
 echo '{"format": "rinscal-limits/1", "name": "short test session"}' > loose.json
-"$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --seed 7 --limits loose.json \
+# --noise defaults: the simulated unit would declare its noise and a log's be identified; the
+# round trips below compare the samples, so every run takes the same (default) noise.
+"$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --seed 7 --limits loose.json --noise defaults \
   --save-log s.csv --save-truth truth.json --json sim.json --history hist.csv > sim.txt
 grep -q "simulated 60000 samples at 100 Hz" sim.txt || fail "simulation summary: $(head -3 sim.txt)"
 grep -q "^summary: .* within 3 sigma" sim.txt || fail "no summary line"
@@ -30,9 +32,9 @@ grep -q '"sigma"' sim.json || fail "json lacks sigma"
 head -1 s.csv | grep -q "^# rinscal-imu-csv 1" || fail "csv header"
 
 # The CSV round trip gives the same samples, so the same estimate.
-"$rinscal" --batch --log s.csv --limits loose.json --json csv.json --truth truth.json --save-log s.rlog > csv.txt
+"$rinscal" --batch --log s.csv --limits loose.json --noise defaults --json csv.json --truth truth.json --save-log s.rlog > csv.txt
 cmp sim.json csv.json || fail "calibration from the CSV differs from the in-memory run"
-"$rinscal" --batch --log s.rlog --limits loose.json --json rlog.json > /dev/null
+"$rinscal" --batch --log s.rlog --limits loose.json --noise defaults --json rlog.json > /dev/null
 cmp sim.json rlog.json || fail "calibration from the native log differs"
 
 # Archive: two runs of unit RINS-7, listed; a native log converts to CSV.
@@ -57,4 +59,13 @@ expect_exit 2 "$rinscal" --batch --simulate --scheme fastest
 grep -q -- "--scheme: expected backtracking or traditional" err.txt || fail "bad scheme message"
 expect_exit 2 "$rinscal" --batch --simulate --rate 10
 grep -q -- "--rate: expected a number >= 50" err.txt || fail "low rate message: $(cat err.txt)"
+# A header and no samples, or too few: bad input (exit 2) naming the file, what it has and what is needed.
+grep '^#\|^t,' s.csv > empty.csv
+expect_exit 2 "$rinscal" --batch --log empty.csv
+grep -q "empty.csv: 0 usable samples, at least 100 needed to calibrate" err.txt || fail "empty log: $(cat err.txt)"
+{ grep '^#\|^t,' s.csv; grep -v '^#\|^t,' s.csv | sed -n 1,40p; } > short.csv
+expect_exit 2 "$rinscal" --batch --log short.csv --db a.sqlite
+grep -q "short.csv: 40 usable samples, at least 100 needed to calibrate" err.txt || fail "short log: $(cat err.txt)"
+"$rinscal" --batch --list-sessions --db a.sqlite | grep -Eq "^ +3  .* failed .*short.csv \(.*40 usable samples" \
+  || fail "the short log's session is not archived as failed: $("$rinscal" --batch --list-sessions --db a.sqlite)"
 echo "batch end to end ok"

@@ -18,12 +18,12 @@
 
 #include "calibration_targets.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/native_log.h"
-#include "rinscal/params_json.h"
-#include "rinscal/ui/device_session.h"
+#include "rinscal/device/device_session.h"
+#include "rinscal/io/native_log.h"
+#include "rinscal/io/params_json.h"
 
 using namespace rinscal;
-using namespace rinscal::ui;
+using namespace rinscal::device;
 
 namespace {
 

@@ -1,16 +1,17 @@
 // Google Benchmark: one mechanisation step forward and reverse, the
-// covariance time and measurement updates dense and structured, and the
-// observability analysis of Table 2.
+// covariance time and measurement updates dense and structured, the
+// observability analysis of Table 2, and the Allan deviation of a log.
 #include <benchmark/benchmark.h>
 
 #include "filter_step.h"
-#include "rinscal/calibration_filter.h"
-#include "rinscal/observability.h"
-#include "rinscal/units.h"
+#include "rinscal/calibration/calibration_filter.h"
+#include "rinscal/calibration/observability.h"
+#include "rinscal/math/units.h"
+#include "rinscal/noise/allan.h"
 
 #include <random>
-#include "rinscal/scenario.h"
-#include "rinscal/strapdown.h"
+#include "rinscal/nav/strapdown.h"
+#include "rinscal/simulation/scenario.h"
 
 using namespace rinscal;
 
@@ -87,8 +88,41 @@ void BM_ObservabilityTable2(benchmark::State& state) {
   state.SetLabel("Table 2, 1800 s");
 }
 
+// 30 min at 1000 Hz (1.8 M samples) of a static IMU: gravity, Earth rate
+// and the default scenario's white noise.
+std::vector<ImuSample> static_log() {
+  const double dt = 1e-3;
+  std::vector<ImuSample> samples(1800000);
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> g;
+  const Vec3 w(0.0, 5.6e-5, 4.6e-5), f(0.0, 0.0, 9.8);
+  const double arw = units::deg_per_sqrt_h(0.0005), vrw = units::ug_per_sqrt_hz(20);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    ImuSample& s = samples[k];
+    s.t_s = static_cast<double>(k + 1) * dt;
+    for (int a = 0; a < 3; ++a) {
+      s.dtheta_rad[a] = w[a] * dt + arw * std::sqrt(dt) * g(rng);
+      s.dv_m_s[a] = f[a] * dt + vrw * std::sqrt(dt) * g(rng);
+    }
+  }
+  return samples;
+}
+
+// Noise identification of a whole static log: the six axes' overlapping
+// Allan deviation at octave taus and the fitted noise terms. The target is
+// well under a second.
+void BM_AllanDeviation30MinAt1000Hz(benchmark::State& state) {
+  static const std::vector<ImuSample> samples = static_log();
+  for (auto _ : state) {
+    const AllanCurve curve = allan_deviation(samples);
+    benchmark::DoNotOptimize(fit_noise_terms(curve));
+  }
+  state.SetLabel("1.8 M samples, 6 axes, octave taus, fit");
+}
+
 }  // namespace
 
+BENCHMARK(BM_AllanDeviation30MinAt1000Hz)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ObservabilityTable2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TimeUpdateDense);
 BENCHMARK(BM_TimeUpdateStructured);

@@ -9,6 +9,14 @@
 // second, real-time factor, peak resident memory), log reader speeds, and
 // the scaling of processing time with session length and IMU rate.
 //
+// rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N]: consistency
+// outside the default noise. The default session with its white noise scaled
+// by 0.3, 1 and 3, each seed calibrated with the filter's noise fixed at the
+// defaults and with the noise it identifies from the log (the simulator's
+// noise is never told to the filter); RMS(error/sigma) per parameter group and
+// overall, the largest |error/sigma|, and how many sessions the default
+// limits accept, and of those how many with an error beyond 3 sigma.
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
@@ -23,19 +31,24 @@
 #include <string>
 #include <utility>
 
-#include "rinscal/imu_csv.h"
-#include "rinscal/native_log.h"
+#include "rinscal/io/imu_csv.h"
+#include "rinscal/io/native_log.h"
 
 #include "filter_step.h"
-#include "rinscal/calibrator.h"
-#include "rinscal/scenario.h"
+#include "rinscal/calibration/acceptance.h"
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/simulation/scenario.h"
+#include "rinscal/simulation/simulated_session.h"
 
 using namespace rinscal;
 
 namespace {
 
 int usage() {
-  std::fprintf(stderr, "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n");
+  std::fprintf(stderr,
+               "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n"
+               "       rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N] [--meas-velocity-sigma M_S]"
+               " [--meas-position-sigma M]\n");
   return 2;
 }
 
@@ -271,6 +284,78 @@ int traditional_time(int seeds, double rate_hz) {
   return 0;
 }
 
+// Truth: the filter is told the simulated noise (the best identification could do).
+enum class NoiseMode { Defaults, Identified, Truth };
+const char* mode_name(NoiseMode m) {
+  return m == NoiseMode::Defaults     ? "fixed defaults"
+         : m == NoiseMode::Identified ? "identified"
+                                      : "told truth";
+}
+
+int noise_study(int seeds, double rate_hz, int rounds, double meas_v, double meas_p) {
+  constexpr int kGroups = 9;
+  const double scales[] = {0.3, 1.0, 3.0};
+  const NoiseMode modes[] = {NoiseMode::Defaults, NoiseMode::Identified, NoiseMode::Truth};
+  constexpr int kModes = 3;
+  const AcceptanceLimits limits = default_limits();
+  std::printf("noise study: default session at %.0f Hz, %d seed(s) per noise level, %d round(s)\n", rate_hz,
+              seeds, rounds);
+  std::printf("%5s %-15s", "noise", "filter noise");
+  for (int g = 0; g < kGroups; ++g) std::printf(" %6.6s", group_name(static_cast<ParamGroup>(g)));
+  std::printf(" %7s %7s %8s %9s %8s\n", "overall", "max|z|", "accepted", "acc>3sig", "NIS/row");
+  for (double scale : scales) {
+    Scenario base = default_scenario();
+    base.sensors.gyro_arw_rad_sqrt_s *= scale;
+    base.sensors.accel_vrw_m_s_sqrt_s *= scale;
+    const CalibVector truth = base.truth.to_vector();
+    double sq[kModes][kGroups] = {}, sq_all[kModes] = {}, zmax[kModes] = {}, nis[kModes] = {};
+    int accepted[kModes] = {}, contradicted[kModes] = {}, count[kGroups] = {};
+    for (int i = 0; i < kNumCalibParams; ++i) ++count[static_cast<int>(calib_param_units()[i].group)];
+    for (int seed = 0; seed < seeds; ++seed) {
+      const Scenario sc = seeded(base, 100 + seed, rate_hz);
+      Simulator sim(sc);
+      std::vector<ImuSample> samples(sim.sample_count());
+      for (auto& smp : samples) sim.next(smp);
+      for (int m = 0; m < kModes; ++m) {
+        CalibrationSettings cs;
+        cs.identify_noise = modes[m] == NoiseMode::Identified;
+        cs.rounds = rounds;
+        if (meas_v > 0) cs.filter.meas_velocity_sigma_m_s = meas_v;
+        if (meas_p > 0) cs.filter.meas_position_sigma_m = meas_p;
+        if (modes[m] == NoiseMode::Truth) match_sensor_noise(cs, sc.sensors);
+        Calibrator cal(sc.site, cs);
+        for (const ImuSample& smp : samples) cal.push(smp);
+        const CalibrationResult r = cal.run();
+        if (!r.ok) {
+          std::fprintf(stderr, "%s\n", r.error.c_str());
+          return 3;
+        }
+        const CalibVector z = (r.estimate.to_vector() - truth).cwiseQuotient(r.sigma.to_vector());
+        for (int i = 0; i < kNumCalibParams; ++i)
+          sq[m][static_cast<int>(calib_param_units()[i].group)] += z[i] * z[i];
+        sq_all[m] += z.squaredNorm();
+        const double zm = z.cwiseAbs().maxCoeff();
+        zmax[m] = std::max(zmax[m], zm);
+        const bool ok = evaluate_acceptance(limits, {r.estimate, r.sigma}, std::nullopt).passed;
+        accepted[m] += ok;
+        contradicted[m] += ok && zm > 3.0;
+        double nis_sum = 0;
+        for (const PassSummary& p : r.passes) nis_sum += p.mean_nis;
+        nis[m] += nis_sum / static_cast<double>(r.passes.size()) / 6.0;
+      }
+      std::fprintf(stderr, "noise x%.1f seed %d done\n", scale, seed);
+    }
+    for (int m = 0; m < kModes; ++m) {
+      std::printf("%4.1fx %-15s", scale, mode_name(modes[m]));
+      for (int g = 0; g < kGroups; ++g) std::printf(" %6.2f", std::sqrt(sq[m][g] / (count[g] * seeds)));
+      std::printf(" %7.2f %7.1f %5d/%-2d %9d %8.3f\n", std::sqrt(sq_all[m] / (kNumCalibParams * seeds)),
+                  zmax[m], accepted[m], seeds, contradicted[m], nis[m] / seeds);
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int accuracy(int seeds, double rate_hz) {
   const Scenario base = default_scenario();
   const CalibVector truth = base.truth.to_vector();
@@ -325,17 +410,24 @@ int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string command = argv[1];
   if (command == "perf") return argc == 2 ? perf() : usage();
-  if (command != "accuracy" && command != "traditional-time") return usage();
-  int seeds = 1;
-  double rate = 1000.0;
+  if (command != "accuracy" && command != "traditional-time" && command != "noise") return usage();
+  int seeds = 1, rounds = 1;
+  double rate = 1000.0, meas_v = 0.0, meas_p = 0.0;
   for (int i = 2; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--seeds") == 0)
       seeds = std::atoi(argv[i + 1]);
     else if (std::strcmp(argv[i], "--rate") == 0)
       rate = std::atof(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--rounds") == 0 && command == "noise")
+      rounds = std::atoi(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--meas-velocity-sigma") == 0 && command == "noise")
+      meas_v = std::atof(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--meas-position-sigma") == 0 && command == "noise")
+      meas_p = std::atof(argv[i + 1]);
     else
       return usage();
   }
-  if (seeds < 1 || rate < 50.0) return usage();
+  if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
+  if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p);
   return command == "accuracy" ? accuracy(seeds, rate) : traditional_time(seeds, rate);
 }

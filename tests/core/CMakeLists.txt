@@ -9,10 +9,13 @@ rinscal_gtest(test_core
   test_faults.cpp
   test_imu_csv.cpp
   test_native_log.cpp
+  test_log_reader.cpp
   test_params_json.cpp
+  test_settings_file.cpp
   test_compensation_file.cpp
   test_acceptance.cpp
   test_protocol.cpp
+  test_allan.cpp
 )
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

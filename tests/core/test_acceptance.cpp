@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rinscal/acceptance.h"
-#include "rinscal/units.h"
+#include "rinscal/calibration/acceptance.h"
+#include "rinscal/math/units.h"
 #include "test_files.h"
 
 using namespace rinscal;

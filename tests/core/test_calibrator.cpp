@@ -5,9 +5,9 @@
 
 #include "calibration_targets.h"
 #include "filter_step.h"
-#include "rinscal/calibrator.h"
-#include "rinscal/scenario.h"
-#include "rinscal/units.h"
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/math/units.h"
+#include "rinscal/simulation/scenario.h"
 
 using namespace rinscal;
 

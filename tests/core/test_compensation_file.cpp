@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "rinscal/compensation_file.h"
-#include "rinscal/units.h"
+#include "rinscal/io/compensation_file.h"
+#include "rinscal/math/units.h"
 #include "test_files.h"
 
 using namespace rinscal;

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "rinscal/earth.h"
-#include "rinscal/gimbal.h"
-#include "rinscal/imu.h"
-#include "rinscal/units.h"
+#include "rinscal/gimbal/gimbal.h"
+#include "rinscal/math/units.h"
+#include "rinscal/nav/earth.h"
+#include "rinscal/nav/imu.h"
 
 using namespace rinscal;
 

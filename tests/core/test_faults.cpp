@@ -11,9 +11,9 @@
 #include <random>
 #include <thread>
 
-#include "rinscal/calibrator.h"
-#include "rinscal/native_log.h"
-#include "rinscal/scenario.h"
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/io/native_log.h"
+#include "rinscal/simulation/scenario.h"
 
 using namespace rinscal;
 

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "rinscal/imu_log.h"
-#include "rinscal/units.h"
+#include "rinscal/io/imu_log.h"
+#include "rinscal/math/units.h"
 
 namespace rinscal::test {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "rinscal/imu_csv.h"
-#include "rinscal/units.h"
+#include "rinscal/io/imu_csv.h"
+#include "rinscal/math/units.h"
 #include "test_files.h"
 
 using namespace rinscal;
@@ -65,6 +65,26 @@ TEST(ImuCsv, ExportThenImportGivesTheSameDoubles) {
   EXPECT_TRUE(test::same_bits(again.header.site.longitude_rad, back.header.site.longitude_rad));
   write_imu_csv(again, (dir / "c.csv").string());
   EXPECT_EQ(read_file(dir / "c.csv"), read_file(dir / "b.csv"));
+}
+
+TEST(ImuCsv, ReaderStreamsAtMostTheBlockSizeAsked) {
+  const auto dir = test_dir();
+  const ImuLog log = test::random_log(2500, true);
+  write_imu_csv(log, (dir / "a.csv").string());
+  ImuCsvReader reader((dir / "a.csv").string());
+  EXPECT_TRUE(reader.header().has_gimbal);
+  std::vector<ImuSample> block, all;
+  std::vector<std::size_t> sizes;
+  while (reader.next_block(block, 1000)) {
+    sizes.push_back(block.size());
+    all.insert(all.end(), block.begin(), block.end());
+  }
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{1000, 1000, 500}));
+  EXPECT_TRUE(block.empty());
+  // Times are stored as written: bit-identical, in order.
+  ASSERT_EQ(all.size(), log.samples.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    ASSERT_TRUE(test::same_bits(all[i].t_s, log.samples[i].t_s)) << i;
 }
 
 TEST(ImuCsv, HandWrittenFileIsExportedAsWritten) {

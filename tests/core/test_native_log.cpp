@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "rinscal/imu_csv.h"
-#include "rinscal/native_log.h"
+#include "rinscal/io/imu_csv.h"
+#include "rinscal/io/native_log.h"
 #include "test_files.h"
 
 using namespace rinscal;

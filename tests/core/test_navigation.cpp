@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "rinscal/alignment.h"
-#include "rinscal/simulator.h"
-#include "rinscal/strapdown.h"
-#include "rinscal/units.h"
+#include "rinscal/math/units.h"
+#include "rinscal/nav/alignment.h"
+#include "rinscal/nav/strapdown.h"
+#include "rinscal/simulation/simulator.h"
 
 using namespace rinscal;
 

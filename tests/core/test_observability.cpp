@@ -3,8 +3,8 @@
 #include <chrono>
 #include <set>
 
-#include "rinscal/observability.h"
-#include "rinscal/units.h"
+#include "rinscal/calibration/observability.h"
+#include "rinscal/math/units.h"
 
 using namespace rinscal;
 

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "rinscal/params_json.h"
-#include "rinscal/units.h"
+#include "rinscal/io/params_json.h"
+#include "rinscal/math/units.h"
 #include "test_files.h"
 
 using namespace rinscal;

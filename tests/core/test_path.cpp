@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "rinscal/path.h"
-#include "rinscal/units.h"
+#include "rinscal/gimbal/path.h"
+#include "rinscal/math/units.h"
 
 using namespace rinscal;
 

@@ -3,7 +3,7 @@
 #include <limits>
 #include <random>
 
-#include "rinscal/protocol.h"
+#include "rinscal/io/protocol.h"
 
 using namespace rinscal;
 using namespace rinscal::link;

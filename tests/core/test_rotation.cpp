@@ -2,8 +2,8 @@
 
 #include <random>
 
-#include "rinscal/rotation.h"
-#include "rinscal/units.h"
+#include "rinscal/math/rotation.h"
+#include "rinscal/math/units.h"
 
 using namespace rinscal;
 

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "rinscal/imu.h"
+#include "rinscal/nav/imu.h"
 
 namespace rinscal::test {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rinscal/acceptance.h"
+#include "rinscal/calibration/acceptance.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rinscal/path.h"
+#include "rinscal/gimbal/path.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

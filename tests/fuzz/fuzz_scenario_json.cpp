@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rinscal/scenario.h"
+#include "rinscal/simulation/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

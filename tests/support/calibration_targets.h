@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "rinscal/calibrator.h"
-#include "rinscal/imu.h"
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/nav/imu.h"
 
 namespace rinscal::test {
 

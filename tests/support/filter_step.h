@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "rinscal/calibration_filter.h"
-#include "rinscal/scenario.h"
+#include "rinscal/calibration/calibration_filter.h"
+#include "rinscal/simulation/scenario.h"
 
 namespace rinscal::testing {
 

@@ -44,10 +44,7 @@ rinscal_qtest(test_main_window test_main_window.cpp)
 rinscal_qtest_nodisplay(test_path_model test_path_model.cpp)
 rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)
 
-# The convergence plot includes Qwt headers (rinscal_ui links Qwt privately).
 rinscal_qtest(test_convergence_plot test_convergence_plot.cpp)
-target_include_directories(test_convergence_plot PRIVATE ${QWT_INCLUDE_DIR})
-target_link_libraries(test_convergence_plot PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
 # The device dock against rins-emulator on 127.0.0.1 (no OpenGL needed).
 rinscal_qtest_nodisplay(test_device_panel test_device_panel.cpp)
 target_compile_definitions(test_device_panel PRIVATE RINS_EMULATOR="$<TARGET_FILE:rins-emulator>")
@@ -57,7 +54,5 @@ set_tests_properties(test_device_panel.offscreen PROPERTIES TIMEOUT 120)
 # The calibration docks (issue 8): runs from the GUI, cancel, event-loop latency,
 # the archive browser over sessions written by the rinscal executable. Offscreen only.
 rinscal_qtest_nodisplay(test_calibration_gui test_calibration_gui.cpp)
-target_include_directories(test_calibration_gui PRIVATE ${QWT_INCLUDE_DIR})
-target_link_libraries(test_calibration_gui PRIVATE ${QWT_LIBRARY} Qt5::Svg Qt5::PrintSupport)
 target_compile_definitions(test_calibration_gui PRIVATE RINSCAL_EXECUTABLE="$<TARGET_FILE:rinscal>")
 add_dependencies(test_calibration_gui rinscal)

@@ -8,11 +8,11 @@
 #include <QtTest>
 #include <vector>
 
-#include "rinscal/ui/convergence_plot.h"
-#include "rinscal/units.h"
+#include "rinscal/math/units.h"
+#include "rinscal/report/convergence_plot.h"
 
 using namespace rinscal;
-using rinscal::ui::ConvergencePlot;
+using rinscal::report::ConvergencePlot;
 
 namespace {
 
@@ -30,7 +30,7 @@ HistoryPoint point(double t_s, int pass, TimeDirection direction, double bias_dp
   return h;
 }
 
-std::vector<QwtPlotCurve*> curves(const ConvergencePlot& plot) {
+std::vector<QwtPlotCurve*> curves(const report::ConvergencePlot& plot) {
   std::vector<QwtPlotCurve*> out;
   for (QwtPlotItem* item : plot.itemList(QwtPlotItem::Rtti_PlotCurve))
     out.push_back(static_cast<QwtPlotCurve*>(item));
@@ -47,7 +47,7 @@ class TestConvergencePlot : public QObject {
     std::vector<HistoryPoint> history;
     for (int i = 0; i < 3; ++i) history.push_back(point(600.0 - i, 0, TimeDirection::Reverse, 0.01 * i, 0.1));
     // The plot holds the vector itself, so reallocation as it grows is harmless.
-    ConvergencePlot plot(history, {kGyroBiasX, kGyroBiasX + 1}, QStringLiteral("Gyro bias (deg/h)"));
+    report::ConvergencePlot plot(history, {kGyroBiasX, kGyroBiasX + 1}, QStringLiteral("Gyro bias (deg/h)"));
     QCOMPARE(curves(plot).size(), std::size_t(2));  // one per parameter and pass
     const QwtPlotCurve* x = curves(plot)[0];
     QCOMPARE(x->dataSize(), std::size_t(3));

@@ -15,12 +15,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "rinscal/native_log.h"
-#include "rinscal/ui/device_panel.h"
-#include "rinscal/ui/dialog_provider.h"
-#include "rinscal/ui/gimbal_view.h"
-#include "rinscal/ui/main_window.h"
-#include "rinscal/ui/path_table_model.h"
+#include "rinscal/io/native_log.h"
+#include "rinscal/ui/device/device_panel.h"
+#include "rinscal/ui/gimbal/gimbal_view.h"
+#include "rinscal/ui/path/path_table_model.h"
+#include "rinscal/ui/window/dialog_provider.h"
+#include "rinscal/ui/window/main_window.h"
 
 using namespace rinscal;
 using namespace rinscal::ui;
@@ -32,7 +32,7 @@ class TestDevicePanel : public QObject {
   void init() { QSettings().clear(); }
 
   void textsSayWhatTheSessionDoes() {
-    LinkStats l;
+    device::LinkStats l;
     l.connected = true;
     l.framesPerSecond = 1000.4;
     l.frames = 12345;
@@ -45,13 +45,13 @@ class TestDevicePanel : public QObject {
              QStringLiteral("up, 1000 frames/s, 12345 frames, 3 CRC errors, 2 sequence gaps (7 "
                             "frames missing), 1 reconnections; last error: connection closed by "
                             "the unit"));
-    DeviceSessionProgress p;
+    device::DeviceSessionProgress p;
     QCOMPARE(behindText(p), QStringLiteral("filter: idle"));
     p.calibrating = true;
     p.calibration.phase = Phase::Forward;
     p.calibration.behind_s = 12.34;
     QCOMPARE(behindText(p), QStringLiteral("filter: 12.3 s behind real time"));
-    p.state = DeviceSessionProgress::State::Recording;
+    p.state = device::DeviceSessionProgress::State::Recording;
     p.dataTimeS = 100.0;
     p.endS = 1800.0;
     p.samples = 20000;
@@ -112,7 +112,7 @@ class TestDevicePanel : public QObject {
     QTest::mouseClick(panel->startButton(), Qt::LeftButton);
     QVERIFY(panel->stopButton()->isEnabled());
     QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
-    QVERIFY(panel->session()->state() == DeviceSessionProgress::State::Complete);
+    QVERIFY(panel->session()->state() == device::DeviceSessionProgress::State::Complete);
     QVERIFY(panel->sessionLabel()->text().startsWith(
         QStringLiteral("complete: t = 120.0 / 120 s, 12000 samples")));
     QVERIFY(panel->linkLabel()->text().contains(QStringLiteral("0 CRC errors")));

@@ -3,9 +3,9 @@
 #include <QDir>
 #include <QtTest>
 
-#include "rinscal/path.h"
-#include "rinscal/ui/gimbal_view.h"
-#include "rinscal/ui/main_window.h"
+#include "rinscal/gimbal/path.h"
+#include "rinscal/ui/gimbal/gimbal_view.h"
+#include "rinscal/ui/window/main_window.h"
 
 using namespace rinscal;
 using namespace rinscal::ui;

@@ -19,16 +19,16 @@
 #include <QtTest>
 #include <fstream>
 
-#include "rinscal/scenario.h"
-#include "rinscal/ui/dialog_provider.h"
-#include "rinscal/ui/gimbal_scene.h"
-#include "rinscal/ui/gimbal_view.h"
-#include "rinscal/ui/log_loader.h"
-#include "rinscal/ui/main_window.h"
-#include "rinscal/ui/observability_panel.h"
-#include "rinscal/ui/path_editor.h"
-#include "rinscal/ui/path_table_model.h"
-#include "rinscal/ui/playback_controller.h"
+#include "rinscal/simulation/scenario.h"
+#include "rinscal/ui/calibration/log_loader.h"
+#include "rinscal/ui/gimbal/gimbal_scene.h"
+#include "rinscal/ui/gimbal/gimbal_view.h"
+#include "rinscal/ui/gimbal/playback_controller.h"
+#include "rinscal/ui/path/observability_panel.h"
+#include "rinscal/ui/path/path_editor.h"
+#include "rinscal/ui/path/path_table_model.h"
+#include "rinscal/ui/window/dialog_provider.h"
+#include "rinscal/ui/window/main_window.h"
 
 using namespace rinscal;
 using namespace rinscal::ui;

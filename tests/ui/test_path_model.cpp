@@ -8,14 +8,14 @@
 #include <QtTest>
 #include <cmath>
 
-#include "rinscal/gimbal.h"
-#include "rinscal/imu.h"
-#include "rinscal/scenario.h"
-#include "rinscal/ui/gimbal_scene.h"
-#include "rinscal/ui/observability_panel.h"
-#include "rinscal/ui/path_table_model.h"
-#include "rinscal/ui/playback_controller.h"
-#include "rinscal/units.h"
+#include "rinscal/gimbal/gimbal.h"
+#include "rinscal/math/units.h"
+#include "rinscal/nav/imu.h"
+#include "rinscal/simulation/scenario.h"
+#include "rinscal/ui/gimbal/gimbal_scene.h"
+#include "rinscal/ui/gimbal/playback_controller.h"
+#include "rinscal/ui/path/observability_panel.h"
+#include "rinscal/ui/path/path_table_model.h"
 
 using namespace rinscal;
 using namespace rinscal::ui;

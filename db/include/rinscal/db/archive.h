@@ -16,7 +16,7 @@
 #include <optional>
 #include <vector>
 
-#include "rinscal/params_json.h"
+#include "rinscal/io/params_json.h"
 
 class QSqlQuery;
 

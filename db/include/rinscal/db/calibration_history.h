@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "rinscal/calibrator.h"
+#include "rinscal/calibration/calibrator.h"
 #include "rinscal/db/archive.h"
 
 namespace rinscal::db {

@@ -1,0 +1,200 @@
+#include "batch.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "jobs.h"
+#include "rinscal/db/archive.h"
+#include "rinscal/version.h"
+
+namespace rinscal::app {
+namespace {
+
+const char* const kExitCodes =
+    "Exit codes:\n"
+    "  0  accepted (or the requested job completed)\n"
+    "  1  calibration completed but acceptance failed\n"
+    "  2  bad usage or bad input (the message names the file, line or field)\n"
+    "  3  internal error (filter divergence and the like)\n";
+
+// The whole batch interface, one row an option: name, help, value name
+// (empty for a flag). Jobs read them by name (options.h).
+std::vector<QCommandLineOption> optionTable() {
+  struct Row {
+    const char* name;
+    QString help;
+    const char* value;
+  };
+  const std::vector<Row> rows = {
+      {"batch", QStringLiteral("Run headless: no window, no display needed."), nullptr},
+      // Inputs
+      {"simulate",
+       QStringLiteral("Input: a simulated session (the embedded default scenario, or --scenario)."), nullptr},
+      {"scenario", QStringLiteral("Simulation scenario (rinscal-scenario/1 JSON)."), "FILE"},
+      {"log", QStringLiteral("Input: a recorded log (native .rlog or IMU CSV)."), "FILE"},
+      {"device",
+       QStringLiteral("Input: a live RINS, tcp://HOST:PORT or serial:///dev/X?baud=N&parity=none;"
+                      " runs a whole session (--path, --unit, --db, --json, --save-log)."),
+       "URL"},
+      {"path", QStringLiteral("Rotation path (rinscal-path/1 JSON); default Table 2."), "FILE"},
+      // Simulation
+      {"rate", QStringLiteral("Simulation: IMU rate (Hz, at least 50)."), "HZ"},
+      {"seed", QStringLiteral("Simulation: base seed of the noise sources."), "N"},
+      {"duration", QStringLiteral("Simulation: session length (s)."), "S"},
+      {"save-log", QStringLiteral("Write the input samples: .csv as IMU CSV, any other name as native log."),
+       "FILE"},
+      {"save-truth", QStringLiteral("Simulation: write the true parameters (rinscal-params/1)."), "FILE"},
+      // Calibration
+      {"scheme", QStringLiteral("backtracking (default) or traditional."), "NAME"},
+      {"rounds", QStringLiteral("Backtracking rounds (default 1)."), "N"},
+      {"settings",
+       QStringLiteral("Calibration settings (rinscal-settings/1 JSON): sensor noise, a-priori sigmas,"
+                      " measurement noise and rates."),
+       "FILE"},
+      {"noise",
+       QStringLiteral("The filter's white noise: auto (default: --settings, else what the unit declares, else"
+                      " identified from the data, else the defaults), settings, or defaults."),
+       "auto|settings|defaults"},
+      {"tc",
+       QStringLiteral("Device: start the reverse pass when the data reach this time (s);"
+                      " default the end of the path."),
+       "S"},
+      // Outputs
+      {"json", QStringLiteral("Write the result as rinscal-params/1 with sigma."), "FILE"},
+      {"history", QStringLiteral("Write the convergence history as CSV."), "FILE"},
+      {"truth", QStringLiteral("Score the result against this truth (rinscal-params/1)."), "FILE"},
+      {"compensation",
+       QStringLiteral("Write the compensation for the navigation computer (rinscal-compensation 1)."),
+       "FILE"},
+      {"report", QStringLiteral("Write the acceptance report as PDF (A4; no display needed)."), "FILE.pdf"},
+      {"limits", QStringLiteral("Acceptance limits (rinscal-limits/1 JSON); default: the shipped defaults."),
+       "FILE"},
+      {"acceptance",
+       QStringLiteral("Write the verdict, change and limit of every parameter (rinscal-acceptance/1)."),
+       "FILE"},
+      {"notes", QStringLiteral("Free text for the archive and the report."), "TEXT"},
+      {"progress",
+       QStringLiteral("Show a progress line (phase, percent, ETA) on stderr; default on a terminal."),
+       nullptr},
+      {"quiet", QStringLiteral("Print only errors."), nullptr},
+      // Archive
+      {"db",
+       QStringLiteral("Archive the run in this SQLite file (default for --list-sessions: %1).")
+           .arg(db::Archive::defaultPath()),
+       "FILE"},
+      {"unit", QStringLiteral("Unit serial (default: from the log or scenario)."), "SERIAL"},
+      {"operator", QStringLiteral("Operator name (default: login name)."), "NAME"},
+      // Other jobs
+      {"show-path", QStringLiteral("Print the rotation path with the attitude after each step, then exit."),
+       nullptr},
+      {"list-sessions", QStringLiteral("Print the archived sessions (of --unit, if given), then exit."),
+       nullptr},
+      {"export-csv", QStringLiteral("Convert the --log file to IMU CSV, then exit."), "FILE"},
+      {"allan",
+       QStringLiteral("Identify the --log file's noise from its static dwells (Allan deviation); with --json"
+                      " (rinscal-noise/1) and --csv (the curves)."),
+       nullptr},
+      {"csv", QStringLiteral("--allan: write the Allan deviation curves as CSV."), "FILE"},
+  };
+  std::vector<QCommandLineOption> options;
+  for (const Row& r : rows)
+    options.emplace_back(QString::fromLatin1(r.name), r.help,
+                         r.value ? QString::fromLatin1(r.value) : QString());
+  return options;
+}
+
+// The jobs other than the calibration, each started by its option.
+struct Job {
+  const char* option;
+  int (*run)(const Options&);
+};
+const Job kJobs[] = {
+    {"show-path", runShowPath}, {"list-sessions", runListSessions},
+    {"device", runDeviceJob},   {"export-csv", runExportCsv},
+    {"allan", runAllan},
+};
+
+}  // namespace
+
+double Options::number(const char* name, double lo) const {
+  bool ok = false;
+  const double v = value(name).toDouble(&ok);
+  if (!ok || !std::isfinite(v) || v < lo)
+    throw Failure{kBadInput, std::string("--") + name + ": expected a number >= " + std::to_string(lo) +
+                                 ", got \"" + text(name) + "\""};
+  return v;
+}
+
+bool needsWidgets(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QString a = QString::fromLocal8Bit(argv[i]);
+    if (a == QLatin1String("--report") || a.startsWith(QLatin1String("--report="))) return true;
+  }
+  return false;
+}
+
+bool isHeadless(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QString a = QString::fromLocal8Bit(argv[i]);
+    for (const char* flag : {"--batch", "--help", "-h", "--help-all", "--version", "-v"})
+      if (a == QLatin1String(flag)) return true;
+  }
+  return false;
+}
+
+int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      QStringLiteral(
+          "RINScal: self-calibration of the IMU inside a dual-axis RINS.\n"
+          "Without --batch it opens the workstation window.\n\n"
+          "Calibration:  rinscal --batch (--log FILE | --simulate [--scenario FILE]) [--path FILE]\n"
+          "                [--scheme NAME] [--rounds N] [--unit SERIAL] [--operator NAME]\n"
+          "                [--limits FILE] [--truth FILE] [--db FILE] [--json FILE]\n"
+          "                [--acceptance FILE] [--report FILE.pdf] [--compensation FILE]\n"
+          "                [--history FILE.csv] [--progress] [--quiet]\n"
+          "Device:       rinscal --batch --device URL [--path FILE] [--tc S] [--save-log FILE] ...\n"
+          "Noise:        rinscal --batch --allan --log FILE [--json OUT.json] [--csv OUT.csv]\n"
+          "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +
+      QString::fromLatin1(kExitCodes));
+  const QCommandLineOption help = parser.addHelpOption();
+  const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")},
+                                   QStringLiteral("Print the version, git revision and library versions."));
+  parser.addOption(version);
+  for (const QCommandLineOption& o : optionTable()) parser.addOption(o);
+
+  if (!parser.parse(app.arguments())) {
+    std::fprintf(stderr, "rinscal: %s\n", qPrintable(parser.errorText()));
+    return kBadInput;
+  }
+  if (parser.isSet(help)) {
+    std::fputs(qPrintable(parser.helpText()), stdout);
+    return kAccepted;
+  }
+  if (parser.isSet(version)) {
+    std::printf("rinscal %s\nrevision %s\n%s\n", kVersion, kGitRevision, qPrintable(libraryVersions));
+    return kAccepted;
+  }
+  const Options options(parser);
+  if (!options.isSet("batch")) {
+    std::fputs("rinscal: headless jobs need --batch; see rinscal --help\n", stderr);
+    return kBadInput;
+  }
+  try {
+    for (const Job& job : kJobs)
+      if (options.isSet(job.option)) return job.run(options);
+    return runCalibration(options);
+  } catch (const Failure& f) {
+    std::fprintf(stderr, "rinscal: %s\n", f.message.c_str());
+    return f.code;
+  } catch (const std::exception& e) {  // file and format errors name their file, line or field
+    std::fprintf(stderr, "rinscal: %s\n", e.what());
+    return kBadInput;
+  }
+}
+
+}  // namespace rinscal::app

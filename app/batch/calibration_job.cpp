@@ -1,0 +1,301 @@
+// rinscal --batch (--log FILE | --simulate [--scenario FILE]) ...: one
+// calibration, its verdict against the acceptance limits, its outputs and its
+// archive session. A log is streamed block by block into the calibrator's
+// sample store, so the file is never held beside its samples.
+
+#include <unistd.h>
+
+#include <QApplication>
+#include <QFileInfo>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "batch.h"
+#include "jobs.h"
+#include "output.h"
+#include "rinscal/calibration/acceptance.h"
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/db/archive.h"
+#include "rinscal/db/session_support.h"
+#include "rinscal/io/compensation_file.h"
+#include "rinscal/io/imu_csv.h"
+#include "rinscal/io/native_log.h"
+#include "rinscal/io/noise_file.h"
+#include "rinscal/io/params_json.h"
+#include "rinscal/io/settings_file.h"
+#include "rinscal/report/report.h"
+#include "rinscal/simulation/scenario.h"
+#include "rinscal/simulation/simulated_session.h"
+
+namespace rinscal::app {
+namespace {
+
+bool is_csv(const std::string& filename) {
+  return QFileInfo(QString::fromStdString(filename)).suffix().toLower() == "csv";
+}
+
+// --save-log: the input samples as IMU CSV (.csv) or native log (any other name).
+class SampleCopy {
+ public:
+  SampleCopy(const std::string& filename, const LogHeader& header) {
+    if (is_csv(filename))
+      csv_.emplace(filename, header);
+    else
+      native_.emplace(filename, header);
+  }
+  void append(const ImuSample& s) {
+    if (csv_)
+      csv_->append(s);
+    else
+      native_->append(s);
+  }
+  void close() {
+    if (csv_)
+      csv_->close();
+    else
+      native_->close();
+  }
+
+ private:
+  std::optional<ImuCsvWriter> csv_;
+  std::optional<NativeLogWriter> native_;
+};
+
+// --settings and --noise: the filter's settings and where its white noise
+// comes from (rinscal/calibration/noise_identification.h has the precedence).
+CalibrationSettings settings_from(const Options& o) {
+  CalibrationSettings settings;
+  if (o.isSet("settings")) {
+    const LoadedSettings loaded = load_settings(o.text("settings"), settings);
+    settings = loaded.settings;
+    if (loaded.sets_gyro_arw != loaded.sets_accel_vrw)
+      throw Failure{kBadInput,
+                    o.text("settings") +
+                        ": noise.gyro_arw_deg_sqrt_h and noise.accel_vrw_ug_sqrt_hz are set together"
+                        " (the filter's noise comes from one place)"};
+    if (loaded.sets_gyro_arw) settings.noise_origin = NoiseOrigin::Settings;
+  }
+  const QString noise = o.isSet("noise") ? o.value("noise") : QStringLiteral("auto");
+  if (noise == QLatin1String("settings")) {
+    if (settings.noise_origin != NoiseOrigin::Settings)
+      throw Failure{kBadInput,
+                    "--noise settings: give --settings FILE with noise.gyro_arw_deg_sqrt_h and"
+                    " noise.accel_vrw_ug_sqrt_hz"};
+  } else if (noise == QLatin1String("defaults")) {
+    const FilterSettings defaults = default_filter_settings();
+    settings.filter.gyro_arw_rad_sqrt_s = defaults.gyro_arw_rad_sqrt_s;
+    settings.filter.accel_vrw_m_s_sqrt_s = defaults.accel_vrw_m_s_sqrt_s;
+    settings.noise_origin = NoiseOrigin::Defaults;
+    settings.identify_noise = false;
+  } else if (noise != QLatin1String("auto")) {
+    throw Failure{kBadInput, "--noise: expected auto, settings or defaults, got \"" + str(noise) + "\""};
+  }
+  return settings;
+}
+
+Scheme scheme_named(const QString& name) {
+  if (name == QLatin1String("backtracking")) return Scheme::Backtracking;
+  if (name == QLatin1String("traditional")) return Scheme::Traditional;
+  throw Failure{kBadInput, "--scheme: expected backtracking or traditional, got \"" + str(name) + "\""};
+}
+
+}  // namespace
+
+int runCalibration(const Options& o) {
+  if (o.isSet("simulate") == o.isSet("log"))
+    throw Failure{kBadInput, "give exactly one input: --simulate or --log FILE"};
+  const bool verbose = !o.isSet("quiet");
+  const bool simulated = o.isSet("simulate");
+  std::optional<RotationPath> userPath;
+  if (o.isSet("path")) userPath = load_path(o.text("path"));
+  RotationPath sessionPath = userPath ? *userPath : table2_path();
+  CalibrationSettings settings = settings_from(o);
+  std::optional<ImuErrors> truthValues;
+
+  // The input: its header now, its samples once the calibrator exists.
+  ImuLog simulatedLog;
+  std::unique_ptr<LogReader> reader;
+  if (simulated) {
+    Scenario sc = o.isSet("scenario") ? load_scenario(o.text("scenario")) : default_scenario();
+    if (userPath) sc.path = *userPath;
+    sessionPath = sc.path;
+    if (o.isSet("rate")) sc.rate_hz = o.number("rate", 50.0);
+    if (o.isSet("duration")) sc.duration_s = o.number("duration", 1.0);
+    if (o.isSet("seed")) sc.seeds = seeds_from_base(static_cast<std::uint64_t>(o.number("seed", 0.0)));
+    for (const PathProblem& p : validate(sc.path, default_gimbal_limits(), sc.duration_s))
+      throw Failure{kBadInput, "rotation path: " + p.message};
+    simulatedLog = simulate_log(sc);
+    truthValues = sc.truth;
+    // The simulated unit declares its grade, as a real unit does; --noise defaults keeps the defaults.
+    if (o.value("noise") != QLatin1String("defaults")) match_sensor_noise(settings, sc.sensors);
+    if (o.isSet("save-truth")) save_params({sc.truth, std::nullopt}, o.text("save-truth"));
+    if (verbose)
+      std::printf("simulated %zu samples at %.0f Hz (%.0f s), unit %s\n", simulatedLog.samples.size(),
+                  sc.rate_hz, sc.duration_s, sc.unit_serial.c_str());
+  } else {
+    reader = std::make_unique<LogReader>(o.text("log"));
+  }
+  LogHeader header = simulated ? simulatedLog.header : reader->header();
+  if (o.isSet("truth")) truthValues = load_params(o.text("truth")).value;
+  if (o.isSet("unit")) header.unit_serial = o.text("unit");
+
+  if (o.isSet("scheme")) settings.scheme = scheme_named(o.value("scheme"));
+  if (o.isSet("rounds")) settings.rounds = static_cast<int>(o.number("rounds", 1.0));
+  const std::string limitsText = o.isSet("limits") ? read_text(o.text("limits")) : default_limits_json();
+  const AcceptanceLimits acceptanceLimits =
+      o.isSet("limits") ? load_limits(o.text("limits")) : default_limits();
+  const std::string limitsName = !acceptanceLimits.name.empty() ? acceptanceLimits.name
+                                 : o.isSet("limits")            ? str(QFileInfo(o.value("limits")).fileName())
+                                                                : std::string("the default limits");
+  const QString unitSerial =
+      QString::fromStdString(header.unit_serial.empty() ? "unknown" : header.unit_serial);
+  const QString operatorText = o.isSet("operator") ? o.value("operator") : db::loginName();
+  // A report that could not be written fails before the long computation, as a bad --db does.
+  if (o.isSet("report")) {
+    const QFileInfo dir(QFileInfo(o.value("report")).absolutePath());
+    if (!dir.isDir() || !dir.isWritable())
+      throw Failure{kBadInput,
+                    o.text("report") + ": cannot write (no writable folder " + str(dir.filePath()) + ")"};
+  }
+  // The archive is opened before the long computation, so a bad --db fails fast.
+  db::Archive archive;
+  std::optional<qint64> sessionId, previousSession;
+  std::optional<ImuErrors> previous;
+  if (o.isSet("db")) {
+    const QString err = archive.open(o.value("db"));
+    if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+    archive.setActor(operatorText);
+    // The unit's active set before this run: what the change is measured against.
+    if (const auto active = archive.activeParameterSet(unitSerial)) {
+      previous = active->parameters().value;
+      previousSession = active->sessionId;
+    }
+    db::NewSession ns;
+    ns.unitSerial = unitSerial;
+    ns.operatorName = operatorText;
+    ns.notes = o.value("notes");
+    ns.source = simulated ? db::SessionSource::Simulation : db::SessionSource::Log;
+    ns.logPath = o.isSet("log")        ? QFileInfo(o.value("log")).absoluteFilePath()
+                 : o.isSet("save-log") ? QFileInfo(o.value("save-log")).absoluteFilePath()
+                                       : QString();
+    ns.rotationPathJson = QString::fromStdString(path_to_json(sessionPath));
+    ns.settingsJson = QString::fromStdString(settings_file_json(settings));
+    ns.softwareVersion = db::softwareVersion();
+    sessionId = archive.createSession(ns);
+    if (!sessionId) throw Failure{kBadInput, str(archive.lastError())};
+  }
+  const auto failSession = [&](int code, const std::string& why) {
+    if (sessionId) archive.finishSession(*sessionId, db::SessionState::Failed, QString::fromStdString(why));
+    return Failure{code, why};
+  };
+
+  Calibrator calibrator(header.site, settings);
+  std::optional<SampleCopy> copy;
+  if (o.isSet("save-log")) copy.emplace(o.text("save-log"), header);
+  double firstT = 0.0, lastT = 0.0;
+  std::size_t count = 0;
+  const auto take = [&](const ImuSample& s) {
+    if (count++ == 0) firstT = s.t_s;
+    lastT = s.t_s;
+    calibrator.push(to_increments(header, s));  // a log of raw pulses is calibrated in rad and m/s
+    if (copy) copy->append(s);
+  };
+  if (simulated) {
+    for (const ImuSample& s : simulatedLog.samples) take(s);
+    simulatedLog.samples = {};
+  } else {
+    std::vector<ImuSample> block;
+    while (reader->next(block))
+      for (const ImuSample& s : block) take(s);
+    for (const std::string& w : reader->warnings()) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
+    if (verbose)
+      std::printf("read %zu samples at %.0f Hz from %s\n", count, header.rate_hz, qPrintable(o.value("log")));
+  }
+  if (copy) copy->close();
+  if (calibrator.samples().size() < Calibrator::kMinSamples)
+    throw failSession(kBadInput, (simulated ? std::string("the simulated session") : o.text("log")) + ": " +
+                                     std::to_string(calibrator.samples().size()) +
+                                     " usable samples, at least " + std::to_string(Calibrator::kMinSamples) +
+                                     " needed to calibrate");
+  const double durationS = count == 0 ? 0.0 : lastT - firstT + 1.0 / header.rate_hz;
+
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  std::optional<ProgressLine> progressLine;
+  if (o.isSet("progress") || (verbose && terminal)) progressLine.emplace(terminal);
+  const CalibrationResult result = calibrator.run(progressLine ? &*progressLine : nullptr);
+  progressLine.reset();
+  for (const std::string& w : result.warnings) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
+  if (!result.ok) throw failSession(kInternalError, "calibration failed: " + result.error);
+  const ParameterSet estimate{result.estimate, result.sigma};
+  const AcceptanceResult acceptance = evaluate_acceptance(acceptanceLimits, estimate, previous);
+  const std::string acceptanceJson = acceptance_to_json(acceptance, limitsName);
+  if (verbose) {
+    print_passes(
+        settings.scheme == Scheme::Backtracking ? "backtracking calibration" : "traditional calibration",
+        result);
+    if (previous)
+      std::printf("compared with the active parameter set of unit %s (session %lld)\n",
+                  qPrintable(unitSerial), static_cast<long long>(previousSession.value_or(0)));
+    print_noise(result.noise);
+    print_table(result, truthValues, acceptance);
+    print_acceptance(acceptance, limitsName);
+  }
+  if (o.isSet("json")) save_params(estimate, o.text("json"));
+  if (o.isSet("acceptance")) write_text(acceptanceJson, o.text("acceptance"));
+  if (o.isSet("compensation")) save_compensation(result.estimate, o.text("compensation"));
+  if (o.isSet("history")) write_history(result, o.text("history"));
+  if (sessionId) {
+    // An accepted estimate becomes the unit's active set; a rejected one is kept, inactive.
+    db::ArchivedRun run;
+    run.estimate = estimate;
+    run.activate = acceptance.passed;
+    if (simulated) run.truth = truthValues;
+    run.history = &result.history;
+    run.limitsJson = QString::fromStdString(limitsText);
+    run.acceptanceJson = QString::fromStdString(acceptanceJson);
+    run.passed = acceptance.passed;
+    run.state = db::SessionState::Complete;
+    if (!db::archiveRun(archive, *sessionId, run))
+      throw Failure{kInternalError, "archive: " + str(archive.lastError())};
+    if (verbose)
+      std::printf("archived as session %lld in %s%s\n", static_cast<long long>(*sessionId),
+                  qPrintable(archive.path()),
+                  acceptance.passed ? ", now the active parameter set of the unit" : "");
+  }
+  if (o.isSet("report")) {
+    if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
+      throw Failure{kInternalError, "--report needs the widget application (start rinscal with --report)"};
+    report::ReportData rd;
+    rd.unitSerial = unitSerial;
+    rd.operatorName = operatorText;
+    rd.notes = o.value("notes");
+    rd.softwareVersion = QStringLiteral("rinscal ") + db::softwareVersion();
+    rd.createdUtc = QDateTime::currentDateTimeUtc();
+    rd.site = header.site;
+    if (o.isSet("log")) {
+      rd.logName = QFileInfo(o.value("log")).fileName();
+      rd.logSha256 = db::sha256Of(o.value("log"));
+    } else {
+      rd.logName = o.isSet("save-log")
+                       ? QFileInfo(o.value("save-log")).fileName() + QStringLiteral(" (simulated)")
+                       : QStringLiteral("simulated session, not recorded");
+      if (o.isSet("save-log")) rd.logSha256 = db::sha256Of(o.value("save-log"));
+    }
+    rd.durationS = durationS;
+    rd.rateHz = header.rate_hz;
+    rd.path = sessionPath;
+    rd.scheme = db::schemeDescription(settings);
+    rd.result = &result;
+    rd.acceptance = acceptance;
+    rd.limitsName = QString::fromStdString(limitsName);
+    rd.previousSession = previousSession;
+    rd.sessionId = sessionId;
+    const QString err = report::writeReportPdf(rd, o.value("report"));
+    if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+    if (verbose) std::printf("report written to %s\n", qPrintable(o.value("report")));
+  }
+  return acceptance.passed ? kAccepted : kRejected;
+}
+
+}  // namespace rinscal::app

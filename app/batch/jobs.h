@@ -1,0 +1,17 @@
+#pragma once
+// The batch jobs, one file each; batch.cpp dispatches to the first whose
+// option is set, and to the calibration otherwise. Each returns the exit code
+// (batch.h) and throws Failure or a file error for bad input.
+
+#include "options.h"
+
+namespace rinscal::app {
+
+int runShowPath(const Options& options);      // --show-path         (path_job.cpp)
+int runListSessions(const Options& options);  // --list-sessions     (list_sessions_job.cpp)
+int runExportCsv(const Options& options);     // --export-csv        (export_csv_job.cpp)
+int runAllan(const Options& options);         // --allan             (allan_job.cpp)
+int runDeviceJob(const Options& options);     // --device            (device_job.cpp)
+int runCalibration(const Options& options);   // --log / --simulate  (calibration_job.cpp)
+
+}  // namespace rinscal::app

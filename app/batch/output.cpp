@@ -1,0 +1,151 @@
+#include "output.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "batch.h"
+#include "options.h"
+#include "rinscal/math/units.h"
+
+namespace rinscal::app {
+
+void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& truth,
+                 const AcceptanceResult& acceptance) {
+  const CalibVector est = r.estimate.to_vector(), sig = r.sigma.to_vector();
+  const CalibVector tru = truth ? truth->to_vector() : CalibVector::Zero();
+  const char* change = acceptance.has_previous ? "change" : "";
+  if (truth)
+    std::printf("%-24s %12s %10s %12s %10s %7s  %-6s %10s  %s\n", "parameter", "estimate", "1-sigma", "truth",
+                "error", "err/sig", "unit", change, "verdict");
+  else
+    std::printf("%-24s %12s %10s  %-6s %10s  %s\n", "parameter", "estimate", "1-sigma", "unit", change,
+                "verdict");
+  double sum_z2 = 0.0;
+  int within3 = 0;
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    const ParamUnit& u = calib_param_units()[i];
+    const double k = u.si_per_unit;
+    const ParamVerdict& v = acceptance.parameters[i];
+    char delta[32] = "";
+    if (v.change) std::snprintf(delta, sizeof delta, "%+10.5f", *v.change / k);
+    const char* verdict = v.passed ? "PASS" : "FAIL";
+    if (truth) {
+      const double z = (est[i] - tru[i]) / sig[i];
+      sum_z2 += z * z;
+      within3 += std::abs(z) <= 3.0;
+      std::printf("%-24s %12.5f %10.5f %12.5f %10.5f %7.2f  %-6s %10s  %s\n", calib_param_names()[i],
+                  est[i] / k, sig[i] / k, tru[i] / k, (est[i] - tru[i]) / k, z, u.unit, delta, verdict);
+    } else {
+      std::printf("%-24s %12.5f %10.5f  %-6s %10s  %s\n", calib_param_names()[i], est[i] / k, sig[i] / k,
+                  u.unit, delta, verdict);
+    }
+  }
+  if (truth)
+    std::printf("summary: %d of %d parameters within 3 sigma of the truth, RMS(error/sigma) = %.2f\n",
+                within3, kNumCalibParams, std::sqrt(sum_z2 / kNumCalibParams));
+}
+
+void print_acceptance(const AcceptanceResult& a, const std::string& limits_name) {
+  if (a.passed) {
+    std::printf("acceptance: ACCEPTED against %s\n", limits_name.c_str());
+    return;
+  }
+  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed:\n", limits_name.c_str(),
+              a.failed_count());
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (!a.parameters[i].passed)
+      std::printf("  %-24s FAIL: %s\n", calib_param_names()[i], a.parameters[i].reason.c_str());
+}
+
+void print_passes(const char* what, const CalibrationResult& r) {
+  std::printf("%s, %zu passes:", what, r.passes.size());
+  for (const PassSummary& p : r.passes)
+    std::printf(" %s NIS %.2f;", p.direction == TimeDirection::Forward ? "forward" : "reverse", p.mean_nis);
+  std::printf("\n");
+}
+
+void ProgressLine::on_progress(const CalibrationProgress& p) {
+  using namespace std::chrono;
+  const auto now = steady_clock::now();
+  const bool last = p.fraction >= 1.0;
+  if (printed_ && !last && now - last_ < milliseconds(250)) return;
+  last_ = now;
+  printed_ = true;
+  const double elapsed_s = duration<double>(now - start_).count();
+  const char* phase = p.phase == Phase::Alignment ? "alignment"
+                      : p.phase == Phase::Reverse ? "reverse pass"
+                                                  : "forward pass";
+  const char* cr = terminal_ ? "\r" : "";
+  const char* end = terminal_ ? "\x1b[K" : "\n";  // on a terminal: clear the rest of the line
+  if (last) {
+    const long s = std::lround(elapsed_s);
+    std::fprintf(stderr, "%scalibrating: done, 100%%, in %ld:%02ld%s", cr, s / 60, s % 60, end);
+  } else {
+    char eta[32] = "ETA --:--";
+    if (p.fraction > 0.01) {
+      const long s = std::lround(elapsed_s * (1.0 - p.fraction) / p.fraction);
+      std::snprintf(eta, sizeof eta, "ETA %ld:%02ld", s / 60, s % 60);
+    }
+    std::fprintf(stderr, "%scalibrating: %s, round %d/%d, %3.0f%%, %s, data t = %.0f s%s", cr, phase, p.round,
+                 p.rounds, 100.0 * p.fraction, eta, p.data_time_s, end);
+  }
+  std::fflush(stderr);
+}
+
+void print_noise(const NoiseReport& noise) {
+  static const char* const origin[] = {"the default", "identified from the data", "declared by the unit",
+                                       "from the settings"};
+  const NoiseIdentification& id = noise.identified;
+  std::printf(
+      "noise: ARW %.3g deg/sqrt(h) (%s), VRW %.3g ug/sqrt(Hz) (%s)\n",
+      units::to_deg_per_sqrt_h(noise.gyro_arw_rad_sqrt_s), origin[static_cast<int>(noise.gyro_origin)],
+      units::to_ug_per_sqrt_hz(noise.accel_vrw_m_s_sqrt_s), origin[static_cast<int>(noise.accel_origin)]);
+  if (id.dwells.empty()) {
+    std::printf("noise: not identified: %s\n", id.reason.c_str());
+    return;
+  }
+  std::printf(
+      "noise: the data show ARW %.3g deg/sqrt(h), VRW %.3g ug/sqrt(Hz) (%.0f s of static dwells)%s%s\n",
+      units::to_deg_per_sqrt_h(id.gyro_arw_rad_sqrt_s), units::to_ug_per_sqrt_hz(id.accel_vrw_m_s_sqrt_s),
+      id.static_s, id.reason.empty() ? "" : "; ", id.reason.c_str());
+}
+
+std::string read_text(const std::string& filename) {
+  std::ifstream in(filename, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_text(const std::string& text, const std::string& filename) {
+  std::ofstream out(filename, std::ios::binary | std::ios::trunc);
+  if (!out || !(out << text) || !out.flush()) throw Failure{kBadInput, filename + ": cannot write"};
+}
+
+void write_history(const CalibrationResult& r, const std::string& filename) {
+  std::ofstream out(filename, std::ios::trunc);
+  if (!out) throw Failure{kBadInput, filename + ": cannot write"};
+  out << "# rinscal-history 1: estimates and 1-sigma in the units of each column name\nt_s,pass,direction";
+  for (int i = 0; i < kNumCalibParams; ++i)
+    out << ',' << calib_param_names()[i] << '_' << calib_param_units()[i].unit;
+  for (int i = 0; i < kNumCalibParams; ++i)
+    out << ",sigma." << calib_param_names()[i] << '_' << calib_param_units()[i].unit;
+  out << '\n';
+  char buf[64];
+  for (const HistoryPoint& h : r.history) {
+    out << h.t_s << ',' << h.pass << ',' << (h.direction == TimeDirection::Forward ? "forward" : "reverse");
+    for (int part = 0; part < 2; ++part)
+      for (int i = 0; i < kNumCalibParams; ++i) {
+        const double v =
+            (part == 0 ? h.estimate : h.sigma)[idx::CALIB + i] / calib_param_units()[i].si_per_unit;
+        std::snprintf(buf, sizeof buf, ",%.9g", v);
+        out << buf;
+      }
+    out << '\n';
+  }
+  if (!out.flush()) throw Failure{kBadInput, filename + ": write failed"};
+}
+
+}  // namespace rinscal::app

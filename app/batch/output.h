@@ -1,0 +1,49 @@
+#pragma once
+// What the batch jobs print and write alike: the parameter table with its
+// verdicts, the acceptance summary, the filter passes, the progress line, and
+// the small text outputs. Write errors are Failure (exit 2) naming the file.
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "rinscal/calibration/acceptance.h"
+#include "rinscal/calibration/calibrator.h"
+
+namespace rinscal::app {
+
+// Parameter table in user units; with a truth, its error and error/sigma too;
+// with a previous active set, the change; and the acceptance verdict of each row.
+void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& truth,
+                 const AcceptanceResult& acceptance);
+void print_acceptance(const AcceptanceResult& a, const std::string& limits_name);
+// "backtracking calibration, 2 passes: reverse NIS 5.98; forward NIS 6.01;"
+void print_passes(const char* what, const CalibrationResult& r);
+
+// The noise the filter used, where it came from, and what the data showed.
+void print_noise(const NoiseReport& noise);
+
+std::string read_text(const std::string& filename);
+void write_text(const std::string& text, const std::string& filename);
+// The convergence history as CSV (rinscal-history 1).
+void write_history(const CalibrationResult& r, const std::string& filename);
+
+// The progress line on stderr (--progress; on by default on a terminal): phase,
+// percent and ETA, at most four updates a second. On a terminal the line is
+// rewritten in place; otherwise each update is a line of its own.
+class ProgressLine : public CalibrationObserver {
+ public:
+  explicit ProgressLine(bool terminal) : terminal_(terminal) {}
+  ~ProgressLine() override {
+    if (terminal_ && printed_) std::fputc('\n', stderr);
+  }
+  void on_progress(const CalibrationProgress& p) override;
+
+ private:
+  bool terminal_;
+  bool printed_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
+};
+
+}  // namespace rinscal::app

@@ -1,0 +1,94 @@
+#pragma once
+// Acceptance of a calibration result against limits (JSON "rinscal-limits/1",
+// docs/formats.md): per parameter group a maximum 1-sigma and optionally a
+// maximum change against the unit's previous (active) parameter set, with
+// per-parameter overrides. Pure functions, SI inside; the files and the
+// reasons speak the user units of calib_param_units().
+
+#include <array>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rinscal/io/params_json.h"
+#include "rinscal/nav/imu.h"
+
+namespace rinscal {
+
+inline constexpr int kNumParamGroups = 9;
+
+// The group's key in a limits file: "gyro_bias", "accel_misalignment", ...
+const char* param_group_key(ParamGroup group);
+// The group's caption for people: "Gyro bias", "Accelerometer misalignment", ...
+const char* param_group_title(ParamGroup group);
+// The user unit of a group ("deg/h", "ppm", ...) and its SI factor.
+ParamUnit param_group_unit(ParamGroup group);
+// static_cast<int>(calib_param_units()[i].group): the group of parameter i.
+int group_of_parameter(int i);
+
+// One limit, SI. An empty optional is "no limit".
+struct ParamLimit {
+  std::optional<double> max_sigma;   // largest accepted 1-sigma
+  std::optional<double> max_change;  // largest accepted |estimate - previous|
+  bool operator==(const ParamLimit& o) const {
+    return max_sigma == o.max_sigma && max_change == o.max_change;
+  }
+};
+
+struct AcceptanceLimits {
+  std::string name;
+  std::array<ParamLimit, kNumParamGroups> groups;  // by static_cast<int>(ParamGroup)
+  // Per parameter (index in state order, calib_param_names()): fields that are
+  // set override the group's.
+  std::map<int, ParamLimit> parameters;
+  // The limit that applies to parameter i.
+  ParamLimit limit_for(int i) const;
+};
+
+// Errors name the field, e.g. "groups.gyro_bias.max_sigma: expected a number >= 0";
+// load_limits prefixes the file name.
+class LimitsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Requires "format": "rinscal-limits/1". "groups" and "parameters" are
+// optional objects; unknown groups, parameter names and fields are refused
+// (a typo would otherwise silently drop a limit); a "unit", when given, must
+// be the group's unit.
+AcceptanceLimits limits_from_json(const std::string& text);
+AcceptanceLimits load_limits(const std::string& filename);
+// The shipped defaults (resources/limits/default.json, embedded).
+std::string default_limits_json();
+AcceptanceLimits default_limits();
+
+struct ParamVerdict {
+  double estimate = 0.0, sigma = 0.0;  // SI
+  std::optional<double> previous;      // the previous active value, SI
+  std::optional<double> change;        // estimate - previous, SI
+  ParamLimit limit;
+  bool passed = true;
+  // "ok", or why it failed in user units: "1-sigma 0.012 > 0.01 deg/h".
+  // A change limit without a previous value is noted but passes.
+  std::string reason;
+};
+
+struct AcceptanceResult {
+  bool passed = true;
+  bool has_previous = false;
+  std::array<ParamVerdict, kNumCalibParams> parameters;  // state order
+  int failed_count() const;
+};
+
+// Checks every parameter of `result` (value and 1-sigma; a missing sigma
+// fails every sigma limit) against `limits`, and the change against
+// `previous` when given.
+AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
+                                     const std::optional<ImuErrors>& previous);
+
+// The verdicts as JSON "rinscal-acceptance/1" (docs/formats.md), user units.
+std::string acceptance_to_json(const AcceptanceResult& acceptance, const std::string& limits_name);
+
+}  // namespace rinscal

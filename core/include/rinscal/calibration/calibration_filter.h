@@ -1,0 +1,162 @@
+#pragma once
+// The 39-state self-calibration Kalman filter (DESIGN.md §4-5, paper Eq. 7-13,
+// 20). Error-state, closed loop: navigation errors are fed back after each
+// measurement update and calibration errors folded into the compensation of
+// the raw increments. docs/filter.md derives F, G and H for our error model.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <string>
+
+#include "rinscal/nav/imu.h"
+#include "rinscal/nav/strapdown.h"
+
+namespace rinscal {
+
+inline constexpr int kNumStates = 39;
+using StateVector = Eigen::Matrix<double, kNumStates, 1>;
+using StateMatrix = Eigen::Matrix<double, kNumStates, kNumStates>;
+
+// State offsets (DESIGN.md §4).
+namespace idx {
+inline constexpr int ATT = 0, VEL = 3, POS = 6, CALIB = 9;
+inline constexpr int GYRO_MATRIX = 9, GYRO_BIAS = 15, ACCEL_MATRIX = 18, ACCEL_QUAD = 27, INNER_LEVER = 30,
+                     ACCEL_BIAS = 33, OUTER_LEVER = 36;
+}  // namespace idx
+
+struct FilterSettings {
+  double filter_rate_hz = 100.0;      // covariance time updates
+  double measurement_rate_hz = 10.0;  // zero-velocity + known-position updates
+  double meas_velocity_sigma_m_s = 1e-3;
+  double meas_position_sigma_m = 1e-2;
+  // Process noise: white rate and specific-force noise of the sensors.
+  double gyro_arw_rad_sqrt_s = 0.0;
+  double accel_vrw_m_s_sqrt_s = 0.0;
+  // Output resolution (pulse quantum) of the sensors: what an interpolated
+  // sample in place of a lost one can be wrong by.
+  double gyro_quantum_rad = 0.0;
+  double accel_quantum_m_s = 0.0;
+  // A-priori 1-sigma of the calibration parameters and the initial navigation errors.
+  ImuErrors prior_sigma;
+  double initial_velocity_sigma_m_s = 0.01;
+  double initial_position_sigma_m = 0.1;
+  // Covariance updates: false exploits the model's structure (constant
+  // calibration states, H on 12 columns); true runs the plain dense 39x39
+  // products, kept as the reference the structured ones are tested against.
+  bool dense_reference = false;
+};
+
+// Defaults sized for DESIGN.md §6 (Table 4-like errors) and paper-grade sensors.
+FilterSettings default_filter_settings();
+
+// What the error model is linearised about over one covariance interval:
+// the navigation solution at its end and the means, over the interval, of
+// what the mechanisation was fed.
+struct LinearisationPoint {
+  Mat3 C_n_I;
+  Vec3 v_n;
+  Site position;
+  Vec3 w_I;   // mean rate fed to the mechanisation (negated gyro output in reverse)
+  Vec3 f_I;   // mean specific force
+  Vec3 w2_I;  // mean of the squared rate components (size effect)
+  TimeDirection direction = TimeDirection::Forward;
+};
+
+// F of the continuous error dynamics (docs/filter.md; paper Eq. 9, 20).
+StateMatrix error_dynamics(const LinearisationPoint& p);
+
+// Measurement of the rotation centre through the outer lever arm l_I
+// (docs/filter.md; paper Eq. 11-13): where the IMU solution puts the centre
+// (velocity in n; latitude, longitude, height) and H.
+using MeasurementMatrix = Eigen::Matrix<double, 6, kNumStates>;
+struct CentreMeasurement {
+  Vec3 v_centre_n;
+  Vec3 p_centre;  // (L rad, lambda rad, h m)
+  MeasurementMatrix H;
+};
+CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l_I);
+// Covariance time update P <- Phi P Phi^T over T with Phi = I + F T + (F T)^2 / 2
+// (process noise not included). `dense` selects the plain 39x39 reference;
+// otherwise the structure F = [Fnn Fnc; 0 0] is used (docs/filter.md).
+void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense);
+
+// Measurement update of P for H and noise r (diagonal of R), Joseph form.
+// Returns the gain K and fills the innovation covariance factorisation;
+// false when S is not positive definite (P untouched then).
+using GainMatrix = Eigen::Matrix<double, kNumStates, 6>;
+bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
+                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& S);
+
+// Diagonal of R at a position: velocity (m/s)^2, then latitude, longitude (rad^2), height (m^2).
+Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Site& position);
+
+class CalibrationFilter {
+ public:
+  // Starts at nav (attitude from an alignment with the given 1-sigma level and
+  // heading errors) with the calibration estimate `estimate` and its prior.
+  CalibrationFilter(const FilterSettings& settings, const Site& site, const NavState& nav,
+                    const ImuErrors& estimate, double level_sigma_rad, double heading_sigma_rad,
+                    TimeDirection direction);
+
+  // One raw sample over dt_s, in the filter's current time direction.
+  // Returns false when the covariance lost positiveness or finiteness (see error()).
+  bool process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s);
+  // The same for a sample interpolated in place of a lost one: the lost
+  // increment's pulse remainder is unknown, so the attitude and velocity
+  // variances grow by quantum^2 / 2 per axis (a difference of two uniform
+  // remainders, rounded up).
+  bool process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s);
+
+  // Crosses a gap in the data of gap_s seconds, in the current direction.
+  // dtheta_I is the rotation of I over the gap in forward time (from the
+  // gimbal encoders; zero when the gimbal stood still); the Earth rate is
+  // added here. The navigation moves on with the rate and specific force of
+  // a gimbal at rest, turned by dtheta_I: increments free of sensor errors,
+  // so the covariance grows only by the sensor noise over the gap and by what
+  // the encoders do not tell (attitude_sigma_rad, and velocity and position
+  // sigmas for the lever-arm motion of a turning gimbal).
+  void bridge_gap(const Vec3& dtheta_I, double gap_s, double attitude_sigma_rad, double velocity_sigma_m_s,
+                  double position_sigma_m);
+
+  // Switches time direction, keeping the filter state (paper Section 4).
+  void set_direction(TimeDirection d);
+  TimeDirection direction() const { return nav_.direction(); }
+
+  const ImuErrors& estimate() const { return estimate_; }
+  const StateMatrix& covariance() const { return P_; }
+  // Reset of the whole covariance to P, e.g. for a covariance-only study.
+  void set_covariance(const StateMatrix& P) { P_ = P; }
+  const NavState& nav() const { return nav_.state(); }
+  const StateVector& last_correction() const { return last_correction_; }
+  const std::string& error() const { return error_; }
+
+  // Innovation statistics since the last call of take_nis().
+  struct NisStats {
+    long count = 0;
+    double sum = 0.0;
+  };
+  NisStats take_nis();
+
+ private:
+  FilterSettings settings_;
+  Site site_;
+  Strapdown nav_;
+  ImuErrors estimate_;
+  Compensation compensation_;
+  StateMatrix P_;
+  StateVector last_correction_ = StateVector::Zero();
+  std::string error_;
+  NisStats nis_;
+
+  // Means over the current filter interval of what the mechanisation was fed.
+  Vec3 sum_w_ = Vec3::Zero(), sum_f_ = Vec3::Zero(), sum_w2_ = Vec3::Zero();
+  double interval_s_ = 0.0, since_measurement_s_ = 0.0;
+  Vec3 last_w_I_ = Vec3::Zero();  // mean rate of the last interval (lever-arm velocity)
+
+  void time_update();
+  bool measurement_update();
+  void feed_back(const StateVector& x);
+  bool covariance_ok();
+};
+
+}  // namespace rinscal

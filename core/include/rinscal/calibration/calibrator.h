@@ -1,0 +1,133 @@
+#pragma once
+// The calibration schemes over stored samples (paper Section 4, Figure 2;
+// DESIGN.md §5): backtracking (reverse pass from t_c to the start, then a
+// forward pass, keeping the filter state; optionally more rounds) and the
+// traditional single forward pass. Driven by pushed samples, reporting
+// through a plain observer, cancellable.
+
+#include <atomic>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "rinscal/calibration/calibration_filter.h"
+#include "rinscal/calibration/noise_identification.h"
+#include "rinscal/io/sample_store.h"
+
+namespace rinscal {
+
+enum class Scheme { Backtracking, Traditional };
+enum class Phase { Alignment, Reverse, Forward };
+
+struct CalibrationSettings {
+  Scheme scheme = Scheme::Backtracking;
+  int rounds = 1;  // backtracking rounds (reverse + forward each)
+  FilterSettings filter = default_filter_settings();
+  ImuErrors initial_estimate;       // the compensation before calibration
+  double history_interval_s = 1.0;  // decimation of the convergence history
+  // A window of 0.1 s whose mean rate exceeds this is gimbal motion; the
+  // alignments use the static dwells at the start and at t_c.
+  double static_rate_threshold_rad_s = 0.05 * 3.14159265358979323846 / 180.0;
+  // Online (paper Section 4): samples keep arriving while run() works. The
+  // reverse pass starts once the data reach t_c_s (0: when finish() is
+  // called), the forward pass then catches up with the live data and ends
+  // when finish() has been called and every sample is processed.
+  bool online = false;
+  double t_c_s = 0.0;
+  // Where filter.gyro_arw_rad_sqrt_s and filter.accel_vrw_m_s_sqrt_s came
+  // from. Left at Defaults with identify_noise, run() replaces them by the
+  // white noise identified from the data's static dwells (noise_identification.h).
+  NoiseOrigin noise_origin = NoiseOrigin::Defaults;
+  bool identify_noise = true;
+};
+
+// The noise a run's filter used, where it came from, and what the data showed.
+struct NoiseReport {
+  NoiseOrigin gyro_origin = NoiseOrigin::Defaults;   // of gyro_arw_rad_sqrt_s
+  NoiseOrigin accel_origin = NoiseOrigin::Defaults;  // of accel_vrw_m_s_sqrt_s
+  double gyro_arw_rad_sqrt_s = 0.0;
+  double accel_vrw_m_s_sqrt_s = 0.0;
+  NoiseIdentification identified;
+};
+
+struct CalibrationProgress {
+  Phase phase = Phase::Alignment;
+  int round = 1, rounds = 1;
+  double fraction = 0.0;  // of the whole job, 0..1 (online: of the data so far)
+  double data_time_s = 0.0;
+  double behind_s = 0.0;  // newest sample time minus the filter's time (online catching up)
+};
+
+struct HistoryPoint {
+  double t_s = 0.0;
+  int pass = 0;  // 0-based, in processing order
+  TimeDirection direction = TimeDirection::Forward;
+  StateVector estimate;  // navigation: last fed-back correction; calibration: the estimate
+  StateVector sigma;     // sqrt(diag P)
+};
+
+struct PassSummary {
+  int round = 1;
+  TimeDirection direction = TimeDirection::Forward;
+  long measurements = 0;
+  double mean_nis = 0.0;  // expected 6 (measurement rows) for a consistent filter
+};
+
+struct CalibrationResult {
+  bool ok = false;
+  bool cancelled = false;
+  std::string error;
+  ImuErrors estimate;
+  // Reported 1-sigma: the filter covariance after the first complete pass,
+  // when the data had been used once (later passes reuse the same data and
+  // make P optimistic; docs/filter.md).
+  ImuErrors sigma;
+  ImuErrors filter_sigma;  // the final covariance as the filter has it
+  std::vector<PassSummary> passes;
+  std::vector<HistoryPoint> history;
+  NavState final_nav;
+  double alignment_heading_sigma_rad = 0.0;
+  std::vector<std::string> warnings;  // e.g. gaps crossed on an assumption
+  NoiseReport noise;
+};
+
+class CalibrationObserver {
+ public:
+  virtual ~CalibrationObserver() = default;
+  virtual void on_progress(const CalibrationProgress&) {}
+  virtual void on_history(const HistoryPoint&) {}
+};
+
+class Calibrator {
+ public:
+  // Fewer samples than this cannot be calibrated (run() fails saying so).
+  static constexpr std::size_t kMinSamples = 100;
+  Calibrator(const Site& site, CalibrationSettings settings);
+
+  // From one producer thread, also while run() works (online). Samples that
+  // cannot be real (non-finite values, time not increasing, a rate above
+  // 1000 deg/s or a specific force above 50 g) are kept out of the store:
+  // they become a gap, crossed like any other, and the result reports each
+  // with its time. A log with more than 1 % of them is rejected.
+  void push(const ImuSample& s);
+  // No more samples will come (online: lets the forward pass end).
+  void finish() { finished_.store(true, std::memory_order_release); }
+  const SampleStore& samples() const { return samples_; }
+
+  // Runs the scheme over the samples: offline everything pushed so far,
+  // online as described in CalibrationSettings. `stop`, when set, is polled
+  // between samples; a stopped run returns cancelled with what it had.
+  CalibrationResult run(CalibrationObserver* observer = nullptr,
+                        const std::atomic<bool>* stop = nullptr) const;
+
+ private:
+  Site site_;
+  CalibrationSettings settings_;
+  SampleStore samples_;
+  std::atomic<bool> finished_{false};
+  mutable std::mutex rejected_mutex_;
+  std::vector<std::string> rejected_;  // "t = ... s: why", in arrival order
+  std::size_t rejected_count_ = 0;
+};
+
+}  // namespace rinscal

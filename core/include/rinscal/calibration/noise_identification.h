@@ -1,0 +1,60 @@
+#pragma once
+// The white noise the filter assumes, and where it came from (DESIGN.md §5,
+// "Noise from the data"). The process noise sets the reported sigma, and the
+// verdict rests on that sigma, so it is taken, in this order of precedence,
+// from: the user's settings, what a connected unit declares, what the log's
+// own static dwells show (Allan deviation, rinscal/noise/allan.h), and only
+// then the defaults.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "rinscal/io/sample_store.h"
+#include "rinscal/noise/allan.h"
+
+namespace rinscal {
+
+// Ascending precedence.
+enum class NoiseOrigin { Defaults, Identified, Unit, Settings };
+// "defaults", "identified", "unit", "settings" (the JSON and archive spelling).
+const char* noise_origin_name(NoiseOrigin origin);
+
+// What the static dwells of a log say about its noise.
+struct NoiseIdentification {
+  // Per triad: the white noise of its three axes is known to kMaxWhiteRelativeSigma
+  // and the fitted terms describe the curve (chi2 per degree of freedom at most kMaxFitChi2).
+  bool gyro_usable = false, accel_usable = false;
+  std::string reason;  // when a triad is not usable: why, for the user
+  bool usable() const { return gyro_usable && accel_usable; }
+  std::vector<StaticInterval> dwells;
+  double static_s = 0.0;  // length of the dwells, summed
+  AllanCurve curve;
+  std::array<NoiseTerms, kNumNoiseAxes> terms{};
+  // The filter's process noise is isotropic (C_n_I rotates it, docs/filter.md),
+  // so it takes the noisiest axis of each triad: no axis is then optimistic.
+  double gyro_arw_rad_sqrt_s = 0.0;
+  double accel_vrw_m_s_sqrt_s = 0.0;
+};
+
+// A dwell shorter than this is not used (too few clusters at tau = 1 s), s.
+inline constexpr double kMinDwellS = 10.0;
+// The white noise of every axis must be known to this relative 1-sigma, by a
+// fit that describes the curve (a misfit above kMaxFitChi2 per degree of
+// freedom: the curve has a shape the four terms do not, e.g. the pattern of
+// undithered pulse output).
+inline constexpr double kMaxWhiteRelativeSigma = 0.1;
+inline constexpr double kMaxFitChi2 = 3.0;
+
+// The still parts of samples [0, n): 0.1-s windows whose mean rate stays
+// under static_rate_threshold_rad_s (the calibrator's own test of gimbal
+// motion), each run trimmed by settle_s at both ends (the gimbal settling)
+// and kept when at least kMinDwellS long.
+std::vector<StaticInterval> static_dwells(const SampleStore& s, std::size_t n,
+                                          double static_rate_threshold_rad_s, double settle_s = 1.0);
+
+// The Allan deviation of samples [0, n) over their static dwells, its fitted
+// terms and the white noise the filter would take from it.
+NoiseIdentification identify_noise(const SampleStore& s, std::size_t n, double static_rate_threshold_rad_s);
+
+}  // namespace rinscal

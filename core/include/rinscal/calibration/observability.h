@@ -1,0 +1,49 @@
+#pragma once
+// Observability of the 39-state model along a rotation path, from the path
+// alone (paper Section 3.3, Table 3): a piecewise-constant-system SVD and a
+// noise-only covariance study.
+
+#include <utility>
+#include <vector>
+
+#include "rinscal/calibration/calibration_filter.h"
+#include "rinscal/gimbal/path.h"
+
+namespace rinscal {
+
+struct ObservabilitySettings {
+  FilterSettings filter = default_filter_settings();
+  Mat3 C_n_b = Mat3::Identity();  // base attitude
+  double initial_outer_rad = 0.0, initial_inner_rad = 0.0;
+  double static_step_s = 1.0;  // piecewise-constant steps in dwells
+  double moving_step_s = 0.1;  // and while the gimbal turns
+  // A direction is unobservable when the path tells less about it than this
+  // fraction of what the prior knew (singular value of the scaled SVD).
+  double unobservable_below = 1.0;
+};
+
+struct ObservabilityResult {
+  // SVD (PWCS): for each state, the singular value of the direction that
+  // state dominates, with states scaled by their prior sigma and
+  // measurements by their noise: about sqrt(information / prior information),
+  // so 1 means the path tells as much as the prior, 100 a hundred times more.
+  StateVector degree;
+  // Covariance study: posterior / prior sigma after the path (1: nothing learnt).
+  StateVector sigma_ratio;
+  // Posterior correlation coefficients of the covariance study.
+  StateMatrix correlation;
+  // Unobservable directions: the states with a component above 0.2 in each
+  // (state index, component of the unit direction in scaled states).
+  std::vector<std::vector<std::pair<int, double>>> unobservable;
+  // Pairs of calibration states the path leaves unseparated: posterior
+  // |correlation| above 0.99 while neither is individually determined
+  // (both sigma ratios above 0.1). State indices, i < j.
+  std::vector<std::pair<int, int>> coupled;
+  // Calibration states the path does not excite: sigma ratio above 0.5.
+  std::vector<int> not_excited;
+};
+
+ObservabilityResult analyse_observability(const RotationPath& path, const Site& site,
+                                          const ObservabilitySettings& settings = {});
+
+}  // namespace rinscal

@@ -1,0 +1,98 @@
+#pragma once
+// IMU samples and the IMU error model of DESIGN.md §4 (truth -> measurement),
+// with its inverse, the compensation a navigation computer applies.
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "rinscal/math/rotation.h"
+
+namespace rinscal {
+
+// One IMU output sample: increments over the interval that ends at t_s.
+struct ImuSample {
+  double t_s = 0.0;
+  Vec3 dtheta_rad = Vec3::Zero();  // angle increment in I
+  Vec3 dv_m_s = Vec3::Zero();      // velocity increment in I
+  // Gimbal encoder angles at t_s; NaN when the source has none.
+  double outer_rad = std::numeric_limits<double>::quiet_NaN();
+  double inner_rad = std::numeric_limits<double>::quiet_NaN();
+  bool has_gimbal() const { return !std::isnan(outer_rad) && !std::isnan(inner_rad); }
+};
+
+// Number of calibration parameters (filter states 9-38, DESIGN.md §4).
+inline constexpr int kNumCalibParams = 30;
+using CalibVector = Eigen::Matrix<double, kNumCalibParams, 1>;
+
+// The calibration parameters, SI. The same type holds 1-sigma uncertainties.
+struct ImuErrors {
+  Vec3 gyro_scale = Vec3::Zero();         // sgx, sgy, sgz (ratio)
+  Vec3 gyro_misalignment = Vec3::Zero();  // mg_yx, mg_zx, mg_zy (rad)
+  Vec3 gyro_bias = Vec3::Zero();          // bgx, bgy, bgz (rad/s)
+  Vec3 accel_scale = Vec3::Zero();        // sax, say, saz (ratio)
+  // ma_xy, ma_xz, ma_yx, ma_yz, ma_zx, ma_zy (rad)
+  Eigen::Matrix<double, 6, 1> accel_misalignment = Eigen::Matrix<double, 6, 1>::Zero();
+  Vec3 accel_bias = Vec3::Zero();       // bax, bay, baz (m/s^2)
+  Vec3 accel_quadratic = Vec3::Zero();  // Ka2 x, y, z (1/(m/s^2): Ka2 f^2 is m/s^2)
+  Vec3 inner_lever_arm = Vec3::Zero();  // r x, y, z (m)
+  Vec3 outer_lever_arm = Vec3::Zero();  // l x, y, z in I (m)
+
+  // Sg + Mg and Sa + Ma (DESIGN.md §4), without the identity.
+  Mat3 gyro_matrix() const;
+  Mat3 accel_matrix() const;
+
+  // In filter state order (states 9-38 of DESIGN.md §4).
+  CalibVector to_vector() const;
+  static ImuErrors from_vector(const CalibVector& x);
+
+  bool operator==(const ImuErrors& o) const { return to_vector() == o.to_vector(); }
+};
+
+// Names of the 30 parameters in state order, e.g. "gyro.scale.x", "accel.misalignment.yz".
+const std::array<const char*, kNumCalibParams>& calib_param_names();
+
+// Parameter groups, each shown in one user unit (DESIGN.md §3).
+enum class ParamGroup {
+  GyroScale,
+  GyroMisalignment,
+  GyroBias,
+  AccelScale,
+  AccelMisalignment,
+  AccelQuadratic,
+  InnerLever,
+  AccelBias,
+  OuterLever
+};
+struct ParamUnit {
+  ParamGroup group;
+  const char* unit;    // "deg/h", "ppm", "arcsec", "ug", "ug/g^2", "mm"
+  double si_per_unit;  // value_si = value_user * si_per_unit
+};
+// For each parameter in state order.
+const std::array<ParamUnit, kNumCalibParams>& calib_param_units();
+
+// Inner-lever-arm (size effect) specific force, DESIGN.md §4:
+// f_inner_j = -(|w|^2 - w_j^2) r_j with w = w_I_iI.
+Vec3 inner_lever_arm_force(const Vec3& w_I_iI, const Vec3& r_m);
+
+// The error model: true rate and specific force in I to sensor output (noise-free).
+Vec3 measured_rate(const ImuErrors& e, const Vec3& w_I_iI);
+Vec3 measured_force(const ImuErrors& e, const Vec3& f_I, const Vec3& w_I_iI);
+
+// Inverse of the error model applied to increments over dt_s: what the
+// navigation computer does with a parameter set. Exact for the linear terms;
+// the quadratic and size-effect terms use the interval means, which is
+// within 1e-12 relative at 1000 Hz and 20 deg/s.
+struct Compensation {
+  Compensation() = default;
+  explicit Compensation(const ImuErrors& e);
+  void apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt_s, Vec3& dtheta_out, Vec3& dv_out) const;
+
+  ImuErrors errors;
+  Mat3 gyro_inverse = Mat3::Identity();   // (I + Sg + Mg)^-1
+  Mat3 accel_inverse = Mat3::Identity();  // (I + Sa + Ma)^-1
+};
+
+}  // namespace rinscal

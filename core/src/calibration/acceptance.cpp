@@ -1,0 +1,221 @@
+#include "rinscal/calibration/acceptance.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../io/decimal.h"
+#include "rinscal/io/document_file.h"
+#include "rinscal/io/embedded.h"
+#include "rinscal/math/units.h"
+
+namespace rinscal {
+namespace {
+
+using json = nlohmann::ordered_json;  // keeps the order of the file, and writes in a readable one
+using Convert = double (*)(double);
+
+constexpr const char* kFormat = "rinscal-limits/1";
+
+struct GroupInfo {
+  const char* key;
+  const char* title;
+  Convert to_user, from_user;  // the unit helpers of units.h
+};
+// By ParamGroup, in its declaration order.
+constexpr GroupInfo kGroups[kNumParamGroups] = {
+    {"gyro_scale", "Gyro scale factor", units::to_ppm, units::ppm},
+    {"gyro_misalignment", "Gyro misalignment", units::to_arcsec, units::arcsec},
+    {"gyro_bias", "Gyro bias", units::to_deg_per_h, units::deg_per_h},
+    {"accel_scale", "Accelerometer scale factor", units::to_ppm, units::ppm},
+    {"accel_misalignment", "Accelerometer misalignment", units::to_arcsec, units::arcsec},
+    {"accel_quadratic", "Accelerometer quadratic term", units::to_ug_per_g2, units::ug_per_g2},
+    {"inner_lever_arm", "Inner lever arm", units::to_mm, units::mm},
+    {"accel_bias", "Accelerometer bias", units::to_ug, units::ug},
+    {"outer_lever_arm", "Outer lever arm", units::to_mm, units::mm},
+};
+
+const GroupInfo& info(ParamGroup g) { return kGroups[static_cast<int>(g)]; }
+
+// A limit object {"unit"?, "max_sigma"?, "max_change"?} in user units, to SI.
+ParamLimit read_limit(const json& j, const std::string& where, ParamGroup group) {
+  if (!j.is_object()) throw LimitsError(where + ": expected an object");
+  const ParamUnit unit = param_group_unit(group);
+  ParamLimit limit;
+  for (const auto& [key, value] : j.items()) {
+    const std::string field = where + "." + key;
+    if (key == "unit") {
+      if (!value.is_string() || value.get<std::string>() != unit.unit)
+        throw LimitsError(field + ": expected \"" + unit.unit + "\"");
+    } else if (key == "max_sigma" || key == "max_change") {
+      if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0)
+        throw LimitsError(field + ": expected a number >= 0 (" + unit.unit + ")");
+      (key == "max_sigma" ? limit.max_sigma : limit.max_change) = info(group).from_user(value.get<double>());
+    } else {
+      throw LimitsError(field + ": unknown field (expected unit, max_sigma or max_change)");
+    }
+  }
+  return limit;
+}
+
+// The shortest decimal in user units that maps back to the SI value (as in rinscal-params/1).
+double user_number(double si, ParamGroup g) {
+  const std::string text = detail::user_decimal(si, info(g).to_user, info(g).from_user);
+  double x = 0.0;
+  std::from_chars(text.data(), text.data() + text.size(), x);
+  return x;
+}
+
+std::string reason_number(double si, ParamGroup g) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", info(g).to_user(si));
+  return buf;
+}
+
+json optional_json(const std::optional<double>& si, ParamGroup g) {
+  return si ? json(user_number(*si, g)) : json(nullptr);
+}
+
+}  // namespace
+
+const char* param_group_key(ParamGroup group) { return info(group).key; }
+const char* param_group_title(ParamGroup group) { return info(group).title; }
+
+ParamUnit param_group_unit(ParamGroup group) {
+  for (const ParamUnit& u : calib_param_units())
+    if (u.group == group) return u;
+  return {group, "", 1.0};  // unreachable: every group has parameters
+}
+
+ParamLimit AcceptanceLimits::limit_for(int i) const {
+  ParamLimit limit = groups[group_of_parameter(i)];
+  const auto it = parameters.find(i);
+  if (it != parameters.end()) {
+    if (it->second.max_sigma) limit.max_sigma = it->second.max_sigma;
+    if (it->second.max_change) limit.max_change = it->second.max_change;
+  }
+  return limit;
+}
+
+int group_of_parameter(int i) { return static_cast<int>(calib_param_units()[i].group); }
+
+AcceptanceLimits limits_from_json(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {  // syntax errors, and overflow such as 1e999
+    throw LimitsError(std::string("invalid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw LimitsError("expected a JSON object");
+  if (!j.contains("format") || j["format"] != kFormat)
+    throw LimitsError(std::string("format: expected \"") + kFormat + "\"");
+  AcceptanceLimits limits;
+  for (const auto& [key, value] : j.items()) {
+    if (key == "format") continue;
+    if (key == "name") {
+      if (!value.is_string()) throw LimitsError("name: expected a string");
+      limits.name = value.get<std::string>();
+    } else if (key == "groups") {
+      if (!value.is_object()) throw LimitsError("groups: expected an object");
+      for (const auto& [gkey, gvalue] : value.items()) {
+        int g = 0;
+        while (g < kNumParamGroups && gkey != kGroups[g].key) ++g;
+        if (g == kNumParamGroups) {
+          std::string known;
+          for (const GroupInfo& k : kGroups) known += std::string(known.empty() ? "" : ", ") + k.key;
+          throw LimitsError("groups." + gkey + ": unknown group (expected one of " + known + ")");
+        }
+        limits.groups[g] = read_limit(gvalue, "groups." + gkey, static_cast<ParamGroup>(g));
+      }
+    } else if (key == "parameters") {
+      if (!value.is_object()) throw LimitsError("parameters: expected an object");
+      for (const auto& [pkey, pvalue] : value.items()) {
+        int i = 0;
+        while (i < kNumCalibParams && pkey != calib_param_names()[i]) ++i;
+        if (i == kNumCalibParams)
+          throw LimitsError("parameters." + pkey + ": unknown parameter (names as in gyro.bias.x)");
+        limits.parameters[i] = read_limit(pvalue, "parameters." + pkey, calib_param_units()[i].group);
+      }
+    } else if (key != "comment") {
+      throw LimitsError(key + ": unknown field (expected format, name, comment, groups or parameters)");
+    }
+  }
+  return limits;
+}
+
+AcceptanceLimits load_limits(const std::string& filename) {
+  return load_document<LimitsError>(filename, limits_from_json);
+}
+
+std::string default_limits_json() { return std::string(embedded_resource("limits/default.json")); }
+AcceptanceLimits default_limits() { return limits_from_json(default_limits_json()); }
+
+int AcceptanceResult::failed_count() const {
+  int n = 0;
+  for (const ParamVerdict& v : parameters) n += !v.passed;
+  return n;
+}
+
+AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
+                                     const std::optional<ImuErrors>& previous) {
+  AcceptanceResult out;
+  out.has_previous = previous.has_value();
+  const CalibVector est = result.value.to_vector();
+  const CalibVector sig = result.sigma ? result.sigma->to_vector() : CalibVector::Constant(NAN);
+  const CalibVector prev = previous ? previous->to_vector() : CalibVector::Zero();
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    const ParamGroup g = calib_param_units()[i].group;
+    const std::string unit = calib_param_units()[i].unit;
+    ParamVerdict& v = out.parameters[i];
+    v.estimate = est[i];
+    v.sigma = sig[i];
+    v.limit = limits.limit_for(i);
+    if (previous) {
+      v.previous = prev[i];
+      v.change = est[i] - prev[i];
+    }
+    std::string failures, notes;
+    auto add = [](std::string& to, const std::string& what) { to += (to.empty() ? "" : "; ") + what; };
+    if (v.limit.max_sigma && !(v.sigma <= *v.limit.max_sigma))  // a NaN sigma fails
+      add(failures,
+          "1-sigma " + reason_number(v.sigma, g) + " > " + reason_number(*v.limit.max_sigma, g) + " " + unit);
+    if (v.limit.max_change) {
+      if (!v.change)
+        add(notes, "no previous set to compare");
+      else if (!(std::abs(*v.change) <= *v.limit.max_change))
+        add(failures, "change " + reason_number(*v.change, g) + " exceeds " +
+                          reason_number(*v.limit.max_change, g) + " " + unit);
+    }
+    v.passed = failures.empty();
+    v.reason = v.passed ? (notes.empty() ? "ok" : "ok (" + notes + ")") : failures;
+    out.passed = out.passed && v.passed;
+  }
+  return out;
+}
+
+std::string acceptance_to_json(const AcceptanceResult& a, const std::string& limits_name) {
+  json params = json::array();
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    const ParamVerdict& v = a.parameters[i];
+    const ParamGroup g = calib_param_units()[i].group;
+    params.push_back({{"name", calib_param_names()[i]},
+                      {"unit", calib_param_units()[i].unit},
+                      {"estimate", user_number(v.estimate, g)},
+                      {"sigma", std::isfinite(v.sigma) ? json(user_number(v.sigma, g)) : json(nullptr)},
+                      {"previous", optional_json(v.previous, g)},
+                      {"change", optional_json(v.change, g)},
+                      {"max_sigma", optional_json(v.limit.max_sigma, g)},
+                      {"max_change", optional_json(v.limit.max_change, g)},
+                      {"verdict", v.passed ? "pass" : "fail"},
+                      {"reason", v.reason}});
+  }
+  const json j = {{"format", "rinscal-acceptance/1"},         {"limits", limits_name},
+                  {"verdict", a.passed ? "pass" : "fail"},    {"failed", a.failed_count()},
+                  {"compared_with_previous", a.has_previous}, {"parameters", params}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace rinscal

@@ -1,0 +1,356 @@
+#include "rinscal/calibration/calibration_filter.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "rinscal/math/units.h"
+
+namespace rinscal {
+
+FilterSettings default_filter_settings() {
+  FilterSettings s;
+  s.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(0.0005);
+  s.accel_vrw_m_s_sqrt_s = units::ug_per_sqrt_hz(20);
+  s.gyro_quantum_rad = units::arcsec(0.2);
+  s.accel_quantum_m_s = 1e-5;
+  ImuErrors& p = s.prior_sigma;
+  p.gyro_scale.setConstant(units::ppm(100));
+  p.gyro_misalignment.setConstant(units::arcsec(600));
+  p.gyro_bias.setConstant(units::deg_per_h(0.05));
+  p.accel_scale.setConstant(units::ppm(100));
+  p.accel_misalignment.setConstant(units::arcsec(600));
+  p.accel_bias.setConstant(units::ug(1000));
+  p.accel_quadratic.setConstant(units::ug_per_g2(30));
+  p.inner_lever_arm.setConstant(units::mm(10));
+  p.outer_lever_arm.setConstant(units::mm(100));
+  return s;
+}
+
+StateMatrix error_dynamics(const LinearisationPoint& p) {
+  const Mat3& C = p.C_n_I;
+  const Vec3& w_I = p.w_I;
+  const Vec3& f_I = p.f_I;
+  const Vec3& w2 = p.w2_I;
+  const double L = p.position.latitude_rad, h = p.position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double sign = p.direction == TimeDirection::Forward ? 1.0 : -1.0;
+  const double tl = std::tan(L), cl = std::cos(L), sl = std::sin(L);
+  const Vec3& v = p.v_n;
+  const Vec3 w_ie = sign * earth_rate_n(L);
+  const Vec3 w_en = transport_rate_n(v, L, h);
+  const Vec3 f_n = C * f_I;
+
+  // Error dynamics in ENU (docs/filter.md; paper Eq. 9 with PSINS's blocks).
+  Mat3 Mav, M1 = Mat3::Zero(), M2 = Mat3::Zero(), Mpv, Mpp = Mat3::Zero();
+  Mav << 0, -1 / rm, 0, 1 / rn, 0, 0, tl / rn, 0, 0;
+  M1(1, 0) = -sign * wgs84::kOmegaIe * sl;
+  M1(2, 0) = sign * wgs84::kOmegaIe * cl;
+  M2(0, 2) = v.y() / (rm * rm);
+  M2(1, 2) = -v.x() / (rn * rn);
+  M2(2, 0) = v.x() / (rn * cl * cl);
+  M2(2, 2) = -v.x() * tl / (rn * rn);
+  Mpv << 0, 1 / rm, 0, 1 / (rn * cl), 0, 0, 0, 0, 1;
+  Mpp(0, 2) = -v.y() / (rm * rm);
+  Mpp(1, 0) = v.x() * tl / (rn * cl);
+  Mpp(1, 2) = -v.x() / (rn * rn * cl);
+
+  StateMatrix F = StateMatrix::Zero();
+  F.block<3, 3>(idx::ATT, idx::ATT) = -skew(w_ie + w_en);
+  F.block<3, 3>(idx::ATT, idx::VEL) = Mav;
+  F.block<3, 3>(idx::ATT, idx::POS) = M1 + M2;
+  F.block<3, 3>(idx::VEL, idx::ATT) = skew(f_n);
+  F.block<3, 3>(idx::VEL, idx::VEL) = skew(v) * Mav - skew(2.0 * w_ie + w_en);
+  F.block<3, 3>(idx::VEL, idx::POS) = skew(v) * (2.0 * M1 + M2);
+  // Gravity falls with height: an error dh feeds back as 2 g / R dh (vertical channel).
+  F(idx::VEL + 2, idx::POS + 2) += 2.0 * normal_gravity(L, h) / std::sqrt(rm * rn);
+  F.block<3, 3>(idx::POS, idx::VEL) = Mpv;
+  F.block<3, 3>(idx::POS, idx::POS) = Mpp;
+
+  // Gyro errors (Eq. 9, M_g; Eq. 20): columns of the rate the mechanisation
+  // was fed; the bias enters with the sign of time.
+  Eigen::Matrix<double, 3, 6> Mg = Eigen::Matrix<double, 3, 6>::Zero();
+  Mg(0, 0) = w_I.x();
+  Mg(1, 1) = w_I.x();
+  Mg(2, 2) = w_I.x();
+  Mg(1, 3) = w_I.y();
+  Mg(2, 4) = w_I.y();
+  Mg(2, 5) = w_I.z();
+  F.block<3, 6>(idx::ATT, idx::GYRO_MATRIX) = -C * Mg;
+  F.block<3, 3>(idx::ATT, idx::GYRO_BIAS) = -sign * C;
+  // Accelerometer errors (M_a): [fx I, fy I, fz I, diag(f^2), -diag(|w|^2 - w_j^2), I].
+  for (int j = 0; j < 3; ++j) F.block<3, 3>(idx::VEL, idx::ACCEL_MATRIX + 3 * j) = C * f_I[j];
+  F.block<3, 3>(idx::VEL, idx::ACCEL_QUAD) = C * f_I.cwiseProduct(f_I).asDiagonal();
+  F.block<3, 3>(idx::VEL, idx::INNER_LEVER) = -C * (Vec3::Constant(w2.sum()) - w2).asDiagonal();
+  F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS) = C;
+
+  return F;
+}
+
+CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l) {
+  const Mat3& C = p.C_n_I;
+  const double L = p.position.latitude_rad, h = p.position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double sign = p.direction == TimeDirection::Forward ? 1.0 : -1.0;
+  const Vec3 w_in = sign * earth_rate_n(L) + transport_rate_n(p.v_n, L, h);
+  const Vec3 w_nI_I = p.w_I - C.transpose() * w_in;
+  const Vec3 u_v = C * w_nI_I.cross(l);
+  const Vec3 Cl = C * l;
+  Mat3 F32;
+  F32 << 0, 1 / rm, 0, 1 / (rn * std::cos(L)), 0, 0, 0, 0, 1;
+  CentreMeasurement m;
+  m.v_centre_n = p.v_n - u_v;
+  m.p_centre = Vec3(L, p.position.longitude_rad, h) - F32 * Cl;
+  // Eq. 12-13 for our sign conventions (docs/filter.md).
+  m.H.setZero();
+  m.H.block<3, 3>(0, idx::ATT) = -skew(u_v);
+  m.H.block<3, 3>(0, idx::VEL) = Mat3::Identity();
+  m.H.block<3, 3>(0, idx::OUTER_LEVER) = C * skew(w_nI_I);
+  m.H.block<3, 3>(3, idx::ATT) = -F32 * skew(Cl);
+  m.H.block<3, 3>(3, idx::POS) = Mat3::Identity();
+  m.H.block<3, 3>(3, idx::OUTER_LEVER) = F32 * C;
+  return m;
+}
+
+Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Site& position) {
+  const double L = position.latitude_rad, h = position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double sv = s.meas_velocity_sigma_m_s, sp = s.meas_position_sigma_m;
+  Eigen::Matrix<double, 6, 1> r;
+  r << sv * sv, sv * sv, sv * sv, std::pow(sp / rm, 2), std::pow(sp / (rn * std::cos(L)), 2), sp * sp;
+  return r;
+}
+
+void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense) {
+  if (dense) {
+    const StateMatrix FT = F * T;
+    const StateMatrix Phi = StateMatrix::Identity() + FT + 0.5 * FT * FT;
+    P = Phi * P * Phi.transpose();
+    return;
+  }
+  // The calibration states are constant: F = [Fnn Fnc; 0 0], so
+  // Phi = I + F T + (F T)^2 / 2 = [Phi_nn Phi_nc; 0 I] with
+  // Phi_nn = I + A + A^2 / 2 and Phi_nc = G B, G = I + A / 2 (A = Fnn T,
+  // B = Fnc T), and Phi P Phi^T leaves P_cc alone:
+  //   P_nc' = Phi_nn P_nc + G (B P_cc)
+  //   P_nn' = (Phi_nn P_nn + G (B P_cn)) Phi_nn^T + (P_nc' B^T) G^T.
+  // B has two non-zero blocks (error_dynamics): attitude rows x the 9 gyro
+  // states, velocity rows x the 18 accelerometer states.
+  constexpr int n = idx::CALIB, c = kNumCalibParams;
+  constexpr int gyro = idx::GYRO_MATRIX - idx::CALIB, accel = idx::ACCEL_MATRIX - idx::CALIB;
+  constexpr int ng = 9, na = 18;
+  const Eigen::Matrix<double, n, n> A = F.topLeftCorner<n, n>() * T;
+  const Eigen::Matrix<double, 3, ng> Bg = F.block<3, ng>(idx::ATT, idx::CALIB + gyro) * T;
+  const Eigen::Matrix<double, 3, na> Ba = F.block<3, na>(idx::VEL, idx::CALIB + accel) * T;
+  const Eigen::Matrix<double, n, n> phi_nn = Eigen::Matrix<double, n, n>::Identity() + A + 0.5 * A * A;
+  const Eigen::Matrix<double, n, 6> G6 = Eigen::Matrix<double, n, 6>::Identity() + 0.5 * A.leftCols<6>();
+  const auto Pcc = P.bottomRightCorner<c, c>();
+  const auto Pcn = P.bottomLeftCorner<c, n>();
+  Eigen::Matrix<double, 6, c> BPcc;
+  BPcc.topRows<3>() = Bg * Pcc.middleRows<ng>(gyro);
+  BPcc.bottomRows<3>() = Ba * Pcc.middleRows<na>(accel);
+  Eigen::Matrix<double, 6, n> BPcn;
+  BPcn.topRows<3>() = Bg * Pcn.middleRows<ng>(gyro);
+  BPcn.bottomRows<3>() = Ba * Pcn.middleRows<na>(accel);
+  const Eigen::Matrix<double, n, c> p_nc = phi_nn * P.topRightCorner<n, c>() + G6 * BPcc;
+  const Eigen::Matrix<double, n, n> m = phi_nn * P.topLeftCorner<n, n>() + G6 * BPcn;
+  Eigen::Matrix<double, n, 6> pBt;
+  pBt.leftCols<3>() = p_nc.middleCols<ng>(gyro) * Bg.transpose();
+  pBt.rightCols<3>() = p_nc.middleCols<na>(accel) * Ba.transpose();
+  P.topLeftCorner<n, n>() = m * phi_nn.transpose() + pBt * G6.transpose();
+  P.topRightCorner<n, c>() = p_nc;
+  P.bottomLeftCorner<c, n>() = p_nc.transpose();
+}
+
+bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
+                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& ldlt) {
+  // H has non-zero columns only for the navigation states and the outer
+  // lever arm; the structured products skip the 27 zero columns.
+  constexpr int nav = idx::CALIB, lever = idx::OUTER_LEVER;
+  GainMatrix PHt;
+  Eigen::Matrix<double, 6, 6> S;
+  if (dense) {
+    PHt = P * H.transpose();
+    S = H * PHt;
+  } else {
+    PHt = P.leftCols<nav>() * H.leftCols<nav>().transpose() +
+          P.middleCols<3>(lever) * H.middleCols<3>(lever).transpose();
+    S = H.leftCols<nav>() * PHt.topRows<nav>() + H.middleCols<3>(lever) * PHt.middleRows<3>(lever);
+  }
+  S.diagonal() += r;
+  ldlt.compute(S);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
+  K = ldlt.solve(PHt.transpose()).transpose();
+  // Joseph form, (I - K H) P (I - K H)^T + K R K^T; structured, the same
+  // expression multiplied out into rank-6 terms: P - K (P H^T)^T - (P H^T) K^T + K S K^T.
+  if (dense) {
+    StateMatrix IKH = StateMatrix::Identity();
+    IKH.noalias() -= K * H;
+    P = IKH * P * IKH.transpose();
+    P.noalias() += K * r.asDiagonal() * K.transpose();
+  } else {
+    // K (P H^T)^T and (P H^T) K^T are transposes of each other.
+    const StateMatrix X = K * PHt.transpose();
+    P -= X + X.transpose();
+    P.noalias() += (K * S) * K.transpose();
+  }
+  P = 0.5 * (P + P.transpose()).eval();
+  return true;
+}
+
+CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site& site, const NavState& nav,
+                                     const ImuErrors& estimate, double level_sigma, double heading_sigma,
+                                     TimeDirection direction)
+    : settings_(settings), site_(site), nav_(nav, direction), estimate_(estimate), compensation_(estimate) {
+  P_.setZero();
+  const double L = nav.position.latitude_rad, h = nav.position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double sv = settings.initial_velocity_sigma_m_s, sp = settings.initial_position_sigma_m;
+  P_.diagonal().segment<3>(idx::ATT) << level_sigma * level_sigma, level_sigma * level_sigma,
+      heading_sigma * heading_sigma;
+  P_.diagonal().segment<3>(idx::VEL).setConstant(sv * sv);
+  P_.diagonal().segment<3>(idx::POS) << std::pow(sp / rm, 2), std::pow(sp / (rn * std::cos(L)), 2), sp * sp;
+  P_.diagonal().segment<kNumCalibParams>(idx::CALIB) = settings.prior_sigma.to_vector().cwiseAbs2();
+}
+
+void CalibrationFilter::set_direction(TimeDirection d) {
+  if (d == nav_.direction()) return;
+  if (interval_s_ > 0.0) time_update();
+  nav_.set_direction(d);
+  // The velocity (and so its error) changes sign with time; every other
+  // state keeps its meaning (the gyro-bias column of F changes sign instead, Eq. 20).
+  P_.middleRows<3>(idx::VEL) *= -1.0;
+  P_.middleCols<3>(idx::VEL) *= -1.0;
+}
+
+bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt) {
+  Vec3 dtheta, dv;
+  compensation_.apply(dtheta_raw, dv_raw, dt, dtheta, dv);
+  if (nav_.direction() == TimeDirection::Reverse) dtheta = -dtheta;
+  nav_.update(dtheta, dv, dt);
+  const Vec3 w = dtheta / dt;
+  sum_w_ += dtheta;
+  sum_f_ += dv;
+  sum_w2_ += w.cwiseProduct(w) * dt;
+  interval_s_ += dt;
+  since_measurement_s_ += dt;
+  // Half a sample of slack so that rates that divide evenly never drift.
+  if (interval_s_ >= 1.0 / settings_.filter_rate_hz - 0.5 * dt) {
+    time_update();
+    if (!covariance_ok()) return false;
+  }
+  if (since_measurement_s_ >= 1.0 / settings_.measurement_rate_hz - 0.5 * dt) {
+    since_measurement_s_ = 0.0;
+    if (interval_s_ > 0.0) time_update();
+    if (!measurement_update() || !covariance_ok()) return false;
+  }
+  return true;
+}
+
+bool CalibrationFilter::process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt) {
+  P_.diagonal().segment<3>(idx::ATT).array() += 0.5 * settings_.gyro_quantum_rad * settings_.gyro_quantum_rad;
+  P_.diagonal().segment<3>(idx::VEL).array() +=
+      0.5 * settings_.accel_quantum_m_s * settings_.accel_quantum_m_s;
+  return process(dtheta_raw, dv_raw, dt);
+}
+
+void CalibrationFilter::bridge_gap(const Vec3& dtheta_I, double gap_s, double attitude_sigma,
+                                   double velocity_sigma, double position_sigma) {
+  if (interval_s_ > 0.0) time_update();
+  const NavState& n = nav_.state();
+  const Mat3 C = n.C_n_I();
+  const Vec3 earth_I = C.transpose() * earth_rate_n(n.position.latitude_rad);
+  // Specific force at rest: up, averaged over the attitudes at both ends.
+  const Vec3 up_n = -gravity_n(n.position.latitude_rad, n.position.height_m);
+  const Vec3 f_I = 0.5 * (C.transpose() * up_n + (C * dcm_from_rotvec(dtheta_I)).transpose() * up_n);
+  Vec3 dtheta = dtheta_I + earth_I * gap_s;
+  if (nav_.direction() == TimeDirection::Reverse) dtheta = -dtheta;
+  nav_.restart_history();
+  nav_.update(dtheta, f_I * gap_s, gap_s);
+  nav_.restart_history();
+  const double L = n.position.latitude_rad, h = n.position.height_m;
+  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const double qa = settings_.gyro_arw_rad_sqrt_s * settings_.gyro_arw_rad_sqrt_s * gap_s;
+  const double qv = settings_.accel_vrw_m_s_sqrt_s * settings_.accel_vrw_m_s_sqrt_s * gap_s;
+  P_.diagonal().segment<3>(idx::ATT).array() += qa + attitude_sigma * attitude_sigma;
+  P_.diagonal().segment<3>(idx::VEL).array() += qv + velocity_sigma * velocity_sigma;
+  const double sp2 = position_sigma * position_sigma;
+  P_.diagonal().segment<3>(idx::POS) += Vec3(sp2 / (rm * rm), sp2 / std::pow(rn * std::cos(L), 2), sp2);
+}
+
+void CalibrationFilter::time_update() {
+  const double T = interval_s_;
+  const NavState& n = nav_.state();
+  LinearisationPoint lp{n.C_n_I(), n.v_n, n.position, sum_w_ / T, sum_f_ / T, sum_w2_ / T, nav_.direction()};
+  last_w_I_ = lp.w_I;
+  sum_w_.setZero();
+  sum_f_.setZero();
+  sum_w2_.setZero();
+  interval_s_ = 0.0;
+
+  propagate_covariance(P_, error_dynamics(lp), T, settings_.dense_reference);
+  // G W G^T: white rate noise through -C, specific-force noise through C;
+  // C is orthonormal, so both stay isotropic.
+  const double qa = settings_.gyro_arw_rad_sqrt_s * settings_.gyro_arw_rad_sqrt_s * T;
+  const double qv = settings_.accel_vrw_m_s_sqrt_s * settings_.accel_vrw_m_s_sqrt_s * T;
+  P_.diagonal().segment<3>(idx::ATT).array() += qa;
+  P_.diagonal().segment<3>(idx::VEL).array() += qv;
+}
+
+bool CalibrationFilter::measurement_update() {
+  const NavState& n = nav_.state();
+  const LinearisationPoint lp{n.C_n_I(),    n.v_n,        n.position,      last_w_I_,
+                              Vec3::Zero(), Vec3::Zero(), nav_.direction()};
+  const CentreMeasurement m = centre_measurement(lp, estimate_.outer_lever_arm);
+  Eigen::Matrix<double, 6, 1> z;
+  z.head<3>() = m.v_centre_n;  // the centre is at rest at the site
+  z.tail<3>() = m.p_centre - Vec3(site_.latitude_rad, site_.longitude_rad, site_.height_m);
+  const MeasurementMatrix& H = m.H;
+  const Eigen::Matrix<double, 6, 1> r = measurement_noise(settings_, n.position);
+
+  GainMatrix K;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+  if (!update_covariance(P_, H, r, settings_.dense_reference, K, ldlt)) {
+    error_ = "innovation covariance is not positive definite";
+    return false;
+  }
+  const StateVector x = K * z;
+  nis_.sum += z.dot(ldlt.solve(z));
+  ++nis_.count;
+  feed_back(x);
+  return true;
+}
+
+void CalibrationFilter::feed_back(const StateVector& x) {
+  NavState& n = nav_.state();
+  // Computed attitude C~ = (I - phi x) C, so C = exp(phi x) C~.
+  n.q_n_I = (quat_from_rotvec(x.segment<3>(idx::ATT)) * n.q_n_I).normalized();
+  n.v_n -= x.segment<3>(idx::VEL);
+  n.position.latitude_rad -= x[idx::POS];
+  n.position.longitude_rad -= x[idx::POS + 1];
+  n.position.height_m -= x[idx::POS + 2];
+  // Calibration states are true minus estimate: add them to the estimate.
+  estimate_ = ImuErrors::from_vector(estimate_.to_vector() + x.segment<kNumCalibParams>(idx::CALIB));
+  compensation_ = Compensation(estimate_);
+  last_correction_ = x;
+}
+
+bool CalibrationFilter::covariance_ok() {
+  const auto d = P_.diagonal();
+  if (!d.allFinite()) {
+    error_ = "covariance is not finite";
+    return false;
+  }
+  if ((d.array() <= 0.0).any()) {
+    error_ = "covariance lost positiveness";
+    return false;
+  }
+  return true;
+}
+
+CalibrationFilter::NisStats CalibrationFilter::take_nis() {
+  const NisStats s = nis_;
+  nis_ = {};
+  return s;
+}
+
+}  // namespace rinscal

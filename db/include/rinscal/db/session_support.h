@@ -1,0 +1,41 @@
+#pragma once
+// What the batch mode and the GUI share around a calibration run: the
+// provenance written into the archive and the report, and the one way a
+// finished (or aborted) run is stored in its archive session.
+
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/db/archive.h"
+#include "rinscal/io/params_json.h"
+
+namespace rinscal::db {
+
+// Lower-case hex SHA-256 of a file; empty when it cannot be read.
+QString sha256Of(const QString& filename);
+// $USER, or "unknown".
+QString loginName();
+// "0.1.0 (git revision)", as the archive records it.
+QString softwareVersion();
+// "backtracking, 2 round(s)" or "traditional (one forward pass)", as the report prints it.
+QString schemeDescription(const CalibrationSettings& settings);
+
+// What a run leaves in its session.
+struct ArchivedRun {
+  ParameterSet estimate;
+  bool activate = false;           // make the estimate the unit's active set
+  std::optional<ImuErrors> truth;  // simulated sessions
+  const std::vector<HistoryPoint>* history = nullptr;
+  QString limitsJson, acceptanceJson;  // both empty: no acceptance stored (aborted runs)
+  bool passed = false;
+  SessionState state = SessionState::Complete;
+  QString endReason;  // aborted or failed: why
+};
+
+// Parameter sets, history, acceptance, then the final state; false with
+// archive.lastError() on the first failure.
+bool archiveRun(Archive& archive, qint64 sessionId, const ArchivedRun& run);
+
+}  // namespace rinscal::db

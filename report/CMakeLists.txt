@@ -1,0 +1,27 @@
+# The PDF acceptance report and the convergence plots it shares with the GUI:
+# Qt GUI, Qwt (which brings Qt Widgets) and PrintSupport, no VTK, so the batch
+# mode writes a report without the 3-D stack (tests/layers).
+find_path(QWT_INCLUDE_DIR qwt_plot.h PATH_SUFFIXES qwt REQUIRED)
+find_library(QWT_LIBRARY NAMES qwt-qt5 REQUIRED)
+add_library(Qwt::Qwt UNKNOWN IMPORTED GLOBAL)
+set_target_properties(Qwt::Qwt PROPERTIES
+  IMPORTED_LOCATION ${QWT_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${QWT_INCLUDE_DIR})
+# Qwt's headers need Qt Widgets on the include path and -fPIC from Qt's flags.
+target_link_libraries(Qwt::Qwt INTERFACE Qt5::Widgets Qt5::Svg Qt5::PrintSupport)
+
+add_library(rinscal_report STATIC
+  include/rinscal/report/convergence_plot.h
+  include/rinscal/report/report.h
+  src/convergence_plot.cpp
+  src/report.cpp
+  include/rinscal/report/library_versions.h
+  src/library_versions.cpp
+)
+target_include_directories(rinscal_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Public: convergence_plot.h derives from QwtPlot.
+target_link_libraries(rinscal_report PUBLIC rinscal_db Qwt::Qwt Qt5::Gui)
+set_source_files_properties(src/library_versions.cpp PROPERTIES
+  COMPILE_DEFINITIONS RINSCAL_VTK_VERSION="${VTK_VERSION}")
+rinscal_warnings(rinscal_report)
+rinscal_qt_defaults(rinscal_report)

@@ -1,0 +1,536 @@
+#include "rinscal/report/report.h"
+
+#include <qwt_plot_renderer.h>
+
+#include <QFileInfo>
+#include <QFont>
+#include <QFontMetricsF>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <cmath>
+#include <vector>
+
+#include "rinscal/math/units.h"
+#include "rinscal/report/convergence_plot.h"
+
+namespace rinscal::report {
+namespace {
+
+constexpr double kPageW = 210.0, kPageH = 297.0;  // A4, mm
+constexpr double kLeft = 18.0, kRight = 18.0, kTop = 14.0, kBottom = 14.0;
+constexpr double kContentW = kPageW - kLeft - kRight;
+
+const QColor kInk(0x20, 0x20, 0x20), kGrey(0x6b, 0x6b, 0x6b), kRule(0xb0, 0xb0, 0xb0),
+    kHeadFill(0xe9, 0xec, 0xef), kGroupFill(0xf5, 0xf6, 0xf7);
+const QColor kPassInk(0x1b, 0x6e, 0x2e), kPassFill(0xe3, 0xf2, 0xe6), kFailInk(0xa3, 0x16, 0x16),
+    kFailFill(0xfb, 0xe3, 0xe3);
+
+const char* const kFontFamily = "DejaVu Sans";
+
+QString dash() { return QStringLiteral("\u2014"); }
+
+// A column of a table: caption, width (mm) and alignment.
+struct Column {
+  QString caption;
+  double width;
+  Qt::Alignment align;
+};
+
+// Draws on A4 pages in millimetres; keeps the page count for the footer.
+class Document {
+ public:
+  Document(QPdfWriter& writer, const ReportData& data, int pages)
+      : writer_(writer), data_(data), pages_(pages), painter_(&writer) {
+    scale_ = writer.resolution() / 25.4;
+    if (!painter_.isActive()) return;  // cannot write the file: ok() says so
+    painter_.setRenderHint(QPainter::Antialiasing, true);
+    painter_.setRenderHint(QPainter::TextAntialiasing, true);
+    beginPage();
+  }
+  ~Document() {
+    if (painter_.isActive()) finishPage();
+  }
+
+  bool ok() const { return painter_.isActive(); }
+  QPainter& painter() { return painter_; }
+  double px(double mm) const { return mm * scale_; }
+  QRectF rect(double x, double y, double w, double h) const { return {px(x), px(y), px(w), px(h)}; }
+  double y = kTop;  // where the next block starts (mm)
+  int page() const { return page_; }
+
+  static QFont font(double points, bool bold = false, bool mono = false) {
+    QFont f(QString::fromLatin1(mono ? "DejaVu Sans Mono" : kFontFamily));
+    f.setPointSizeF(points);
+    f.setBold(bold);
+    // No ligatures: "fi" stays two letters, so serials and names copy and search as typed.
+    f.setStyleStrategy(QFont::PreferNoShaping);
+    return f;
+  }
+  // Height of one line of `f`, mm.
+  double lineHeight(const QFont& f) { return QFontMetricsF(f, &writer_).height() / scale_; }
+
+  // Plain text (never markup) in a box; returns the height used (mm).
+  double text(double x, double y, double w, double h, const QString& s, const QFont& f,
+              const QColor& c = kInk, int flags = Qt::AlignLeft | Qt::AlignVCenter) {
+    painter_.setFont(f);
+    painter_.setPen(c);
+    QRectF used;
+    painter_.drawText(rect(x, y, w, h), flags, s, &used);
+    return used.height() / scale_;
+  }
+  void line(double x0, double y0, double x1, double y1, const QColor& c = kRule, double width_mm = 0.2) {
+    painter_.setPen(QPen(c, px(width_mm)));
+    painter_.drawLine(QPointF(px(x0), px(y0)), QPointF(px(x1), px(y1)));
+  }
+  void fill(double x, double y, double w, double h, const QColor& c) {
+    painter_.fillRect(rect(x, y, w, h), c);
+  }
+
+  void heading(const QString& s) {
+    y += 3.0;
+    text(kLeft, y, kContentW, 6.0, s, font(11.5, true));
+    y += 6.5;
+    line(kLeft, y, kLeft + kContentW, y, kInk, 0.3);
+    y += 2.0;
+  }
+
+  // A header row and rows of cells; returns nothing, advances y. `cellInk`
+  // and `cellFill` (optional) colour single cells.
+  void tableHeader(const std::vector<Column>& cols, double rowH) {
+    fill(kLeft, y, kContentW, rowH, kHeadFill);
+    double x = kLeft;
+    for (const Column& c : cols) {
+      text(x + 1.2, y, c.width - 2.4, rowH, c.caption, font(7.5, true), kInk,
+           int(c.align | Qt::AlignVCenter));
+      x += c.width;
+    }
+    y += rowH;
+    line(kLeft, y, kLeft + kContentW, y, kInk, 0.25);
+  }
+
+  void newPage() {
+    finishPage();
+    writer_.newPage();
+    ++page_;
+    beginPage();
+  }
+
+ private:
+  void beginPage() {
+    y = kTop;
+    text(kLeft, y, kContentW * 0.6, 4.5, QStringLiteral("RINScal \u00b7 IMU calibration acceptance report"),
+         font(7.5), kGrey);
+    text(kLeft + kContentW * 0.4, y, kContentW * 0.6, 4.5, QStringLiteral("Unit ") + data_.unitSerial,
+         font(7.5), kGrey, Qt::AlignRight | Qt::AlignVCenter);
+    y += 5.0;
+    line(kLeft, y, kLeft + kContentW, y);
+    y += 4.0;
+  }
+  void finishPage() {
+    const double fy = kPageH - kBottom;
+    line(kLeft, fy - 1.0, kLeft + kContentW, fy - 1.0);
+    text(kLeft, fy, kContentW * 0.75, 4.5,
+         data_.softwareVersion + QStringLiteral(" \u00b7 generated ") +
+             data_.createdUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
+         font(7), kGrey);
+    text(kLeft + kContentW * 0.5, fy, kContentW * 0.5, 4.5,
+         QStringLiteral("Page %1 of %2").arg(page_).arg(pages_), font(7), kGrey,
+         Qt::AlignRight | Qt::AlignVCenter);
+  }
+
+  QPdfWriter& writer_;
+  const ReportData& data_;
+  int pages_;
+  QPainter painter_;
+  double scale_ = 1.0;  // device pixels per mm
+  int page_ = 1;
+};
+
+QString number(double v, int decimals) { return QString::number(v, 'f', decimals); }
+
+QString hms(double s) {
+  const long t = std::lround(s);
+  return QStringLiteral("%1 s (%2:%3:%4)")
+      .arg(number(s, 1))
+      .arg(t / 3600)
+      .arg((t / 60) % 60, 2, 10, QLatin1Char('0'))
+      .arg(t % 60, 2, 10, QLatin1Char('0'));
+}
+
+QString siteText(const Site& s) {
+  const double lat = units::to_deg(s.latitude_rad), lon = units::to_deg(s.longitude_rad);
+  return QStringLiteral("%1\u00b0 %2, %3\u00b0 %4, height %5 m")
+      .arg(number(std::abs(lat), 4), lat >= 0 ? QStringLiteral("N") : QStringLiteral("S"))
+      .arg(number(std::abs(lon), 4), lon >= 0 ? QStringLiteral("E") : QStringLiteral("W"))
+      .arg(number(s.height_m, 1));
+}
+
+// The verdict banner: colour AND the word.
+void verdictBanner(Document& d, const ReportData& r) {
+  const bool ok = r.acceptance.passed;
+  const double h = 17.0;
+  d.fill(kLeft, d.y, kContentW, h, ok ? kPassFill : kFailFill);
+  d.painter().setPen(QPen(ok ? kPassInk : kFailInk, d.px(0.5)));
+  d.painter().setBrush(Qt::NoBrush);
+  d.painter().drawRect(d.rect(kLeft, d.y, kContentW, h));
+  d.text(kLeft + 5.0, d.y + 1.5, 70.0, 9.0, ok ? QStringLiteral("ACCEPTED") : QStringLiteral("REJECTED"),
+         Document::font(17, true), ok ? kPassInk : kFailInk);
+  const int failed = r.acceptance.failed_count();
+  const QString detail =
+      ok ? QStringLiteral("All %1 parameters within the acceptance limits.").arg(kNumCalibParams)
+         : QStringLiteral("%1 of %2 parameters outside the acceptance limits (rows marked FAIL).")
+               .arg(failed)
+               .arg(kNumCalibParams);
+  d.text(kLeft + 5.0, d.y + 10.0, kContentW - 10.0, 5.5, QStringLiteral("Overall verdict: ") + detail,
+         Document::font(8.5), kInk);
+  d.text(kLeft + 75.0, d.y + 1.5, kContentW - 80.0, 9.0,
+         QStringLiteral("Limits: ") + r.limitsName +
+             (r.acceptance.has_previous ? QStringLiteral("\nChange against the active set of session %1")
+                                              .arg(r.previousSession.value_or(0))
+                                        : QStringLiteral("\nNo previous active parameter set to compare")),
+         Document::font(8), kGrey, Qt::AlignRight | Qt::AlignVCenter);
+  d.y += h + 2.0;
+}
+
+void sessionBlock(Document& d, const ReportData& r) {
+  d.heading(QStringLiteral("Session"));
+  const QString sha = r.logSha256.isEmpty() ? dash() : r.logSha256;
+  const std::vector<std::pair<QString, QString>> rows = {
+      {QStringLiteral("Unit serial"), r.unitSerial},
+      {QStringLiteral("Operator"), r.operatorName},
+      {QStringLiteral("Date and time"), r.createdUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'"))},
+      {QStringLiteral("Software"), r.softwareVersion},
+      {QStringLiteral("Site"), siteText(r.site)},
+      {QStringLiteral("Log file"), r.logName},
+      {QStringLiteral("Log SHA-256"), sha},
+      {QStringLiteral("Duration"), hms(r.durationS)},
+      {QStringLiteral("Sample rate"), number(r.rateHz, 0) + QStringLiteral(" Hz")},
+      {QStringLiteral("Scheme"), r.scheme},
+      {QStringLiteral("Archive"),
+       r.sessionId ? QStringLiteral("session %1").arg(*r.sessionId) : QStringLiteral("not archived")},
+      {QStringLiteral("Notes"), r.notes.isEmpty() ? dash() : r.notes},
+  };
+  const QFont key = Document::font(8.5, true), value = Document::font(8.5);
+  const QFont mono = Document::font(7.8, false, true);
+  const double rowH = 4.9;
+  for (const auto& [k, v] : rows) {
+    const bool isSha = k == QLatin1String("Log SHA-256");
+    const bool isNotes = k == QLatin1String("Notes");
+    d.text(kLeft, d.y, 34.0, rowH, k, key, kGrey, Qt::AlignLeft | Qt::AlignTop);
+    const double used = d.text(kLeft + 36.0, d.y, kContentW - 36.0, isNotes ? 3 * rowH : rowH, v,
+                               isSha ? mono : value, kInk, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+    d.y += std::max(rowH, std::min(used + 0.9, 3 * rowH));
+  }
+}
+
+void pathBlock(Document& d, const ReportData& r, std::size_t first, std::size_t count) {
+  d.heading(first == 0 ? QStringLiteral("Rotation path: ") + QString::fromStdString(r.path.name)
+                       : QStringLiteral("Rotation path (continued)"));
+  const auto letters = attitude_letters_per_step(r.path);
+  const std::vector<Column> cols = {{QStringLiteral("Step"), 14, Qt::AlignRight},
+                                    {QStringLiteral("Start (s)"), 22, Qt::AlignRight},
+                                    {QStringLiteral("Axis"), 20, Qt::AlignLeft},
+                                    {QStringLiteral("Angle (\u00b0)"), 24, Qt::AlignRight},
+                                    {QStringLiteral("Rate (\u00b0/s)"), 24, Qt::AlignRight},
+                                    {QStringLiteral("Accel. (\u00b0/s\u00b2)"), 26, Qt::AlignRight},
+                                    {QStringLiteral("Motion (s)"), 22, Qt::AlignRight},
+                                    {QStringLiteral("Attitude after"), kContentW - 152, Qt::AlignCenter}};
+  const double rowH = 4.3;
+  d.tableHeader(cols, rowH + 0.6);
+  const QFont f = Document::font(7.8), mono = Document::font(7.8, true, true);
+  for (std::size_t row = first; row < first + count; ++row) {
+    QStringList cells;
+    if (row == 0) {
+      cells = QStringList{QStringLiteral("0"),
+                          QStringLiteral("0.0"),
+                          QStringLiteral("start"),
+                          dash(),
+                          dash(),
+                          dash(),
+                          dash(),
+                          QString::fromStdString(letters[0])};
+    } else {
+      const RotationStep& s = r.path.steps[row - 1];
+      cells = QStringList{QString::number(row),
+                          number(s.start_s, 1),
+                          s.axis == GimbalAxis::Inner ? QStringLiteral("inner") : QStringLiteral("outer"),
+                          QStringLiteral("%1%2")
+                              .arg(s.angle_deg >= 0 ? QStringLiteral("+") : QString())
+                              .arg(number(s.angle_deg, 1)),
+                          number(s.rate_deg_s, 1),
+                          number(s.accel_deg_s2, 1),
+                          number(step_duration_s(s), 2),
+                          QString::fromStdString(letters[row])};
+    }
+    if (row % 2 == 1) d.fill(kLeft, d.y, kContentW, rowH, kGroupFill);
+    double x = kLeft;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      d.text(x + 1.2, d.y, cols[c].width - 2.4, rowH, cells[static_cast<int>(c)], c == 7 ? mono : f, kInk,
+             int(cols[c].align | Qt::AlignVCenter));
+      x += cols[c].width;
+    }
+    d.y += rowH;
+  }
+  d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
+  d.y += 1.5;
+  if (first + count == r.path.steps.size() + 1)
+    d.text(kLeft, d.y, kContentW, 4.0,
+           QStringLiteral("Session end %1 s. Attitude: where the IMU x, y, z axes point (E W N S U D), base "
+                          "aligned with East-North-Up.")
+               .arg(number(r.path.end_s, 0)),
+           Document::font(7), kGrey);
+  d.y += 4.5;
+}
+
+void diagnosticsBlock(Document& d, const ReportData& r) {
+  d.heading(QStringLiteral("Filter diagnostics"));
+  const std::vector<Column> cols = {{QStringLiteral("Pass"), 14, Qt::AlignRight},
+                                    {QStringLiteral("Round"), 16, Qt::AlignRight},
+                                    {QStringLiteral("Direction"), 26, Qt::AlignLeft},
+                                    {QStringLiteral("Measurements"), 30, Qt::AlignRight},
+                                    {QStringLiteral("Mean NIS (6 rows)"), 34, Qt::AlignRight},
+                                    {QStringLiteral("NIS per row"), 26, Qt::AlignRight},
+                                    {QString(), kContentW - 146, Qt::AlignLeft}};
+  const double rowH = 4.5;
+  d.tableHeader(cols, rowH + 0.6);
+  const QFont f = Document::font(7.8);
+  int i = 0;
+  for (const PassSummary& p : r.result->passes) {
+    const QStringList cells = {
+        QString::number(++i),
+        QString::number(p.round),
+        p.direction == TimeDirection::Forward ? QStringLiteral("forward") : QStringLiteral("reverse"),
+        QString::number(p.measurements),
+        number(p.mean_nis, 2),
+        number(p.mean_nis / 6.0, 3),
+        QString()};
+    double x = kLeft;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      d.text(x + 1.2, d.y, cols[c].width - 2.4, rowH, cells[static_cast<int>(c)], f, kInk,
+             int(cols[c].align | Qt::AlignVCenter));
+      x += cols[c].width;
+    }
+    d.y += rowH;
+  }
+  d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
+  d.y += 1.5;
+  QString note = QStringLiteral(
+                     "Normalised innovation squared of the 6 velocity and position measurement rows: a "
+                     "consistent filter "
+                     "averages about 6, i.e. about 1 per row. Alignment heading 1-sigma: %1\u00b0.")
+                     .arg(number(units::to_deg(r.result->alignment_heading_sigma_rad), 4));
+  for (const std::string& w : r.result->warnings)
+    note += QStringLiteral("\nWarning: ") + QString::fromStdString(w);
+  d.y += d.text(kLeft, d.y, kContentW, 20.0, note, Document::font(7), kGrey,
+                Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  d.y += 2.0;
+}
+
+// "PASS", or "FAIL" with what failed: σ (1-sigma above its limit), Δ (change above its limit).
+QString verdictText(const ParamVerdict& v, bool sigmaFails, bool changeFails) {
+  if (v.passed) return QStringLiteral("PASS");
+  QString s = QStringLiteral("FAIL");
+  if (sigmaFails) s += QStringLiteral(" \u03c3");
+  if (changeFails) s += QStringLiteral(" \u0394");
+  return s;
+}
+
+void parameterTable(Document& d, const ReportData& r) {
+  d.heading(QStringLiteral("Calibrated parameters"));
+  const std::vector<Column> cols = {{QStringLiteral("Parameter"), 37, Qt::AlignLeft},
+                                    {QStringLiteral("Unit"), 13, Qt::AlignLeft},
+                                    {QStringLiteral("Estimate"), 21, Qt::AlignRight},
+                                    {QStringLiteral("1-sigma"), 17, Qt::AlignRight},
+                                    {QStringLiteral("Previous"), 21, Qt::AlignRight},
+                                    {QStringLiteral("Change"), 18, Qt::AlignRight},
+                                    {QStringLiteral("Limit"), 30, Qt::AlignLeft},
+                                    {QStringLiteral("Verdict"), kContentW - 157, Qt::AlignCenter}};
+  const double rowH = 4.25;
+  d.tableHeader(cols, rowH + 1.0);
+  const QFont f = Document::font(7.6), bold = Document::font(7.6, true),
+              mono = Document::font(7.4, false, true), group = Document::font(7.6, true);
+  int lastGroup = -1;
+  for (int i : table4Order()) {
+    const ParamUnit& u = calib_param_units()[i];
+    const ParamVerdict& v = r.acceptance.parameters[i];
+    if (static_cast<int>(u.group) != lastGroup) {
+      lastGroup = static_cast<int>(u.group);
+      d.fill(kLeft, d.y, kContentW, rowH, kGroupFill);
+      d.text(kLeft + 1.2, d.y, kContentW, rowH, QString::fromLatin1(param_group_title(u.group)), group,
+             kGrey);
+      d.y += rowH;
+    }
+    // The cell whose limit is exceeded is red too, so the reason shows in the row.
+    const bool sigmaFails = v.limit.max_sigma && !(v.sigma <= *v.limit.max_sigma);
+    const bool changeFails = v.limit.max_change && v.change && !(std::abs(*v.change) <= *v.limit.max_change);
+    const double k = u.si_per_unit;
+    const QStringList cells = {QString::fromLatin1(calib_param_names()[i]),
+                               QString::fromLatin1(u.unit),
+                               formatUserValue(v.estimate / k, u.group),
+                               formatUserValue(v.sigma / k, u.group),
+                               v.previous ? formatUserValue(*v.previous / k, u.group) : dash(),
+                               v.change ? formatUserValue(*v.change / k, u.group) : dash(),
+                               formatLimit(v.limit, u.group),
+                               verdictText(v, sigmaFails, changeFails)};
+    double x = kLeft;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const bool verdict = c == 7;
+      if (verdict)
+        d.fill(x + 0.6, d.y + 0.35, cols[c].width - 1.2, rowH - 0.7, v.passed ? kPassFill : kFailFill);
+      const bool exceeded = (c == 3 && sigmaFails) || (c == 5 && changeFails);
+      d.text(x + 1.2, d.y, cols[c].width - 2.4, rowH, cells[static_cast<int>(c)],
+             verdict || exceeded ? bold : (c == 0 ? mono : f),
+             verdict ? (v.passed ? kPassInk : kFailInk) : (exceeded ? kFailInk : kInk),
+             int(cols[c].align | Qt::AlignVCenter));
+      x += cols[c].width;
+    }
+    d.y += rowH;
+    d.line(kLeft, d.y, kLeft + kContentW, d.y, QColor(0xe0, 0xe0, 0xe0), 0.15);
+  }
+  d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
+  d.y += 1.5;
+  const QString note = QStringLiteral(
+      "1-sigma: the filter covariance after the first complete pass. Change: estimate minus the unit's "
+      "active "
+      "parameter set before this session. Limit: \u03c3 maximum 1-sigma, |\u0394| maximum change (user units "
+      "of the row). FAIL \u03c3: the 1-sigma exceeds its limit; FAIL \u0394: the change exceeds its limit; "
+      "the "
+      "exceeding value is printed in bold red.");
+  d.y += d.text(kLeft, d.y, kContentW, 40.0, note, Document::font(7), kGrey,
+                Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  d.y += 2.0;
+}
+
+void signatureBlock(Document& d, const ReportData& r) {
+  d.heading(QStringLiteral("Sign-off"));
+  const double w = (kContentW - 2 * 6.0) / 3.0, h = 27.0;
+  const QString roles[3] = {QStringLiteral("Calibrated by"), QStringLiteral("Checked by (quality)"),
+                            QStringLiteral("Released by")};
+  for (int i = 0; i < 3; ++i) {
+    const double x = kLeft + i * (w + 6.0);
+    d.painter().setPen(QPen(kRule, d.px(0.25)));
+    d.painter().setBrush(Qt::NoBrush);
+    d.painter().drawRect(d.rect(x, d.y, w, h));
+    d.text(x + 2.0, d.y + 1.0, w - 4.0, 4.5, roles[i], Document::font(7.8, true), kInk);
+    d.text(x + 2.0, d.y + 6.0, w - 4.0, 4.5, QStringLiteral("Name: ") + (i == 0 ? r.operatorName : QString()),
+           Document::font(7.8), kInk, Qt::AlignLeft | Qt::AlignVCenter);
+    d.text(x + 2.0, d.y + 13.0, w - 4.0, 4.5, QStringLiteral("Signature:"), Document::font(7.8), kGrey);
+    d.line(x + 17.0, d.y + 17.0, x + w - 3.0, d.y + 17.0);
+    d.text(x + 2.0, d.y + 20.5, w - 4.0, 4.5, QStringLiteral("Date:"), Document::font(7.8), kGrey);
+    d.line(x + 17.0, d.y + 24.5, x + w - 3.0, d.y + 24.5);
+  }
+  d.y += h + 2.0;
+}
+
+void figureBlock(Document& d, const ReportData& r, const ConvergenceFigure& fig, int number, double height) {
+  d.heading(QStringLiteral("Figure %1. Convergence: %2").arg(number).arg(fig.caption.toLower()));
+  const double captionH = 5.0;
+  const double each = (height - captionH - 12.0) / static_cast<double>(fig.plots.size());
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
+  for (const auto& [title, params] : fig.plots) {
+    ConvergencePlot plot(r.result->history, params, title);
+    plot.setBaseFontSize(7.0);
+    // Qwt lays the plot out in screen pixels and scales the painter to the page (96 dpi here).
+    const QRectF target = d.rect(kLeft, d.y, kContentW, each - 2.0);
+    plot.resize(static_cast<int>(kContentW / 25.4 * 96.0), static_cast<int>((each - 2.0) / 25.4 * 96.0));
+    plot.replot();
+    renderer.render(&plot, &d.painter(), target);
+    d.y += each;
+  }
+  d.text(kLeft, d.y, kContentW, captionH,
+         QStringLiteral(
+             "Estimate and \u00b11-sigma band over data time; solid: forward pass, dotted: reverse "
+             "pass (backtracking runs the reverse pass first, from the end of the data to its start)."),
+         Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  d.y += captionH + 2.0;
+}
+
+}  // namespace
+
+std::vector<int> table4Order() {
+  const ParamGroup order[] = {
+      ParamGroup::GyroBias,       ParamGroup::GyroScale,  ParamGroup::GyroMisalignment,
+      ParamGroup::AccelBias,      ParamGroup::AccelScale, ParamGroup::AccelMisalignment,
+      ParamGroup::AccelQuadratic, ParamGroup::InnerLever, ParamGroup::OuterLever};
+  std::vector<int> rows;
+  for (ParamGroup g : order)
+    for (int i = 0; i < kNumCalibParams; ++i)
+      if (calib_param_units()[i].group == g) rows.push_back(i);
+  return rows;
+}
+
+QString formatLimit(const ParamLimit& l, ParamGroup g) {
+  const double k = param_group_unit(g).si_per_unit;
+  QStringList parts;
+  if (l.max_sigma) parts << QStringLiteral("\u03c3 \u2264 ") + QString::number(*l.max_sigma / k, 'g', 6);
+  if (l.max_change) parts << QStringLiteral("|\u0394| \u2264 ") + QString::number(*l.max_change / k, 'g', 6);
+  return parts.isEmpty() ? QStringLiteral("\u2014") : parts.join(QStringLiteral("; "));
+}
+
+QString formatUserValue(double value_user, ParamGroup group) {
+  const int decimals = group == ParamGroup::GyroBias ? 5 : 3;
+  QString s = QString::number(value_user, 'f', decimals);
+  if (s.startsWith(QLatin1Char('-')) && s.count(QLatin1Char('0')) == s.size() - 2)
+    s.remove(0, 1);  // "-0.000"
+  return s;
+}
+
+QString writeReportPdf(const ReportData& r, const QString& filename) {
+  if (!r.result) return QStringLiteral("%1: no calibration result to report").arg(filename);
+  QPdfWriter writer(filename);
+  writer.setResolution(300);
+  writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
+  writer.setTitle(QStringLiteral("IMU calibration acceptance report, unit ") + r.unitSerial);
+  writer.setCreator(r.softwareVersion);
+
+  // Page 1 holds the header and the first path rows; long paths continue on pages of their own.
+  const std::size_t pathRows = r.path.steps.size() + 1;
+  constexpr std::size_t kFirstPageRows = 20, kRowsPerPage = 48;
+  const std::size_t extraPathPages =
+      pathRows > kFirstPageRows ? (pathRows - kFirstPageRows + kRowsPerPage - 1) / kRowsPerPage : 0;
+  const int pages = 1 + static_cast<int>(extraPathPages) + 1 + 2;
+  {
+    Document d(writer, r, pages);
+    if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
+    d.text(kLeft, d.y, kContentW, 9.0, QStringLiteral("IMU calibration acceptance report"),
+           Document::font(18, true));
+    d.y += 9.5;
+    d.text(kLeft, d.y, kContentW, 5.0,
+           QStringLiteral(
+               "Dual-axis RINS self-calibration, 39-state Kalman filter (Li et al., Sensors 2022, 22, 5036)"),
+           Document::font(8.5), kGrey);
+    d.y += 8.0;
+    verdictBanner(d, r);
+    sessionBlock(d, r);
+    std::size_t done = std::min(pathRows, kFirstPageRows);
+    pathBlock(d, r, 0, done);
+    while (done < pathRows) {
+      d.newPage();
+      const std::size_t n = std::min(pathRows - done, kRowsPerPage);
+      pathBlock(d, r, done, n);
+      done += n;
+    }
+    signatureBlock(d, r);
+    d.newPage();
+    parameterTable(d, r);
+    diagnosticsBlock(d, r);
+    // Two figures a page, the page shared in proportion to their plots.
+    const auto& figs = convergenceFigures();
+    const double usable = kPageH - kTop - kBottom - 14.0;
+    for (std::size_t i = 0; i + 1 < figs.size(); i += 2) {
+      d.newPage();
+      const double n0 = static_cast<double>(figs[i].plots.size()) + 0.6,
+                   n1 = static_cast<double>(figs[i + 1].plots.size()) + 0.6;
+      figureBlock(d, r, figs[i], static_cast<int>(i + 1), usable * n0 / (n0 + n1));
+      figureBlock(d, r, figs[i + 1], static_cast<int>(i + 2), usable * n1 / (n0 + n1));
+    }
+  }
+  if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
+    return QStringLiteral("%1: cannot write").arg(filename);
+  return {};
+}
+
+}  // namespace rinscal::report

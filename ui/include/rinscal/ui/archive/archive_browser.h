@@ -1,0 +1,138 @@
+#pragma once
+// The archive browser (a dock): the sessions of the archive (a model over the
+// db API) with unit, date, operator, source, state and verdict; filtered by
+// unit (in the database) and by text, sorted by any column (a
+// QSortFilterProxyModel). Opening a session shows its results and redraws its
+// plots from the stored history; two sessions' parameter sets compare side by
+// side (difference per parameter in user units, highlighted beyond the change
+// limit); deleting asks first and is recorded in the audit trail by the archive.
+
+#include <QAbstractTableModel>
+#include <QList>
+#include <QWidget>
+#include <optional>
+
+#include "rinscal/calibration/acceptance.h"
+#include "rinscal/db/archive.h"
+#include "rinscal/ui/calibration/calibration_run.h"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSortFilterProxyModel;
+class QTableView;
+
+namespace rinscal::ui {
+
+class DialogProvider;
+
+class SessionListModel : public QAbstractTableModel {
+  Q_OBJECT
+
+ public:
+  enum Column { Id, Unit, Started, Operator, Source, State, Verdict, ColumnCount };
+  static constexpr int SortRole = Qt::UserRole + 1;
+  explicit SessionListModel(QObject* parent = nullptr);
+
+  // Reads the sessions (and the verdict of each) from the archive.
+  void refresh(const db::Archive& archive, const db::SessionFilter& filter = {});
+  void clear();
+  qint64 sessionId(int row) const { return rows_[row].record.id; }
+  // When this program started (first model made): older sessions still in
+  // state "recording" are shown as interrupted.
+  static QDateTime programStartUtc();
+  int rowOf(qint64 sessionId) const;
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+
+ private:
+  struct Row {
+    db::SessionRecord record;
+    std::optional<bool> passed;  // the stored verdict, none without acceptance
+  };
+  QList<Row> rows_;
+};
+
+// Two parameter sets side by side, rows in the order of the paper's Table 4.
+class ParameterComparisonModel : public QAbstractTableModel {
+  Q_OBJECT
+
+ public:
+  enum Column { Parameter, Unit, First, Second, Difference, Limit, ColumnCount };
+  explicit ParameterComparisonModel(QObject* parent = nullptr);
+
+  // Difference = second - first; beyond the limit when |difference| > the change limit.
+  void setSets(const QString& firstName, const ImuErrors& first, const QString& secondName,
+               const ImuErrors& second, const AcceptanceLimits& limits);
+  void clear();
+  bool hasSets() const { return has_; }
+  int parameterAt(int row) const { return order_[static_cast<std::size_t>(row)]; }
+  // Second minus first of parameter i (state order), user units.
+  double differenceUser(int i) const;
+  bool beyondLimit(int i) const;
+  int beyondCount() const;
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+
+ private:
+  bool has_ = false;
+  QString firstName_, secondName_;
+  CalibVector first_ = CalibVector::Zero(), second_ = CalibVector::Zero();
+  AcceptanceLimits limits_;
+  std::vector<int> order_;
+};
+
+class ArchiveBrowser : public QWidget {
+  Q_OBJECT
+
+ public:
+  ArchiveBrowser(DialogProvider* dialogs, QWidget* parent = nullptr);
+
+  void setArchive(db::Archive* archive);
+  SessionListModel* sessions() const { return model_; }
+  QSortFilterProxyModel* proxy() const { return proxy_; }
+  QTableView* table() const { return table_; }
+  ParameterComparisonModel* comparison() const { return comparison_; }
+  QLineEdit* textFilter() const { return text_; }
+  QComboBox* unitFilter() const { return unit_; }
+
+ public Q_SLOTS:
+  void refresh();
+  bool openSession(qint64 sessionId);
+  bool compareSessions(qint64 first, qint64 second);
+  bool deleteSession(qint64 sessionId);
+  // The same on the table's selection.
+  void openSelected();
+  void compareSelected();
+  void deleteSelected();
+
+ Q_SIGNALS:
+  void sessionOpened(const rinscal::ui::CalibrationOutcome& outcome);
+
+ private:
+  QList<qint64> selectedIds() const;
+
+  DialogProvider* dialogs_;
+  db::Archive* archive_ = nullptr;
+  SessionListModel* model_ = nullptr;
+  QSortFilterProxyModel* proxy_ = nullptr;
+  QTableView* table_ = nullptr;
+  ParameterComparisonModel* comparison_ = nullptr;
+  QTableView* comparisonTable_ = nullptr;
+  QLabel* comparisonLabel_ = nullptr;
+  QLabel* pathLabel_ = nullptr;
+  QComboBox* unit_ = nullptr;
+  QLineEdit* text_ = nullptr;
+  QPushButton* open_ = nullptr;
+  QPushButton* compare_ = nullptr;
+  QPushButton* delete_ = nullptr;
+};
+
+}  // namespace rinscal::ui

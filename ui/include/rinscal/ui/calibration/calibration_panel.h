@@ -1,0 +1,110 @@
+#pragma once
+// The calibration panel (a dock): the source of the data (the open log, a
+// simulated session edited as a form over rinscal::Scenario, later the
+// device), the calibration settings (scheme, rounds, measurement rate,
+// a-priori sigmas with their defaults), the unit and operator, Run / Cancel
+// and the progress of a run (phase, round k of N, percent, ETA). It only
+// edits values and shows progress; CalibrationWorkbench runs the job.
+
+#include <QWidget>
+#include <array>
+
+#include "rinscal/calibration/acceptance.h"
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/db/archive.h"
+#include "rinscal/simulation/simulator.h"
+
+class QButtonGroup;
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QRadioButton;
+class QSpinBox;
+
+namespace rinscal::ui {
+
+// Sensor grades offered for a simulated session: the default scenario's noise scaled.
+struct SensorGradeChoice {
+  const char* name;
+  double noise_scale;  // of default_scenario().sensors
+};
+const std::array<SensorGradeChoice, 3>& sensorGradeChoices();
+
+// "Reverse pass, round 1 of 2 · 42 % · ETA 0:12": the progress bar's text.
+QString progressText(const CalibrationProgress& progress, double etaS);
+
+class CalibrationPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit CalibrationPanel(QWidget* parent = nullptr);
+
+  db::SessionSource source() const;
+  void setSource(db::SessionSource source);
+  // The scenario of the form (default_scenario() edited; path and duration set by the caller).
+  Scenario scenario() const;
+  // Only the fields the form shows are taken from `s`.
+  void setScenario(const Scenario& s);
+  CalibrationSettings settings() const;
+  void setSettings(const CalibrationSettings& s);
+  QString unitSerial() const;
+  QString operatorName() const;
+  QString notes() const;
+  void setUnitSerial(const QString& serial);
+  void setOperatorName(const QString& name);
+  // What the "open log" source offers (empty: no log open).
+  void setLogDescription(const QString& text, const QString& unitSerial);
+
+  QPushButton* runButton() const { return run_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  QProgressBar* progressBar() const { return progress_; }
+
+ public Q_SLOTS:
+  void resetFilterDefaults();
+  void setRunning(bool running);
+  void showStage(const QString& text);
+  void showProgress(const rinscal::CalibrationProgress& progress, double elapsedS, double etaS);
+  void showFinished(const QString& text, bool good);
+
+ Q_SIGNALS:
+  void runRequested();
+  void cancelRequested();
+
+ private:
+  void updateEnabled();
+
+  QButtonGroup* sourceGroup_ = nullptr;
+  QRadioButton* logSource_ = nullptr;
+  QRadioButton* simSource_ = nullptr;
+  QRadioButton* deviceSource_ = nullptr;
+  QLabel* logLabel_ = nullptr;
+  QGroupBox* scenarioBox_ = nullptr;
+  QDoubleSpinBox* latitude_ = nullptr;
+  QDoubleSpinBox* longitude_ = nullptr;
+  QDoubleSpinBox* height_ = nullptr;
+  QDoubleSpinBox* heading_ = nullptr;
+  QComboBox* grade_ = nullptr;
+  QSpinBox* seed_ = nullptr;
+  QDoubleSpinBox* rate_ = nullptr;
+  QComboBox* scheme_ = nullptr;
+  QSpinBox* rounds_ = nullptr;
+  QDoubleSpinBox* measurementRate_ = nullptr;
+  std::array<QDoubleSpinBox*, kNumParamGroups> priors_{};
+  QLineEdit* unit_ = nullptr;
+  QLineEdit* operator_ = nullptr;
+  QLineEdit* notes_ = nullptr;
+  QPushButton* run_ = nullptr;
+  QPushButton* cancel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* stage_ = nullptr;
+  bool running_ = false;
+  bool haveLog_ = false;
+  CalibrationSettings base_;  // fields the form does not show
+  Scenario baseScenario_;
+};
+
+}  // namespace rinscal::ui

@@ -1,0 +1,437 @@
+#include "rinscal/ui/archive/archive_browser.h"
+
+#include <QComboBox>
+#include <QFontDatabase>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "rinscal/report/report.h"
+#include "rinscal/ui/calibration/results_view.h"
+#include "rinscal/ui/window/dialog_provider.h"
+
+namespace rinscal::ui {
+namespace {
+
+const QColor kFailInk(0xa3, 0x16, 0x16), kFailFill(0xfb, 0xe4, 0xe4), kPassInk(0x1b, 0x6e, 0x2e);
+
+std::optional<ImuErrors> estimateOf(const db::Archive& archive, qint64 sessionId) {
+  for (const db::ParameterSetRecord& p : archive.parameterSets(sessionId))
+    if (p.kind == db::ParameterKind::Estimate) return p.parameters().value;
+  return std::nullopt;
+}
+
+}  // namespace
+
+SessionListModel::SessionListModel(QObject* parent) : QAbstractTableModel(parent) { programStartUtc(); }
+
+QDateTime SessionListModel::programStartUtc() {
+  static const QDateTime start = QDateTime::currentDateTimeUtc();
+  return start;
+}
+
+void SessionListModel::refresh(const db::Archive& archive, const db::SessionFilter& filter) {
+  beginResetModel();
+  rows_.clear();
+  for (const db::SessionRecord& r : archive.listSessions(filter)) {
+    Row row{r, std::nullopt};
+    const QList<db::AcceptanceRecord> a = archive.acceptanceResults(r.id);
+    if (!a.isEmpty()) row.passed = a.constLast().passed;
+    rows_.append(row);
+  }
+  endResetModel();
+}
+
+void SessionListModel::clear() {
+  beginResetModel();
+  rows_.clear();
+  endResetModel();
+}
+
+int SessionListModel::rowOf(qint64 sessionId) const {
+  for (int i = 0; i < rows_.size(); ++i)
+    if (rows_[i].record.id == sessionId) return i;
+  return -1;
+}
+
+int SessionListModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : rows_.size();
+}
+int SessionListModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant SessionListModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid()) return {};
+  const Row& row = rows_[index.row()];
+  const db::SessionRecord& r = row.record;
+  if (role == Qt::DisplayRole || role == SortRole) {
+    switch (index.column()) {
+      case Id:
+        return role == SortRole ? QVariant(r.id) : QVariant(QString::number(r.id));
+      case Unit:
+        return r.unitSerial;
+      case Started:
+        return role == SortRole ? QVariant(r.startedUtc)
+                                : QVariant(r.startedUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm")));
+      case Operator:
+        return r.operatorName;
+      case Source:
+        return db::toString(r.source);
+      case State:
+        // A session still "recording" that began before this program started
+        // was cut off (the program or the machine died): say so.
+        return r.state == db::SessionState::Recording && r.startedUtc < programStartUtc()
+                   ? tr("interrupted")
+                   : db::toString(r.state);
+      case Verdict:
+        return row.passed ? (*row.passed ? tr("accepted") : tr("rejected")) : QStringLiteral("\u2014");
+      default:
+        return {};
+    }
+  }
+  if (role == Qt::ForegroundRole && index.column() == Verdict && row.passed)
+    return *row.passed ? kPassInk : kFailInk;
+  if (role == Qt::ToolTipRole)
+    return tr("Session %1\nLog: %2\nNotes: %3\nSoftware: %4%5")
+        .arg(r.id)
+        .arg(r.logPath.isEmpty() ? tr("none (simulated)") : r.logPath, r.notes, r.softwareVersion,
+             r.endReason.isEmpty() ? QString() : tr("\nEnded: %1").arg(r.endReason));
+  return {};
+}
+
+QVariant SessionListModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  static const char* const names[] = {"ID",     "Unit",  "Started (UTC)", "Operator",
+                                      "Source", "State", "Verdict"};
+  return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
+}
+
+ParameterComparisonModel::ParameterComparisonModel(QObject* parent)
+    : QAbstractTableModel(parent), order_(report::table4Order()) {}
+
+void ParameterComparisonModel::setSets(const QString& firstName, const ImuErrors& first,
+                                       const QString& secondName, const ImuErrors& second,
+                                       const AcceptanceLimits& limits) {
+  beginResetModel();
+  has_ = true;
+  firstName_ = firstName;
+  secondName_ = secondName;
+  first_ = first.to_vector();
+  second_ = second.to_vector();
+  limits_ = limits;
+  endResetModel();
+}
+
+void ParameterComparisonModel::clear() {
+  beginResetModel();
+  has_ = false;
+  endResetModel();
+}
+
+double ParameterComparisonModel::differenceUser(int i) const {
+  return (second_[i] - first_[i]) / calib_param_units()[i].si_per_unit;
+}
+
+bool ParameterComparisonModel::beyondLimit(int i) const {
+  const ParamLimit l = limits_.limit_for(i);
+  return l.max_change && !(std::abs(second_[i] - first_[i]) <= *l.max_change);
+}
+
+int ParameterComparisonModel::beyondCount() const {
+  int n = 0;
+  for (int i = 0; i < kNumCalibParams; ++i) n += has_ && beyondLimit(i);
+  return n;
+}
+
+int ParameterComparisonModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() || !has_ ? 0 : static_cast<int>(order_.size());
+}
+int ParameterComparisonModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant ParameterComparisonModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || !has_) return {};
+  const int i = parameterAt(index.row());
+  const ParamUnit& u = calib_param_units()[i];
+  const bool beyond = beyondLimit(i);
+  switch (role) {
+    case Qt::DisplayRole:
+      switch (index.column()) {
+        case Parameter:
+          return parameterCaption(i);
+        case Unit:
+          return QString::fromLatin1(u.unit);
+        case First:
+          return report::formatUserValue(first_[i] / u.si_per_unit, u.group);
+        case Second:
+          return report::formatUserValue(second_[i] / u.si_per_unit, u.group);
+        case Difference:
+          return report::formatUserValue(differenceUser(i), u.group);
+        case Limit: {
+          const ParamLimit l = limits_.limit_for(i);
+          return l.max_change
+                     ? QStringLiteral("|\u0394| \u2264 %1").arg(*l.max_change / u.si_per_unit, 0, 'g', 6)
+                     : QStringLiteral("\u2014");
+        }
+        default:
+          return {};
+      }
+    case Qt::TextAlignmentRole:
+      return index.column() <= Unit || index.column() == Limit ? int(Qt::AlignLeft | Qt::AlignVCenter)
+                                                               : int(Qt::AlignRight | Qt::AlignVCenter);
+    case Qt::BackgroundRole:
+      return beyond ? QVariant(kFailFill) : QVariant();
+    case Qt::ForegroundRole:
+      return beyond && index.column() == Difference ? QVariant(kFailInk) : QVariant();
+    case Qt::FontRole: {
+      QFont f = index.column() >= First && index.column() <= Difference
+                    ? QFontDatabase::systemFont(QFontDatabase::FixedFont)
+                    : QFont();
+      if (beyond && index.column() == Difference) f.setBold(true);
+      return f;
+    }
+    default:
+      return {};
+  }
+}
+
+QVariant ParameterComparisonModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  switch (section) {
+    case Parameter:
+      return tr("Parameter");
+    case Unit:
+      return tr("Unit");
+    case First:
+      return firstName_;
+    case Second:
+      return secondName_;
+    case Difference:
+      return tr("Difference");
+    case Limit:
+      return tr("Change limit");
+    default:
+      return {};
+  }
+}
+
+ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
+    : QWidget(parent), dialogs_(dialogs) {
+  setObjectName(QStringLiteral("archiveBrowser"));
+  model_ = new SessionListModel(this);
+  proxy_ = new QSortFilterProxyModel(this);
+  proxy_->setSourceModel(model_);
+  proxy_->setSortRole(SessionListModel::SortRole);
+  proxy_->setFilterKeyColumn(-1);
+  proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+  proxy_->setFilterRole(Qt::DisplayRole);
+
+  unit_ = new QComboBox(this);
+  unit_->setObjectName(QStringLiteral("unitFilter"));
+  unit_->setMinimumContentsLength(12);
+  text_ = new QLineEdit(this);
+  text_->setObjectName(QStringLiteral("textFilter"));
+  text_->setPlaceholderText(tr("Filter: operator, state, source, date..."));
+  text_->setClearButtonEnabled(true);
+  text_->setMinimumWidth(80);
+  auto* refreshButton = new QPushButton(tr("Refresh"), this);
+  refreshButton->setObjectName(QStringLiteral("refreshButton"));
+  auto* filters = new QHBoxLayout;
+  filters->addWidget(new QLabel(tr("Unit"), this));
+  filters->addWidget(unit_);
+  filters->addWidget(text_, 1);
+  filters->addWidget(refreshButton);
+
+  table_ = new QTableView(this);
+  table_->setObjectName(QStringLiteral("sessionTable"));
+  table_->setModel(proxy_);
+  table_->setSortingEnabled(true);
+  table_->sortByColumn(SessionListModel::Id, Qt::DescendingOrder);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  table_->setAlternatingRowColors(true);
+  table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setStretchLastSection(true);
+
+  open_ = new QPushButton(tr("Open"), this);
+  open_->setObjectName(QStringLiteral("openSessionButton"));
+  open_->setToolTip(tr("Show the results and the stored convergence plots (no recomputation)"));
+  compare_ = new QPushButton(tr("Compare two"), this);
+  compare_->setObjectName(QStringLiteral("compareButton"));
+  compare_->setToolTip(tr("Select two sessions: their parameter sets side by side"));
+  delete_ = new QPushButton(tr("Delete..."), this);
+  delete_->setObjectName(QStringLiteral("deleteSessionButton"));
+  pathLabel_ = new QLabel(this);
+  pathLabel_->setObjectName(QStringLiteral("archivePathLabel"));
+  pathLabel_->setStyleSheet(QStringLiteral("color: #666;"));
+  pathLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  pathLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(open_);
+  buttons->addWidget(compare_);
+  buttons->addStretch(1);
+  buttons->addWidget(pathLabel_);
+  buttons->addWidget(delete_);
+
+  comparison_ = new ParameterComparisonModel(this);
+  comparisonLabel_ =
+      new QLabel(tr("Select two sessions and press Compare to see their parameter sets side by side."), this);
+  comparisonLabel_->setObjectName(QStringLiteral("comparisonLabel"));
+  comparisonLabel_->setWordWrap(true);
+  comparisonTable_ = new QTableView(this);
+  comparisonTable_->setObjectName(QStringLiteral("comparisonTable"));
+  comparisonTable_->setModel(comparison_);
+  comparisonTable_->verticalHeader()->hide();
+  comparisonTable_->horizontalHeader()->setStretchLastSection(true);
+  comparisonTable_->setAlternatingRowColors(true);
+
+  auto* upper = new QWidget(this);
+  auto* uv = new QVBoxLayout(upper);
+  uv->setContentsMargins(0, 0, 0, 0);
+  uv->addLayout(filters);
+  uv->addWidget(table_, 1);
+  uv->addLayout(buttons);
+  auto* lower = new QWidget(this);
+  auto* lv = new QVBoxLayout(lower);
+  lv->setContentsMargins(0, 0, 0, 0);
+  lv->addWidget(comparisonLabel_);
+  lv->addWidget(comparisonTable_, 1);
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->addWidget(upper);
+  split->addWidget(lower);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  auto* v = new QVBoxLayout(this);
+  v->setContentsMargins(6, 6, 6, 6);
+  v->addWidget(split);
+
+  connect(refreshButton, &QPushButton::clicked, this, &ArchiveBrowser::refresh);
+  connect(unit_, QOverload<int>::of(&QComboBox::activated), this, [this](int) { refresh(); });
+  connect(text_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
+  connect(open_, &QPushButton::clicked, this, &ArchiveBrowser::openSelected);
+  connect(compare_, &QPushButton::clicked, this, &ArchiveBrowser::compareSelected);
+  connect(delete_, &QPushButton::clicked, this, &ArchiveBrowser::deleteSelected);
+  connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex&) { openSelected(); });
+}
+
+void ArchiveBrowser::setArchive(db::Archive* archive) {
+  archive_ = archive;
+  refresh();
+}
+
+void ArchiveBrowser::refresh() {
+  const bool open = archive_ && archive_->isOpen();
+  pathLabel_->setText(open ? archive_->path() : tr("no archive open"));
+  pathLabel_->setToolTip(pathLabel_->text());
+  for (QPushButton* b : {open_, compare_, delete_}) b->setEnabled(open);
+  if (!open) {
+    model_->clear();
+    return;
+  }
+  const QString current = unit_->currentData().toString();
+  unit_->blockSignals(true);
+  unit_->clear();
+  unit_->addItem(tr("All units"), QString());
+  for (const db::UnitRecord& u : archive_->units()) unit_->addItem(u.serial, u.serial);
+  unit_->setCurrentIndex(std::max(0, unit_->findData(current)));
+  unit_->blockSignals(false);
+  db::SessionFilter filter;
+  filter.unitSerial = unit_->currentData().toString();
+  model_->refresh(*archive_, filter);
+  table_->resizeColumnsToContents();
+}
+
+QList<qint64> ArchiveBrowser::selectedIds() const {
+  QList<qint64> ids;
+  for (const QModelIndex& i : table_->selectionModel()->selectedRows())
+    ids << model_->sessionId(proxy_->mapToSource(i).row());
+  return ids;
+}
+
+bool ArchiveBrowser::openSession(qint64 sessionId) {
+  if (!archive_) return false;
+  QString error;
+  const auto outcome = outcomeFromArchive(*archive_, sessionId, &error);
+  if (!outcome) {
+    dialogs_->error(this, tr("Cannot open the session"), error);
+    return false;
+  }
+  Q_EMIT sessionOpened(*outcome);
+  return true;
+}
+
+bool ArchiveBrowser::compareSessions(qint64 first, qint64 second) {
+  if (!archive_) return false;
+  try {
+    const auto a = estimateOf(*archive_, first), b = estimateOf(*archive_, second);
+    if (!a || !b) {
+      dialogs_->error(this, tr("Cannot compare"),
+                      tr("Session %1 has no parameter set.").arg(!a ? first : second));
+      return false;
+    }
+    comparison_->setSets(tr("Session %1").arg(first), *a, tr("Session %1").arg(second), *b, default_limits());
+  } catch (const std::exception& e) {
+    dialogs_->error(this, tr("Cannot compare"), QString::fromStdString(e.what()));
+    return false;
+  }
+  const int beyond = comparison_->beyondCount();
+  comparisonLabel_->setText(
+      beyond == 0 ? tr("Session %2 minus session %1: every difference within the change limits.")
+                        .arg(first)
+                        .arg(second)
+                  : tr("Session %2 minus session %1: %3 parameter(s) differ by more than the change limit "
+                       "(highlighted).")
+                        .arg(first)
+                        .arg(second)
+                        .arg(beyond));
+  comparisonTable_->resizeColumnsToContents();
+  return true;
+}
+
+bool ArchiveBrowser::deleteSession(qint64 sessionId) {
+  if (!archive_) return false;
+  if (dialogs_->question(this, tr("Delete session"),
+                         tr("Delete session %1 with its parameter sets, acceptance results and history?\n"
+                            "This cannot be undone; the deletion is recorded in the audit trail.")
+                             .arg(sessionId)) != QMessageBox::Yes)
+    return false;
+  if (!archive_->deleteSession(sessionId)) {
+    dialogs_->error(this, tr("Cannot delete the session"), archive_->lastError());
+    return false;
+  }
+  comparison_->clear();
+  refresh();
+  return true;
+}
+
+void ArchiveBrowser::openSelected() {
+  const QList<qint64> ids = selectedIds();
+  if (!ids.isEmpty()) openSession(ids.first());
+}
+
+void ArchiveBrowser::compareSelected() {
+  QList<qint64> ids = selectedIds();
+  if (ids.size() != 2) {
+    dialogs_->information(this, tr("Compare sessions"), tr("Select exactly two sessions to compare."));
+    return;
+  }
+  std::sort(ids.begin(), ids.end());
+  compareSessions(ids[0], ids[1]);
+}
+
+void ArchiveBrowser::deleteSelected() {
+  for (qint64 id : selectedIds())
+    if (!deleteSession(id)) break;
+}
+
+}  // namespace rinscal::ui

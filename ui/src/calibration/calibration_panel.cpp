@@ -1,0 +1,402 @@
+#include "rinscal/ui/calibration/calibration_panel.h"
+
+#include <QButtonGroup>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSpinBox>
+#include <QStyle>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "rinscal/db/session_support.h"
+#include "rinscal/math/units.h"
+#include "rinscal/simulation/scenario.h"
+#include "rinscal/simulation/simulated_session.h"
+
+namespace rinscal::ui {
+namespace {
+
+// The a-priori sigma groups in the order of the paper's Table 4.
+constexpr std::array<ParamGroup, kNumParamGroups> kPriorOrder = {
+    ParamGroup::GyroBias,       ParamGroup::GyroScale,  ParamGroup::GyroMisalignment,
+    ParamGroup::AccelBias,      ParamGroup::AccelScale, ParamGroup::AccelMisalignment,
+    ParamGroup::AccelQuadratic, ParamGroup::InnerLever, ParamGroup::OuterLever};
+
+double groupSigma(const ImuErrors& e, ParamGroup g) {
+  const CalibVector v = e.to_vector();
+  double s = 0.0;
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (calib_param_units()[i].group == g) s = std::max(s, v[i]);
+  return s;
+}
+
+void setGroupSigma(ImuErrors& e, ParamGroup g, double si) {
+  CalibVector v = e.to_vector();
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (calib_param_units()[i].group == g) v[i] = si;
+  e = ImuErrors::from_vector(v);
+}
+
+QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, int decimals,
+                     const QString& suffix) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setObjectName(QLatin1String(name));
+  s->setRange(lo, hi);
+  s->setDecimals(decimals);
+  s->setSuffix(suffix);
+  s->setAlignment(Qt::AlignRight);
+  s->setKeyboardTracking(false);
+  s->setMinimumWidth(110);
+  return s;
+}
+
+QString minutesSeconds(double s) {
+  const long t = std::lround(std::max(0.0, s));
+  return QStringLiteral("%1:%2").arg(t / 60).arg(t % 60, 2, 10, QLatin1Char('0'));
+}
+
+}  // namespace
+
+const std::array<SensorGradeChoice, 3>& sensorGradeChoices() {
+  static const std::array<SensorGradeChoice, 3> choices = {{
+      {"Navigation grade (paper)", 1.0},
+      {"Degraded (5 \u00d7 noise)", 5.0},
+      {"Noise-free", 0.0},
+  }};
+  return choices;
+}
+
+QString progressText(const CalibrationProgress& p, double etaS) {
+  QString phase;
+  switch (p.phase) {
+    case Phase::Alignment:
+      phase = CalibrationPanel::tr("Coarse alignment");
+      break;
+    case Phase::Reverse:
+      phase = CalibrationPanel::tr("Reverse pass, round %1 of %2").arg(p.round).arg(p.rounds);
+      break;
+    case Phase::Forward:
+      phase = CalibrationPanel::tr("Forward pass, round %1 of %2").arg(p.round).arg(p.rounds);
+      break;
+  }
+  const QString eta = etaS >= 0.0 ? minutesSeconds(etaS) : QStringLiteral("--:--");
+  return CalibrationPanel::tr("%1 \u00b7 %2 % \u00b7 ETA %3")
+      .arg(phase)
+      .arg(static_cast<int>(std::floor(100.0 * p.fraction)))
+      .arg(eta);
+}
+
+CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("calibrationPanel"));
+  base_.filter = default_filter_settings();
+  baseScenario_ = default_scenario();
+
+  // Source.
+  auto* sourceBox = new QGroupBox(tr("Source"), this);
+  sourceGroup_ = new QButtonGroup(this);
+  logSource_ = new QRadioButton(tr("Open log"), sourceBox);
+  logSource_->setObjectName(QStringLiteral("sourceLog"));
+  simSource_ = new QRadioButton(tr("Simulated session"), sourceBox);
+  simSource_->setObjectName(QStringLiteral("sourceSimulation"));
+  deviceSource_ = new QRadioButton(tr("Connected device"), sourceBox);
+  deviceSource_->setObjectName(QStringLiteral("sourceDevice"));
+  deviceSource_->setEnabled(false);
+  deviceSource_->setToolTip(tr("Device links come with a later release"));
+  sourceGroup_->addButton(logSource_, static_cast<int>(db::SessionSource::Log));
+  sourceGroup_->addButton(simSource_, static_cast<int>(db::SessionSource::Simulation));
+  sourceGroup_->addButton(deviceSource_, static_cast<int>(db::SessionSource::Device));
+  simSource_->setChecked(true);
+  logLabel_ = new QLabel(tr("no log open (File \u203a Open log)"), sourceBox);
+  logLabel_->setObjectName(QStringLiteral("logDescription"));
+  logLabel_->setEnabled(false);
+  logLabel_->setWordWrap(true);
+  logLabel_->setContentsMargins(22, 0, 0, 0);
+  auto* sourceLayout = new QVBoxLayout(sourceBox);
+  sourceLayout->setSpacing(2);
+  sourceLayout->addWidget(logSource_);
+  sourceLayout->addWidget(logLabel_);
+  sourceLayout->addWidget(simSource_);
+  sourceLayout->addWidget(deviceSource_);
+
+  // Scenario.
+  scenarioBox_ = new QGroupBox(tr("Simulated session"), this);
+  latitude_ = spin(scenarioBox_, "latitude", -89.0, 89.0, 4, tr(" \u00b0"));
+  longitude_ = spin(scenarioBox_, "longitude", -180.0, 180.0, 4, tr(" \u00b0"));
+  height_ = spin(scenarioBox_, "height", -500.0, 9000.0, 1, tr(" m"));
+  heading_ = spin(scenarioBox_, "baseHeading", -180.0, 360.0, 2, tr(" \u00b0"));
+  grade_ = new QComboBox(scenarioBox_);
+  grade_->setObjectName(QStringLiteral("sensorGrade"));
+  for (const SensorGradeChoice& c : sensorGradeChoices()) grade_->addItem(QString::fromUtf8(c.name));
+  grade_->setToolTip(
+      tr("Navigation grade: ring-laser gyros 0.0005 deg/\u221ah, quartz accelerometers "
+         "20 ug/\u221aHz (the paper's Section 5); degraded: five times that noise"));
+  seed_ = new QSpinBox(scenarioBox_);
+  seed_->setObjectName(QStringLiteral("seed"));
+  seed_->setRange(0, 1000000);
+  seed_->setToolTip(tr("Base seed of the noise sources (as rinscal --batch --seed)"));
+  rate_ = spin(scenarioBox_, "rate", 50.0, 2000.0, 0, tr(" Hz"));
+  auto* scenarioForm = new QFormLayout(scenarioBox_);
+  scenarioForm->addRow(tr("Latitude"), latitude_);
+  scenarioForm->addRow(tr("Longitude"), longitude_);
+  scenarioForm->addRow(tr("Height"), height_);
+  scenarioForm->addRow(tr("Base heading"), heading_);
+  scenarioForm->addRow(tr("Sensor grade"), grade_);
+  scenarioForm->addRow(tr("Seed"), seed_);
+  scenarioForm->addRow(tr("IMU rate"), rate_);
+  auto* pathNote = new QLabel(tr("Rotation path and session length: the path editor's."), scenarioBox_);
+  pathNote->setStyleSheet(QStringLiteral("color: #666;"));
+  pathNote->setWordWrap(true);
+  scenarioForm->addRow(pathNote);
+
+  // Settings.
+  auto* settingsBox = new QGroupBox(tr("Calibration"), this);
+  scheme_ = new QComboBox(settingsBox);
+  scheme_->setObjectName(QStringLiteral("scheme"));
+  scheme_->addItem(tr("Backtracking"), static_cast<int>(Scheme::Backtracking));
+  scheme_->addItem(tr("Traditional"), static_cast<int>(Scheme::Traditional));
+  scheme_->setToolTip(
+      tr("Backtracking: a reverse pass over the stored data, then a forward pass (paper "
+         "Section 4). Traditional: one forward pass."));
+  rounds_ = new QSpinBox(settingsBox);
+  rounds_->setObjectName(QStringLiteral("rounds"));
+  rounds_->setRange(1, 5);
+  measurementRate_ = spin(settingsBox, "measurementRate", 0.5, 100.0, 1, tr(" Hz"));
+  auto* settingsForm = new QFormLayout(settingsBox);
+  settingsForm->addRow(tr("Scheme"), scheme_);
+  settingsForm->addRow(tr("Rounds"), rounds_);
+  settingsForm->addRow(tr("Measurement rate"), measurementRate_);
+
+  auto* priorBox = new QGroupBox(tr("A-priori 1-sigma"), this);
+  auto* priorGrid = new QFormLayout(priorBox);
+  for (std::size_t k = 0; k < kPriorOrder.size(); ++k) {
+    const ParamGroup g = kPriorOrder[k];
+    const ParamUnit u = param_group_unit(g);
+    auto* s =
+        spin(priorBox, param_group_key(g), 0.0, 1e6, 4, QStringLiteral(" ") + QString::fromLatin1(u.unit));
+    s->setObjectName(QStringLiteral("prior_%1").arg(QLatin1String(param_group_key(g))));
+    priors_[static_cast<std::size_t>(g)] = s;
+    priorGrid->addRow(QString::fromLatin1(param_group_title(g))
+                          .replace(QStringLiteral("Accelerometer"), QStringLiteral("Accel.")),
+                      s);
+  }
+  auto* resetDefaults = new QPushButton(tr("Reset to defaults"), priorBox);
+  resetDefaults->setObjectName(QStringLiteral("resetDefaultsButton"));
+  resetDefaults->setToolTip(tr("Scheme, rounds, measurement rate and a-priori sigmas as shipped"));
+  priorGrid->addRow(resetDefaults);
+
+  // Session.
+  auto* sessionBox = new QGroupBox(tr("Session"), this);
+  unit_ = new QLineEdit(sessionBox);
+  unit_->setObjectName(QStringLiteral("unitSerial"));
+  operator_ = new QLineEdit(db::loginName(), sessionBox);
+  operator_->setObjectName(QStringLiteral("operatorName"));
+  notes_ = new QLineEdit(sessionBox);
+  notes_->setObjectName(QStringLiteral("notes"));
+  notes_->setPlaceholderText(tr("optional, goes into the archive and the report"));
+  auto* sessionForm = new QFormLayout(sessionBox);
+  sessionForm->addRow(tr("Unit serial"), unit_);
+  sessionForm->addRow(tr("Operator"), operator_);
+  sessionForm->addRow(tr("Notes"), notes_);
+
+  // Run.
+  run_ = new QPushButton(style()->standardIcon(QStyle::SP_MediaPlay), tr("Run calibration"), this);
+  run_->setObjectName(QStringLiteral("runButton"));
+  run_->setDefault(true);
+  run_->setMinimumHeight(30);
+  cancel_ = new QPushButton(style()->standardIcon(QStyle::SP_MediaStop), tr("Cancel"), this);
+  cancel_->setObjectName(QStringLiteral("cancelButton"));
+  cancel_->setMinimumHeight(30);
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName(QStringLiteral("calibrationProgress"));
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  progress_->setTextVisible(true);
+  progress_->setFormat(tr("Idle"));
+  progress_->setMinimumHeight(22);
+  stage_ = new QLabel(tr("Ready."), this);
+  stage_->setObjectName(QStringLiteral("calibrationStage"));
+  stage_->setWordWrap(true);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(run_, 2);
+  buttons->addWidget(cancel_, 1);
+
+  auto* content = new QWidget;
+  auto* v = new QVBoxLayout(content);
+  v->setContentsMargins(6, 6, 6, 6);
+  v->addWidget(sourceBox);
+  v->addWidget(scenarioBox_);
+  v->addWidget(settingsBox);
+  v->addWidget(priorBox);
+  v->addWidget(sessionBox);
+  v->addStretch(1);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // The form is as wide as it needs, never cut: the dock cannot get narrower.
+  scroll->setMinimumWidth(content->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+  scroll->setWidget(content);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 6);
+  outer->addWidget(scroll, 1);
+  auto* runBox = new QVBoxLayout;
+  runBox->setContentsMargins(8, 0, 8, 0);
+  runBox->addLayout(buttons);
+  runBox->addWidget(progress_);
+  runBox->addWidget(stage_);
+  outer->addLayout(runBox);
+
+  setScenario(baseScenario_);
+  setUnitSerial(QString::fromStdString(baseScenario_.unit_serial));
+  resetFilterDefaults();
+  connect(run_, &QPushButton::clicked, this, &CalibrationPanel::runRequested);
+  connect(cancel_, &QPushButton::clicked, this, &CalibrationPanel::cancelRequested);
+  connect(resetDefaults, &QPushButton::clicked, this, &CalibrationPanel::resetFilterDefaults);
+  connect(sourceGroup_, &QButtonGroup::idToggled, this, [this](int, bool) { updateEnabled(); });
+  connect(scheme_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] { updateEnabled(); });
+  updateEnabled();
+}
+
+db::SessionSource CalibrationPanel::source() const {
+  return static_cast<db::SessionSource>(sourceGroup_->checkedId());
+}
+
+void CalibrationPanel::setSource(db::SessionSource source) {
+  if (QAbstractButton* b = sourceGroup_->button(static_cast<int>(source))) b->setChecked(true);
+}
+
+Scenario CalibrationPanel::scenario() const {
+  Scenario s = baseScenario_;
+  s.site.latitude_rad = units::deg(latitude_->value());
+  s.site.longitude_rad = units::deg(longitude_->value());
+  s.site.height_m = height_->value();
+  s.heading_rad = units::deg(heading_->value());
+  const double k =
+      sensorGradeChoices()[static_cast<std::size_t>(std::max(0, grade_->currentIndex()))].noise_scale;
+  const SensorGrade paper = default_scenario().sensors;
+  s.sensors.gyro_arw_rad_sqrt_s = k * paper.gyro_arw_rad_sqrt_s;
+  s.sensors.accel_vrw_m_s_sqrt_s = k * paper.accel_vrw_m_s_sqrt_s;
+  s.sensors.gyro_bias_instability_rad_s = k * paper.gyro_bias_instability_rad_s;
+  s.sensors.accel_bias_instability_m_s2 = k * paper.accel_bias_instability_m_s2;
+  s.sensors.gyro_quantum_rad = k > 0.0 ? paper.gyro_quantum_rad : 0.0;
+  s.sensors.accel_quantum_m_s = k > 0.0 ? paper.accel_quantum_m_s : 0.0;
+  s.seeds = seeds_from_base(static_cast<std::uint64_t>(seed_->value()));
+  s.rate_hz = rate_->value();
+  s.unit_serial = unitSerial().toStdString();
+  return s;
+}
+
+void CalibrationPanel::setScenario(const Scenario& s) {
+  baseScenario_ = s;
+  latitude_->setValue(units::to_deg(s.site.latitude_rad));
+  longitude_->setValue(units::to_deg(s.site.longitude_rad));
+  height_->setValue(s.site.height_m);
+  heading_->setValue(units::to_deg(s.heading_rad));
+  rate_->setValue(s.rate_hz);
+  // The seed shown is the base seed when the seeds follow seeds_from_base(), else 0.
+  const std::uint64_t base = s.seeds.gyro_white >= 1 ? (s.seeds.gyro_white - 1) / 4 : 0;
+  const NoiseSeeds derived = seeds_from_base(base);
+  seed_->setValue(derived.gyro_white == s.seeds.gyro_white && derived.accel_bias == s.seeds.accel_bias
+                      ? static_cast<int>(base)
+                      : 0);
+}
+
+CalibrationSettings CalibrationPanel::settings() const {
+  CalibrationSettings s = base_;
+  s.scheme = static_cast<Scheme>(scheme_->currentData().toInt());
+  s.rounds = rounds_->value();
+  s.filter.measurement_rate_hz = measurementRate_->value();
+  for (ParamGroup g : kPriorOrder)
+    setGroupSigma(s.filter.prior_sigma, g,
+                  priors_[static_cast<std::size_t>(g)]->value() * param_group_unit(g).si_per_unit);
+  return s;
+}
+
+void CalibrationPanel::setSettings(const CalibrationSettings& s) {
+  base_ = s;
+  scheme_->setCurrentIndex(scheme_->findData(static_cast<int>(s.scheme)));
+  rounds_->setValue(s.rounds);
+  measurementRate_->setValue(s.filter.measurement_rate_hz);
+  for (ParamGroup g : kPriorOrder)
+    priors_[static_cast<std::size_t>(g)]->setValue(groupSigma(s.filter.prior_sigma, g) /
+                                                   param_group_unit(g).si_per_unit);
+  updateEnabled();
+}
+
+void CalibrationPanel::resetFilterDefaults() {
+  CalibrationSettings s;
+  s.filter = default_filter_settings();
+  setSettings(s);
+}
+
+QString CalibrationPanel::unitSerial() const { return unit_->text().trimmed(); }
+QString CalibrationPanel::operatorName() const { return operator_->text().trimmed(); }
+QString CalibrationPanel::notes() const { return notes_->text(); }
+void CalibrationPanel::setUnitSerial(const QString& serial) { unit_->setText(serial); }
+void CalibrationPanel::setOperatorName(const QString& name) { operator_->setText(name); }
+
+void CalibrationPanel::setLogDescription(const QString& text, const QString& unitSerial) {
+  haveLog_ = !text.isEmpty();
+  logLabel_->setText(haveLog_ ? text : tr("no log open (File \u203a Open log)"));
+  if (haveLog_) {
+    setSource(db::SessionSource::Log);
+    if (!unitSerial.isEmpty()) setUnitSerial(unitSerial);
+  } else if (source() == db::SessionSource::Log) {
+    setSource(db::SessionSource::Simulation);
+  }
+  updateEnabled();
+}
+
+void CalibrationPanel::setRunning(bool running) {
+  running_ = running;
+  if (running) {
+    progress_->setValue(0);
+    progress_->setFormat(tr("Starting..."));
+    progress_->setStyleSheet(QString());
+  }
+  updateEnabled();
+}
+
+void CalibrationPanel::showStage(const QString& text) {
+  stage_->setText(text + QStringLiteral("..."));
+  progress_->setFormat(text);
+}
+
+void CalibrationPanel::showProgress(const CalibrationProgress& p, double elapsedS, double etaS) {
+  progress_->setValue(static_cast<int>(std::lround(1000.0 * p.fraction)));
+  progress_->setFormat(progressText(p, etaS));
+  stage_->setText(
+      tr("Data time %1 s \u00b7 elapsed %2").arg(p.data_time_s, 0, 'f', 0).arg(minutesSeconds(elapsedS)));
+}
+
+void CalibrationPanel::showFinished(const QString& text, bool good) {
+  progress_->setFormat(text);
+  if (good) progress_->setValue(progress_->maximum());
+  stage_->setText(text);
+}
+
+void CalibrationPanel::updateEnabled() {
+  logSource_->setEnabled(haveLog_ && !running_);
+  logLabel_->setEnabled(haveLog_);
+  simSource_->setEnabled(!running_);
+  const bool sim = source() == db::SessionSource::Simulation;
+  scenarioBox_->setEnabled(sim && !running_);
+  for (QWidget* w : std::initializer_list<QWidget*>{scheme_, measurementRate_, unit_, operator_, notes_})
+    w->setEnabled(!running_);
+  for (QDoubleSpinBox* s : priors_) s->setEnabled(!running_);
+  rounds_->setEnabled(!running_ && scheme_->currentData().toInt() == static_cast<int>(Scheme::Backtracking));
+  run_->setEnabled(!running_ && (sim || (source() == db::SessionSource::Log && haveLog_)));
+  cancel_->setEnabled(running_);
+}
+
+}  // namespace rinscal::ui
