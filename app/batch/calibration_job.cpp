@@ -228,8 +228,11 @@ int runCalibration(const Options& o) {
   for (const std::string& w : result.warnings) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
   if (!result.ok) throw failSession(kInternalError, "calibration failed: " + result.error);
   const ParameterSet estimate{result.estimate, result.sigma};
-  const AcceptanceResult acceptance = evaluate_acceptance(acceptanceLimits, estimate, previous);
-  const std::string acceptanceJson = acceptance_to_json(acceptance, limitsName);
+  AcceptanceResult acceptance = evaluate_acceptance(acceptanceLimits, estimate, previous);
+  require_consistency(acceptance, result.consistency.problems);
+  // The verdict, and with it the noise the sigma rests on (rinscal-acceptance/1 "noise").
+  const std::string acceptanceJson =
+      add_noise_report(acceptance_to_json(acceptance, limitsName), result.noise);
   if (verbose) {
     print_passes(
         settings.scheme == Scheme::Backtracking ? "backtracking calibration" : "traditional calibration",
@@ -241,7 +244,7 @@ int runCalibration(const Options& o) {
     print_table(result, truthValues, acceptance);
     print_acceptance(acceptance, limitsName);
   }
-  if (o.isSet("json")) save_params(estimate, o.text("json"));
+  if (o.isSet("json")) write_text(add_noise_report(params_to_json(estimate), result.noise), o.text("json"));
   if (o.isSet("acceptance")) write_text(acceptanceJson, o.text("acceptance"));
   if (o.isSet("compensation")) save_compensation(result.estimate, o.text("compensation"));
   if (o.isSet("history")) write_history(result, o.text("history"));

@@ -104,7 +104,10 @@ int runDeviceJob(const Options& options) {
   if (verbose) {
     print_passes("backtracking calibration online", r);
     for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
-    print_table(r, truth, evaluate_acceptance(limits, {r.estimate, r.sigma}, std::nullopt));
+    AcceptanceResult acceptance = evaluate_acceptance(limits, {r.estimate, r.sigma}, std::nullopt);
+    require_consistency(acceptance, r.consistency.problems);
+    print_noise(r.noise);
+    print_table(r, truth, acceptance);
   }
   if (options.isSet("json")) save_params({r.estimate, r.sigma}, options.text("json"));
   if (options.isSet("history")) write_history(r, options.text("history"));

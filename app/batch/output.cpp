@@ -52,8 +52,10 @@ void print_acceptance(const AcceptanceResult& a, const std::string& limits_name)
     std::printf("acceptance: ACCEPTED against %s\n", limits_name.c_str());
     return;
   }
-  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed:\n", limits_name.c_str(),
-              a.failed_count());
+  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed%s\n", limits_name.c_str(),
+              a.failed_count(),
+              a.consistency_problems.empty() ? ":" : ", and the sigma is not consistent with the data:");
+  for (const std::string& p : a.consistency_problems) std::printf("  consistency: %s\n", p.c_str());
   for (int i = 0; i < kNumCalibParams; ++i)
     if (!a.parameters[i].passed)
       std::printf("  %-24s FAIL: %s\n", calib_param_names()[i], a.parameters[i].reason.c_str());

@@ -92,3 +92,9 @@ set_tests_properties(app.window_opens_from_its_module PROPERTIES WORKING_DIRECTO
 add_test(NAME layers.rinscal_executable_loads_no_vtk
   COMMAND bash -c "ldd \"$0\" > ldd.txt && ! grep -i vtk ldd.txt && grep -q libQt5Core ldd.txt" $<TARGET_FILE:rinscal>)
 set_tests_properties(layers.rinscal_executable_loads_no_vtk PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Noise from the data (issue 16): --allan against simulated truth, identified noise in the
+# calibration, the consistency verdict, --settings and --noise errors.
+add_test(NAME app.noise_identification
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_noise.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/noise)
+set_tests_properties(app.noise_identification PROPERTIES TIMEOUT 300)

@@ -16,6 +16,8 @@
 // noise is never told to the filter); RMS(error/sigma) per parameter group and
 // overall, the largest |error/sigma|, and how many sessions the default
 // limits accept, and of those how many with an error beyond 3 sigma.
+// --with-truth adds the filter told the simulated noise (what identification
+// could at best do).
 //
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
@@ -47,7 +49,8 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n"
-               "       rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N] [--meas-velocity-sigma M_S]"
+               "       rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N] [--with-truth] "
+               "[--meas-velocity-sigma M_S]"
                " [--meas-position-sigma M]\n");
   return 2;
 }
@@ -292,7 +295,7 @@ const char* mode_name(NoiseMode m) {
                                       : "told truth";
 }
 
-int noise_study(int seeds, double rate_hz, int rounds, double meas_v, double meas_p) {
+int noise_study(int seeds, double rate_hz, int rounds, double meas_v, double meas_p, bool with_truth) {
   constexpr int kGroups = 9;
   const double scales[] = {0.3, 1.0, 3.0};
   const NoiseMode modes[] = {NoiseMode::Defaults, NoiseMode::Identified, NoiseMode::Truth};
@@ -317,6 +320,7 @@ int noise_study(int seeds, double rate_hz, int rounds, double meas_v, double mea
       std::vector<ImuSample> samples(sim.sample_count());
       for (auto& smp : samples) sim.next(smp);
       for (int m = 0; m < kModes; ++m) {
+        if (modes[m] == NoiseMode::Truth && !with_truth) continue;
         CalibrationSettings cs;
         cs.identify_noise = modes[m] == NoiseMode::Identified;
         cs.rounds = rounds;
@@ -346,6 +350,7 @@ int noise_study(int seeds, double rate_hz, int rounds, double meas_v, double mea
       std::fprintf(stderr, "noise x%.1f seed %d done\n", scale, seed);
     }
     for (int m = 0; m < kModes; ++m) {
+      if (modes[m] == NoiseMode::Truth && !with_truth) continue;
       std::printf("%4.1fx %-15s", scale, mode_name(modes[m]));
       for (int g = 0; g < kGroups; ++g) std::printf(" %6.2f", std::sqrt(sq[m][g] / (count[g] * seeds)));
       std::printf(" %7.2f %7.1f %5d/%-2d %9d %8.3f\n", std::sqrt(sq_all[m] / (kNumCalibParams * seeds)),
@@ -413,6 +418,13 @@ int main(int argc, char** argv) {
   if (command != "accuracy" && command != "traditional-time" && command != "noise") return usage();
   int seeds = 1, rounds = 1;
   double rate = 1000.0, meas_v = 0.0, meas_p = 0.0;
+  bool with_truth = false;
+  for (int i = 2; i < argc; ++i)
+    if (std::strcmp(argv[i], "--with-truth") == 0 && command == "noise") {
+      with_truth = true;
+      for (int k = i; k + 1 < argc; ++k) argv[k] = argv[k + 1];
+      --argc;
+    }
   for (int i = 2; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--seeds") == 0)
       seeds = std::atoi(argv[i + 1]);
@@ -428,6 +440,6 @@ int main(int argc, char** argv) {
       return usage();
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
-  if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p);
+  if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
   return command == "accuracy" ? accuracy(seeds, rate) : traditional_time(seeds, rate);
 }

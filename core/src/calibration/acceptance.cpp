@@ -196,6 +196,11 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
   return out;
 }
 
+void require_consistency(AcceptanceResult& acceptance, const std::vector<std::string>& problems) {
+  acceptance.consistency_problems = problems;
+  if (!problems.empty()) acceptance.passed = false;
+}
+
 std::string acceptance_to_json(const AcceptanceResult& a, const std::string& limits_name) {
   json params = json::array();
   for (int i = 0; i < kNumCalibParams; ++i) {
@@ -212,9 +217,14 @@ std::string acceptance_to_json(const AcceptanceResult& a, const std::string& lim
                       {"verdict", v.passed ? "pass" : "fail"},
                       {"reason", v.reason}});
   }
-  const json j = {{"format", "rinscal-acceptance/1"},         {"limits", limits_name},
-                  {"verdict", a.passed ? "pass" : "fail"},    {"failed", a.failed_count()},
-                  {"compared_with_previous", a.has_previous}, {"parameters", params}};
+  const json j = {
+      {"format", "rinscal-acceptance/1"},
+      {"limits", limits_name},
+      {"verdict", a.passed ? "pass" : "fail"},
+      {"failed", a.failed_count()},
+      {"compared_with_previous", a.has_previous},
+      {"parameters", params},
+      {"consistency", {{"ok", a.consistency_problems.empty()}, {"problems", a.consistency_problems}}}};
   return j.dump(2) + "\n";
 }
 

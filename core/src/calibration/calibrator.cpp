@@ -137,13 +137,17 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   noise.identified = identify_noise(s, N, settings_.static_rate_threshold_rad_s);
   if (settings_.noise_origin == NoiseOrigin::Defaults && settings_.identify_noise) {
     // Each triad on its own: a gyro triad hidden under its pulse quantization
-    // keeps the configured noise while the accelerometers' is identified.
-    if (noise.identified.gyro_usable) {
-      fs.gyro_arw_rad_sqrt_s = noise.identified.gyro_arw_rad_sqrt_s;
+    // keeps the configured noise while the accelerometers' is identified;
+    // but where the data show beyond doubt more noise than configured
+    // (white_noise_lower_bound, beyond the margin of check_consistency), the
+    // filter takes what they show.
+    const NoiseIdentification& id = noise.identified;
+    if (id.gyro_usable || white_noise_lower_bound(id, 0) > kMaxNoiseExcess * fs.gyro_arw_rad_sqrt_s) {
+      fs.gyro_arw_rad_sqrt_s = id.gyro_arw_rad_sqrt_s;
       noise.gyro_origin = NoiseOrigin::Identified;
     }
-    if (noise.identified.accel_usable) {
-      fs.accel_vrw_m_s_sqrt_s = noise.identified.accel_vrw_m_s_sqrt_s;
+    if (id.accel_usable || white_noise_lower_bound(id, 1) > kMaxNoiseExcess * fs.accel_vrw_m_s_sqrt_s) {
+      fs.accel_vrw_m_s_sqrt_s = id.accel_vrw_m_s_sqrt_s;
       noise.accel_origin = NoiseOrigin::Identified;
     }
     // A triad the dwells do not resolve is said in the noise report; no dwell at all is a warning.
@@ -320,6 +324,10 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   result.estimate = filter.estimate();
   result.filter_sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
   result.final_nav = filter.nav();
+  std::vector<double> mean_nis;
+  for (const PassSummary& p : result.passes) mean_nis.push_back(p.mean_nis);
+  result.consistency = check_consistency(noise.identified, noise.gyro_arw_rad_sqrt_s,
+                                         noise.accel_vrw_m_s_sqrt_s, mean_nis, kMeasurementRows);
   progress.fraction = 1.0;
   if (observer) observer->on_progress(progress);
   return result;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rinscal/math/units.h"
+
 namespace rinscal {
 
 const char* noise_origin_name(NoiseOrigin origin) {
@@ -93,6 +95,45 @@ NoiseIdentification identify_noise(const SampleStore& s, std::size_t n, double s
     id.reason += text;
   }
   return id;
+}
+
+double white_noise_lower_bound(const NoiseIdentification& id, int triad) {
+  double low = 0.0;
+  if (id.dwells.empty()) return low;
+  for (int axis = 3 * triad; axis < 3 * triad + 3; ++axis)
+    low = std::max(low, id.terms[axis].white.value - 2.0 * id.terms[axis].white.sigma);
+  return low;
+}
+
+Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad_sqrt_s,
+                              double accel_vrw_m_s_sqrt_s, const std::vector<double>& mean_nis, int rows) {
+  Consistency c;
+  char text[240];
+  for (int axis = 0; axis < kNumNoiseAxes && !id.dwells.empty(); ++axis) {
+    const NoiseTerm& white = id.terms[axis].white;
+    const bool gyro = axis < 3;
+    const double filter = gyro ? gyro_arw_rad_sqrt_s : accel_vrw_m_s_sqrt_s;
+    if (white.value - 2.0 * white.sigma <= kMaxNoiseExcess * filter) continue;
+    const double k = gyro ? units::to_deg_per_sqrt_h(1.0) : units::to_ug_per_sqrt_hz(1.0);
+    std::snprintf(
+        text, sizeof text,
+        "%s %c: the data show white noise %.3g +- %.2g %s, above the filter's %.3g: the sigma is optimistic",
+        gyro ? "gyro" : "accelerometer", "xyz"[axis % 3], white.value * k, white.sigma * k,
+        gyro ? "deg/sqrt(h)" : "ug/sqrt(Hz)", filter * k);
+    c.problems.push_back(text);
+  }
+  for (std::size_t p = 0; p < mean_nis.size(); ++p) {
+    const double per_row = mean_nis[p] / rows;
+    if (per_row <= kMaxNisPerRow) continue;
+    std::snprintf(
+        text, sizeof text,
+        "pass %zu: the innovations are %.1f times larger than the filter predicts (NIS %.2f per row, at most "
+        "%.1f)",
+        p + 1, std::sqrt(per_row), per_row, kMaxNisPerRow);
+    c.problems.push_back(text);
+  }
+  c.ok = c.problems.empty();
+  return c;
 }
 
 }  // namespace rinscal

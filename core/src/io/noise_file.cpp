@@ -49,9 +49,7 @@ json section(const NoiseIdentification& id, bool gyro, bool detailed) {
   return j;
 }
 
-}  // namespace
-
-std::string noise_to_json(const NoiseIdentification& id) {
+json noise_json(const NoiseIdentification& id) {
   json dwells = json::array();
   for (const StaticInterval& d : id.dwells) dwells.push_back(json::array({d.t0_s, d.t1_s}));
   const json j = {{"format", "rinscal-noise/1"},
@@ -66,6 +64,20 @@ std::string noise_to_json(const NoiseIdentification& id) {
                   {"filter_noise",
                    {{"gyro_arw_deg_sqrt_h", units::to_deg_per_sqrt_h(id.gyro_arw_rad_sqrt_s)},
                     {"accel_vrw_ug_sqrt_hz", units::to_ug_per_sqrt_hz(id.accel_vrw_m_s_sqrt_s)}}}};
+  return j;
+}
+
+}  // namespace
+
+std::string noise_to_json(const NoiseIdentification& id) { return noise_json(id).dump(2) + "\n"; }
+
+std::string add_noise_report(const std::string& json_text, const NoiseReport& noise) {
+  json j = json::parse(json_text);
+  j["noise"] = {{"gyro_arw_deg_sqrt_h", units::to_deg_per_sqrt_h(noise.gyro_arw_rad_sqrt_s)},
+                {"gyro_origin", noise_origin_name(noise.gyro_origin)},
+                {"accel_vrw_ug_sqrt_hz", units::to_ug_per_sqrt_hz(noise.accel_vrw_m_s_sqrt_s)},
+                {"accel_origin", noise_origin_name(noise.accel_origin)},
+                {"identified", noise_json(noise.identified)}};
   return j.dump(2) + "\n";
 }
 

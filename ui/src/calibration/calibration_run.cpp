@@ -331,6 +331,7 @@ void CalibrationController::onWorkerFinished(const std::shared_ptr<const Calibra
   const bool haveEstimate = result->ok || (result->cancelled && !result->history.empty());
   if (haveEstimate) {
     o.acceptance = evaluate_acceptance(limits_, {result->estimate, result->sigma}, previous_);
+    require_consistency(o.acceptance, result->consistency.problems);
     o.hasAcceptance = result->ok;
   }
   if (archive_ && archive_->isOpen() && sessionId_) {

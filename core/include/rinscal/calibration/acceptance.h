@@ -78,6 +78,8 @@ struct ParamVerdict {
 struct AcceptanceResult {
   bool passed = true;
   bool has_previous = false;
+  // Why the sigma cannot be trusted (require_consistency); any entry fails the verdict.
+  std::vector<std::string> consistency_problems;
   std::array<ParamVerdict, kNumCalibParams> parameters;  // state order
   int failed_count() const;
 };
@@ -87,6 +89,10 @@ struct AcceptanceResult {
 // `previous` when given.
 AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
                                      const std::optional<ImuErrors>& previous);
+
+// A run whose sigma its own data contradict is not accepted on that sigma:
+// its problems join the verdict, which then fails.
+void require_consistency(AcceptanceResult& acceptance, const std::vector<std::string>& problems);
 
 // The verdicts as JSON "rinscal-acceptance/1" (docs/formats.md), user units.
 std::string acceptance_to_json(const AcceptanceResult& acceptance, const std::string& limits_name);

@@ -66,11 +66,13 @@ struct HistoryPoint {
   StateVector sigma;     // sqrt(diag P)
 };
 
+inline constexpr int kMeasurementRows = 6;  // velocity and position of the rotation centre
+
 struct PassSummary {
   int round = 1;
   TimeDirection direction = TimeDirection::Forward;
   long measurements = 0;
-  double mean_nis = 0.0;  // expected 6 (measurement rows) for a consistent filter
+  double mean_nis = 0.0;  // at most kMeasurementRows for a consistent filter
 };
 
 struct CalibrationResult {
@@ -89,6 +91,7 @@ struct CalibrationResult {
   double alignment_heading_sigma_rad = 0.0;
   std::vector<std::string> warnings;  // e.g. gaps crossed on an assumption
   NoiseReport noise;
+  Consistency consistency;  // the sigma against the data (noise_identification.h)
 };
 
 class CalibrationObserver {

@@ -46,6 +46,10 @@ inline constexpr double kMinDwellS = 10.0;
 inline constexpr double kMaxWhiteRelativeSigma = 0.1;
 inline constexpr double kMaxFitChi2 = 3.0;
 
+// The white noise the data show beyond doubt for triad 0 (gyros) or 1
+// (accelerometers): the largest over its axes of value - 2 sigma (0 when none).
+double white_noise_lower_bound(const NoiseIdentification& id, int triad);
+
 // The still parts of samples [0, n): 0.1-s windows whose mean rate stays
 // under static_rate_threshold_rad_s (the calibrator's own test of gimbal
 // motion), each run trimmed by settle_s at both ends (the gimbal settling)
@@ -56,5 +60,27 @@ std::vector<StaticInterval> static_dwells(const SampleStore& s, std::size_t n,
 // The Allan deviation of samples [0, n) over their static dwells, its fitted
 // terms and the white noise the filter would take from it.
 NoiseIdentification identify_noise(const SampleStore& s, std::size_t n, double static_rate_threshold_rad_s);
+
+// Whether a run's reported sigma agrees with its own data (DESIGN.md §5:
+// never accept on a sigma that the data contradict).
+struct Consistency {
+  bool ok = true;
+  std::vector<std::string> problems;  // each for the user, with its figures
+};
+
+// The innovations of a consistent filter are no larger than it predicts: the
+// mean normalised innovation squared per measurement row is at most 1 (less
+// when the measurement noise is sized above the base's, as the defaults are,
+// docs/filter.md). Above this a pass is inconsistent.
+inline constexpr double kMaxNisPerRow = 1.5;
+// The white noise the data show must not exceed the filter's by more than
+// this factor at 2 sigma of the identification.
+inline constexpr double kMaxNoiseExcess = 1.25;
+
+// Checks, per triad, the filter's white noise against what the data show
+// (where the fit describes the curve), and every pass's NIS per row.
+// rows: measurement rows (6); mean_nis: one per pass.
+Consistency check_consistency(const NoiseIdentification& identified, double gyro_arw_rad_sqrt_s,
+                              double accel_vrw_m_s_sqrt_s, const std::vector<double>& mean_nis, int rows);
 
 }  // namespace rinscal

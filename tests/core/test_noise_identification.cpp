@@ -1,0 +1,105 @@
+// The calibrator's use of the Allan deviation (rinscal/calibration/noise_identification.h):
+// dwells found from the data, the fallback without them, and the consistency
+// check of a run's noise and innovations.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/calibration/noise_identification.h"
+#include "rinscal/math/units.h"
+
+using namespace rinscal;
+
+namespace {
+
+// 100 Hz: static, or turning about z at rate_deg_s, for seconds_s; white
+// rate noise arw (rad/sqrt(s)) and specific-force noise vrw (m/s^2/sqrt(Hz)).
+void append(SampleStore& s, double seconds_s, double rate_deg_s, double arw, double vrw,
+            std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double dt = 0.01;
+  double t = s.size() == 0 ? 0.0 : s.back().t_s;
+  for (int k = 0; k < static_cast<int>(seconds_s / dt + 0.5); ++k) {
+    ImuSample x;
+    t += dt;
+    x.t_s = t;
+    x.dtheta_rad =
+        Vec3(n(rng), n(rng), n(rng)) * arw * std::sqrt(dt) + Vec3(0, 0, units::kDeg * rate_deg_s * dt);
+    x.dv_m_s = Vec3(n(rng), n(rng), n(rng)) * vrw * std::sqrt(dt) + Vec3(0, 0, units::kG0 * dt);
+    s.push(x);
+  }
+}
+
+}  // namespace
+
+TEST(NoiseIdentification, DwellsAreTheStillRunsOfTheDataLessTheirSettling) {
+  std::mt19937_64 rng(7);
+  SampleStore s;
+  const double arw = units::deg_per_sqrt_h(0.0005), vrw = units::ug_per_sqrt_hz(20);
+  append(s, 30, 0, arw, vrw, rng);  // [0, 30]
+  append(s, 5, 10, arw, vrw, rng);  // turning
+  append(s, 8, 0, arw, vrw, rng);   // 8 s still: 6 s after settling, too short
+  append(s, 2, 10, arw, vrw, rng);
+  append(s, 40, 0, arw, vrw, rng);  // [45, 85]
+  const auto d = static_dwells(s, s.size(), CalibrationSettings{}.static_rate_threshold_rad_s);
+  ASSERT_EQ(d.size(), 2u);
+  // Window edges (0.1 s) and the 1 s of settling: within one window of the truth.
+  EXPECT_NEAR(d[0].t0_s, 1.0, 0.11);
+  EXPECT_NEAR(d[0].t1_s, 29.0, 0.11);
+  EXPECT_NEAR(d[1].t0_s, 46.0, 0.11);
+  EXPECT_NEAR(d[1].t1_s, 84.0, 0.11);
+}
+
+TEST(NoiseIdentification, NoDwellMeansNothingIdentifiedAndSaysWhy) {
+  std::mt19937_64 rng(8);
+  SampleStore s;
+  for (int k = 0; k < 6; ++k) {
+    append(s, 8, 0, units::deg_per_sqrt_h(0.0005), units::ug_per_sqrt_hz(20), rng);
+    append(s, 2, 10, units::deg_per_sqrt_h(0.0005), units::ug_per_sqrt_hz(20), rng);
+  }
+  const NoiseIdentification id =
+      identify_noise(s, s.size(), CalibrationSettings{}.static_rate_threshold_rad_s);
+  EXPECT_TRUE(id.dwells.empty());
+  EXPECT_FALSE(id.gyro_usable || id.accel_usable);
+  EXPECT_EQ(id.reason, "no static dwell of at least 10 s in the data to identify the noise from");
+  EXPECT_EQ(white_noise_lower_bound(id, 0), 0.0);
+}
+
+TEST(NoiseIdentification, WhiteNoiseOfTwoDwellsIsIdentifiedAndUsable) {
+  std::mt19937_64 rng(9);
+  SampleStore s;
+  const double arw = units::deg_per_sqrt_h(0.0015), vrw = units::ug_per_sqrt_hz(60);
+  append(s, 600, 0, arw, vrw, rng);
+  append(s, 9, 10, arw, vrw, rng);
+  append(s, 600, 0, arw, vrw, rng);
+  const NoiseIdentification id =
+      identify_noise(s, s.size(), CalibrationSettings{}.static_rate_threshold_rad_s);
+  ASSERT_EQ(id.dwells.size(), 2u);
+  EXPECT_TRUE(id.gyro_usable);
+  EXPECT_TRUE(id.accel_usable);
+  // 1196 s at 100 Hz: the white noise to about 1 % (1-sigma); 5 % is 5 sigma.
+  EXPECT_NEAR(id.gyro_arw_rad_sqrt_s / arw, 1.0, 0.05);
+  EXPECT_NEAR(id.accel_vrw_m_s_sqrt_s / vrw, 1.0, 0.05);
+  EXPECT_GT(white_noise_lower_bound(id, 0), 0.9 * arw);
+}
+
+TEST(NoiseIdentification, ConsistencyFailsOnNoiseTheFilterUnderstatesAndOnLargeInnovations) {
+  NoiseIdentification id;
+  id.dwells = {{0.0, 600.0}};
+  const double arw = units::deg_per_sqrt_h(0.0005), vrw = units::ug_per_sqrt_hz(20);
+  for (int a = 0; a < kNumNoiseAxes; ++a) {
+    id.terms[a].white.value = a < 3 ? arw : 3.0 * vrw;  // accelerometers three times the filter's
+    id.terms[a].white.sigma = 0.01 * id.terms[a].white.value;
+  }
+  const Consistency c = check_consistency(id, arw, vrw, {5.0, 6.0}, 6);
+  ASSERT_EQ(c.problems.size(), 3u);
+  EXPECT_FALSE(c.ok);
+  EXPECT_EQ(c.problems[0].rfind("accelerometer x: the data show white noise 60", 0), 0u) << c.problems[0];
+  // The same noise in the filter, and innovations of a consistent filter: no problem.
+  EXPECT_TRUE(check_consistency(id, arw, 3.0 * vrw, {5.0, 6.0}, 6).ok);
+  // 12 per pass on 6 rows: innovations sqrt(2) times larger than predicted.
+  const Consistency nis = check_consistency(id, arw, 3.0 * vrw, {5.0, 12.0}, 6);
+  ASSERT_EQ(nis.problems.size(), 1u);
+  EXPECT_EQ(nis.problems[0].rfind("pass 2: the innovations are 1.4 times larger", 0), 0u) << nis.problems[0];
+}
