@@ -15,6 +15,8 @@ add_library(rinscal_report STATIC
   include/rinscal/report/report.h
   src/convergence_plot.cpp
   src/report.cpp
+  include/rinscal/report/allan_plot.h
+  src/allan_plot.cpp
   include/rinscal/report/library_versions.h
   src/library_versions.cpp
 )

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rinscal/math/units.h"
+#include "rinscal/report/allan_plot.h"
 #include "rinscal/report/convergence_plot.h"
 
 namespace rinscal::report {
@@ -316,11 +317,13 @@ void diagnosticsBlock(Document& d, const ReportData& r) {
   }
   d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
   d.y += 1.5;
-  QString note = QStringLiteral(
-                     "Normalised innovation squared of the 6 velocity and position measurement rows: a "
-                     "consistent filter "
-                     "averages about 6, i.e. about 1 per row. Alignment heading 1-sigma: %1\u00b0.")
-                     .arg(number(units::to_deg(r.result->alignment_heading_sigma_rad), 4));
+  QString note =
+      QStringLiteral(
+          "Normalised innovation squared of the 6 velocity and position measurement rows: a "
+          "consistent filter averages at most 1 per row (well under 1 while the measurement noise is "
+          "sized for a real base's vibration, as the defaults are); above 1.5 the sigma is not accepted. "
+          "Alignment heading 1-sigma: %1\u00b0.")
+          .arg(number(units::to_deg(r.result->alignment_heading_sigma_rad), 4));
   for (const std::string& w : r.result->warnings)
     note += QStringLiteral("\nWarning: ") + QString::fromStdString(w);
   d.y += d.text(kLeft, d.y, kContentW, 20.0, note, Document::font(7), kGrey,
@@ -328,7 +331,98 @@ void diagnosticsBlock(Document& d, const ReportData& r) {
   d.y += 2.0;
 }
 
-// "PASS", or "FAIL" with what failed: σ (1-sigma above its limit), Δ (change above its limit).
+// The noise page: what the data's static dwells show (Allan deviation and
+// the fitted terms), the noise the filter used and where it came from, and
+// whether the sigma is consistent with the data.
+void noiseBlock(Document& d, const ReportData& r) {
+  const NoiseReport& n = r.result->noise;
+  const NoiseIdentification& id = n.identified;
+  static const char* const origin[] = {"the default", "identified from the data", "declared by the unit",
+                                       "from the settings"};
+  d.heading(QStringLiteral("Sensor noise"));
+  QString text = QStringLiteral("The filter used ARW %1 deg/\u221ah (%2) and VRW %3 ug/\u221aHz (%4). ")
+                     .arg(QString::number(units::to_deg_per_sqrt_h(n.gyro_arw_rad_sqrt_s), 'g', 3),
+                          QString::fromLatin1(origin[static_cast<int>(n.gyro_origin)]),
+                          QString::number(units::to_ug_per_sqrt_hz(n.accel_vrw_m_s_sqrt_s), 'g', 3),
+                          QString::fromLatin1(origin[static_cast<int>(n.accel_origin)]));
+  text += id.dwells.empty()
+              ? QString::fromStdString(id.reason) + QStringLiteral(".")
+              : QStringLiteral(
+                    "The data's %1 static dwell(s), %2 s in all, show the terms below "
+                    "(overlapping Allan deviation, IEEE Std 952 / 1293; \u00b1 1-sigma, \u201c<\u201d a "
+                    "term the curve does not show). ")
+                    .arg(id.dwells.size())
+                    .arg(number(id.static_s, 0));
+  if (!id.reason.empty() && !id.dwells.empty())
+    text += QString::fromStdString(id.reason) + QStringLiteral(". ");
+  text += r.acceptance.consistency_problems.empty()
+              ? QStringLiteral("Consistency: the sigma agrees with the data.")
+              : QStringLiteral("Consistency: FAILED, the calibration is not accepted on its sigma:");
+  for (const std::string& p : r.acceptance.consistency_problems)
+    text += QStringLiteral("\n\u2022 ") + QString::fromStdString(p);
+  d.y += d.text(kLeft, d.y, kContentW, 30.0, text, Document::font(7.8), kInk,
+                Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  d.y += 2.0;
+  if (id.dwells.empty()) return;
+  const std::vector<Column> cols = {{QStringLiteral("Axis"), 18, Qt::AlignLeft},
+                                    {QStringLiteral("White noise"), 38, Qt::AlignRight},
+                                    {QStringLiteral("Bias instability"), 36, Qt::AlignRight},
+                                    {QStringLiteral("Quantization"), 36, Qt::AlignRight},
+                                    {QStringLiteral("Rate random walk"), 36, Qt::AlignRight},
+                                    {QString(), kContentW - 164, Qt::AlignLeft}};
+  const double rowH = 4.5;
+  d.tableHeader(cols, rowH + 0.6);
+  const auto term = [](const NoiseTerm& t, double k, const QString& unit) {
+    if (!t.significant && t.value == 0.0)
+      return QStringLiteral("< %1 %2").arg(QString::number(2.0 * t.sigma * k, 'g', 2), unit);
+    return QStringLiteral("%1 \u00b1 %2 %3")
+        .arg(QString::number(t.value * k, 'g', 3), QString::number(t.sigma * k, 'g', 1), unit);
+  };
+  const QFont f = Document::font(7.4);
+  const double h = std::sqrt(units::kHour);
+  for (int a = 0; a < kNumNoiseAxes; ++a) {
+    const bool gyro = a < 3;
+    const NoiseTerms& t = id.terms[a];
+    const QStringList cells = {
+        QStringLiteral("%1 %2").arg(gyro ? "gyro" : "accel").arg(QChar("xyz"[a % 3])),
+        term(t.white, gyro ? units::to_deg_per_sqrt_h(1.0) : units::to_ug_per_sqrt_hz(1.0),
+             gyro ? QStringLiteral("deg/\u221ah") : QStringLiteral("ug/\u221aHz")),
+        term(t.bias_instability, gyro ? units::to_deg_per_h(1.0) : units::to_ug(1.0),
+             gyro ? QStringLiteral("deg/h") : QStringLiteral("ug")),
+        term(t.quantization, gyro ? units::to_arcsec(1.0) : 1.0,
+             gyro ? QStringLiteral("\u2033") : QStringLiteral("m/s")),
+        term(t.rate_random_walk, gyro ? units::to_deg_per_h(1.0) * h : units::to_ug(1.0),
+             gyro ? QStringLiteral("deg/h/\u221ah") : QStringLiteral("ug/\u221as")),
+        QString()};
+    double x = kLeft;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      d.text(x + 1.2, d.y, cols[c].width - 2.4, rowH, cells[static_cast<int>(c)], f, kInk,
+             int(cols[c].align | Qt::AlignVCenter));
+      x += cols[c].width;
+    }
+    d.y += rowH;
+  }
+  d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
+  d.y += 3.0;
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
+  const double plotH = std::min(85.0, (kPageH - kBottom - d.y - 12.0) / 2.0);
+  for (int triad = 0; triad < 2; ++triad) {
+    AllanPlot plot(id, triad);
+    plot.setBaseFontSize(7.0);
+    const QRectF target = d.rect(kLeft, d.y, kContentW, plotH - 2.0);
+    plot.resize(static_cast<int>(kContentW / 25.4 * 96.0), static_cast<int>((plotH - 2.0) / 25.4 * 96.0));
+    plot.replot();
+    renderer.render(&plot, &d.painter(), target);
+    d.y += plotH;
+  }
+  d.text(kLeft, d.y, kContentW, 5.0,
+         QStringLiteral("Allan deviation of each axis with 1-sigma bars; dashed: the fitted terms."),
+         Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  d.y += 7.0;
+}
+
+// "PASS", or "FAIL" with what failed: \u03c3 (1-sigma above its limit), \u0394 (change above its limit).
 QString verdictText(const ParamVerdict& v, bool sigmaFails, bool changeFails) {
   if (v.passed) return QStringLiteral("PASS");
   QString s = QStringLiteral("FAIL");
@@ -491,7 +585,7 @@ QString writeReportPdf(const ReportData& r, const QString& filename) {
   constexpr std::size_t kFirstPageRows = 20, kRowsPerPage = 48;
   const std::size_t extraPathPages =
       pathRows > kFirstPageRows ? (pathRows - kFirstPageRows + kRowsPerPage - 1) / kRowsPerPage : 0;
-  const int pages = 1 + static_cast<int>(extraPathPages) + 1 + 2;
+  const int pages = 1 + static_cast<int>(extraPathPages) + 1 + 2 + 1;
   {
     Document d(writer, r, pages);
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
@@ -527,6 +621,8 @@ QString writeReportPdf(const ReportData& r, const QString& filename) {
       figureBlock(d, r, figs[i], static_cast<int>(i + 1), usable * n0 / (n0 + n1));
       figureBlock(d, r, figs[i + 1], static_cast<int>(i + 2), usable * n1 / (n0 + n1));
     }
+    d.newPage();
+    noiseBlock(d, r);
   }
   if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
     return QStringLiteral("%1: cannot write").arg(filename);

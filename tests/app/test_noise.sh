@@ -44,11 +44,19 @@ awk -v z="$z" 'BEGIN { exit !(z >= 0.6 && z <= 1.5) }' || fail "RMS(error/sigma)
 [ "$(jq -r .noise.gyro_origin verdict.json)" = identified ] || fail "acceptance json noise"
 # The same log with the noise fixed at the defaults: its errors exceed its sigma, and the
 # data say so: rejected on consistency (exit 1) with the reason, whatever the limits.
-expect_exit 1 "$rinscal" --batch --log noisy.rlog --truth truth.json --noise defaults --acceptance fixed.json
+expect_exit 1 "$rinscal" --batch --log noisy.rlog --truth truth.json --noise defaults --acceptance fixed.json \
+  --report fixed.pdf
 grep -q "consistency: accelerometer x: the data show white noise 6[0-9.]* +- .* ug/sqrt(Hz), above the filter's 20" out.txt \
   || fail "no consistency failure: $(grep -A4 '^acceptance' out.txt)"
 grep -q "consistency: gyro x: the data show white noise 0.001" out.txt || fail "no gyro consistency failure"
 [ "$(jq .consistency.ok fixed.json)" = false ] || fail "acceptance json consistency"
+# The report's noise page says the same.
+pdftotext -layout fixed.pdf fixed.txt
+grep -q "Sensor noise" fixed.txt || fail "no noise page in the report"
+grep -q "The filter used ARW 0.0005 deg/.h (the default) and VRW 20 ug/.Hz (the default)" fixed.txt \
+  || fail "report noise sentence: $(grep -A2 'Sensor noise' fixed.txt)"
+grep -q "Consistency: FAILED, the calibration is not accepted on its sigma" fixed.txt || fail "report consistency"
+grep -Eq "accel x +60(\.[0-9])? . 0\.[0-9] ug/.Hz" fixed.txt || fail "report noise table: $(grep 'accel x' fixed.txt)"
 # A settings file that sets the noise is taken as given, and checked all the same.
 echo '{"format": "rinscal-settings/1", "noise": {"gyro_arw_deg_sqrt_h": 0.0015, "accel_vrw_ug_sqrt_hz": 60}}' > set.json
 expect_exit 1 "$rinscal" --batch --log noisy.rlog --settings set.json --noise settings

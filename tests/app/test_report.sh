@@ -39,7 +39,7 @@ head -1 r1.comp | grep -q "rinscal-compensation 1" || fail "compensation header:
 grep -q '"format": "rinscal-acceptance/1"' a1.json || fail "acceptance format"
 grep -q '"compared_with_previous": false' a1.json || fail "first run compared with something"
 pdftotext -layout r1.pdf r1.txt
-[ "$(pdfinfo r1.pdf | awk '/^Pages:/ {print $2}')" -eq 4 ] || fail "page count"
+[ "$(pdfinfo r1.pdf | awk '/^Pages:/ {print $2}')" -eq 5 ] || fail "page count (header, table, figures 1-4, noise)"
 grep -q "Page size: *595.* x 842" <(pdfinfo r1.pdf) || fail "not A4"
 grep -qF "$unit" r1.txt || fail "serial not literal"
 grep -qF "$op" r1.txt || fail "operator not literal"
@@ -86,6 +86,7 @@ pdftoppm -r 60 -png -f 1 -l 1 -singlefile r1.pdf "$shots/report-accepted-page1"
 pdftoppm -r 60 -png -f 2 -l 2 -singlefile r1.pdf "$shots/report-accepted-parameters"
 pdftoppm -r 60 -png -f 3 -l 3 -singlefile r1.pdf "$shots/report-accepted-plots"
 pdftoppm -r 60 -png -f 4 -l 4 -singlefile r1.pdf "$shots/report-accepted-plots2"
+pdftoppm -r 60 -png -f 5 -l 5 -singlefile r1.pdf "$shots/report-accepted-noise"
 
 # 2. The next session of the unit is compared with the active set; a change
 #    limit it exceeds fails those rows, exits 1 and does not replace the active set.

@@ -1,0 +1,86 @@
+#include "rinscal/report/allan_plot.h"
+
+#include <qwt_interval_symbol.h>
+#include <qwt_legend.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_scale_engine.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
+
+#include <QPen>
+#include <cmath>
+
+#include "rinscal/math/units.h"
+
+namespace rinscal::report {
+
+AllanPlot::AllanPlot(const NoiseIdentification& id, int triad, QWidget* parent) : QwtPlot(parent) {
+  const bool gyro = triad == 0;
+  const double k = gyro ? units::to_deg_per_h(1.0) : units::to_ug(1.0);
+  setTitle(gyro ? QStringLiteral("Gyros") : QStringLiteral("Accelerometers"));
+  setCanvasBackground(Qt::white);
+  setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine);
+  setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
+  setAxisTitle(QwtPlot::xBottom, QStringLiteral("averaging time \u03c4 (s)"));
+  setAxisTitle(QwtPlot::yLeft,
+               gyro ? QStringLiteral("Allan deviation (deg/h)") : QStringLiteral("Allan deviation (ug)"));
+  auto* grid = new QwtPlotGrid;
+  grid->setPen(QColor(0xd8, 0xd8, 0xd8), 0.0, Qt::DotLine);
+  grid->enableXMin(true);
+  grid->enableYMin(true);
+  grid->attach(this);
+  const QColor colours[3] = {QColor(0xc0, 0x39, 0x2b), QColor(0x27, 0x8e, 0x3f), QColor(0x1f, 0x5f, 0xbf)};
+  const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const int axis = 3 * triad + a;
+    QVector<QPointF> points, model;
+    QVector<QwtIntervalSample> bars;
+    for (const AllanPoint& p : id.curve.points) {
+      const double v = p.adev[axis] * k;
+      if (!(v > 0.0)) continue;
+      points.append({p.tau_s, v});
+      bars.append({p.tau_s, v * std::max(1e-3, 1.0 - p.relative_error), v * (1.0 + p.relative_error)});
+      model.append({p.tau_s, model_deviation(id.terms[axis], p.tau_s) * k});
+    }
+    auto* curve = new QwtPlotCurve(QStringLiteral("%1 %2").arg(gyro ? "gyro" : "accel", names[a]));
+    curve->setPen(colours[a], 1.2);
+    curve->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(colours[a]), QPen(colours[a]), QSize(4, 4)));
+    curve->setSamples(points);
+    curve->attach(this);
+    auto* confidence = new QwtPlotIntervalCurve;
+    confidence->setStyle(QwtPlotIntervalCurve::NoCurve);
+    confidence->setSymbol(new QwtIntervalSymbol(QwtIntervalSymbol::Bar));
+    confidence->setPen(colours[a], 0.8);
+    confidence->setSamples(bars);
+    confidence->setItemAttribute(QwtPlotItem::Legend, false);
+    confidence->attach(this);
+    auto* fitted = new QwtPlotCurve(QStringLiteral("fit %1").arg(names[a]));
+    fitted->setPen(colours[a], 1.0, Qt::DashLine);
+    fitted->setSamples(model);
+    fitted->setItemAttribute(QwtPlotItem::Legend, false);
+    fitted->attach(this);
+  }
+  insertLegend(new QwtLegend, QwtPlot::RightLegend);
+  setAutoReplot(false);
+}
+
+void AllanPlot::setBaseFontSize(double points) {
+  QFont f = font();
+  f.setPointSizeF(points);
+  setFont(f);
+  QwtText t = title();
+  QFont tf = f;
+  tf.setBold(true);
+  t.setFont(tf);
+  setTitle(t);
+  for (int axis : {QwtPlot::xBottom, QwtPlot::yLeft}) {
+    setAxisFont(axis, f);
+    QwtText at = axisTitle(axis);
+    at.setFont(f);
+    setAxisTitle(axis, at);
+  }
+}
+
+}  // namespace rinscal::report
