@@ -63,7 +63,7 @@ TEST(NoiseIdentification, NoDwellMeansNothingIdentifiedAndSaysWhy) {
   EXPECT_TRUE(id.dwells.empty());
   EXPECT_FALSE(id.gyro_usable || id.accel_usable);
   EXPECT_EQ(id.reason, "no static dwell of at least 10 s in the data to identify the noise from");
-  EXPECT_EQ(white_noise_lower_bound(id, 0), 0.0);
+  EXPECT_FALSE(shows_more_noise(id, 0, 0.0));
 }
 
 TEST(NoiseIdentification, WhiteNoiseOfTwoDwellsIsIdentifiedAndUsable) {
@@ -81,7 +81,8 @@ TEST(NoiseIdentification, WhiteNoiseOfTwoDwellsIsIdentifiedAndUsable) {
   // 1196 s at 100 Hz: the white noise to about 1 % (1-sigma); 5 % is 5 sigma.
   EXPECT_NEAR(id.gyro_arw_rad_sqrt_s / arw, 1.0, 0.05);
   EXPECT_NEAR(id.accel_vrw_m_s_sqrt_s / vrw, 1.0, 0.05);
-  EXPECT_GT(white_noise_lower_bound(id, 0), 0.9 * arw);
+  EXPECT_TRUE(shows_more_noise(id, 0, 0.7 * arw));
+  EXPECT_FALSE(shows_more_noise(id, 0, arw));
 }
 
 TEST(NoiseIdentification, ConsistencyFailsOnNoiseTheFilterUnderstatesAndOnLargeInnovations) {

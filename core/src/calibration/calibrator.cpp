@@ -139,14 +139,19 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
     // Each triad on its own: a gyro triad hidden under its pulse quantization
     // keeps the configured noise while the accelerometers' is identified;
     // but where the data show beyond doubt more noise than configured
-    // (white_noise_lower_bound, beyond the margin of check_consistency), the
-    // filter takes what they show.
+    // (shows_more_noise, the test of check_consistency), the filter takes
+    // what they show.
     const NoiseIdentification& id = noise.identified;
-    if (id.gyro_usable || white_noise_lower_bound(id, 0) > kMaxNoiseExcess * fs.gyro_arw_rad_sqrt_s) {
+    const auto more = [&id](int triad, double configured) {
+      for (int axis = 3 * triad; axis < 3 * triad + 3; ++axis)
+        if (shows_more_noise(id, axis, configured)) return true;
+      return false;
+    };
+    if (id.gyro_usable || more(0, fs.gyro_arw_rad_sqrt_s)) {
       fs.gyro_arw_rad_sqrt_s = id.gyro_arw_rad_sqrt_s;
       noise.gyro_origin = NoiseOrigin::Identified;
     }
-    if (id.accel_usable || white_noise_lower_bound(id, 1) > kMaxNoiseExcess * fs.accel_vrw_m_s_sqrt_s) {
+    if (id.accel_usable || more(1, fs.accel_vrw_m_s_sqrt_s)) {
       fs.accel_vrw_m_s_sqrt_s = id.accel_vrw_m_s_sqrt_s;
       noise.accel_origin = NoiseOrigin::Identified;
     }

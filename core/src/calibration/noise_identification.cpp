@@ -97,23 +97,22 @@ NoiseIdentification identify_noise(const SampleStore& s, std::size_t n, double s
   return id;
 }
 
-double white_noise_lower_bound(const NoiseIdentification& id, int triad) {
-  double low = 0.0;
-  if (id.dwells.empty()) return low;
-  for (int axis = 3 * triad; axis < 3 * triad + 3; ++axis)
-    low = std::max(low, id.terms[axis].white.value - 2.0 * id.terms[axis].white.sigma);
-  return low;
+bool shows_more_noise(const NoiseIdentification& id, int axis, double filter_noise) {
+  if (id.dwells.empty()) return false;
+  const NoiseTerms& t = id.terms[axis];
+  const double excess = t.chi2_per_dof <= kMaxFitChi2 ? kMaxNoiseExcess : kMaxNoiseExcessPoorFit;
+  return t.white.value - 2.0 * t.white.sigma > excess * filter_noise;
 }
 
 Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad_sqrt_s,
                               double accel_vrw_m_s_sqrt_s, const std::vector<double>& mean_nis, int rows) {
   Consistency c;
   char text[240];
-  for (int axis = 0; axis < kNumNoiseAxes && !id.dwells.empty(); ++axis) {
+  for (int axis = 0; axis < kNumNoiseAxes; ++axis) {
     const NoiseTerm& white = id.terms[axis].white;
     const bool gyro = axis < 3;
     const double filter = gyro ? gyro_arw_rad_sqrt_s : accel_vrw_m_s_sqrt_s;
-    if (white.value - 2.0 * white.sigma <= kMaxNoiseExcess * filter) continue;
+    if (!shows_more_noise(id, axis, filter)) continue;
     const double k = gyro ? units::to_deg_per_sqrt_h(1.0) : units::to_ug_per_sqrt_hz(1.0);
     std::snprintf(
         text, sizeof text,

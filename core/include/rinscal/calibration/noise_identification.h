@@ -46,9 +46,12 @@ inline constexpr double kMinDwellS = 10.0;
 inline constexpr double kMaxWhiteRelativeSigma = 0.1;
 inline constexpr double kMaxFitChi2 = 3.0;
 
-// The white noise the data show beyond doubt for triad 0 (gyros) or 1
-// (accelerometers): the largest over its axes of value - 2 sigma (0 when none).
-double white_noise_lower_bound(const NoiseIdentification& id, int triad);
+// Whether axis (0-5) shows, beyond 2 sigma of its identification, more white
+// noise than filter_noise: by over kMaxNoiseExcess where the fit describes the
+// curve, by over kMaxNoiseExcessPoorFit where it does not (undithered pulse
+// output biases the white noise of such a fit upwards, by 1.6 times seen at
+// 100 Hz with 0.2-arcsec quanta).
+bool shows_more_noise(const NoiseIdentification& id, int axis, double filter_noise);
 
 // The still parts of samples [0, n): 0.1-s windows whose mean rate stays
 // under static_rate_threshold_rad_s (the calibrator's own test of gimbal
@@ -76,6 +79,7 @@ inline constexpr double kMaxNisPerRow = 1.5;
 // The white noise the data show must not exceed the filter's by more than
 // this factor at 2 sigma of the identification.
 inline constexpr double kMaxNoiseExcess = 1.25;
+inline constexpr double kMaxNoiseExcessPoorFit = 2.0;
 
 // Checks, per triad, the filter's white noise against what the data show
 // (where the fit describes the curve), and every pass's NIS per row.
