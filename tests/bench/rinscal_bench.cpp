@@ -340,7 +340,10 @@ int noise_study(int seeds, double rate_hz, int rounds, double meas_v, double mea
         sq_all[m] += z.squaredNorm();
         const double zm = z.cwiseAbs().maxCoeff();
         zmax[m] = std::max(zmax[m], zm);
-        const bool ok = evaluate_acceptance(limits, {r.estimate, r.sigma}, std::nullopt).passed;
+        // The verdict as rinscal gives it: the limits, and the sigma's consistency with the data.
+        AcceptanceResult verdict = evaluate_acceptance(limits, {r.estimate, r.sigma}, std::nullopt);
+        require_consistency(verdict, r.consistency.problems);
+        const bool ok = verdict.passed;
         accepted[m] += ok;
         contradicted[m] += ok && zm > 3.0;
         double nis_sum = 0;
