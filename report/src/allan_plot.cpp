@@ -66,21 +66,4 @@ AllanPlot::AllanPlot(const NoiseIdentification& id, int triad, QWidget* parent) 
   setAutoReplot(false);
 }
 
-void AllanPlot::setBaseFontSize(double points) {
-  QFont f = font();
-  f.setPointSizeF(points);
-  setFont(f);
-  QwtText t = title();
-  QFont tf = f;
-  tf.setBold(true);
-  t.setFont(tf);
-  setTitle(t);
-  for (int axis : {QwtPlot::xBottom, QwtPlot::yLeft}) {
-    setAxisFont(axis, f);
-    QwtText at = axisTitle(axis);
-    at.setFont(f);
-    setAxisTitle(axis, at);
-  }
-}
-
 }  // namespace rinscal::report

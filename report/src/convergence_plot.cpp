@@ -79,24 +79,26 @@ ConvergencePlot::ConvergencePlot(const std::vector<HistoryPoint>& history, std::
   refresh();
 }
 
-void ConvergencePlot::setBaseFontSize(double points) {
-  QFont f = font();
+void setPlotFontSize(QwtPlot& plot, double points) {
+  QFont f = plot.font();
   f.setPointSizeF(points);
-  setFont(f);
+  plot.setFont(f);
   QFont titleFont = f;
   titleFont.setPointSizeF(points * 1.15);
   titleFont.setBold(true);
-  QwtText t = title();
+  QwtText t = plot.title();
   t.setFont(titleFont);
-  setTitle(t);
+  plot.setTitle(t);
   for (int axis : {QwtPlot::xBottom, QwtPlot::yLeft}) {
-    setAxisFont(axis, f);
-    QwtText at = axisTitle(axis);
+    plot.setAxisFont(axis, f);
+    QwtText at = plot.axisTitle(axis);
     at.setFont(f);
-    setAxisTitle(axis, at);
+    plot.setAxisTitle(axis, at);
   }
-  if (legend()) legend()->setFont(f);
+  if (plot.legend()) plot.legend()->setFont(f);
 }
+
+void ConvergencePlot::setBaseFontSize(double points) { setPlotFontSize(*this, points); }
 
 void ConvergencePlot::setReference(const std::optional<CalibVector>& reference) {
   reference_ = reference;

@@ -109,6 +109,15 @@ class Document {
     }
     y += rowH;
     line(kLeft, y, kLeft + kContentW, y, kInk, 0.25);
+  }  // One row of plain cells, each in its column's alignment.
+  void tableRow(const std::vector<Column>& cols, const QStringList& cells, double rowH, const QFont& f) {
+    double x = kLeft;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      text(x + 1.2, y, cols[c].width - 2.4, rowH, cells[static_cast<int>(c)], f, kInk,
+           int(cols[c].align | Qt::AlignVCenter));
+      x += cols[c].width;
+    }
+    y += rowH;
   }
 
   void newPage() {
@@ -307,13 +316,7 @@ void diagnosticsBlock(Document& d, const ReportData& r) {
         number(p.mean_nis, 2),
         number(p.mean_nis / 6.0, 3),
         QString()};
-    double x = kLeft;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-      d.text(x + 1.2, d.y, cols[c].width - 2.4, rowH, cells[static_cast<int>(c)], f, kInk,
-             int(cols[c].align | Qt::AlignVCenter));
-      x += cols[c].width;
-    }
-    d.y += rowH;
+    d.tableRow(cols, cells, rowH, f);
   }
   d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
   d.y += 1.5;
@@ -394,13 +397,7 @@ void noiseBlock(Document& d, const ReportData& r) {
         term(t.rate_random_walk, gyro ? units::to_deg_per_h(1.0) * h : units::to_ug(1.0),
              gyro ? QStringLiteral("deg/h/\u221ah") : QStringLiteral("ug/\u221as")),
         QString()};
-    double x = kLeft;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-      d.text(x + 1.2, d.y, cols[c].width - 2.4, rowH, cells[static_cast<int>(c)], f, kInk,
-             int(cols[c].align | Qt::AlignVCenter));
-      x += cols[c].width;
-    }
-    d.y += rowH;
+    d.tableRow(cols, cells, rowH, f);
   }
   d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
   d.y += 3.0;
@@ -409,7 +406,7 @@ void noiseBlock(Document& d, const ReportData& r) {
   const double plotH = std::min(85.0, (kPageH - kBottom - d.y - 12.0) / 2.0);
   for (int triad = 0; triad < 2; ++triad) {
     AllanPlot plot(id, triad);
-    plot.setBaseFontSize(7.0);
+    setPlotFontSize(plot, 7.0);
     const QRectF target = d.rect(kLeft, d.y, kContentW, plotH - 2.0);
     plot.resize(static_cast<int>(kContentW / 25.4 * 96.0), static_cast<int>((plotH - 2.0) / 25.4 * 96.0));
     plot.replot();

@@ -14,8 +14,6 @@ class AllanPlot : public QwtPlot {
  public:
   // triad 0: gyros, 1: accelerometers.
   AllanPlot(const NoiseIdentification& id, int triad, QWidget* parent = nullptr);
-  // Fonts in points, for print (the report) or screen.
-  void setBaseFontSize(double points);
 };
 
 }  // namespace rinscal::report

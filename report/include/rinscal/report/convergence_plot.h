@@ -82,6 +82,10 @@ struct ConvergenceFigure {
 };
 const std::vector<ConvergenceFigure>& convergenceFigures();
 
+// A plot's fonts in points (title bold and 15 % larger), for print (the
+// report) or screen.
+void setPlotFontSize(QwtPlot& plot, double points);
+
 class ConvergencePlot : public QwtPlot {
  public:
   // `parameters`: indices into calib_param_names() (state idx::CALIB + i), all of one unit.
