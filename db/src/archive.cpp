@@ -9,25 +9,33 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QStandardPaths>
+#include <QSysInfo>
+#include <QUrl>
+#include <QUrlQuery>
+#include <QUuid>
 #include <QVariant>
 #include <QtEndian>
 #include <atomic>
 #include <cstring>
 
+#include "dialect.h"
+
 namespace rinscal::db {
 namespace {
 
-// Each step moves the schema from version i to i + 1 (index i); append, never edit.
+// Each step moves the schema from version i to i + 1 (index i); append, never
+// edit. The tokens in braces are the dialect's (Dialect::expand): for SQLite
+// they give the statements as released.
 const QList<QStringList>& migrations() {
   static const QList<QStringList> steps = {
       // 1: base tables.
       {QStringLiteral("CREATE TABLE units ("
-                      " id INTEGER PRIMARY KEY,"
+                      " id {id},"
                       " serial TEXT NOT NULL UNIQUE,"
                       " model TEXT NOT NULL DEFAULT '',"
                       " notes TEXT NOT NULL DEFAULT '')"),
        QStringLiteral("CREATE TABLE sessions ("
-                      " id INTEGER PRIMARY KEY,"
+                      " id {id},"
                       " unit_id INTEGER NOT NULL REFERENCES units(id),"
                       " operator TEXT NOT NULL,"
                       " started_utc TEXT NOT NULL,"
@@ -41,14 +49,14 @@ const QList<QStringList>& migrations() {
                       " software_version TEXT NOT NULL DEFAULT '',"
                       " notes TEXT NOT NULL DEFAULT '')"),
        QStringLiteral("CREATE TABLE parameter_sets ("
-                      " id INTEGER PRIMARY KEY,"
+                      " id {id},"
                       " session_id INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,"
                       " kind TEXT NOT NULL CHECK (kind IN ('estimate', 'reference', 'truth', 'imported')),"
                       " params_json TEXT NOT NULL,"
                       " created_utc TEXT NOT NULL,"
                       " active INTEGER NOT NULL DEFAULT 0 CHECK (active IN (0, 1)))"),
        QStringLiteral("CREATE TABLE acceptance_results ("
-                      " id INTEGER PRIMARY KEY,"
+                      " id {id},"
                       " session_id INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,"
                       " limits_json TEXT NOT NULL,"
                       " verdict TEXT NOT NULL CHECK (verdict IN ('pass', 'fail')),"
@@ -56,14 +64,14 @@ const QList<QStringList>& migrations() {
                       " created_utc TEXT NOT NULL)"),
        QStringLiteral("CREATE TABLE convergence_history ("
                       " session_id INTEGER PRIMARY KEY REFERENCES sessions(id) ON DELETE CASCADE,"
-                      " data BLOB NOT NULL,"
+                      " data {blob} NOT NULL,"
                       " points INTEGER NOT NULL)")},
       // 2: the audit trail, and "one active parameter set per unit" enforced by
       // the database: parameter sets get their unit (filled from the session),
       // duplicates left by version 1 keep only the newest active, and a partial
       // unique index forbids two. Plus the index the archive browser sorts by.
       {QStringLiteral("CREATE TABLE audit ("
-                      " id INTEGER PRIMARY KEY,"
+                      " id {id},"
                       " time_utc TEXT NOT NULL,"
                       " who TEXT NOT NULL,"
                       " action TEXT NOT NULL,"
@@ -79,18 +87,18 @@ const QList<QStringList>& migrations() {
        QStringLiteral("CREATE INDEX parameter_sets_by_session ON parameter_sets(session_id)"),
        QStringLiteral("CREATE INDEX sessions_by_unit ON sessions(unit_id, started_utc)"),
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
-                      " VALUES (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), 'rinscal', 'migrate', 'schema 2',"
+                      " VALUES ({now}, 'rinscal', 'migrate', 'schema 2',"
                       " 'audit trail added; one active parameter set per unit enforced')")},
       // 3: why a session ended aborted or failed (a full disk, a lost unit, a
       // cancel), so the archive shows it with the session.
       {QStringLiteral("ALTER TABLE sessions ADD COLUMN end_reason TEXT NOT NULL DEFAULT ''"),
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
-                      " VALUES (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), 'rinscal', 'migrate', 'schema 3',"
+                      " VALUES ({now}, 'rinscal', 'migrate', 'schema 3',"
                       " 'sessions keep the reason they ended')")},
       // 4: verifications by free inertial navigation, each kept with the
       // session whose parameters it navigated with.
       {QStringLiteral("CREATE TABLE verifications ("
-                      " id INTEGER PRIMARY KEY,"
+                      " id {id},"
                       " session_id INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,"
                       " log_path TEXT NOT NULL DEFAULT '',"
                       " log_sha256 TEXT NOT NULL DEFAULT '',"
@@ -99,13 +107,20 @@ const QList<QStringList>& migrations() {
                       " created_utc TEXT NOT NULL)"),
        QStringLiteral("CREATE INDEX verifications_by_session ON verifications(session_id)"),
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
-                      " VALUES (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), 'rinscal', 'migrate', 'schema 4',"
-                      " 'verifications by free navigation')")}};
+                      " VALUES ({now}, 'rinscal', 'migrate', 'schema 4',"
+                      " 'verifications by free navigation')")},
+      // 5: sessions copied between archives (a station's file and the lab's
+      // server) keep one identity, and name the station that recorded them.
+      {QStringLiteral("ALTER TABLE sessions ADD COLUMN uid TEXT NOT NULL DEFAULT ''"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN station TEXT NOT NULL DEFAULT ''"),
+       QStringLiteral("UPDATE sessions SET uid = {uid}"),
+       QStringLiteral("CREATE UNIQUE INDEX sessions_by_uid ON sessions(uid)"),
+       QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
+                      " VALUES ({now}, 'rinscal', 'migrate', 'schema 5',"
+                      " 'sessions get a unique id and the station that recorded them')")}};
   return steps;
 }
-static_assert(Archive::kSchemaVersion == 4, "add the migration step to migrations()");
-
-constexpr int kBusyTimeoutMs = 5000;
+static_assert(Archive::kSchemaVersion == 5, "add the migration step to migrations()");
 
 std::atomic<int> g_connections{0};
 
@@ -224,7 +239,7 @@ QString checkExisting(const QString& path) {
   {
     QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
     db.setDatabaseName(path);
-    db.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs));
+    db.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_BUSY_TIMEOUT=%1").arg(kLockTimeoutMs));
     if (!db.open()) {
       error = path + QStringLiteral(": cannot open: ") + db.lastError().text();
     } else {
@@ -259,24 +274,79 @@ QString toString(SessionSource s) { return name(s, kSources); }
 QString toString(SessionState s) { return name(s, kStates); }
 QString toString(ParameterKind k) { return name(k, kKinds); }
 
+std::optional<ArchiveLocation> parseArchiveLocation(const QString& text, QString* why) {
+  ArchiveLocation l;
+  static const QRegularExpression scheme(QStringLiteral("^([A-Za-z][A-Za-z0-9+.-]+):"));
+  const QRegularExpressionMatch m = scheme.match(text);
+  if (!m.hasMatch()) {
+    if (text.isEmpty()) return *why = QStringLiteral("no archive named"), std::nullopt;
+    l.file = text;
+    return l;
+  }
+  const QString usage = QStringLiteral(
+      "an archive is an SQLite file or postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE]");
+  const QString name = m.captured(1).toLower();
+  if (name != QLatin1String("postgresql") && name != QLatin1String("postgres"))
+    return *why = text + QStringLiteral(": unknown archive scheme \"") + m.captured(1) +
+                  QStringLiteral(":\"; ") + usage,
+           std::nullopt;
+  const QUrl url(text, QUrl::StrictMode);
+  if (!text.startsWith(m.captured(0) + QStringLiteral("//")) || !url.isValid())
+    return *why = text + QStringLiteral(": not a valid archive URL; ") + usage, std::nullopt;
+  if (!url.password().isEmpty()) {
+    QUrl shown = url;
+    shown.setPassword({});
+    return *why = shown.toString() + QStringLiteral(
+                                         ": a password in the URL is not taken (it would show in process"
+                                         " lists and logs); give it by PGPASSWORD or the password file"
+                                         " (~/.pgpass, PGPASSFILE)"),
+           std::nullopt;
+  }
+  l.server = true;
+  l.host = url.host();
+  l.user = url.userName();
+  l.port = url.port(0);
+  l.database = url.path().mid(1);
+  if (l.database.isEmpty() || l.database.contains(QLatin1Char('/')))
+    return *why = text + QStringLiteral(": names no database (…/DBNAME); ") + usage, std::nullopt;
+  const QList<QPair<QString, QString>> items = QUrlQuery(url).queryItems(QUrl::FullyDecoded);
+  for (const auto& [key, value] : items) {
+    if (key == QLatin1String("host")) {
+      l.host = value;
+    } else if (key == QLatin1String("sslmode")) {
+      static const QStringList modes = {QStringLiteral("disable"),   QStringLiteral("allow"),
+                                        QStringLiteral("prefer"),    QStringLiteral("require"),
+                                        QStringLiteral("verify-ca"), QStringLiteral("verify-full")};
+      if (!modes.contains(value))
+        return *why = text + QStringLiteral(": sslmode \"") + value + QStringLiteral("\" is not one of ") +
+                      modes.join(QStringLiteral(", ")),
+               std::nullopt;
+      l.sslmode = value;
+    } else {
+      return *why = text + QStringLiteral(": unknown parameter \"") + key +
+                    QStringLiteral("\" (host and sslmode are understood)"),
+             std::nullopt;
+    }
+  }
+  return l;
+}
+
 rinscal::ParameterSet ParameterSetRecord::parameters() const {
   return rinscal::params_from_json(paramsJson.toStdString());
 }
 
-// BEGIN IMMEDIATE takes the write lock up front (waiting up to the busy
-// timeout), so a transaction never fails half-way on a lock upgrade.
+// Everything between the constructor and commit() is written whole or not at
+// all. SQLite's BEGIN IMMEDIATE takes the write lock up front (waiting up to
+// the busy timeout), so a transaction never fails half-way on a lock upgrade.
 class Archive::Transaction {
  public:
   explicit Transaction(const Archive& a) : a_(a), q_(QSqlDatabase::database(a.connection_, false)) {
-    ok_ = q_.exec(QStringLiteral("BEGIN IMMEDIATE"));
-    if (ok_) return;
-    // SQLITE_BUSY after the busy timeout: another program holds the write lock.
-    if (q_.lastError().nativeErrorCode() == QLatin1String("5"))
-      a_.fail(a_.path_ + QStringLiteral(": the archive is locked by another program (its write transaction "
-                                        "outlasted the %1 s wait); nothing was written")
-                             .arg(kBusyTimeoutMs / 1000));
-    else
-      a_.fail(a_.path_ + QStringLiteral(": cannot start a transaction: ") + q_.lastError().text());
+    if (!a.dialect_) {
+      a_.fail(QStringLiteral("the archive is not open"));
+      return;
+    }
+    ok_ = q_.exec(QString::fromLatin1(a.dialect_->begin));
+    if (!ok_) a_.failWith(q_.lastError(), a_.path_ + QStringLiteral(": cannot start a transaction: "));
   }
   ~Transaction() {
     if (ok_ && !done_) q_.exec(QStringLiteral("ROLLBACK"));
@@ -285,7 +355,7 @@ class Archive::Transaction {
   bool commit() {
     done_ = true;
     if (q_.exec(QStringLiteral("COMMIT"))) return true;
-    a_.fail(QStringLiteral("commit failed: ") + q_.lastError().text());
+    a_.failWith(q_.lastError(), QStringLiteral("commit failed: "));
     q_.exec(QStringLiteral("ROLLBACK"));
     return false;
   }
@@ -297,7 +367,8 @@ class Archive::Transaction {
   bool done_ = false;
 };
 
-Archive::Archive() : actor_(qEnvironmentVariable("USER", QStringLiteral("unknown"))) {}
+Archive::Archive()
+    : actor_(qEnvironmentVariable("USER", QStringLiteral("unknown"))), station_(QSysInfo::machineHostName()) {}
 
 Archive::~Archive() { close(); }
 
@@ -307,6 +378,8 @@ QString Archive::defaultPath() {
 }
 
 QString Archive::recordingsFolder() const {
+  if (isServer())
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recordings");
   return QFileInfo(path_).absolutePath() + QStringLiteral("/recordings");
 }
 
@@ -316,13 +389,16 @@ bool Archive::isOpen() const {
 
 void Archive::close() {
   if (connection_.isEmpty()) return;
-  {
-    QSqlDatabase db = QSqlDatabase::database(connection_, false);
-    db.close();
+  if (QSqlDatabase::contains(connection_)) {
+    {
+      QSqlDatabase db = QSqlDatabase::database(connection_, false);
+      db.close();
+    }
+    QSqlDatabase::removeDatabase(connection_);
   }
-  QSqlDatabase::removeDatabase(connection_);
   connection_.clear();
   path_.clear();
+  dialect_ = nullptr;
 }
 
 bool Archive::fail(const QString& message) const {
@@ -330,24 +406,69 @@ bool Archive::fail(const QString& message) const {
   return false;
 }
 
+bool Archive::failWith(const QSqlError& e, const QString& context) const {
+  if (dialect_ && e.nativeErrorCode() == QLatin1String(dialect_->lockTimeoutCode))
+    return fail(path_ + QStringLiteral(": the archive is locked by another program (its write transaction "
+                                       "outlasted the %1 s wait); nothing was written")
+                            .arg(kLockTimeoutMs / 1000));
+  // A lost server answers no statement; the transaction it was in is gone
+  // with the connection, so nothing of it was written.
+  if (isServer() && !QSqlQuery(QSqlDatabase::database(connection_, false)).exec(QStringLiteral("SELECT 1")))
+    return fail(path_ + QStringLiteral(": the connection to the archive server was lost (") +
+                e.text().simplified() + QStringLiteral("); nothing of this change was written"));
+  return fail(context + e.text());
+}
+
 bool Archive::exec(QSqlQuery& q) const {
-  if (!q.exec()) return fail(q.lastError().text());
+  if (!q.exec()) return failWith(q.lastError(), {});
   lastError_.clear();  // every call runs a statement, so a call that succeeds leaves no stale error
   return true;
 }
 
-QString Archive::open(const QString& path) {
+QString Archive::open(const QString& location) {
   close();
   lastError_.clear();
-  if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QSQLITE")))
-    return lastError_ = QStringLiteral("the Qt SQL driver QSQLITE is not installed");
-  // "postgresql://host/db" or "postgres:/typo" taken as a file name would
-  // create a folder "postgresql:" and archive there: a URL is refused.
-  static const QRegularExpression url(QStringLiteral("^[A-Za-z][A-Za-z0-9+.-]+:"));
-  if (url.match(path).hasMatch())
-    return lastError_ =
-               path + QStringLiteral(": not a file name but a URL (") + path.section(QLatin1Char(':'), 0, 0) +
-               QStringLiteral(":); the archive is an SQLite file, and this version opens no archive server");
+  QString why;
+  const std::optional<ArchiveLocation> l = parseArchiveLocation(location, &why);
+  if (!l) return lastError_ = why;
+  const Dialect& dialect = l->server ? kPostgreSql : kSqlite;
+  if (!QSqlDatabase::isDriverAvailable(QLatin1String(dialect.driver)))
+    return lastError_ = location + QStringLiteral(": the Qt SQL driver %1 is not installed (Debian: %2)")
+                                       .arg(QLatin1String(dialect.driver),
+                                            l->server ? QStringLiteral("libqt5sql5-psql, libqt6sql6-psql")
+                                                      : QStringLiteral("libqt5sql5-sqlite"));
+  connection_ = QStringLiteral("rinscal-archive-%1").arg(g_connections.fetch_add(1));
+  dialect_ = &dialect;
+  location_ = *l;
+  path_ = location;
+  QString err = l->server ? openServer(*l) : openFile(location);
+  if (err.isEmpty()) {
+    QSqlQuery q(QSqlDatabase::database(connection_, false));
+    for (const QString& statement : dialect.setup) {
+      if (!q.exec(statement)) {
+        err = location + QStringLiteral(": ") + statement + QStringLiteral(" failed: ") + q.lastError().text();
+        break;
+      }
+    }
+  }
+  if (err.isEmpty() && !l->server) {
+    QSqlQuery q(QSqlDatabase::database(connection_, false));
+    if (q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next() && q.value(0).toString() != QLatin1String("wal"))
+      err = location + QStringLiteral(": cannot switch to WAL journal mode");
+  }  // the query is gone before the migration: SQLite refuses to commit while a statement is still reading
+  if (err.isEmpty()) {
+    const QString migrated = migrate();
+    if (!migrated.isEmpty()) err = location + QStringLiteral(": ") + migrated;
+  }
+  if (!err.isEmpty()) {
+    close();
+    return lastError_ = err;
+  }
+  lastError_.clear();
+  return {};
+}
+
+QString Archive::openFile(const QString& path) {
   if (QFileInfo::exists(path)) {
     // Without any write permission bit the file is meant to be read only;
     // honoured even for root, whom the file system would let write.
@@ -355,47 +476,33 @@ QString Archive::open(const QString& path) {
         QFileDevice::WriteOwner | QFileDevice::WriteGroup |
         QFileDevice::WriteOther;  // mode bits; WriteUser asks access()
     if (!(QFileInfo(path).permissions() & kWrite))
-      return lastError_ = path + QStringLiteral(": the archive file is read-only; nothing was changed");
+      return path + QStringLiteral(": the archive file is read-only; nothing was changed");
     const QString refused = checkExisting(path);
-    if (!refused.isEmpty()) return lastError_ = refused;
+    if (!refused.isEmpty()) return refused;
   } else if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
-    return lastError_ = path + QStringLiteral(": cannot create its folder");
+    return path + QStringLiteral(": cannot create its folder");
   }
-  connection_ = QStringLiteral("rinscal-archive-%1").arg(g_connections.fetch_add(1));
   QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), connection_);
   db.setDatabaseName(path);
-  db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs));
-  if (!db.open()) {
-    const QString e = path + QStringLiteral(": cannot open: ") + db.lastError().text();
-    close();
-    return lastError_ = e;
-  }
-  QSqlQuery q(db);
-  // WAL: readers never block the writer or each other. synchronous=NORMAL is
-  // safe against corruption and keeps every commit across a process crash; a
-  // power cut may lose the last commits, not the database.
-  const char* const setup[] = {"PRAGMA foreign_keys = ON", "PRAGMA journal_mode = WAL",
-                               "PRAGMA synchronous = NORMAL"};
-  for (const char* s : setup) {
-    if (!q.exec(QString::fromLatin1(s))) {
-      const QString e = path + QStringLiteral(": ") + QString::fromLatin1(s) + QStringLiteral(" failed: ") +
-                        q.lastError().text();
-      close();
-      return lastError_ = e;
-    }
-  }
-  if (q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next() &&
-      q.value(0).toString() != QLatin1String("wal")) {
-    close();
-    return lastError_ = path + QStringLiteral(": cannot switch to WAL journal mode");
-  }
-  q.finish();  // SQLite refuses to commit while a statement is still reading
-  const QString migrated = migrate();
-  if (!migrated.isEmpty()) {
-    close();
-    return lastError_ = path + QStringLiteral(": ") + migrated;
-  }
-  path_ = path;
+  db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kLockTimeoutMs));
+  if (!db.open()) return path + QStringLiteral(": cannot open: ") + db.lastError().text();
+  return {};
+}
+
+QString Archive::openServer(const ArchiveLocation& l) {
+  QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection_);
+  db.setHostName(l.host);
+  if (l.port > 0) db.setPort(l.port);
+  db.setDatabaseName(l.database);
+  db.setUserName(l.user);
+  // No password: libpq reads PGPASSWORD or the password file itself. A server
+  // that does not answer is reported in seconds, not after TCP's minutes.
+  QString options = QStringLiteral("connect_timeout=10");
+  if (!l.sslmode.isEmpty()) options += QStringLiteral(";sslmode=") + l.sslmode;
+  db.setConnectOptions(options);
+  if (!db.open())
+    return path_ + QStringLiteral(": cannot connect to the archive server: ") +
+           db.lastError().text().simplified();
   return {};
 }
 
@@ -406,10 +513,12 @@ QString Archive::migrate() {
   QSqlQuery q(db);
   for (;;) {
     // The version is read again inside the write transaction: another program
-    // may have migrated the file since the check.
+    // may have migrated the archive since the check.
     Transaction t(*this);
     if (!t.ok()) return lastError_;
-    if (!q.exec(QStringLiteral("PRAGMA user_version")) || !q.next())
+    for (const QString& statement : dialect_->migrationLock)
+      if (!q.exec(statement)) return QStringLiteral("cannot lock the schema: ") + q.lastError().text();
+    if (!q.exec(QString::fromLatin1(dialect_->readVersion)) || !q.next())
       return QStringLiteral("cannot read the schema version: ") + q.lastError().text();
     const int version = q.value(0).toInt();
     q.finish();
@@ -419,25 +528,26 @@ QString Archive::migrate() {
           .arg(kSchemaVersion);
     if (version == kSchemaVersion) return {};
     for (const QString& statement : migrations()[version])
-      if (!q.exec(statement))
+      if (!q.exec(dialect_->expand(statement)))
         return QStringLiteral("migration to schema version %1 failed: %2")
             .arg(version + 1)
             .arg(q.lastError().text());
-    // PRAGMA takes no bound values; the number is ours, not user data.
-    if (!q.exec(QStringLiteral("PRAGMA user_version = %1").arg(version + 1)))
+    if (!q.exec(QString::fromLatin1(dialect_->writeVersion).arg(version + 1)))
       return QStringLiteral("cannot set the schema version: ") + q.lastError().text();
     if (!t.commit()) return lastError_;
   }
 }
 
 int Archive::schemaVersion() const {
+  if (!dialect_) return -1;
   QSqlQuery q(QSqlDatabase::database(connection_, false));
-  return q.exec(QStringLiteral("PRAGMA user_version")) && q.next() ? q.value(0).toInt() : -1;
+  return q.exec(QString::fromLatin1(dialect_->readVersion)) && q.next() ? q.value(0).toInt() : -1;
 }
 
 QString Archive::integrityCheck() const {
+  if (!dialect_) return QStringLiteral("the archive is not open");
   QSqlQuery q(QSqlDatabase::database(connection_, false));
-  if (!q.exec(QStringLiteral("PRAGMA integrity_check"))) return q.lastError().text();
+  if (!q.exec(QString::fromLatin1(dialect_->integrityCheck))) return q.lastError().text();
   QStringList lines;
   while (q.next()) lines << q.value(0).toString();
   return lines.join(QLatin1Char('\n'));
@@ -458,18 +568,25 @@ bool Archive::addAudit(const QString& action, const QString& object, const QStri
 std::optional<qint64> Archive::unitId(const QString& serial, const QString& model, const QString& notes) {
   if (serial.isEmpty()) return fail(QStringLiteral("a unit needs a serial number")), std::nullopt;
   QSqlQuery q(QSqlDatabase::database(connection_, false));
-  q.prepare(QStringLiteral("SELECT id FROM units WHERE serial = ?"));
-  bind(q, serial);
-  if (!exec(q)) return std::nullopt;
-  if (q.next()) return q.value(0).toLongLong();
-  q.prepare(QStringLiteral("INSERT INTO units (serial, model, notes) VALUES (?, ?, ?)"));
+  const auto find = [&]() -> std::optional<qint64> {
+    q.prepare(QStringLiteral("SELECT id FROM units WHERE serial = ?"));
+    bind(q, serial);
+    if (!exec(q)) return std::nullopt;
+    if (q.next()) return q.value(0).toLongLong();
+    return 0;
+  };
+  const std::optional<qint64> known = find();
+  if (!known || *known != 0) return known;
+  // Another station may create the unit at the same moment: its insert wins,
+  // this one does nothing, and both use its row.
+  q.prepare(QStringLiteral("INSERT INTO units (serial, model, notes) VALUES (?, ?, ?) ON CONFLICT (serial) DO NOTHING"));
   bind(q, serial);
   bind(q, model);
   bind(q, notes);
   if (!exec(q)) return std::nullopt;
-  const qint64 id = q.lastInsertId().toLongLong();
-  if (!addAudit(QStringLiteral("create"), QStringLiteral("unit ") + serial, model)) return std::nullopt;
-  return id;
+  if (q.numRowsAffected() == 1 && !addAudit(QStringLiteral("create"), QStringLiteral("unit ") + serial, model))
+    return std::nullopt;
+  return find();
 }
 
 std::optional<qint64> Archive::ensureUnit(const QString& serial, const QString& model, const QString& notes) {
@@ -501,8 +618,8 @@ std::optional<qint64> Archive::createSession(const NewSession& s) {
   QSqlQuery q(QSqlDatabase::database(connection_, false));
   q.prepare(
       QStringLiteral("INSERT INTO sessions (unit_id, operator, started_utc, source, log_path, log_sha256,"
-                     " path_json, settings_json, state, software_version, notes)"
-                     " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+                     " path_json, settings_json, state, software_version, notes, uid, station)"
+                     " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
   bind(q, *unit);
   bind(q, s.operatorName);
   bind(q, isoUtc(started));
@@ -514,6 +631,8 @@ std::optional<qint64> Archive::createSession(const NewSession& s) {
   bind(q, toString(SessionState::Recording));
   bind(q, s.softwareVersion);
   bind(q, s.notes);
+  bind(q, QUuid::createUuid().toString(QUuid::Id128));
+  bind(q, station_);
   if (!exec(q)) return std::nullopt;
   const qint64 id = q.lastInsertId().toLongLong();
   if (!addAudit(QStringLiteral("create"), QStringLiteral("session %1").arg(id),
@@ -560,7 +679,7 @@ bool Archive::finishSession(qint64 id, SessionState state, const QString& reason
 namespace {
 const char* const kSessionColumns =
     "s.id, u.serial, s.operator, s.started_utc, s.ended_utc, s.source, s.log_path, s.log_sha256, s.path_json,"
-    " s.settings_json, s.state, s.software_version, s.notes, s.end_reason"
+    " s.settings_json, s.state, s.software_version, s.notes, s.end_reason, s.uid, s.station"
     " FROM sessions s JOIN units u ON u.id = s.unit_id";
 
 SessionRecord sessionFrom(const QSqlQuery& q) {
@@ -579,6 +698,8 @@ SessionRecord sessionFrom(const QSqlQuery& q) {
   r.softwareVersion = q.value(11).toString();
   r.notes = q.value(12).toString();
   r.endReason = q.value(13).toString();
+  r.uid = q.value(14).toString();
+  r.station = q.value(15).toString();
   return r;
 }
 
@@ -612,14 +733,16 @@ QList<SessionRecord> Archive::listSessions(const SessionFilter& f) const {
   QList<SessionRecord> out;
   QSqlQuery q(QSqlDatabase::database(connection_, false));
   q.prepare(QStringLiteral("SELECT ") + QLatin1String(kSessionColumns) +
-            QStringLiteral(" WHERE (? = '' OR u.serial = ?) AND (? = '' OR s.operator LIKE ? ESCAPE '\\'"
-                           " OR s.notes LIKE ? ESCAPE '\\' OR u.serial LIKE ? ESCAPE '\\'"
-                           " OR s.log_path LIKE ? ESCAPE '\\') ORDER BY s.started_utc DESC, s.id DESC"));
+            QStringLiteral(" WHERE (? = '' OR u.serial = ?) AND (? = '' OR s.operator %1 ? ESCAPE '\\'"
+                           " OR s.notes %1 ? ESCAPE '\\' OR u.serial %1 ? ESCAPE '\\'"
+                           " OR s.log_path %1 ? ESCAPE '\\' OR s.station %1 ? ESCAPE '\\')"
+                           " ORDER BY s.started_utc DESC, s.id DESC")
+                .arg(QLatin1String(dialect_ ? dialect_->like : "LIKE")));
   const QString like = likeLiteral(f.text);
   bind(q, f.unitSerial);
   bind(q, f.unitSerial);
   bind(q, f.text);
-  for (int i = 0; i < 4; ++i) bind(q, like);
+  for (int i = 0; i < 5; ++i) bind(q, like);
   if (!exec(q)) return out;
   while (q.next()) out.append(sessionFrom(q));
   return out;
@@ -671,7 +794,14 @@ std::optional<qint64> Archive::addParameterSet(qint64 sessionId, ParameterKind k
 
 bool Archive::activateInTransaction(qint64 id) {
   QSqlQuery q(QSqlDatabase::database(connection_, false));
-  // Others first: SQLite checks the partial unique index row by row.
+  // Two stations activating sets of one unit at once: the second waits here
+  // for the first's commit, then sees its set active and deactivates it.
+  q.prepare(QStringLiteral("SELECT id FROM units WHERE id = (SELECT unit_id FROM parameter_sets WHERE id = ?)") +
+            QLatin1String(dialect_->lockRows));
+  bind(q, id);
+  if (!exec(q)) return false;
+  if (!q.next()) return fail(QStringLiteral("no parameter set %1").arg(id));
+  // Others first: the partial unique index is checked row by row.
   q.prepare(
       QStringLiteral("UPDATE parameter_sets SET active = 0 WHERE active = 1 AND id != ? AND unit_id ="
                      " (SELECT unit_id FROM parameter_sets WHERE id = ?)"));
@@ -795,7 +925,8 @@ bool Archive::storeHistory(qint64 sessionId, const History& h) {
   if (!t.ok()) return false;
   QSqlQuery q(QSqlDatabase::database(connection_, false));
   q.prepare(QStringLiteral(
-      "INSERT OR REPLACE INTO convergence_history (session_id, data, points) VALUES (?, ?, ?)"));
+      "INSERT INTO convergence_history (session_id, data, points) VALUES (?, ?, ?)"
+      " ON CONFLICT (session_id) DO UPDATE SET data = excluded.data, points = excluded.points"));
   bind(q, sessionId);
   bind(q, encodeHistory(h));
   bind(q, h.rows());
@@ -826,6 +957,141 @@ QList<AuditEntry> Archive::audit(int limit) const {
   while (q.next())
     out.append({q.value(0).toLongLong(), fromIso(q.value(1)), q.value(2).toString(), q.value(3).toString(),
                 q.value(4).toString(), q.value(5).toString()});
+  return out;
+}
+
+std::optional<SessionBundle> Archive::bundle(qint64 sessionId) const {
+  SessionBundle b;
+  const std::optional<SessionRecord> s = session(sessionId);
+  if (!s) return std::nullopt;
+  b.session = *s;
+  b.parameterSets = parameterSets(sessionId);
+  if (!lastError_.isEmpty()) return std::nullopt;
+  b.acceptance = acceptanceResults(sessionId);
+  if (!lastError_.isEmpty()) return std::nullopt;
+  b.verifications = verifications(sessionId);
+  if (!lastError_.isEmpty()) return std::nullopt;
+  b.history = loadHistory(sessionId);
+  if (!b.history) {
+    // A session without a history is whole; a damaged or unreadable one is not copied.
+    QSqlQuery q(QSqlDatabase::database(connection_, false));
+    q.prepare(QStringLiteral("SELECT COUNT(*) FROM convergence_history WHERE session_id = ?"));
+    bind(q, sessionId);
+    if (!exec(q) || !q.next()) return std::nullopt;
+    if (q.value(0).toLongLong() != 0)
+      return fail(QStringLiteral("the history of session %1 is damaged").arg(sessionId)), std::nullopt;
+  }
+  lastError_.clear();
+  return b;
+}
+
+std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) {
+  const SessionRecord& s = b.session;
+  if (s.uid.isEmpty()) return fail(QStringLiteral("session %1 has no uid").arg(s.id)), std::nullopt;
+  Transaction t(*this);
+  if (!t.ok()) return std::nullopt;
+  Imported out;
+  QSqlQuery q(QSqlDatabase::database(connection_, false));
+  const std::optional<qint64> unit = unitId(s.unitSerial, QString(), QString());
+  if (!unit) return std::nullopt;
+  // A second station pushing the same session at once waits for the first
+  // one's commit on the unique uid and then writes nothing.
+  q.prepare(
+      QStringLiteral("INSERT INTO sessions (unit_id, operator, started_utc, ended_utc, source, log_path,"
+                     " log_sha256, path_json, settings_json, state, software_version, notes, end_reason, uid,"
+                     " station) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (uid) DO NOTHING"));
+  bind(q, *unit);
+  bind(q, s.operatorName);
+  bind(q, isoUtc(s.startedUtc));
+  q.addBindValue(s.endedUtc.isValid() ? QVariant(isoUtc(s.endedUtc)) : QVariant());  // NULL: not finished
+  bind(q, toString(s.source));
+  bind(q, s.logPath);
+  bind(q, s.logSha256);
+  bind(q, s.rotationPathJson);
+  bind(q, s.settingsJson);
+  bind(q, toString(s.state));
+  bind(q, s.softwareVersion);
+  bind(q, s.notes);
+  bind(q, s.endReason);
+  bind(q, s.uid);
+  bind(q, s.station);
+  if (!exec(q)) return std::nullopt;
+  if (q.numRowsAffected() == 0) {
+    q.prepare(QStringLiteral("SELECT id FROM sessions WHERE uid = ?"));
+    bind(q, s.uid);
+    if (!exec(q) || !q.next()) return std::nullopt;
+    out.id = q.value(0).toLongLong();
+    return out;  // nothing written: the transaction rolls back
+  }
+  out.id = q.lastInsertId().toLongLong();
+  out.copied = true;
+  std::optional<qint64> toActivate;
+  for (const ParameterSetRecord& p : b.parameterSets) {
+    q.prepare(
+        QStringLiteral("INSERT INTO parameter_sets (session_id, unit_id, kind, params_json, created_utc)"
+                       " VALUES (?, ?, ?, ?, ?)"));
+    bind(q, out.id);
+    bind(q, *unit);
+    bind(q, toString(p.kind));
+    bind(q, p.paramsJson);
+    bind(q, isoUtc(p.createdUtc));
+    if (!exec(q)) return std::nullopt;
+    if (p.active) toActivate = q.lastInsertId().toLongLong();
+  }
+  for (const AcceptanceRecord& a : b.acceptance) {
+    q.prepare(
+        QStringLiteral("INSERT INTO acceptance_results (session_id, limits_json, verdict, parameters_json,"
+                       " created_utc) VALUES (?, ?, ?, ?, ?)"));
+    bind(q, out.id);
+    bind(q, a.limitsJson);
+    bind(q, a.passed ? QStringLiteral("pass") : QStringLiteral("fail"));
+    bind(q, a.perParameterJson);
+    bind(q, isoUtc(a.createdUtc));
+    if (!exec(q)) return std::nullopt;
+  }
+  for (const VerificationRecord& v : b.verifications) {
+    q.prepare(
+        QStringLiteral("INSERT INTO verifications (session_id, log_path, log_sha256, result_json, verdict,"
+                       " created_utc) VALUES (?, ?, ?, ?, ?, ?)"));
+    bind(q, out.id);
+    bind(q, v.logPath);
+    bind(q, v.logSha256);
+    bind(q, v.resultJson);
+    bind(q, v.passed ? QStringLiteral("pass") : QStringLiteral("fail"));
+    bind(q, isoUtc(v.createdUtc));
+    if (!exec(q)) return std::nullopt;
+  }
+  if (b.history) {
+    q.prepare(QStringLiteral("INSERT INTO convergence_history (session_id, data, points) VALUES (?, ?, ?)"));
+    bind(q, out.id);
+    bind(q, encodeHistory(*b.history));
+    bind(q, b.history->rows());
+    if (!exec(q)) return std::nullopt;
+  }
+  if (!addAudit(QStringLiteral("push"), QStringLiteral("session %1").arg(out.id),
+                QStringLiteral("uid %1, unit %2, from station %3 (session %4 there)")
+                    .arg(s.uid, s.unitSerial, s.station.isEmpty() ? QStringLiteral("unknown") : s.station)
+                    .arg(s.id)))
+    return std::nullopt;
+  if (toActivate) {
+    // The newest active set wins: a station pushing an old session does not
+    // undo a newer calibration archived here.
+    const ParameterSetRecord* pushed = nullptr;
+    for (const ParameterSetRecord& p : b.parameterSets)
+      if (p.active) pushed = &p;
+    q.prepare(QStringLiteral("SELECT id FROM units WHERE id = ?") + QLatin1String(dialect_->lockRows));
+    bind(q, *unit);
+    if (!exec(q)) return std::nullopt;
+    q.prepare(QStringLiteral("SELECT created_utc FROM parameter_sets WHERE unit_id = ? AND active = 1"));
+    bind(q, *unit);
+    if (!exec(q)) return std::nullopt;
+    const bool newer = !q.next() || fromIso(q.value(0)) <= pushed->createdUtc;
+    if (newer) {
+      if (!activateInTransaction(*toActivate)) return std::nullopt;
+      out.activated = true;
+    }
+  }
+  if (!t.commit()) return std::nullopt;
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QStandardPaths>
+#include <QSysInfo>
 #include <QTemporaryDir>
 #include <QVariant>
 #include <atomic>
@@ -16,45 +17,15 @@
 #include <random>
 #include <thread>
 
+#include "archive_backend.h"
 #include "qt_print.h"
 #include "rinscal/db/archive.h"
+#include "rinscal/db/archive_push.h"
 
 using namespace rinscal::db;
+using test::RawDb;
 
 namespace {
-
-// A connection of the test's own, for fixtures and for looking behind the API.
-class RawDb {
- public:
-  explicit RawDb(const QString& path) : name_(QStringLiteral("raw-%1").arg(++count_)) {
-    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name_);
-    db.setDatabaseName(path);
-    EXPECT_TRUE(db.open()) << db.lastError().text().toStdString();
-  }
-  ~RawDb() {
-    QSqlDatabase::database(name_, false).close();
-    QSqlDatabase::removeDatabase(name_);
-  }
-  bool exec(const QString& sql) {
-    QSqlQuery q(QSqlDatabase::database(name_, false));
-    const bool ok = q.exec(sql);
-    EXPECT_TRUE(ok) << sql.toStdString() << ": " << q.lastError().text().toStdString();
-    return ok;
-  }
-  bool tryExec(const QString& sql) {
-    QSqlQuery q(QSqlDatabase::database(name_, false));
-    return q.exec(sql);
-  }
-  QVariant scalar(const QString& sql) {
-    QSqlQuery q(QSqlDatabase::database(name_, false));
-    EXPECT_TRUE(q.exec(sql) && q.next()) << sql.toStdString();
-    return q.value(0);
-  }
-
- private:
-  static inline int count_ = 0;
-  QString name_;
-};
 
 QByteArray fileBytes(const QString& path) {
   QFile f(path);
@@ -87,7 +58,20 @@ NewSession newSession(const QString& unit, const QString& op = QStringLiteral("l
   return s;
 }
 
+// The tests of the archive's behaviour, run on SQLite and on PostgreSQL
+// (archive_backend.h); path_ is the file or the database URL.
 class ArchiveTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(dir_.isValid());
+    path_ = test::newArchiveLocation(dir_);
+  }
+  QTemporaryDir dir_;
+  QString path_;
+};
+
+// The tests of the SQLite file itself (its header, pages, PRAGMAs).
+class ArchiveFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(dir_.isValid());
@@ -99,15 +83,40 @@ class ArchiveTest : public ::testing::Test {
 
 }  // namespace
 
-TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchemaInWalMode) {
+TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchema) {
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
   EXPECT_TRUE(a.isOpen());
+  EXPECT_EQ(a.isServer(), !test::pgServer().isEmpty());
   EXPECT_EQ(a.schemaVersion(), Archive::kSchemaVersion);
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
   RawDb raw(path_);
-  EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA journal_mode")).toString(), QStringLiteral("wal"));
-  EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 4);
+  if (a.isServer()) {
+    // One row per migration step.
+    EXPECT_EQ(raw.scalar(QStringLiteral("SELECT string_agg(version::text, ',' ORDER BY version) FROM schema_version"))
+                  .toString(),
+              QStringLiteral("1,2,3,4,5"));
+  } else {
+    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA journal_mode")).toString(), QStringLiteral("wal"));
+    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 5);
+  }
+}
+
+TEST_F(ArchiveTest, ANewerSchemaIsRefused) {
+  {
+    Archive a;
+    ASSERT_EQ(a.open(path_), QString());
+  }
+  {
+    RawDb raw(path_);
+    raw.exec(test::pgServer().isEmpty() ? QStringLiteral("PRAGMA user_version = 7")
+                                        : QStringLiteral("INSERT INTO schema_version (version) VALUES (7)"));
+  }
+  Archive a;
+  const QString error = a.open(path_);
+  EXPECT_TRUE(error.startsWith(path_ + QStringLiteral(": archive schema version 7 is newer than this program's (5)")))
+      << error.toStdString();
+  EXPECT_FALSE(a.isOpen());
 }
 
 TEST_F(ArchiveTest, DefaultPathIsInAppData) {
@@ -145,6 +154,8 @@ TEST_F(ArchiveTest, SessionLifecycleKeepsEveryField) {
   EXPECT_EQ(s->settingsJson, ns.settingsJson);
   EXPECT_EQ(s->softwareVersion, QStringLiteral("0.1.0"));
   EXPECT_EQ(s->notes, QStringLiteral("marble 2"));
+  EXPECT_EQ(s->uid.size(), 32);
+  EXPECT_EQ(s->station, QSysInfo::machineHostName());
 
   {
     QFile f(log);
@@ -277,7 +288,7 @@ TEST_F(ArchiveTest, VerificationsStayWithTheSessionWhoseParametersTheyUsed) {
   ASSERT_EQ(a.open(path_), QString());
   const auto s = a.createSession(newSession(QStringLiteral("RINS-1")));
   ASSERT_TRUE(s);
-  const QString log = QDir(QFileInfo(path_).absolutePath()).filePath(QStringLiteral("verify.rlog"));
+  const QString log = dir_.filePath(QStringLiteral("verify.rlog"));
   {
     QFile f(log);
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
@@ -326,9 +337,9 @@ TEST_F(ArchiveTest, DeleteCascadesAndIsAudited) {
   EXPECT_TRUE(audit[0].details.endsWith(QStringLiteral("1 parameter set(s) including the active one")))
       << audit[0].details.toStdString();
   EXPECT_LE(qAbs(audit[0].timeUtc.secsTo(QDateTime::currentDateTimeUtc())), 60);
-  // Every change before it is in the trail too: the schema 2, 3 and 4 migrations
+  // Every change before it is in the trail too: the schema 2 to 5 migrations
   // of the new file, unit, 2 sessions, 2 sets, 1 activation, acceptance, history.
-  EXPECT_EQ(audit.size(), 12);
+  EXPECT_EQ(audit.size(), 13);
 
   RawDb raw(path_);
   for (const char* table : {"parameter_sets", "acceptance_results", "convergence_history"})
@@ -370,7 +381,7 @@ TEST_F(ArchiveTest, HostileTextIsStoredAndReadLiterally) {
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
 }
 
-TEST_F(ArchiveTest, NewerSchemaIsRefusedAndLeftUnchanged) {
+TEST_F(ArchiveFileTest, NewerSchemaIsRefusedAndLeftUnchanged) {
   {
     RawDb raw(path_);
     raw.exec(QStringLiteral("CREATE TABLE future (x)"));
@@ -379,7 +390,7 @@ TEST_F(ArchiveTest, NewerSchemaIsRefusedAndLeftUnchanged) {
   const QByteArray before = fileBytes(path_);
   Archive a;
   EXPECT_EQ(a.open(path_),
-            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (4); "
+            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (5); "
                                    "open it with a newer RINScal. The file was left unchanged."));
   EXPECT_FALSE(a.isOpen());
   EXPECT_EQ(a.lastError(), a.open(path_));
@@ -387,7 +398,7 @@ TEST_F(ArchiveTest, NewerSchemaIsRefusedAndLeftUnchanged) {
   EXPECT_FALSE(QFile::exists(path_ + QStringLiteral("-wal")));
 }
 
-TEST_F(ArchiveTest, GarbageFileIsRefusedAndLeftUnchanged) {
+TEST_F(ArchiveFileTest, GarbageFileIsRefusedAndLeftUnchanged) {
   QByteArray garbage(8192, '\0');
   std::mt19937 rng(5);
   for (char& c : garbage) c = static_cast<char>(rng());
@@ -403,7 +414,7 @@ TEST_F(ArchiveTest, GarbageFileIsRefusedAndLeftUnchanged) {
   EXPECT_EQ(fileBytes(path_), garbage);
 }
 
-TEST_F(ArchiveTest, DamagedDatabaseIsRefusedAndLeftUnchanged) {
+TEST_F(ArchiveFileTest, DamagedDatabaseIsRefusedAndLeftUnchanged) {
   {
     Archive a;
     ASSERT_EQ(a.open(path_), QString());
@@ -426,7 +437,7 @@ TEST_F(ArchiveTest, DamagedDatabaseIsRefusedAndLeftUnchanged) {
 
 // Schema version 1 as released: the fixture is the DDL of that release, kept
 // here verbatim so that a change to the migration code cannot change it.
-TEST_F(ArchiveTest, Version1ArchiveIsMigratedWithItsData) {
+TEST_F(ArchiveFileTest, Version1ArchiveIsMigratedWithItsData) {
   {
     RawDb raw(path_);
     for (const char* sql :
@@ -464,7 +475,7 @@ TEST_F(ArchiveTest, Version1ArchiveIsMigratedWithItsData) {
   }
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.schemaVersion(), 4);
+  EXPECT_EQ(a.schemaVersion(), 5);
   EXPECT_TRUE(a.verifications(10).isEmpty());  // version 4 table, empty for old sessions
   const std::optional<SessionRecord> s = a.session(10);
   EXPECT_EQ(s->endReason, QString());  // version 3 column, empty for old sessions
@@ -482,19 +493,21 @@ TEST_F(ArchiveTest, Version1ArchiveIsMigratedWithItsData) {
   EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-7"))->id, 101);
   ASSERT_TRUE(a.activateParameterSet(100));
   EXPECT_EQ(a.activeParameterSet(QStringLiteral("RINS-7"))->id, 100);
+  // Old sessions got distinct uids (schema 5) and no station.
+  EXPECT_EQ(s->uid.size(), 32);
+  EXPECT_NE(s->uid, a.session(11)->uid);
+  EXPECT_EQ(s->station, QString());
   const QList<AuditEntry> audit = a.audit();
-  ASSERT_EQ(audit.size(), 4);
-  EXPECT_EQ(audit[3].action, QStringLiteral("migrate"));
-  EXPECT_EQ(audit[3].object, QStringLiteral("schema 2"));
-  EXPECT_EQ(audit[2].action, QStringLiteral("migrate"));
-  EXPECT_EQ(audit[2].object, QStringLiteral("schema 3"));
-  EXPECT_EQ(audit[1].action, QStringLiteral("migrate"));
-  EXPECT_EQ(audit[1].object, QStringLiteral("schema 4"));
+  ASSERT_EQ(audit.size(), 5);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(audit[4 - i].action, QStringLiteral("migrate"));
+    EXPECT_EQ(audit[4 - i].object, QStringLiteral("schema %1").arg(i + 2));
+  }
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
   // A second open finds nothing to do.
   a.close();
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.audit().size(), 4);
+  EXPECT_EQ(a.audit().size(), 5);
 }
 
 TEST_F(ArchiveTest, ReaderThreadNeverSeesALockWhileAWriterCommits) {
@@ -545,4 +558,87 @@ TEST_F(ArchiveTest, ReaderThreadNeverSeesALockWhileAWriterCommits) {
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
   EXPECT_EQ(a.listSessions().size(), kCommits);
+}
+
+// A station's file pushed into the archive under test: every row of every
+// finished session arrives with its times, uid and station; a second push
+// copies nothing; the newest active set stays active.
+TEST_F(ArchiveTest, PushCopiesEachFinishedSessionOnceWithAllItHolds) {
+  const QString stationPath = dir_.filePath(QStringLiteral("station.sqlite"));
+  Archive station;
+  station.setStation(QStringLiteral("bench-3"));
+  ASSERT_EQ(station.open(stationPath), QString());
+  const auto old = station.createSession(newSession(QStringLiteral("RINS-1")));
+  const auto recent = station.createSession(newSession(QStringLiteral("RINS-1")));
+  const auto open = station.createSession(newSession(QStringLiteral("RINS-2")));
+  ASSERT_TRUE(old && recent && open);
+  ASSERT_TRUE(station.addParameterSet(*old, ParameterKind::Estimate, params(0.01), true));
+  ASSERT_TRUE(station.addParameterSet(*recent, ParameterKind::Truth, params(0.5)));
+  ASSERT_TRUE(station.addParameterSet(*recent, ParameterKind::Estimate, params(0.02), true));
+  ASSERT_TRUE(station.storeAcceptance(*recent, QStringLiteral("{\"l\": 1}"), true, QStringLiteral("{\"p\": 2}")));
+  ASSERT_TRUE(station.storeVerification(*recent, QString(), false, QStringLiteral("{\"v\": 3}")));
+  History h{{QStringLiteral("t_s"), QStringLiteral("x")}, {0.0, 1.5, 0.1, -2.25}};
+  ASSERT_TRUE(station.storeHistory(*recent, h));
+  ASSERT_TRUE(station.finishSession(*old, SessionState::Complete));
+  ASSERT_TRUE(station.finishSession(*recent, SessionState::Aborted, QStringLiteral("it's done")));
+
+  Archive lab;
+  ASSERT_EQ(lab.open(path_), QString());
+  QList<qint64> seen;
+  const PushReport first = pushSessions(station, lab, [&](const PushedSession& p) { seen << p.fromId; });
+  EXPECT_EQ(first.error, QString());
+  EXPECT_EQ(seen, (QList<qint64>{*old, *recent}));  // oldest first
+  ASSERT_EQ(first.copied.size(), 2);
+  EXPECT_EQ(first.alreadyThere, 0);
+  ASSERT_EQ(first.stillRecording.size(), 1);
+  EXPECT_EQ(first.stillRecording[0].id, *open);
+
+  const SessionRecord from = *station.session(*recent);
+  const std::optional<SessionBundle> to = lab.bundle(first.copied[1].toId);
+  ASSERT_TRUE(to) << lab.lastError().toStdString();
+  EXPECT_EQ(to->session.uid, from.uid);
+  EXPECT_EQ(to->session.station, QStringLiteral("bench-3"));
+  EXPECT_EQ(to->session.startedUtc, from.startedUtc);
+  EXPECT_EQ(to->session.endedUtc, from.endedUtc);
+  EXPECT_EQ(to->session.state, SessionState::Aborted);
+  EXPECT_EQ(to->session.endReason, QStringLiteral("it's done"));
+  EXPECT_EQ(to->session.operatorName, from.operatorName);
+  EXPECT_EQ(to->session.settingsJson, from.settingsJson);
+  ASSERT_EQ(to->parameterSets.size(), 2);
+  EXPECT_EQ(to->parameterSets[0].kind, ParameterKind::Truth);
+  EXPECT_EQ(to->parameterSets[1].parameters(), params(0.02));
+  EXPECT_EQ(to->parameterSets[1].createdUtc, station.parameterSets(*recent)[1].createdUtc);
+  ASSERT_EQ(to->acceptance.size(), 1);
+  EXPECT_EQ(to->acceptance[0].perParameterJson, QStringLiteral("{\"p\": 2}"));
+  ASSERT_EQ(to->verifications.size(), 1);
+  EXPECT_EQ(to->verifications[0].resultJson, QStringLiteral("{\"v\": 3}"));
+  EXPECT_EQ(to->history, h);
+  // The station's active set is the newest: active here too.
+  EXPECT_FALSE(first.copied[0].activated && lab.parameterSets(first.copied[0].toId)[0].active);
+  EXPECT_TRUE(first.copied[1].activated);
+  EXPECT_EQ(lab.activeParameterSet(QStringLiteral("RINS-1"))->parameters(), params(0.02));
+  EXPECT_EQ(lab.audit(2)[1].action, QStringLiteral("push"));
+  EXPECT_EQ(lab.audit(2)[0].action, QStringLiteral("activate"));
+
+  const PushReport second = pushSessions(station, lab);
+  EXPECT_EQ(second.error, QString());
+  EXPECT_TRUE(second.copied.isEmpty());
+  EXPECT_EQ(second.alreadyThere, 2);
+  EXPECT_EQ(lab.listSessions().size(), 2);
+
+  // A newer calibration archived at the lab stays active when an older one
+  // of the station arrives later.
+  const auto labSession = lab.createSession(newSession(QStringLiteral("RINS-2")));
+  ASSERT_TRUE(labSession);
+  ASSERT_TRUE(lab.addParameterSet(*labSession, ParameterKind::Estimate, params(0.07), true));
+  ASSERT_TRUE(station.addParameterSet(*open, ParameterKind::Estimate, params(0.03)));
+  RawDb raw(stationPath);  // the station's set predates the lab's
+  raw.exec(QStringLiteral("UPDATE parameter_sets SET created_utc = '2020-01-01T00:00:00.000Z', active = 1"
+                          " WHERE session_id = %1")
+               .arg(*open));
+  ASSERT_TRUE(station.finishSession(*open, SessionState::Complete));
+  const PushReport third = pushSessions(station, lab);
+  ASSERT_EQ(third.copied.size(), 1);
+  EXPECT_FALSE(third.copied[0].activated);
+  EXPECT_EQ(lab.activeParameterSet(QStringLiteral("RINS-2"))->parameters(), params(0.07));
 }

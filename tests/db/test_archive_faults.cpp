@@ -54,19 +54,25 @@ TEST(ArchiveFaults, ReadOnlyFileIsRefusedAndLeftAlone) {
 
 TEST(ArchiveFaults, AUrlIsRefusedNotTakenForAFileName) {
   // Before, "postgresql://..." made a folder "postgresql:" in the working
-  // folder and an SQLite file in it.
+  // folder and an SQLite file in it. Now a server URL is one, and anything
+  // else with a scheme is refused.
   QTemporaryDir dir;
   const QString cwd = QDir::currentPath();
   ASSERT_TRUE(QDir::setCurrent(dir.path()));
-  for (const char* url :
-       {"postgresql://postgres@127.0.0.1:5432/rinscal", "mysql://lab/rinscal", "postgres:/typo"}) {
-    const QString path = QString::fromLatin1(url);
+  const QString usage = QStringLiteral(
+      "an archive is an SQLite file or postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE]");
+  const std::pair<const char*, QString> refused[] = {
+      {"mysql://lab/rinscal", QStringLiteral(": unknown archive scheme \"mysql:\"; ") + usage},
+      {"sqlite:archive.sqlite", QStringLiteral(": unknown archive scheme \"sqlite:\"; ") + usage},
+      {"postgres:/typo", QStringLiteral(": not a valid archive URL; ") + usage},
+      {"postgresql://postgres@127.0.0.1:5432", QStringLiteral(": names no database (…/DBNAME); ") + usage},
+      {"postgresql://u@h/db?sslmode=always",
+       QStringLiteral(": sslmode \"always\" is not one of disable, allow, prefer, require, verify-ca, verify-full")},
+      {"postgresql://u@h/db?password=x", QStringLiteral(": unknown parameter \"password\" (host and sslmode are understood)")},
+  };
+  for (const auto& [url, why] : refused) {
     Archive a;
-    const QString scheme = path.section(QLatin1Char(':'), 0, 0);
-    EXPECT_EQ(
-        a.open(path),
-        path + QStringLiteral(": not a file name but a URL (") + scheme +
-            QStringLiteral(":); the archive is an SQLite file, and this version opens no archive server"));
+    EXPECT_EQ(a.open(QString::fromLatin1(url)), QString::fromLatin1(url) + why);
     EXPECT_FALSE(a.isOpen());
   }
   EXPECT_TRUE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty());
@@ -74,6 +80,25 @@ TEST(ArchiveFaults, AUrlIsRefusedNotTakenForAFileName) {
   // A file whose name has a colon after a folder is still a file.
   Archive a;
   EXPECT_EQ(a.open(dir.filePath(QStringLiteral("lab:2.sqlite"))), QString());
+}
+
+TEST(ArchiveFaults, APasswordInTheUrlIsRefusedAndNeverShown) {
+  Archive a;
+  const QString error = a.open(QStringLiteral("postgresql://qe:s3cret@lab-db:5432/rinscal"));
+  EXPECT_EQ(error, QStringLiteral("postgresql://qe@lab-db:5432/rinscal: a password in the URL is not taken (it "
+                                  "would show in process lists and logs); give it by PGPASSWORD or the password "
+                                  "file (~/.pgpass, PGPASSFILE)"));
+  EXPECT_FALSE(error.contains(QStringLiteral("s3cret")));
+}
+
+TEST(ArchiveFaults, AServerThatIsNotThereGivesAClearMessage) {
+  QTemporaryDir dir;  // a socket folder with no server in it
+  const QString url = QStringLiteral("postgresql://rinscal@localhost:5433/rinscal?host=") + dir.path();
+  Archive a;
+  const QString error = a.open(url);
+  EXPECT_TRUE(error.startsWith(url + QStringLiteral(": cannot connect to the archive server: "))) << error.toStdString();
+  EXPECT_TRUE(error.contains(dir.path())) << error.toStdString();  // libpq names the socket it tried
+  EXPECT_FALSE(a.isOpen());
 }
 
 TEST(ArchiveFaults, TruncatedFileIsRefusedAndLeftAlone) {

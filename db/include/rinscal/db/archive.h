@@ -1,13 +1,15 @@
 #pragma once
-// The session archive: one SQLite file (Qt SQL, QSQLITE) holding units,
-// calibration sessions, their parameter sets, acceptance results, convergence
-// histories and an audit trail. The schema is migrated in numbered steps
-// (PRAGMA user_version); every change of several rows is one transaction and
-// writes its audit row in the same transaction.
+// The session archive: units, calibration sessions, their parameter sets,
+// acceptance results, verifications, convergence histories and an audit
+// trail, in an SQLite file (a station's own, Qt's QSQLITE) or a PostgreSQL
+// database (a lab's shared archive, QPSQL) with the same schema. The schema is
+// migrated in numbered steps; every change of several rows is one transaction
+// and writes its audit row in the same transaction, so a crash, a killed
+// process or a lost server connection leaves each change whole or absent.
 //
 // An Archive is one database connection and, like every QSqlDatabase, must be
 // used only in the thread that opened it; open one Archive per thread (WAL
-// lets readers work while a writer commits).
+// lets readers work while a writer commits; the server has row versions).
 
 #include <QDateTime>
 #include <QList>
@@ -18,9 +20,27 @@
 
 #include "rinscal/io/params_json.h"
 
+class QSqlError;
 class QSqlQuery;
 
 namespace rinscal::db {
+
+struct Dialect;
+
+// Where an archive is: an SQLite file name, or
+// postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE]
+// (postgres:// too, as libpq takes). A password is never part of it: libpq
+// finds it in PGPASSWORD or the password file (~/.pgpass, PGPASSFILE).
+struct ArchiveLocation {
+  bool server = false;
+  QString file;  // SQLite
+  // PostgreSQL; an empty host is libpq's default socket, port 0 its default.
+  QString host, user, database, sslmode;
+  int port = 0;
+};
+// The location named by text, or why it is refused (an unknown scheme, a URL
+// that is not one, a password in it).
+std::optional<ArchiveLocation> parseArchiveLocation(const QString& text, QString* why);
 
 enum class SessionSource { Device, Log, Simulation };
 enum class SessionState { Recording, Complete, Aborted, Failed };
@@ -52,7 +72,9 @@ struct NewSession {
 };
 
 struct SessionRecord {
-  qint64 id = 0;
+  qint64 id = 0;     // this archive's; a session pushed to another gets another id there
+  QString uid;       // 32 hex digits, the same in every archive the session is copied to
+  QString station;   // the station (host name) that recorded it; empty for sessions before schema 5
   QString unitSerial;
   QString operatorName;
   QDateTime startedUtc;
@@ -125,9 +147,18 @@ struct AuditEntry {
   QString details;
 };
 
+// Everything archived of one session, as --db-push copies it.
+struct SessionBundle {
+  SessionRecord session;
+  QList<ParameterSetRecord> parameterSets;
+  QList<AcceptanceRecord> acceptance;
+  QList<VerificationRecord> verifications;
+  std::optional<History> history;
+};
+
 class Archive {
  public:
-  static constexpr int kSchemaVersion = 4;
+  static constexpr int kSchemaVersion = 5;
 
   Archive();
   ~Archive();
@@ -137,21 +168,29 @@ class Archive {
   // QStandardPaths::AppDataLocation + "/archive.sqlite".
   static QString defaultPath();
 
-  // Opens (creating when missing) and migrates the archive; an empty string
-  // on success, else a message naming the file. A file that is not SQLite,
-  // fails PRAGMA quick_check or has a newer schema is refused without being
-  // modified: both checks run on a read-only connection before anything is written.
-  QString open(const QString& path = defaultPath());
+  // Opens (creating when missing) and migrates the archive at location (a
+  // file or a URL, ArchiveLocation); an empty string on success, else a
+  // message naming it. A file that is not SQLite, fails PRAGMA quick_check or
+  // has a newer schema is refused without being modified: both checks run on
+  // a read-only connection before anything is written. A server database
+  // with a newer schema is refused too.
+  QString open(const QString& location = defaultPath());
   void close();
   bool isOpen() const;
+  bool isServer() const { return dialect_ != nullptr && location_.server; }
+  // The file or URL as opened.
   QString path() const { return path_; }
   // Where device sessions record when no file is named: "recordings" beside
-  // the archive file, so the logs move, and are backed up, with it.
+  // the archive file, so the logs move, and are backed up, with it; for a
+  // server archive, in this station's application data.
   QString recordingsFolder() const;
   // Why the last call failed; empty after a call that succeeded.
   QString lastError() const { return lastError_; }
   // Who the audit trail names; the login name by default.
   void setActor(const QString& who) { actor_ = who; }
+  // The station new sessions are recorded by; the host name by default.
+  void setStation(const QString& station) { station_ = station; }
+  QString station() const { return station_; }
 
   int schemaVersion() const;
   // "ok", or what PRAGMA integrity_check found.
@@ -172,6 +211,17 @@ class Archive {
   QList<SessionRecord> listSessions(const SessionFilter& filter = {}) const;
   // Deletes the session with its parameter sets, acceptance results and history.
   bool deleteSession(qint64 sessionId);
+  std::optional<SessionBundle> bundle(qint64 sessionId) const;
+  // Copies a session from another archive, with its times, uid and station,
+  // in one transaction. The id it has here, and whether it was here already
+  // (by uid: then nothing is written). A set active in the copy becomes the
+  // unit's active set here unless the active set here is newer.
+  struct Imported {
+    qint64 id = 0;
+    bool copied = false;
+    bool activated = false;
+  };
+  std::optional<Imported> importSession(const SessionBundle& bundle);
 
   std::optional<qint64> addParameterSet(qint64 sessionId, ParameterKind kind,
                                         const rinscal::ParameterSet& set, bool activate = false);
@@ -197,7 +247,12 @@ class Archive {
 
  private:
   class Transaction;
+  QString openFile(const QString& path);
+  QString openServer(const ArchiveLocation& location);
   bool fail(const QString& message) const;
+  // Why a statement failed: a lock that outlasted the wait and a lost server
+  // connection in words of their own, else context and the driver's text.
+  bool failWith(const QSqlError& error, const QString& context) const;
   bool exec(QSqlQuery& query) const;
   // One row of a verdict table (acceptance_results, verifications): the
   // session, the text columns, the verdict and the time, with its audit row.
@@ -206,12 +261,17 @@ class Archive {
   // These run inside the caller's transaction.
   bool addAudit(const QString& action, const QString& object, const QString& details);
   std::optional<qint64> unitId(const QString& serial, const QString& model, const QString& notes);
+  // Locks the unit of the set (a server: concurrent activations of one unit
+  // wait for each other) and makes the set its active one.
   bool activateInTransaction(qint64 parameterSetId);
   QString migrate();
 
+  const Dialect* dialect_ = nullptr;  // null while closed
+  ArchiveLocation location_;
   QString connection_;
   QString path_;
   QString actor_;
+  QString station_;
   mutable QString lastError_;
 };
 
