@@ -368,7 +368,8 @@ class Archive::Transaction {
 };
 
 Archive::Archive()
-    : actor_(qEnvironmentVariable("USER", QStringLiteral("unknown"))), station_(QSysInfo::machineHostName()) {}
+    : actor_(qEnvironmentVariable("USER", QStringLiteral("unknown"))),
+      station_(QSysInfo::machineHostName()) {}
 
 Archive::~Archive() { close(); }
 
@@ -446,14 +447,16 @@ QString Archive::open(const QString& location) {
     QSqlQuery q(QSqlDatabase::database(connection_, false));
     for (const QString& statement : dialect.setup) {
       if (!q.exec(statement)) {
-        err = location + QStringLiteral(": ") + statement + QStringLiteral(" failed: ") + q.lastError().text();
+        err =
+            location + QStringLiteral(": ") + statement + QStringLiteral(" failed: ") + q.lastError().text();
         break;
       }
     }
   }
   if (err.isEmpty() && !l->server) {
     QSqlQuery q(QSqlDatabase::database(connection_, false));
-    if (q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next() && q.value(0).toString() != QLatin1String("wal"))
+    if (q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next() &&
+        q.value(0).toString() != QLatin1String("wal"))
       err = location + QStringLiteral(": cannot switch to WAL journal mode");
   }  // the query is gone before the migration: SQLite refuses to commit while a statement is still reading
   if (err.isEmpty()) {
@@ -579,12 +582,14 @@ std::optional<qint64> Archive::unitId(const QString& serial, const QString& mode
   if (!known || *known != 0) return known;
   // Another station may create the unit at the same moment: its insert wins,
   // this one does nothing, and both use its row.
-  q.prepare(QStringLiteral("INSERT INTO units (serial, model, notes) VALUES (?, ?, ?) ON CONFLICT (serial) DO NOTHING"));
+  q.prepare(QStringLiteral(
+      "INSERT INTO units (serial, model, notes) VALUES (?, ?, ?) ON CONFLICT (serial) DO NOTHING"));
   bind(q, serial);
   bind(q, model);
   bind(q, notes);
   if (!exec(q)) return std::nullopt;
-  if (q.numRowsAffected() == 1 && !addAudit(QStringLiteral("create"), QStringLiteral("unit ") + serial, model))
+  if (q.numRowsAffected() == 1 &&
+      !addAudit(QStringLiteral("create"), QStringLiteral("unit ") + serial, model))
     return std::nullopt;
   return find();
 }
@@ -796,8 +801,9 @@ bool Archive::activateInTransaction(qint64 id) {
   QSqlQuery q(QSqlDatabase::database(connection_, false));
   // Two stations activating sets of one unit at once: the second waits here
   // for the first's commit, then sees its set active and deactivates it.
-  q.prepare(QStringLiteral("SELECT id FROM units WHERE id = (SELECT unit_id FROM parameter_sets WHERE id = ?)") +
-            QLatin1String(dialect_->lockRows));
+  q.prepare(
+      QStringLiteral("SELECT id FROM units WHERE id = (SELECT unit_id FROM parameter_sets WHERE id = ?)") +
+      QLatin1String(dialect_->lockRows));
   bind(q, id);
   if (!exec(q)) return false;
   if (!q.next()) return fail(QStringLiteral("no parameter set %1").arg(id));
@@ -996,10 +1002,10 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
   if (!unit) return std::nullopt;
   // A second station pushing the same session at once waits for the first
   // one's commit on the unique uid and then writes nothing.
-  q.prepare(
-      QStringLiteral("INSERT INTO sessions (unit_id, operator, started_utc, ended_utc, source, log_path,"
-                     " log_sha256, path_json, settings_json, state, software_version, notes, end_reason, uid,"
-                     " station) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (uid) DO NOTHING"));
+  q.prepare(QStringLiteral(
+      "INSERT INTO sessions (unit_id, operator, started_utc, ended_utc, source, log_path,"
+      " log_sha256, path_json, settings_json, state, software_version, notes, end_reason, uid,"
+      " station) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (uid) DO NOTHING"));
   bind(q, *unit);
   bind(q, s.operatorName);
   bind(q, isoUtc(s.startedUtc));

@@ -32,7 +32,8 @@ const Dialect kPostgreSql{
     "replace(gen_random_uuid()::text, '-', '')",
     // A station waits for another's row lock as long as SQLite waits for the
     // file's; CREATE ... IF NOT EXISTS would print a NOTICE on stderr.
-    {QStringLiteral("SET lock_timeout = %1").arg(kLockTimeoutMs), QStringLiteral("SET client_min_messages = warning")},
+    {QStringLiteral("SET lock_timeout = %1").arg(kLockTimeoutMs),
+     QStringLiteral("SET client_min_messages = warning")},
     "BEGIN",
     " FOR NO KEY UPDATE",
     "ILIKE",

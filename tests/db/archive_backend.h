@@ -11,6 +11,7 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QUrl>
+#include <QVariant>
 
 #include "rinscal/db/archive.h"
 
@@ -27,7 +28,8 @@ class RawDb {
     QString why;
     const std::optional<rinscal::db::ArchiveLocation> l = rinscal::db::parseArchiveLocation(location, &why);
     EXPECT_TRUE(l) << why.toStdString();
-    QSqlDatabase db = QSqlDatabase::addDatabase(l && l->server ? QStringLiteral("QPSQL") : QStringLiteral("QSQLITE"), name_);
+    QSqlDatabase db = QSqlDatabase::addDatabase(
+        l && l->server ? QStringLiteral("QPSQL") : QStringLiteral("QSQLITE"), name_);
     if (l && l->server) {
       db.setHostName(l->host);
       db.setPort(l->port);

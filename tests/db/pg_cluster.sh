@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A throw-away PostgreSQL cluster for the archive tests, from Debian's
-# postgresql package: pg_cluster.sh start DIR | stop DIR.
+# postgresql package: pg_cluster.sh start DIR,
+# pg_cluster.sh stop DIR [fast|immediate] | restart DIR (after a stop).
 # start: initdb in DIR (wiped first) and a server listening only on a Unix
 # socket in DIR, with trust authentication for the database user "rinscal";
 # prints the server's URL (database "postgres"). As root, the server runs as
@@ -15,6 +16,11 @@ if [ -z "$bindir" ] || [ ! -x "$bindir/initdb" ]; then
   echo "pg_cluster.sh: no PostgreSQL server (initdb) under /usr/lib/postgresql; scripts/setup.sh installs it" >&2
   exit 1
 fi
+server_start() {
+  as_server "$bindir/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 \
+    -o "-c listen_addresses='' -c unix_socket_directories='$dir' -p $port -c fsync=off -c max_connections=50" \
+    start >/dev/null || { cat "$dir/server.log" >&2; exit 1; }
+}
 as_server() {
   if [ "$(id -u)" -eq 0 ]; then runuser -u postgres -- "$@"; else "$@"; fi
 }
@@ -28,17 +34,12 @@ case "$action" in
     [ "$(id -u)" -eq 0 ] && chown postgres "$dir"
     as_server "$bindir/initdb" -D "$dir/data" -U rinscal --auth=trust -E UTF8 --locale=C.UTF-8 >"$dir/initdb.log" 2>&1 \
       || { cat "$dir/initdb.log" >&2; exit 1; }
-    as_server "$bindir/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 \
-      -o "-c listen_addresses='' -c unix_socket_directories='$dir' -p $port -c fsync=off -c max_connections=50" start >/dev/null \
-      || { cat "$dir/server.log" >&2; exit 1; }
+    server_start
     echo "postgresql://rinscal@localhost:$port/postgres?host=$dir"
     ;;
   stop)
     [ -f "$dir/data/postmaster.pid" ] && as_server "$bindir/pg_ctl" -D "$dir/data" -m "${3:-fast}" -w stop >/dev/null
     ;;
-  restart)
-    as_server "$bindir/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 \
-      -o "-c listen_addresses='' -c unix_socket_directories='$dir' -p $port -c fsync=off -c max_connections=50" start >/dev/null
-    ;;
+  restart) server_start ;;
   *) echo "pg_cluster.sh: unknown action $action" >&2; exit 2 ;;
 esac

@@ -93,7 +93,8 @@ TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchema) {
   RawDb raw(path_);
   if (a.isServer()) {
     // One row per migration step.
-    EXPECT_EQ(raw.scalar(QStringLiteral("SELECT string_agg(version::text, ',' ORDER BY version) FROM schema_version"))
+    EXPECT_EQ(raw.scalar(QStringLiteral(
+                             "SELECT string_agg(version::text, ',' ORDER BY version) FROM schema_version"))
                   .toString(),
               QStringLiteral("1,2,3,4,5"));
   } else {
@@ -114,7 +115,8 @@ TEST_F(ArchiveTest, ANewerSchemaIsRefused) {
   }
   Archive a;
   const QString error = a.open(path_);
-  EXPECT_TRUE(error.startsWith(path_ + QStringLiteral(": archive schema version 7 is newer than this program's (5)")))
+  EXPECT_TRUE(
+      error.startsWith(path_ + QStringLiteral(": archive schema version 7 is newer than this program's (5)")))
       << error.toStdString();
   EXPECT_FALSE(a.isOpen());
 }
@@ -575,7 +577,8 @@ TEST_F(ArchiveTest, PushCopiesEachFinishedSessionOnceWithAllItHolds) {
   ASSERT_TRUE(station.addParameterSet(*old, ParameterKind::Estimate, params(0.01), true));
   ASSERT_TRUE(station.addParameterSet(*recent, ParameterKind::Truth, params(0.5)));
   ASSERT_TRUE(station.addParameterSet(*recent, ParameterKind::Estimate, params(0.02), true));
-  ASSERT_TRUE(station.storeAcceptance(*recent, QStringLiteral("{\"l\": 1}"), true, QStringLiteral("{\"p\": 2}")));
+  ASSERT_TRUE(
+      station.storeAcceptance(*recent, QStringLiteral("{\"l\": 1}"), true, QStringLiteral("{\"p\": 2}")));
   ASSERT_TRUE(station.storeVerification(*recent, QString(), false, QStringLiteral("{\"v\": 3}")));
   History h{{QStringLiteral("t_s"), QStringLiteral("x")}, {0.0, 1.5, 0.1, -2.25}};
   ASSERT_TRUE(station.storeHistory(*recent, h));

@@ -67,8 +67,10 @@ TEST(ArchiveFaults, AUrlIsRefusedNotTakenForAFileName) {
       {"postgres:/typo", QStringLiteral(": not a valid archive URL; ") + usage},
       {"postgresql://postgres@127.0.0.1:5432", QStringLiteral(": names no database (…/DBNAME); ") + usage},
       {"postgresql://u@h/db?sslmode=always",
-       QStringLiteral(": sslmode \"always\" is not one of disable, allow, prefer, require, verify-ca, verify-full")},
-      {"postgresql://u@h/db?password=x", QStringLiteral(": unknown parameter \"password\" (host and sslmode are understood)")},
+       QStringLiteral(
+           ": sslmode \"always\" is not one of disable, allow, prefer, require, verify-ca, verify-full")},
+      {"postgresql://u@h/db?password=x",
+       QStringLiteral(": unknown parameter \"password\" (host and sslmode are understood)")},
   };
   for (const auto& [url, why] : refused) {
     Archive a;
@@ -85,9 +87,10 @@ TEST(ArchiveFaults, AUrlIsRefusedNotTakenForAFileName) {
 TEST(ArchiveFaults, APasswordInTheUrlIsRefusedAndNeverShown) {
   Archive a;
   const QString error = a.open(QStringLiteral("postgresql://qe:s3cret@lab-db:5432/rinscal"));
-  EXPECT_EQ(error, QStringLiteral("postgresql://qe@lab-db:5432/rinscal: a password in the URL is not taken (it "
-                                  "would show in process lists and logs); give it by PGPASSWORD or the password "
-                                  "file (~/.pgpass, PGPASSFILE)"));
+  EXPECT_EQ(error,
+            QStringLiteral("postgresql://qe@lab-db:5432/rinscal: a password in the URL is not taken (it "
+                           "would show in process lists and logs); give it by PGPASSWORD or the password "
+                           "file (~/.pgpass, PGPASSFILE)"));
   EXPECT_FALSE(error.contains(QStringLiteral("s3cret")));
 }
 
@@ -96,7 +99,8 @@ TEST(ArchiveFaults, AServerThatIsNotThereGivesAClearMessage) {
   const QString url = QStringLiteral("postgresql://rinscal@localhost:5433/rinscal?host=") + dir.path();
   Archive a;
   const QString error = a.open(url);
-  EXPECT_TRUE(error.startsWith(url + QStringLiteral(": cannot connect to the archive server: "))) << error.toStdString();
+  EXPECT_TRUE(error.startsWith(url + QStringLiteral(": cannot connect to the archive server: ")))
+      << error.toStdString();
   EXPECT_TRUE(error.contains(dir.path())) << error.toStdString();  // libpq names the socket it tried
   EXPECT_FALSE(a.isOpen());
 }

@@ -72,9 +72,9 @@ struct NewSession {
 };
 
 struct SessionRecord {
-  qint64 id = 0;     // this archive's; a session pushed to another gets another id there
-  QString uid;       // 32 hex digits, the same in every archive the session is copied to
-  QString station;   // the station (host name) that recorded it; empty for sessions before schema 5
+  qint64 id = 0;    // this archive's; a session pushed to another gets another id there
+  QString uid;      // 32 hex digits, the same in every archive the session is copied to
+  QString station;  // the station (host name) that recorded it; empty for sessions before schema 5
   QString unitSerial;
   QString operatorName;
   QDateTime startedUtc;
