@@ -16,6 +16,8 @@ add_library(rinscal_batch STATIC
   batch/device_job.cpp
   batch/export_csv_job.cpp
   batch/list_sessions_job.cpp
+  batch/push_job.cpp
+  batch/unit_history_job.cpp
   batch/path_job.cpp
 )
 target_include_directories(rinscal_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/batch)

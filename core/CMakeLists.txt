@@ -44,6 +44,7 @@ add_library(rinscal_core STATIC
   src/calibration/calibrator.cpp
   src/calibration/observability.cpp
   src/calibration/acceptance.cpp
+  src/calibration/unit_history.cpp
   src/calibration/noise_identification.cpp
   # verification/: free inertial navigation with a given calibration
   src/verification/free_navigation.cpp

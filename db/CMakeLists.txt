@@ -5,6 +5,7 @@ add_library(rinscal_db STATIC
   src/session_support.cpp
   src/dialect.cpp
   src/archive_push.cpp
+  src/unit_history.cpp
 )
 target_include_directories(rinscal_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rinscal_db PUBLIC rinscal_core ${QT_NS}::Core ${QT_NS}::Sql)

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libsqlite3-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format clang-tidy libclang-rt-14-dev
+  postgresql libqt5sql5-psql libqt6sql6-psql
   xvfb xauth poppler-utils jq sqlite3
 )
 

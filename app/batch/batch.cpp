@@ -99,9 +99,13 @@ std::vector<QCommandLineOption> optionTable() {
       {"quiet", QStringLiteral("Print only errors."), nullptr},
       // Archive
       {"db",
-       QStringLiteral("Archive the run in this SQLite file (default for --list-sessions: %1).")
+       QStringLiteral("Archive the run in this SQLite file, or the shared archive"
+                      " postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE] (the password from"
+                      " PGPASSWORD or ~/.pgpass, never the URL); default for --list-sessions and --unit-history: %1.")
            .arg(db::Archive::defaultPath()),
-       "FILE"},
+       "FILE|URL"},
+      {"station", QStringLiteral("The station the archive records new sessions by (default: the host name)."),
+       "NAME"},
       {"unit", QStringLiteral("Unit serial (default: from the log or scenario)."), "SERIAL"},
       {"operator", QStringLiteral("Operator name (default: login name)."), "NAME"},
       // Other jobs
@@ -109,13 +113,22 @@ std::vector<QCommandLineOption> optionTable() {
        nullptr},
       {"list-sessions", QStringLiteral("Print the archived sessions (of --unit, if given), then exit."),
        nullptr},
+      {"db-push",
+       QStringLiteral("Copy the finished sessions of this station archive into the --db archive, each once"
+                      " (by its uid; running it again copies nothing, and finishes a push cut off), then exit."),
+       "FILE|URL"},
+      {"unit-history",
+       QStringLiteral("Print every parameter of this unit over its archived sessions and its repeatability"
+                      " (--db; --csv writes the table), then exit."),
+       "SERIAL"},
       {"export-csv", QStringLiteral("Convert the --log file to IMU CSV, then exit."), "FILE"},
       {"allan",
        QStringLiteral("Identify the --log file's noise from its static dwells (Allan deviation); with --json"
                       " (rinscal-noise/1) and --csv (the curves)."),
        nullptr},
       {"csv",
-       QStringLiteral("--allan: write the Allan deviation curves as CSV; --verify: the error series (1 s)."),
+       QStringLiteral("--allan: write the Allan deviation curves as CSV; --verify: the error series (1 s);"
+                      " --unit-history: each session's parameters."),
        "FILE"},
       {"verify",
        QStringLiteral(
@@ -145,6 +158,7 @@ const Job kJobs[] = {
     {"show-path", runShowPath}, {"list-sessions", runListSessions},
     {"device", runDeviceJob},   {"export-csv", runExportCsv},
     {"allan", runAllan},        {"verify", runVerify},
+    {"db-push", runDbPush},     {"unit-history", runUnitHistory},
 };
 
 }  // namespace
@@ -197,6 +211,8 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "Import:       every --log job reads other layouts with --import-profile PROFILE.json\n"
           "                [--gimbal-log FILE]; e.g. --log unit.txt --import-profile lab.json --export-csv "
           "OUT.csv\n"
+          "Archive:      rinscal --batch --db-push STATION.sqlite --db postgresql://USER@HOST:PORT/DBNAME\n"
+          "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv]\n"
           "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +
       QString::fromLatin1(kExitCodes));
   const QCommandLineOption help = parser.addHelpOption();

@@ -95,9 +95,7 @@ int runCalibration(const Options& o) {
   std::optional<qint64> sessionId, previousSession;
   std::optional<ImuErrors> previous;
   if (o.isSet("db")) {
-    const QString err = archive.open(o.value("db"));
-    if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
-    archive.setActor(operatorText);
+    open_archive(archive, o, o.value("db"));
     // The unit's active set before this run: what the change is measured against.
     if (const auto active = archive.activeParameterSet(unitSerial)) {
       previous = active->parameters().value;

@@ -13,6 +13,8 @@ int runExportCsv(const Options& options);     // --export-csv        (export_csv
 int runAllan(const Options& options);         // --allan             (allan_job.cpp)
 int runVerify(const Options& options);        // --verify            (verify_job.cpp)
 int runDeviceJob(const Options& options);     // --device            (device_job.cpp)
+int runDbPush(const Options& options);        // --db-push           (push_job.cpp)
+int runUnitHistory(const Options& options);   // --unit-history      (unit_history_job.cpp)
 int runCalibration(const Options& options);   // --log / --simulate  (calibration_job.cpp)
 
 }  // namespace rinscal::app

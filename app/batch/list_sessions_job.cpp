@@ -4,6 +4,7 @@
 
 #include "batch.h"
 #include "jobs.h"
+#include "output.h"
 #include "rinscal/db/archive.h"
 
 namespace rinscal::app {
@@ -11,18 +12,17 @@ namespace rinscal::app {
 int runListSessions(const Options& options) {
   const QString dbPath = options.isSet("db") ? options.value("db") : db::Archive::defaultPath();
   db::Archive archive;
-  const QString err = archive.open(dbPath);
-  if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+  open_archive(archive, options, dbPath);
   db::SessionFilter filter;
   filter.unitSerial = options.value("unit");
   const QList<db::SessionRecord> list = archive.listSessions(filter);
   std::printf("%zu session(s) in %s\n", static_cast<std::size_t>(list.size()), qPrintable(dbPath));
-  std::printf("%6s  %-16s %-20s %-16s %-10s %-9s %s\n", "id", "unit", "started (UTC)", "operator", "source",
-              "state", "log");
+  std::printf("%6s  %-16s %-20s %-16s %-12s %-10s %-9s %s\n", "id", "unit", "started (UTC)", "operator",
+              "station", "source", "state", "log");
   for (const db::SessionRecord& r : list)
     std::printf(
-        "%6lld  %-16s %-20s %-16s %-10s %-9s %s\n", static_cast<long long>(r.id), qPrintable(r.unitSerial),
-        qPrintable(r.startedUtc.toString(Qt::ISODate)), qPrintable(r.operatorName),
+        "%6lld  %-16s %-20s %-16s %-12s %-10s %-9s %s\n", static_cast<long long>(r.id), qPrintable(r.unitSerial),
+        qPrintable(r.startedUtc.toString(Qt::ISODate)), qPrintable(r.operatorName), qPrintable(r.station),
         qPrintable(db::toString(r.source)), qPrintable(db::toString(r.state)),
         qPrintable(r.endReason.isEmpty() ? r.logPath : r.logPath + QStringLiteral(" (") + r.endReason + ')'));
   return kAccepted;

@@ -156,6 +156,13 @@ std::string read_text(const std::string& filename) {
   return text.str();
 }
 
+void open_archive(db::Archive& archive, const Options& o, const QString& location) {
+  archive.setActor(o.isSet("operator") ? o.value("operator") : db::loginName());
+  if (o.isSet("station")) archive.setStation(o.value("station"));
+  const QString err = archive.open(location);
+  if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+}
+
 void write_text(const std::string& text, const std::string& filename) {
   std::ofstream out(filename, std::ios::binary | std::ios::trunc);
   if (!out || !(out << text) || !out.flush()) throw Failure{kBadInput, filename + ": cannot write"};

@@ -18,7 +18,16 @@
 #include "rinscal/report/report.h"
 #include "rinscal/simulation/simulator.h"
 
+namespace rinscal::db {
+class Archive;
+}
+
 namespace rinscal::app {
+
+// Opens location (--db, or the default for the jobs that read one) with
+// --operator as the actor and --station as the station; Failure (exit 2) with
+// the archive's message otherwise.
+void open_archive(db::Archive& archive, const Options& o, const QString& location);
 
 // Parameter table in user units; with a truth, its error and error/sigma too;
 // with a previous active set, the change; and the acceptance verdict of each row.

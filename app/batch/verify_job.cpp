@@ -127,8 +127,7 @@ int runVerify(const Options& o) {
     params = load_params(o.text("params")).value;
     paramsName = o.text("params");
   } else if (o.isSet("session")) {
-    const QString err = archive.open(o.value("db"));
-    if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+    open_archive(archive, o, o.value("db"));
     sessionId = static_cast<qint64>(o.number("session", 1.0));
     std::optional<db::ParameterSetRecord> estimate;
     for (const db::ParameterSetRecord& p : archive.parameterSets(*sessionId))

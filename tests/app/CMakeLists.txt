@@ -113,3 +113,12 @@ set_tests_properties(app.noise_identification PROPERTIES TIMEOUT 300)
 add_test(NAME app.import_foreign_layouts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_import.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/import)
 set_tests_properties(app.import_foreign_layouts PROPERTIES TIMEOUT 900)
+
+# The shared PostgreSQL archive from the command line, on the db tests' server
+# (tests/db/CMakeLists.txt: the pg_server fixture).
+find_program(PSQL psql REQUIRED)
+add_test(NAME pg.app.archive_server
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_archive_server.sh $<TARGET_FILE:rinscal>
+          $<TARGET_FILE:rinscal_archive_writer> ${CMAKE_CURRENT_BINARY_DIR}/archive_server)
+set_tests_properties(pg.app.archive_server PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED pg_server
+  ENVIRONMENT "RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}")

@@ -42,7 +42,7 @@ grep -q "archived as session 1 in" db1.txt || fail "first archive run: $(tail -2
 "$rinscal" --batch --simulate --path short.json --rate 100 --duration 600 --db a.sqlite --unit RINS-8 --quiet --limits loose.json
 "$rinscal" --batch --list-sessions --db a.sqlite > list.txt
 grep -q "^2 session(s) in a.sqlite" list.txt || fail "list: $(cat list.txt)"
-grep -Eq "^ +1  RINS-7 .* O'Brien <b>& +log +complete .*s.rlog" list.txt || fail "session 1 row: $(cat list.txt)"
+grep -Eq "^ +1  RINS-7 .* O'Brien <b>& +$(hostname) +log +complete .*s.rlog" list.txt || fail "session 1 row: $(cat list.txt)"
 grep -Eq "^ +2  RINS-8 .* simulation +complete" list.txt || fail "session 2 row: $(cat list.txt)"
 "$rinscal" --batch --list-sessions --db a.sqlite --unit RINS-8 | grep -q "^1 session(s)" || fail "unit filter"
 "$rinscal" --batch --log s.rlog --export-csv back.csv
@@ -50,10 +50,15 @@ cmp <(grep -v '^#' back.csv) <(grep -v '^#' s.csv) || fail "export-csv differs f
 echo "garbage" > bad.sqlite
 expect_exit 2 "$rinscal" --batch --log s.rlog --db bad.sqlite
 grep -q "bad.sqlite" err.txt || fail "bad archive message: $(cat err.txt)"
-# A URL for --db is refused, never taken for a file name (it made a folder "postgresql:").
-expect_exit 2 "$rinscal" --batch --log s.rlog --db postgresql://postgres@127.0.0.1:5432/rinscal
-grep -q "not a file name but a URL (postgresql:)" err.txt || fail "url message: $(cat err.txt)"
-[ ! -e postgresql: ] || fail "a folder postgresql: was made"
+# A URL for --db is a server or refused, never taken for a file name (it made
+# a folder "postgresql:"); a server that is not there is named.
+expect_exit 2 "$rinscal" --batch --log s.rlog --db "postgresql://rinscal@localhost:5433/rinscal?host=$PWD"
+grep -q "?host=$PWD: cannot connect to the archive server: .*$PWD/.s.PGSQL.5433" err.txt || fail "no server: $(cat err.txt)"
+for url in mysql://lab/rinscal postgres:/typo; do
+  expect_exit 2 "$rinscal" --batch --log s.rlog --db $url
+  grep -q "^rinscal: $url: .*an archive is an SQLite file or postgresql://" err.txt || fail "$url: $(cat err.txt)"
+done
+ls -d postgres* mysql* 2>/dev/null && fail "a folder was made for a URL"
 
 # Bad input: exit 2 with the file named.
 expect_exit 2 "$rinscal" --batch --log missing.csv

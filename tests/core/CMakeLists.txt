@@ -15,6 +15,7 @@ rinscal_gtest(test_core
   test_settings_file.cpp
   test_compensation_file.cpp
   test_acceptance.cpp
+  test_unit_history.cpp
   test_protocol.cpp
   test_allan.cpp
   test_noise_identification.cpp

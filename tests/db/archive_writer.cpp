@@ -4,11 +4,19 @@
 //     N finished sessions, alternately of units RINS-A and RINS-B, each with
 //     an estimate made active and an acceptance result;
 //   rinscal_archive_writer push FROM TO
-//     pushSessions(FROM, TO), a line "copied ID" after each commit.
+//     pushSessions(FROM, TO), a line "copied ID" after each commit;
+//   rinscal_archive_writer history ARCHIVE UNIT N
+//     N finished sessions of UNIT, two weeks apart from 2026-01-01, each
+//     estimate drawn around a fixed truth with its stated sigma (1.5 user
+//     units for every parameter); the 10th is 40 sigma off in accel.bias.y
+//     and the 6th and 18th fail their acceptance.
 // Exits 0, or 1 with the archive's message on stderr.
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <random>
 
 #include "rinscal/db/archive.h"
 #include "rinscal/db/archive_push.h"
@@ -57,5 +65,34 @@ int main(int argc, char** argv) {
     });
     return r.error.isEmpty() ? 0 : failed(r.error);
   }
-  return failed(QStringLiteral("usage: rinscal_archive_writer sessions ARCHIVE STATION N | push FROM TO"));
+  if (args.size() == 5 && args[1] == QLatin1String("history")) {
+    Archive a;
+    if (const QString e = a.open(args[2]); !e.isEmpty()) return failed(e);
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> gauss;
+    rinscal::CalibVector sigma;
+    for (int p = 0; p < rinscal::kNumCalibParams; ++p) sigma[p] = 1.5 * rinscal::calib_param_units()[p].si_per_unit;
+    const auto& names = rinscal::calib_param_names();
+    const int offParameter = static_cast<int>(
+        std::find_if(names.begin(), names.end(), [](const char* n) { return std::string(n) == "accel.bias.y"; }) -
+        names.begin());
+    for (int i = 0, n = args[4].toInt(); i < n; ++i) {
+      NewSession s;
+      s.unitSerial = args[3];
+      s.startedUtc = QDateTime(QDate(2026, 1, 1).addDays(14 * i), QTime(9, 0), Qt::UTC);
+      rinscal::CalibVector x;
+      for (int p = 0; p < rinscal::kNumCalibParams; ++p) x[p] = 10.0 * sigma[p] + sigma[p] * gauss(rng);
+      if (i == 9) x[offParameter] += 40.0 * sigma[offParameter];
+      const rinscal::ParameterSet set{rinscal::ImuErrors::from_vector(x), rinscal::ImuErrors::from_vector(sigma)};
+      const bool passed = i != 5 && i != 17;
+      const std::optional<qint64> id = a.createSession(s);
+      if (!id || !a.addParameterSet(*id, ParameterKind::Estimate, set, passed) ||
+          !a.storeAcceptance(*id, QStringLiteral("{}"), passed, QStringLiteral("{}")) ||
+          !a.finishSession(*id, SessionState::Complete))
+        return failed(a.lastError());
+    }
+    return 0;
+  }
+  return failed(QStringLiteral(
+      "usage: rinscal_archive_writer sessions ARCHIVE STATION N | push FROM TO | history ARCHIVE UNIT N"));
 }

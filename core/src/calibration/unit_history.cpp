@@ -1,0 +1,65 @@
+#include "rinscal/calibration/unit_history.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rinscal {
+namespace {
+
+double median(std::vector<double> v) {
+  const std::size_t n = v.size();
+  std::nth_element(v.begin(), v.begin() + n / 2, v.end());
+  const double upper = v[n / 2];
+  if (n % 2) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + n / 2));
+}
+
+}  // namespace
+
+UnitHistory unit_history(std::vector<UnitSession> sessions) {
+  UnitHistory h;
+  std::stable_sort(sessions.begin(), sessions.end(),
+                   [](const UnitSession& a, const UnitSession& b) { return a.time_s < b.time_s; });
+  h.sessions = std::move(sessions);
+  std::vector<int> counted;
+  for (int i = 0; i < static_cast<int>(h.sessions.size()); ++i)
+    if (h.sessions[i].accepted && h.sessions[i].estimate.sigma) counted.push_back(i);
+  for (int p = 0; p < kNumCalibParams; ++p) {
+    Repeatability& r = h.parameters[p];
+    const auto value = [&](int i) { return h.sessions[i].estimate.value.to_vector()[p]; };
+    const auto sigma = [&](int i) { return h.sessions[i].estimate.sigma->to_vector()[p]; };
+    std::vector<int> kept = counted;
+    if (counted.size() >= 3) {
+      std::vector<double> x;
+      for (int i : counted) x.push_back(value(i));
+      const double med = median(x);
+      for (double& xi : x) xi = std::abs(xi - med);
+      const double spread = 1.4826 * median(x);
+      kept.clear();
+      for (int i : counted) {
+        if (std::abs(value(i) - med) > kOutlierZ * std::max(spread, sigma(i)))
+          r.outliers.push_back(i);
+        else
+          kept.push_back(i);
+      }
+    }
+    r.sessions = static_cast<int>(kept.size());
+    if (kept.empty()) continue;
+    double sum = 0.0, sigma2 = 0.0;
+    for (int i : kept) {
+      sum += value(i);
+      sigma2 += sigma(i) * sigma(i);
+    }
+    r.mean = sum / r.sessions;
+    r.mean_sigma = std::sqrt(sigma2 / r.sessions);
+    if (r.sessions >= 2) {
+      double ss = 0.0;
+      for (int i : kept) ss += (value(i) - r.mean) * (value(i) - r.mean);
+      r.sd = std::sqrt(ss / (r.sessions - 1));
+    }
+    r.ratio = r.sd > 0.0 && r.mean_sigma > 0.0 ? r.sd / r.mean_sigma : 0.0;
+  }
+  return h;
+}
+
+}  // namespace rinscal
