@@ -99,9 +99,10 @@ std::vector<QCommandLineOption> optionTable() {
       {"quiet", QStringLiteral("Print only errors."), nullptr},
       // Archive
       {"db",
-       QStringLiteral("Archive the run in this SQLite file, or the shared archive"
-                      " postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE] (the password from"
-                      " PGPASSWORD or ~/.pgpass, never the URL); default for --list-sessions and --unit-history: %1.")
+       QStringLiteral(
+           "Archive the run in this SQLite file, or the shared archive"
+           " postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE] (the password from"
+           " PGPASSWORD or ~/.pgpass, never the URL); default for --list-sessions and --unit-history: %1.")
            .arg(db::Archive::defaultPath()),
        "FILE|URL"},
       {"station", QStringLiteral("The station the archive records new sessions by (default: the host name)."),
@@ -114,8 +115,9 @@ std::vector<QCommandLineOption> optionTable() {
       {"list-sessions", QStringLiteral("Print the archived sessions (of --unit, if given), then exit."),
        nullptr},
       {"db-push",
-       QStringLiteral("Copy the finished sessions of this station archive into the --db archive, each once"
-                      " (by its uid; running it again copies nothing, and finishes a push cut off), then exit."),
+       QStringLiteral(
+           "Copy the finished sessions of this station archive into the --db archive, each once"
+           " (by its uid; running it again copies nothing, and finishes a push cut off), then exit."),
        "FILE|URL"},
       {"unit-history",
        QStringLiteral("Print every parameter of this unit over its archived sessions and its repeatability"

@@ -21,9 +21,9 @@ int runListSessions(const Options& options) {
               "station", "source", "state", "log");
   for (const db::SessionRecord& r : list)
     std::printf(
-        "%6lld  %-16s %-20s %-16s %-12s %-10s %-9s %s\n", static_cast<long long>(r.id), qPrintable(r.unitSerial),
-        qPrintable(r.startedUtc.toString(Qt::ISODate)), qPrintable(r.operatorName), qPrintable(r.station),
-        qPrintable(db::toString(r.source)), qPrintable(db::toString(r.state)),
+        "%6lld  %-16s %-20s %-16s %-12s %-10s %-9s %s\n", static_cast<long long>(r.id),
+        qPrintable(r.unitSerial), qPrintable(r.startedUtc.toString(Qt::ISODate)), qPrintable(r.operatorName),
+        qPrintable(r.station), qPrintable(db::toString(r.source)), qPrintable(db::toString(r.state)),
         qPrintable(r.endReason.isEmpty() ? r.logPath : r.logPath + QStringLiteral(" (") + r.endReason + ')'));
   return kAccepted;
 }

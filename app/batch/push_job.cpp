@@ -21,9 +21,9 @@ int runDbPush(const Options& o) {
                 qPrintable(to.path()));
   const db::PushReport r = db::pushSessions(from, to, [&](const db::PushedSession& p) {
     if (verbose)
-      std::printf("copied session %lld (unit %s, uid %s) as session %lld%s\n", static_cast<long long>(p.fromId),
-                  qPrintable(p.unitSerial), qPrintable(p.uid), static_cast<long long>(p.toId),
-                  p.activated ? ", now the unit's active parameter set" : "");
+      std::printf("copied session %lld (unit %s, uid %s) as session %lld%s\n",
+                  static_cast<long long>(p.fromId), qPrintable(p.unitSerial), qPrintable(p.uid),
+                  static_cast<long long>(p.toId), p.activated ? ", now the unit's active parameter set" : "");
     std::fflush(stdout);
   });
   if (verbose) {
@@ -35,8 +35,9 @@ int runDbPush(const Options& o) {
                 static_cast<long long>(r.stillRecording.size()));
   }
   if (!r.error.isEmpty())
-    throw Failure{kBadInput, str(r.error) + "; " + std::to_string(r.copied.size()) +
-                                 " session(s) were copied before it, each whole: run the push again to copy the rest"};
+    throw Failure{kBadInput,
+                  str(r.error) + "; " + std::to_string(r.copied.size()) +
+                      " session(s) were copied before it, each whole: run the push again to copy the rest"};
   return kAccepted;
 }
 

@@ -54,24 +54,26 @@ int runUnitHistory(const Options& o) {
   const std::optional<db::ArchivedUnitHistory> h = db::loadUnitHistory(archive, serial, &why);
   if (!h) throw Failure{kBadInput, str(archive.path() + QStringLiteral(": ") + why)};
   if (h->sessions.isEmpty())
-    throw Failure{kBadInput, str(archive.path()) + ": unit " + str(serial) + " has no finished session with an estimate"};
+    throw Failure{kBadInput, str(archive.path()) + ": unit " + str(serial) +
+                                 " has no finished session with an estimate"};
   const std::vector<UnitSession>& sessions = h->history.sessions;
   int accepted = 0;
   for (const UnitSession& u : sessions) accepted += u.accepted;
   if (!o.isSet("quiet")) {
     std::printf("unit %s in %s: %zu session(s), %d accepted, %s to %s\n", qPrintable(serial),
-                qPrintable(archive.path()), sessions.size(), accepted, qPrintable(utc(sessions.front().time_s)),
-                qPrintable(utc(sessions.back().time_s)));
+                qPrintable(archive.path()), sessions.size(), accepted,
+                qPrintable(utc(sessions.front().time_s)), qPrintable(utc(sessions.back().time_s)));
     std::printf("%8s  %-20s  %-16s  %s\n", "session", "started (UTC)", "station", "accepted");
     for (int i = 0; i < h->sessions.size(); ++i)
       std::printf("%8s  %-20s  %-16s  %s\n", sessions[i].label.c_str(), qPrintable(utc(sessions[i].time_s)),
                   qPrintable(h->sessions[i].station), sessions[i].accepted ? "yes" : "no");
-    std::printf("\nrepeatability over the accepted sessions (outliers left out; an outlier lies more than %g robust\n"
-                "standard deviations from the median): sd/sigma near 1 means the sigmas are honest and the unit"
-                " stable\n",
-                kOutlierZ);
-    std::printf("%-24s %-7s %3s %13s %13s %13s %9s  %s\n", "parameter", "unit", "n", "mean", "sd", "mean sigma",
-                "sd/sigma", "outliers (session)");
+    std::printf(
+        "\nrepeatability over the accepted sessions (outliers left out; an outlier lies more than %g robust\n"
+        "standard deviations from the median): sd/sigma near 1 means the sigmas are honest and the unit"
+        " stable\n",
+        kOutlierZ);
+    std::printf("%-24s %-7s %3s %13s %13s %13s %9s  %s\n", "parameter", "unit", "n", "mean", "sd",
+                "mean sigma", "sd/sigma", "outliers (session)");
     for (int p = 0; p < kNumCalibParams; ++p) {
       const Repeatability& r = h->history.parameters[p];
       const double k = calib_param_units()[p].si_per_unit;

@@ -5,7 +5,7 @@
 namespace rinscal::db {
 
 std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const QString& unitSerial,
-                                                    QString* why) {
+                                                   QString* why) {
   QList<SessionRecord> list = archive.listSessions({unitSerial, {}});
   if (!archive.lastError().isEmpty()) return *why = archive.lastError(), std::nullopt;
   std::reverse(list.begin(), list.end());  // oldest first, as unit_history keeps them
@@ -28,7 +28,9 @@ std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const
     try {
       u.estimate = estimate->parameters();
     } catch (const ParamsError& e) {
-      *why = QStringLiteral("session %1: the stored estimate is damaged: %2").arg(s.id).arg(QString::fromUtf8(e.what()));
+      *why = QStringLiteral("session %1: the stored estimate is damaged: %2")
+                 .arg(s.id)
+                 .arg(QString::fromUtf8(e.what()));
       return std::nullopt;
     }
     out.sessions.append(s);

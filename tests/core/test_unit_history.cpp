@@ -100,8 +100,8 @@ TEST(UnitHistory, TwoSessionsFlagNothing) {
   const int p = param("gyro.bias.z");
   CalibVector a = CalibVector::Zero(), b = CalibVector::Zero();
   b[p] = 1.0;
-  const UnitHistory h = unit_history({session(1, a, CalibVector::Constant(1e-9), true),
-                                      session(2, b, CalibVector::Constant(1e-9), true)});
+  const UnitHistory h = unit_history(
+      {session(1, a, CalibVector::Constant(1e-9), true), session(2, b, CalibVector::Constant(1e-9), true)});
   EXPECT_TRUE(h.parameters[p].outliers.empty());
   EXPECT_EQ(h.parameters[p].sessions, 2);
   EXPECT_DOUBLE_EQ(h.parameters[p].sd, std::sqrt(0.5));

@@ -15,8 +15,8 @@
 #include <QCoreApplication>
 #include <algorithm>
 #include <cstdio>
-#include <string>
 #include <random>
+#include <string>
 
 #include "rinscal/db/archive.h"
 #include "rinscal/db/archive_push.h"
@@ -71,11 +71,13 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng(17);
     std::normal_distribution<double> gauss;
     rinscal::CalibVector sigma;
-    for (int p = 0; p < rinscal::kNumCalibParams; ++p) sigma[p] = 1.5 * rinscal::calib_param_units()[p].si_per_unit;
+    for (int p = 0; p < rinscal::kNumCalibParams; ++p)
+      sigma[p] = 1.5 * rinscal::calib_param_units()[p].si_per_unit;
     const auto& names = rinscal::calib_param_names();
-    const int offParameter = static_cast<int>(
-        std::find_if(names.begin(), names.end(), [](const char* n) { return std::string(n) == "accel.bias.y"; }) -
-        names.begin());
+    const int offParameter =
+        static_cast<int>(std::find_if(names.begin(), names.end(),
+                                      [](const char* n) { return std::string(n) == "accel.bias.y"; }) -
+                         names.begin());
     for (int i = 0, n = args[4].toInt(); i < n; ++i) {
       NewSession s;
       s.unitSerial = args[3];
@@ -83,7 +85,8 @@ int main(int argc, char** argv) {
       rinscal::CalibVector x;
       for (int p = 0; p < rinscal::kNumCalibParams; ++p) x[p] = 10.0 * sigma[p] + sigma[p] * gauss(rng);
       if (i == 9) x[offParameter] += 40.0 * sigma[offParameter];
-      const rinscal::ParameterSet set{rinscal::ImuErrors::from_vector(x), rinscal::ImuErrors::from_vector(sigma)};
+      const rinscal::ParameterSet set{rinscal::ImuErrors::from_vector(x),
+                                      rinscal::ImuErrors::from_vector(sigma)};
       const bool passed = i != 5 && i != 17;
       const std::optional<qint64> id = a.createSession(s);
       if (!id || !a.addParameterSet(*id, ParameterKind::Estimate, set, passed) ||

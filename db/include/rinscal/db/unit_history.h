@@ -19,6 +19,6 @@ struct ArchivedUnitHistory {
 // when the archive cannot be read or a stored set is damaged; an unknown unit
 // has an empty history.
 std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const QString& unitSerial,
-                                                    QString* why);
+                                                   QString* why);
 
 }  // namespace rinscal::db
