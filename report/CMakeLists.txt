@@ -20,6 +20,8 @@ add_library(rinscal_report STATIC
   src/report.cpp
   include/rinscal/report/allan_plot.h
   src/allan_plot.cpp
+  include/rinscal/report/unit_history_plot.h
+  src/unit_history_plot.cpp
   include/rinscal/report/noise_text.h
   src/noise_text.cpp
   include/rinscal/report/library_versions.h

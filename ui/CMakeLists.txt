@@ -63,6 +63,8 @@ add_library(rinscal_ui STATIC
   # archive/: the archive browser
   include/rinscal/ui/archive/archive_browser.h
   src/archive/archive_browser.cpp
+  include/rinscal/ui/archive/unit_history_view.h
+  src/archive/unit_history_view.cpp
   ${PROJECT_SOURCE_DIR}/resources/rinscal.qrc
 )
 target_include_directories(rinscal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -82,3 +82,12 @@ endif()
 # log calibrated against the native one, profiles, drops. Offscreen only.
 rinscal_qtest_nodisplay(test_import_dialog test_import_dialog.cpp)
 target_include_directories(test_import_dialog PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+# The archive browser's unit history and archive field (issue 19), on the db
+# tests' PostgreSQL server (the pg_server fixture), with sessions written by
+# tests/db's archive writer. Offscreen only.
+rinscal_qtest_nodisplay(test_unit_history test_unit_history.cpp)
+target_compile_definitions(test_unit_history PRIVATE RINSCAL_ARCHIVE_WRITER="$<TARGET_FILE:rinscal_archive_writer>")
+add_dependencies(test_unit_history rinscal_archive_writer)
+set_tests_properties(test_unit_history.offscreen PROPERTIES FIXTURES_REQUIRED pg_server
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RINSCAL_SCREENSHOT_DIR=${RINSCAL_SCREENSHOT_DIR};RINSCAL_SCREENSHOT_TAG=offscreen;RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}")

@@ -13,11 +13,13 @@
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "rinscal/report/report.h"
+#include "rinscal/ui/archive/unit_history_view.h"
 #include "rinscal/ui/calibration/results_view.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
@@ -110,6 +112,8 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
                                 : QVariant(r.startedUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm")));
       case Operator:
         return r.operatorName;
+      case Station:
+        return r.station;
       case Source:
         return db::toString(r.source);
       case State:
@@ -143,7 +147,7 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
 
 QVariant SessionListModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
-  static const char* const names[] = {"ID",     "Unit",  "Started (UTC)", "Operator",
+  static const char* const names[] = {"ID",     "Unit",  "Started (UTC)", "Operator", "Station",
                                       "Source", "State", "Verdict",       "Verified"};
   return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
 }
@@ -304,17 +308,28 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   compare_->setToolTip(tr("Select two sessions: their parameter sets side by side"));
   delete_ = new QPushButton(tr("Delete..."), this);
   delete_->setObjectName(QStringLiteral("deleteSessionButton"));
-  pathLabel_ = new QLabel(this);
-  pathLabel_->setObjectName(QStringLiteral("archivePathLabel"));
-  pathLabel_->setStyleSheet(QStringLiteral("color: #666;"));
-  pathLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  pathLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  historyButton_ = new QPushButton(tr("Unit history"), this);
+  historyButton_->setObjectName(QStringLiteral("unitHistoryButton"));
+  historyButton_->setToolTip(tr("Every parameter of the selected session's unit over its sessions"));
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(open_);
   buttons->addWidget(compare_);
+  buttons->addWidget(historyButton_);
   buttons->addStretch(1);
-  buttons->addWidget(pathLabel_);
   buttons->addWidget(delete_);
+
+  location_ = new QLineEdit(this);
+  location_->setObjectName(QStringLiteral("archiveLocationEdit"));
+  location_->setPlaceholderText(tr("archive file, or postgresql://USER@HOST:PORT/DBNAME"));
+  location_->setToolTip(tr(
+      "A station's SQLite file, or the lab's shared archive postgresql://USER@HOST:PORT/DBNAME"
+      "[?host=/socket/dir&sslmode=MODE]. The password comes from PGPASSWORD or ~/.pgpass, never from here."));
+  auto* openArchive = new QPushButton(tr("Open archive"), this);
+  openArchive->setObjectName(QStringLiteral("openArchiveButton"));
+  auto* where = new QHBoxLayout;
+  where->addWidget(new QLabel(tr("Archive"), this));
+  where->addWidget(location_, 1);
+  where->addWidget(openArchive);
 
   comparison_ = new ParameterComparisonModel(this);
   comparisonLabel_ =
@@ -331,6 +346,7 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   auto* upper = new QWidget(this);
   auto* uv = new QVBoxLayout(upper);
   uv->setContentsMargins(0, 0, 0, 0);
+  uv->addLayout(where);
   uv->addLayout(filters);
   uv->addWidget(table_, 1);
   uv->addLayout(buttons);
@@ -339,9 +355,14 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   lv->setContentsMargins(0, 0, 0, 0);
   lv->addWidget(comparisonLabel_);
   lv->addWidget(comparisonTable_, 1);
+  history_ = new UnitHistoryView(this);
+  tabs_ = new QTabWidget(this);
+  tabs_->setObjectName(QStringLiteral("archiveTabs"));
+  tabs_->addTab(lower, tr("Comparison"));
+  tabs_->addTab(history_, tr("Unit history"));
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(upper);
-  split->addWidget(lower);
+  split->addWidget(tabs_);
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 2);
   auto* v = new QVBoxLayout(this);
@@ -354,6 +375,12 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   connect(open_, &QPushButton::clicked, this, &ArchiveBrowser::openSelected);
   connect(compare_, &QPushButton::clicked, this, &ArchiveBrowser::compareSelected);
   connect(delete_, &QPushButton::clicked, this, &ArchiveBrowser::deleteSelected);
+  connect(historyButton_, &QPushButton::clicked, this, &ArchiveBrowser::showSelectedUnitHistory);
+  const auto request = [this] {
+    if (!location_->text().trimmed().isEmpty()) Q_EMIT archiveRequested(location_->text().trimmed());
+  };
+  connect(openArchive, &QPushButton::clicked, this, request);
+  connect(location_, &QLineEdit::returnPressed, this, request);
   connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex&) { openSelected(); });
 }
 
@@ -364,9 +391,9 @@ void ArchiveBrowser::setArchive(db::Archive* archive) {
 
 void ArchiveBrowser::refresh() {
   const bool open = archive_ && archive_->isOpen();
-  pathLabel_->setText(open ? archive_->path() : tr("no archive open"));
-  pathLabel_->setToolTip(pathLabel_->text());
-  for (QPushButton* b : {open_, compare_, delete_}) b->setEnabled(open);
+  location_->setText(open ? archive_->path() : QString());
+  for (QPushButton* b : {open_, compare_, delete_, historyButton_}) b->setEnabled(open);
+  history_->setArchive(archive_);
   if (!open) {
     model_->clear();
     return;
@@ -460,6 +487,15 @@ void ArchiveBrowser::compareSelected() {
   }
   std::sort(ids.begin(), ids.end());
   compareSessions(ids[0], ids[1]);
+}
+
+void ArchiveBrowser::showSelectedUnitHistory() {
+  const QList<qint64> ids = selectedIds();
+  if (!archive_ || ids.isEmpty()) return;
+  if (const std::optional<db::SessionRecord> s = archive_->session(ids.front())) {
+    history_->showUnit(s->unitSerial);
+    tabs_->setCurrentWidget(history_);
+  }
 }
 
 void ArchiveBrowser::deleteSelected() {

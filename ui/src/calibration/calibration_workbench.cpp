@@ -153,6 +153,18 @@ void CalibrationWorkbench::connectParts() {
     verification_->setResults(o);
     resultsDock_->raise();
   });
+  connect(browser_, &ArchiveBrowser::archiveRequested, this, [this](const QString& location) {
+    const QString previous = archive_->isOpen() ? archive_->path() : QString();
+    const QString err = openArchive(location);
+    if (err.isEmpty()) {
+      QSettings().setValue(QStringLiteral("archive/path"), location);  // the next start opens it too
+      window_->statusBar()->showMessage(tr("Archive: %1").arg(location), 5000);
+      return;
+    }
+    window_->dialogs()->error(window_, tr("Archive"), err);
+    if (!previous.isEmpty() && previous != location) openArchive(previous);
+    browser_->refresh();
+  });
   connect(results_, &ResultsView::activated, this, [this](qint64 id) {
     browser_->refresh();
     window_->statusBar()->showMessage(tr("Session %1 is now the unit's active parameter set").arg(id), 5000);

@@ -23,10 +23,12 @@ class QLineEdit;
 class QPushButton;
 class QSortFilterProxyModel;
 class QTableView;
+class QTabWidget;
 
 namespace rinscal::ui {
 
 class DialogProvider;
+class UnitHistoryView;
 
 class SessionListModel : public QAbstractTableModel {
   Q_OBJECT
@@ -34,7 +36,7 @@ class SessionListModel : public QAbstractTableModel {
  public:
   // Verified: the newest verification of the session's parameters (drift and
   // verdict), every one in the tooltip.
-  enum Column { Id, Unit, Started, Operator, Source, State, Verdict, Verified, ColumnCount };
+  enum Column { Id, Unit, Started, Operator, Station, Source, State, Verdict, Verified, ColumnCount };
   static constexpr int SortRole = Qt::UserRole + 1;
   explicit SessionListModel(QObject* parent = nullptr);
 
@@ -111,6 +113,9 @@ class ArchiveBrowser : public QWidget {
   QTableView* table() const { return table_; }
   ParameterComparisonModel* comparison() const { return comparison_; }
   QLineEdit* textFilter() const { return text_; }
+  // The archive's file or URL; editing it and pressing Open asks for another (archiveRequested).
+  QLineEdit* archiveLocation() const { return location_; }
+  UnitHistoryView* unitHistory() const { return history_; }
   QComboBox* unitFilter() const { return unit_; }
 
  public Q_SLOTS:
@@ -122,9 +127,13 @@ class ArchiveBrowser : public QWidget {
   void openSelected();
   void compareSelected();
   void deleteSelected();
+  // The history of the selected session's unit, in the Unit history tab.
+  void showSelectedUnitHistory();
 
  Q_SIGNALS:
   void sessionOpened(const rinscal::ui::CalibrationOutcome& outcome);
+  // The user asks for another archive: a file or postgresql://... URL.
+  void archiveRequested(const QString& location);
 
  private:
   QList<qint64> selectedIds() const;
@@ -137,7 +146,10 @@ class ArchiveBrowser : public QWidget {
   ParameterComparisonModel* comparison_ = nullptr;
   QTableView* comparisonTable_ = nullptr;
   QLabel* comparisonLabel_ = nullptr;
-  QLabel* pathLabel_ = nullptr;
+  QLineEdit* location_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  UnitHistoryView* history_ = nullptr;
+  QPushButton* historyButton_ = nullptr;
   QComboBox* unit_ = nullptr;
   QLineEdit* text_ = nullptr;
   QPushButton* open_ = nullptr;
