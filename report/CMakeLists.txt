@@ -21,6 +21,7 @@ add_library(rinscal_report STATIC
   include/rinscal/report/allan_plot.h
   src/allan_plot.cpp
   include/rinscal/report/unit_history_plot.h
+  include/rinscal/report/unit_history_report.h
   src/unit_history_plot.cpp
   include/rinscal/report/noise_text.h
   src/noise_text.cpp

@@ -121,7 +121,7 @@ std::vector<QCommandLineOption> optionTable() {
        "FILE|URL"},
       {"unit-history",
        QStringLiteral("Print every parameter of this unit over its archived sessions and its repeatability"
-                      " (--db; --csv writes the table), then exit."),
+                      " (--db; --csv writes the table, --report the PDF), then exit."),
        "SERIAL"},
       {"export-csv", QStringLiteral("Convert the --log file to IMU CSV, then exit."), "FILE"},
       {"allan",
@@ -214,7 +214,8 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "                [--gimbal-log FILE]; e.g. --log unit.txt --import-profile lab.json --export-csv "
           "OUT.csv\n"
           "Archive:      rinscal --batch --db-push STATION.sqlite --db postgresql://USER@HOST:PORT/DBNAME\n"
-          "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv]\n"
+          "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
+          "OUT.pdf]\n"
           "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +
       QString::fromLatin1(kExitCodes));
   const QCommandLineOption help = parser.addHelpOption();

@@ -1,14 +1,19 @@
-// rinscal --batch --unit-history SERIAL [--db ARCHIVE] [--csv OUT.csv]: every
-// parameter of a unit over its sessions and its repeatability.
+// rinscal --batch --unit-history SERIAL [--db ARCHIVE] [--csv OUT.csv]
+// [--report OUT.pdf]: every parameter of a unit over its sessions and its
+// repeatability.
 
 #include <QDateTime>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "batch.h"
 #include "jobs.h"
 #include "output.h"
+#include "rinscal/db/session_support.h"
 #include "rinscal/db/unit_history.h"
+#include "rinscal/report/unit_history_report.h"
 
 namespace rinscal::app {
 namespace {
@@ -85,6 +90,13 @@ int runUnitHistory(const Options& o) {
     }
   }
   if (o.isSet("csv")) writeCsv(*h, o.text("csv"));
+  if (o.isSet("report")) {
+    const report::UnitHistoryReportData rd{serial, archive.path(), db::softwareVersion(),
+                                           QDateTime::currentDateTimeUtc(), &*h};
+    const QString err = report::writeUnitHistoryPdf(rd, o.value("report"));
+    if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
+    if (!o.isSet("quiet")) std::printf("report written to %s\n", qPrintable(o.value("report")));
+  }
   return kAccepted;
 }
 

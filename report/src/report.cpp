@@ -22,6 +22,8 @@
 #include "rinscal/report/allan_plot.h"
 #include "rinscal/report/convergence_plot.h"
 #include "rinscal/report/noise_text.h"
+#include "rinscal/report/unit_history_plot.h"
+#include "rinscal/report/unit_history_report.h"
 #include "rinscal/report/verification_plot.h"
 #include "rinscal/report/verification_report.h"
 
@@ -752,6 +754,99 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
     verificationPlot(d, r, VerificationPlot::Quantity::RadialError, plotH);
     d.heading(QStringLiteral("Figure 2. Heading error"));
     verificationPlot(d, r, VerificationPlot::Quantity::Heading, plotH);
+  }
+  if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
+    return QStringLiteral("%1: cannot write").arg(filename);
+  return {};
+}
+
+QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filename) {
+  if (!r.history || r.history->history.sessions.empty())
+    return QStringLiteral("%1: no sessions to report").arg(filename);
+  const UnitHistory& h = r.history->history;
+  QPdfWriter writer(filename);
+  writer.setResolution(300);
+  writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
+  writer.setTitle(QStringLiteral("Unit history, unit ") + r.unitSerial);
+  writer.setCreator(r.softwareVersion);
+  ReportData frame;
+  frame.unitSerial = r.unitSerial;
+  frame.softwareVersion = r.softwareVersion;
+  frame.createdUtc = r.createdUtc;
+  constexpr int kPlotsPerPage = 8;  // two columns of four
+  const int pages = 1 + (kNumCalibParams + kPlotsPerPage - 1) / kPlotsPerPage;
+  {
+    Document d(writer, frame, pages, QStringLiteral("unit history"));
+    if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
+    d.text(kLeft, d.y, kContentW, 9.0, QStringLiteral("Unit history"), Document::font(18, true));
+    d.y += 9.5;
+    int accepted = 0;
+    for (const UnitSession& u : h.sessions) accepted += u.accepted;
+    const auto day = [](double t) {
+      return QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(t * 1000.0), Qt::UTC)
+          .toString(QStringLiteral("yyyy-MM-dd"));
+    };
+    d.text(kLeft, d.y, kContentW, 5.0,
+           QStringLiteral("Unit %1: %2 session(s), %3 accepted, %4 to %5. Archive: %6")
+               .arg(r.unitSerial)
+               .arg(h.sessions.size())
+               .arg(accepted)
+               .arg(day(h.sessions.front().time_s), day(h.sessions.back().time_s), r.archiveName),
+           Document::font(8.5), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+    d.y += 8.0;
+    d.heading(QStringLiteral("Repeatability over the accepted sessions"));
+    const std::vector<Column> cols = {
+        {QStringLiteral("Parameter"), 36.0, Qt::AlignLeft},
+        {QStringLiteral("Unit"), 13.0, Qt::AlignLeft},
+        {QStringLiteral("n"), 8.0, Qt::AlignRight},
+        {QStringLiteral("Mean"), 21.0, Qt::AlignRight},
+        {QStringLiteral("Std. dev."), 19.0, Qt::AlignRight},
+        {QStringLiteral("Mean 1\u03c3"), 19.0, Qt::AlignRight},
+        {QStringLiteral("Std. dev. / 1\u03c3"), 24.0, Qt::AlignRight},
+        {QStringLiteral("Outliers (session)"), kContentW - 140.0, Qt::AlignLeft}};
+    const double rowH = 4.3;
+    d.tableHeader(cols, rowH);
+    for (int p = 0; p < kNumCalibParams; ++p) {
+      const Repeatability& rep = h.parameters[p];
+      const double k = calib_param_units()[p].si_per_unit;
+      QStringList outliers;
+      for (int i : rep.outliers) outliers << QString::fromStdString(h.sessions[i].label);
+      if (!rep.outliers.empty()) d.fill(kLeft, d.y, kContentW, rowH, kFailFill);
+      d.tableRow(
+          cols,
+          {QString::fromLatin1(calib_param_names()[p]), QString::fromLatin1(calib_param_units()[p].unit),
+           QString::number(rep.sessions), QString::number(rep.mean / k, 'g', 6),
+           QString::number(rep.sd / k, 'g', 4), QString::number(rep.mean_sigma / k, 'g', 4),
+           number(rep.ratio, 2), outliers.join(QStringLiteral(", "))},
+          rowH, Document::font(7.5));
+    }
+    d.line(kLeft, d.y, kLeft + kContentW, d.y);
+    d.y += 1.0;
+    const double used =
+        d.text(kLeft, d.y, kContentW, 16.0,
+               QStringLiteral(
+                   "Over the accepted sessions with a 1-sigma, outliers left out. Std. dev.: the sample "
+                   "standard deviation of the estimates; mean 1\u03c3: the RMS of the sigmas the sessions "
+                   "claimed. Their ratio near 1 says the sigmas are honest and the unit stable; well above "
+                   "1, the unit drifts between sessions or the filter is optimistic. An outlier lies more "
+                   "than %1 robust standard deviations (1.4826 x the median absolute deviation, never less "
+                   "than its own sigma) from the median.")
+                   .arg(kOutlierZ),
+               Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+    d.y += used + 1.0;
+    const double cellW = kContentW / 2.0, cellH = (kPageH - kTop - kBottom - 14.0) / 4.0;
+    for (int p = 0; p < kNumCalibParams; ++p) {
+      if (p % kPlotsPerPage == 0) d.newPage();
+      const int slot = p % kPlotsPerPage;
+      UnitHistoryPlot plot(h, p);
+      setPlotFontSize(plot, 6.5);
+      plot.resize(static_cast<int>(cellW / 25.4 * 96.0), static_cast<int>(cellH / 25.4 * 96.0));
+      plot.replot();
+      QwtPlotRenderer renderer;
+      renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
+      renderer.render(&plot, &d.painter(),
+                      d.rect(kLeft + (slot % 2) * cellW, d.y + (slot / 2) * cellH, cellW - 2.0, cellH - 2.0));
+    }
   }
   if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
     return QStringLiteral("%1: cannot write").arg(filename);

@@ -3,7 +3,7 @@
 # pg_server fixture (RINSCAL_TEST_PG): two stations' real calibrations pushed
 # (twice: the second copies nothing), a run archived straight into the
 # server, hostile text, and a unit's history over 24 sessions (on the server
-# and in a file, the same figures).
+# and in a file, the same figures, CSV and PDF report).
 #   test_archive_server.sh RINSCAL ARCHIVE_WRITER WORKDIR
 set -euo pipefail
 rinscal=$1 writer=$2 work=$3
@@ -59,7 +59,7 @@ history=$(newdb history)
 "$writer" history "$history" RINS-H 24
 "$writer" history history.sqlite RINS-H 24
 for db in "$history" history.sqlite; do
-  expect_exit 0 "$rinscal" --batch --unit-history RINS-H --db "$db" --csv history.csv
+  expect_exit 0 "$rinscal" --batch --unit-history RINS-H --db "$db" --csv history.csv --report history.pdf
   grep -q "^unit RINS-H in $db: 24 session(s), 22 accepted, 2026-01-01T09:00:00Z to 2026-11-19T09:00:00Z" out.txt \
     || fail "history header: $(head -1 out.txt)"
   # Session 10 is the outlier, in accel.bias.y only; the others are over 22 sessions.
@@ -72,7 +72,13 @@ for db in "$history" history.sqlite; do
   [ "$(wc -l < history.csv)" = $((24 * 30 + 1)) ] || fail "csv rows: $(wc -l < history.csv)"
   grep -q "^10,[0-9a-f]\{32\},[^,]*,2026-05-07T09:00:00Z,yes,accel.bias.y,ug,.*,1.5,yes$" history.csv \
     || fail "csv outlier row: $(grep '^10,.*accel.bias.y' history.csv)"
-  cp out.txt "history-$([ "$db" = history.sqlite ] && echo file || echo server).txt"
+  # The report: the table on page 1, a plot of each parameter on four more.
+  [ "$(pdfinfo history.pdf | awk '/^Pages:/ { print $2 }')" = 5 ] || fail "report pages"
+  pdftotext -layout history.pdf history.txt
+  grep -q "Unit RINS-H: 24 session(s), 22 accepted, 2026-01-01 to 2026-11-19" history.txt || fail "report summary"
+  grep -Eq "accel.bias.y +ug +21 .* 10$" history.txt || fail "report outlier row: $(grep accel.bias.y history.txt | head -2)"
+  grep -q "Page 5 of 5" history.txt || fail "report footer"
+  grep -v "^report written" out.txt > "history-$([ "$db" = history.sqlite ] && echo file || echo server).txt"
 done
 cmp <(tail -n +2 history-file.txt) <(tail -n +2 history-server.txt) || fail "the file and the server give other figures"
 expect_exit 2 "$rinscal" --batch --unit-history NOPE --db "$history"
