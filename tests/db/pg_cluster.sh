@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # A throw-away PostgreSQL cluster for the archive tests, from Debian's
-# postgresql package: pg_cluster.sh start DIR,
+# postgresql package: pg_cluster.sh start DIR [PASSWORD],
 # pg_cluster.sh stop DIR [fast|immediate] | restart DIR (after a stop).
 # start: initdb in DIR (wiped first) and a server listening only on a Unix
-# socket in DIR, with trust authentication for the database user "rinscal";
+# socket in DIR, with trust authentication for the database user "rinscal"
+# (with PASSWORD: SCRAM authentication, that password);
 # prints the server's URL (database "postgres"). As root, the server runs as
 # the unprivileged user postgres (initdb refuses root). A missing server is an
 # error, never a skip.
@@ -32,8 +33,15 @@ case "$action" in
     rm -rf "$dir"
     mkdir -p "$dir"
     [ "$(id -u)" -eq 0 ] && chown postgres "$dir"
-    as_server "$bindir/initdb" -D "$dir/data" -U rinscal --auth=trust -E UTF8 --locale=C.UTF-8 >"$dir/initdb.log" 2>&1 \
+    auth=(--auth=trust)
+    if [ -n "${3:-}" ]; then  # a password: the server asks for it (SCRAM)
+      printf '%s\n' "$3" > "$dir/pwfile"
+      [ "$(id -u)" -eq 0 ] && chown postgres "$dir/pwfile"
+      auth=(--auth=scram-sha-256 "--pwfile=$dir/pwfile")
+    fi
+    as_server "$bindir/initdb" -D "$dir/data" -U rinscal "${auth[@]}" -E UTF8 --locale=C.UTF-8 >"$dir/initdb.log" 2>&1 \
       || { cat "$dir/initdb.log" >&2; exit 1; }
+    rm -f "$dir/pwfile"
     server_start
     echo "postgresql://rinscal@localhost:$port/postgres?host=$dir"
     ;;

@@ -8,6 +8,7 @@
 #include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
+#include <QUrl>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -174,5 +175,63 @@ TEST(ArchiveServer, TheServerStoppedInTheMiddleOfAPushLeavesNothingHalfWritten) 
   RawDb raw(url);
   EXPECT_EQ(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM parameter_sets WHERE active = 1")).toInt(), 4);
   lab.close();
+  pgCluster({QStringLiteral("stop"), clusterDir});
+}
+
+// A server that asks for a password: RINScal takes it only from libpq's own
+// means, PGPASSWORD or the password file, and never shows it.
+TEST(ArchiveServer, ThePasswordComesFromLibpqAndIsNeverShown) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  QFile::setPermissions(dir.path(), QFile::permissions(dir.path()) | QFile::ExeOther | QFile::ExeGroup);
+  const QString clusterDir = dir.filePath(QStringLiteral("pg"));
+  const QString password = QStringLiteral("Wz9-secret");
+  QUrl url(pgCluster({QStringLiteral("start"), clusterDir, password}));
+  const QString location = url.toString();
+  qunsetenv("PGPASSWORD");
+  qputenv("PGPASSFILE", QFile::encodeName(dir.filePath(QStringLiteral("none"))));
+  {
+    Archive a;
+    const QString error = a.open(location);
+    EXPECT_TRUE(error.startsWith(location + QStringLiteral(": cannot connect to the archive server: ")))
+        << error.toStdString();
+    EXPECT_FALSE(a.isOpen());
+  }
+  {
+    qputenv("PGPASSWORD", "wrong");
+    Archive a;
+    const QString error = a.open(location);
+    EXPECT_TRUE(error.contains(QStringLiteral("password authentication failed"))) << error.toStdString();
+    EXPECT_FALSE(error.contains(QStringLiteral("wrong")));
+    qunsetenv("PGPASSWORD");
+  }
+  {
+    qputenv("PGPASSWORD", password.toUtf8());
+    Archive a;
+    EXPECT_EQ(a.open(location), QString());
+    EXPECT_TRUE(a.isServer());
+    qunsetenv("PGPASSWORD");
+  }
+  {
+    // The password file: host (the socket folder), port, database, user, password.
+    const QString passfile = dir.filePath(QStringLiteral("pgpass"));
+    QFile f(passfile);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(QStringLiteral("%1:%2:*:rinscal:%3\n").arg(clusterDir).arg(url.port()).arg(password).toUtf8());
+    f.close();
+    f.setPermissions(QFile::ReadOwner | QFile::WriteOwner);  // libpq ignores a file others can read
+    qputenv("PGPASSFILE", QFile::encodeName(passfile));
+    Archive a;
+    EXPECT_EQ(a.open(location), QString());
+    ASSERT_TRUE(a.createSession([] {
+      NewSession s;
+      s.unitSerial = QStringLiteral("RINS-P");
+      return s;
+    }()));
+    // Nothing the archive keeps holds the password.
+    for (const AuditEntry& e : a.audit()) EXPECT_FALSE(e.details.contains(password));
+    EXPECT_FALSE(a.path().contains(password));
+  }
+  qunsetenv("PGPASSFILE");
   pgCluster({QStringLiteral("stop"), clusterDir});
 }
