@@ -850,11 +850,15 @@ QList<ParameterSetRecord> Archive::parameterSets(qint64 sessionId) const {
   return out;
 }
 
-std::optional<qint64> Archive::insertVerdict(const char* table, const char* object, qint64 sessionId,
-                                             const QStringList& textColumns, const QStringList& texts,
-                                             bool passed) {
-  Transaction t(*this);
-  if (!t.ok()) return std::nullopt;
+namespace {
+const QStringList kAcceptanceColumns = {QStringLiteral("limits_json"), QStringLiteral("parameters_json")};
+const QStringList kVerificationColumns = {QStringLiteral("log_path"), QStringLiteral("log_sha256"),
+                                          QStringLiteral("result_json")};
+}  // namespace
+
+std::optional<qint64> Archive::insertVerdictRow(const char* table, qint64 sessionId,
+                                                const QStringList& textColumns, const QStringList& texts,
+                                                bool passed, const QDateTime& createdUtc) {
   QSqlQuery q(QSqlDatabase::database(connection_, false));
   // Table and column names are the callers' literals; every value is bound.
   q.prepare(QStringLiteral("INSERT INTO %1 (session_id, %2, verdict, created_utc) VALUES (?%3, ?, ?)")
@@ -863,9 +867,20 @@ std::optional<qint64> Archive::insertVerdict(const char* table, const char* obje
   bind(q, sessionId);
   for (const QString& text : texts) bind(q, text);
   bind(q, passed ? QStringLiteral("pass") : QStringLiteral("fail"));
-  bind(q, isoUtc(QDateTime::currentDateTimeUtc()));
+  bind(q, isoUtc(createdUtc));
   if (!exec(q)) return std::nullopt;
-  const qint64 id = q.lastInsertId().toLongLong();
+  return q.lastInsertId().toLongLong();
+}
+
+std::optional<qint64> Archive::insertVerdict(const char* table, const char* object, qint64 sessionId,
+                                             const QStringList& textColumns, const QStringList& texts,
+                                             bool passed) {
+  Transaction t(*this);
+  if (!t.ok()) return std::nullopt;
+  const std::optional<qint64> row =
+      insertVerdictRow(table, sessionId, textColumns, texts, passed, QDateTime::currentDateTimeUtc());
+  if (!row) return std::nullopt;
+  const qint64 id = *row;
   if (!addAudit(QStringLiteral("create"), QStringLiteral("%1 %2").arg(QLatin1String(object)).arg(id),
                 QStringLiteral("session %1, %2")
                     .arg(sessionId)
@@ -877,8 +892,7 @@ std::optional<qint64> Archive::insertVerdict(const char* table, const char* obje
 
 std::optional<qint64> Archive::storeAcceptance(qint64 sessionId, const QString& limitsJson, bool passed,
                                                const QString& perParameterJson) {
-  return insertVerdict("acceptance_results", "acceptance", sessionId,
-                       {QStringLiteral("limits_json"), QStringLiteral("parameters_json")},
+  return insertVerdict("acceptance_results", "acceptance", sessionId, kAcceptanceColumns,
                        {limitsJson, perParameterJson}, passed);
 }
 
@@ -899,10 +913,8 @@ QList<AcceptanceRecord> Archive::acceptanceResults(qint64 sessionId) const {
 std::optional<qint64> Archive::storeVerification(qint64 sessionId, const QString& logPath, bool passed,
                                                  const QString& resultJson) {
   const QString sha = fileSha256(logPath);  // before the transaction: hashing can take seconds
-  return insertVerdict(
-      "verifications", "verification", sessionId,
-      {QStringLiteral("log_path"), QStringLiteral("log_sha256"), QStringLiteral("result_json")},
-      {logPath, sha, resultJson}, passed);
+  return insertVerdict("verifications", "verification", sessionId, kVerificationColumns,
+                       {logPath, sha, resultJson}, passed);
 }
 
 QList<VerificationRecord> Archive::verifications(qint64 sessionId) const {
@@ -1044,29 +1056,14 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
     if (!exec(q)) return std::nullopt;
     if (p.active) toActivate = q.lastInsertId().toLongLong();
   }
-  for (const AcceptanceRecord& a : b.acceptance) {
-    q.prepare(
-        QStringLiteral("INSERT INTO acceptance_results (session_id, limits_json, verdict, parameters_json,"
-                       " created_utc) VALUES (?, ?, ?, ?, ?)"));
-    bind(q, out.id);
-    bind(q, a.limitsJson);
-    bind(q, a.passed ? QStringLiteral("pass") : QStringLiteral("fail"));
-    bind(q, a.perParameterJson);
-    bind(q, isoUtc(a.createdUtc));
-    if (!exec(q)) return std::nullopt;
-  }
-  for (const VerificationRecord& v : b.verifications) {
-    q.prepare(
-        QStringLiteral("INSERT INTO verifications (session_id, log_path, log_sha256, result_json, verdict,"
-                       " created_utc) VALUES (?, ?, ?, ?, ?, ?)"));
-    bind(q, out.id);
-    bind(q, v.logPath);
-    bind(q, v.logSha256);
-    bind(q, v.resultJson);
-    bind(q, v.passed ? QStringLiteral("pass") : QStringLiteral("fail"));
-    bind(q, isoUtc(v.createdUtc));
-    if (!exec(q)) return std::nullopt;
-  }
+  for (const AcceptanceRecord& a : b.acceptance)
+    if (!insertVerdictRow("acceptance_results", out.id, kAcceptanceColumns,
+                          {a.limitsJson, a.perParameterJson}, a.passed, a.createdUtc))
+      return std::nullopt;
+  for (const VerificationRecord& v : b.verifications)
+    if (!insertVerdictRow("verifications", out.id, kVerificationColumns,
+                          {v.logPath, v.logSha256, v.resultJson}, v.passed, v.createdUtc))
+      return std::nullopt;
   if (b.history) {
     q.prepare(QStringLiteral("INSERT INTO convergence_history (session_id, data, points) VALUES (?, ?, ?)"));
     bind(q, out.id);

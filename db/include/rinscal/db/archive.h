@@ -256,6 +256,9 @@ class Archive {
   bool exec(QSqlQuery& query) const;
   // One row of a verdict table (acceptance_results, verifications): the
   // session, the text columns, the verdict and the time, with its audit row.
+  // The row alone, inside the caller's transaction.
+  std::optional<qint64> insertVerdictRow(const char* table, qint64 sessionId, const QStringList& textColumns,
+                                         const QStringList& texts, bool passed, const QDateTime& createdUtc);
   std::optional<qint64> insertVerdict(const char* table, const char* object, qint64 sessionId,
                                       const QStringList& textColumns, const QStringList& texts, bool passed);
   // These run inside the caller's transaction.
