@@ -40,5 +40,5 @@ add_test(NAME db.pg_server_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pg_clus
 set_tests_properties(db.pg_server_start PROPERTIES FIXTURES_SETUP pg_server)
 set_tests_properties(db.pg_server_stop PROPERTIES FIXTURES_CLEANUP pg_server)
 set(RINSCAL_TEST_PG_URL "postgresql://rinscal@localhost:5433/postgres?host=${pg_dir}" CACHE INTERNAL "")
-gtest_discover_tests(test_db DISCOVERY_TIMEOUT 60 TEST_PREFIX "pg." TEST_FILTER "ArchiveTest.*:ArchiveServer.*"
+gtest_discover_tests(test_db DISCOVERY_TIMEOUT 60 TEST_PREFIX "pg." TEST_FILTER "ArchiveTest.*:CrashSafety.*:ArchiveServer.*"
   PROPERTIES TIMEOUT 600 ENVIRONMENT "RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}" FIXTURES_REQUIRED pg_server)

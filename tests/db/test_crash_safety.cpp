@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "archive_backend.h"
 #include "crash_pattern.h"
 #include "qt_print.h"
 #include "rinscal/db/archive.h"
@@ -84,8 +85,8 @@ TEST(CrashSafety, KilledRecorderKeepsEveryCompleteBlockAndCommit) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const std::string log = dir.filePath(QStringLiteral("rec.rlog")).toStdString();
-  const QString db = dir.filePath(QStringLiteral("archive.sqlite"));
-  std::mt19937 rng(2026);  // fixed: a failure can be rerun with the same kill times
+  const QString db = test::newArchiveLocation(dir);  // a file, or a database on the server (pg.*)
+  std::mt19937 rng(2026);                            // fixed: a failure can be rerun with the same kill times
   std::uniform_int_distribution<int> delay_ms(50, 300);
   std::vector<qint64> committed;
   std::size_t reported_samples = 0;
