@@ -10,6 +10,22 @@ set_target_properties(Qwt::Qwt PROPERTIES
 # Qwt's headers need Qt Widgets on the include path and -fPIC from Qt's flags.
 target_link_libraries(Qwt::Qwt INTERFACE Qt5::Widgets Qt5::Svg Qt5::PrintSupport)
 
+# The translations of the window and the report (resources/translations),
+# compiled by lrelease at build time and embedded here, the lowest layer that
+# both the batch report and the window link (language.h).
+set(RINSCAL_TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/rinscal_zh_CN.ts)
+set(_qm_dir ${CMAKE_CURRENT_BINARY_DIR}/translations)
+set_source_files_properties(${RINSCAL_TS_FILES} PROPERTIES OUTPUT_LOCATION ${_qm_dir})
+qt_add_translation(RINSCAL_QM_FILES ${RINSCAL_TS_FILES})
+set(_qrc_entries "")
+foreach(qm IN LISTS RINSCAL_QM_FILES)
+  get_filename_component(name ${qm} NAME)
+  string(APPEND _qrc_entries "    <file>${name}</file>\n")
+endforeach()
+file(CONFIGURE OUTPUT ${_qm_dir}/rinscal_translations.qrc CONTENT
+  "<RCC>\n  <qresource prefix=\"/translations\">\n${_qrc_entries}  </qresource>\n</RCC>\n")
+qt_add_resources(RINSCAL_TRANSLATION_RESOURCES ${_qm_dir}/rinscal_translations.qrc)
+
 add_library(rinscal_report STATIC
   include/rinscal/report/convergence_plot.h
   include/rinscal/report/report.h
@@ -24,6 +40,9 @@ add_library(rinscal_report STATIC
   src/noise_text.cpp
   include/rinscal/report/library_versions.h
   src/library_versions.cpp
+  include/rinscal/report/language.h
+  src/language.cpp
+  ${RINSCAL_TRANSLATION_RESOURCES}
 )
 target_include_directories(rinscal_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Public: convergence_plot.h derives from QwtPlot.

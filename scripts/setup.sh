@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format clang-tidy libclang-rt-14-dev
   xvfb xauth poppler-utils jq sqlite3
+  qttools5-dev qttools5-dev-tools qttranslations5-l10n fonts-noto-cjk
 )
 
 missing=()

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "jobs.h"
+#include "output.h"
 #include "rinscal/db/archive.h"
+#include "rinscal/report/language.h"
 #include "rinscal/version.h"
 
 namespace rinscal::app {
@@ -93,6 +95,10 @@ std::vector<QCommandLineOption> optionTable() {
        QStringLiteral("Write the verdict, change and limit of every parameter (rinscal-acceptance/1)."),
        "FILE"},
       {"notes", QStringLiteral("Free text for the archive and the report."), "TEXT"},
+      {"language",
+       QStringLiteral("Language of the --report PDF: %1 (default en). Messages and --help stay English.")
+           .arg(report::languages().join(QStringLiteral(", "))),
+       "LANG"},
       {"progress",
        QStringLiteral("Show a progress line (phase, percent, ETA) on stderr; default on a terminal."),
        nullptr},
@@ -186,7 +192,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "                [--scheme NAME] [--rounds N] [--unit SERIAL] [--operator NAME]\n"
           "                [--limits FILE] [--truth FILE] [--db FILE] [--json FILE]\n"
           "                [--acceptance FILE] [--report FILE.pdf] [--compensation FILE]\n"
-          "                [--history FILE.csv] [--progress] [--quiet]\n"
+          "                [--history FILE.csv] [--language LANG] [--progress] [--quiet]\n"
           "Device:       rinscal --batch --device URL [--path FILE] [--tc S] [--save-log FILE]\n"
           "                [--db FILE] [--limits FILE] [--json FILE] [--acceptance FILE] [--report "
           "FILE.pdf]\n"
@@ -226,6 +232,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
     for (const char* input : {"import-profile", "gimbal-log"})
       if (options.isSet(input) && !options.isSet("log"))
         throw Failure{kBadInput, std::string("--") + input + " goes with --log FILE"};
+    report_language(options);  // an unknown language fails now, not after the computation
     for (const Job& job : kJobs)
       if (options.isSet(job.option)) return job.run(options);
     return runCalibration(options);

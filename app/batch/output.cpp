@@ -15,6 +15,7 @@
 #include "rinscal/db/session_support.h"
 #include "rinscal/io/settings_file.h"
 #include "rinscal/math/units.h"
+#include "rinscal/report/language.h"
 #include "rinscal/report/noise_text.h"
 
 namespace rinscal::app {
@@ -94,12 +95,26 @@ void check_report_folder(const Options& o) {
                   o.text("report") + ": cannot write (no writable folder " + str(dir.filePath()) + ")"};
 }
 
+QString report_language(const Options& o) {
+  if (!o.isSet("language")) return QStringLiteral("en");
+  const QString language = o.value("language");
+  if (!report::languages().contains(language))
+    throw Failure{kBadInput, "--language " + o.text("language") + ": unknown language (known: " +
+                                 str(report::languages().join(QStringLiteral(", "))) + ")"};
+  return language;
+}
+
 void write_report(report::ReportData data, const Options& o, bool verbose) {
   if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
     throw Failure{kInternalError, "--report needs the widget application (start rinscal with --report)"};
   data.softwareVersion = QStringLiteral("rinscal ") + db::softwareVersion();
   data.createdUtc = QDateTime::currentDateTimeUtc();
-  const QString err = report::writeReportPdf(data, o.value("report"));
+  QString err;
+  {
+    // Only while the report is drawn, so that the command line stays English.
+    const report::LanguageScope language(report_language(o));
+    err = report::writeReportPdf(data, o.value("report"));
+  }
   if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
   if (verbose) std::printf("report written to %s\n", qPrintable(o.value("report")));
 }

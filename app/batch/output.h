@@ -47,6 +47,10 @@ struct LimitsOption {
 };
 LimitsOption limits_option(const Options& o);
 
+// The language of the report (--language, default English), checked when
+// the run starts: Failure (exit 2) for one the report does not speak.
+QString report_language(const Options& o);
+
 // A --report that cannot be written fails before the long computation.
 void check_report_folder(const Options& o);
 // Writes --report with the provenance (software version, time) filled in.

@@ -22,6 +22,7 @@
 #include "rinscal/io/params_json.h"
 #include "rinscal/io/settings_file.h"
 #include "rinscal/math/units.h"
+#include "rinscal/report/language.h"
 #include "rinscal/report/verification_report.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
@@ -211,7 +212,11 @@ int runVerify(const Options& o) {
     rd.limitsName = QString::fromStdString(!limits.name.empty() ? limits.name
                                            : o.isSet("limits")  ? o.text("limits")
                                                                 : std::string("the default limits"));
-    const QString err = report::writeVerificationPdf(rd, o.value("report"));
+    QString err;
+    {
+      const report::LanguageScope language(report_language(o));  // as write_report()
+      err = report::writeVerificationPdf(rd, o.value("report"));
+    }
     if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
     if (verbose) std::printf("report written to %s\n", qPrintable(o.value("report")));
   }

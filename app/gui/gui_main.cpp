@@ -4,11 +4,14 @@
 
 #include <QApplication>
 
+#include "rinscal/report/language.h"
 #include "rinscal/ui/window/main_window.h"
 
 extern "C" Q_DECL_EXPORT int rinscal_gui_main(int argc, char** argv) {
   rinscal::ui::prepareApplication();
   QApplication app(argc, argv);
+  // Before the first widget: tr() runs when a widget is built.
+  const rinscal::report::LanguageScope language(rinscal::ui::windowLanguage());
   rinscal::ui::MainWindow window;
   window.show();
   return QApplication::exec();

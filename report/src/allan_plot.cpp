@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "report_text.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal::report {
@@ -20,13 +21,13 @@ namespace rinscal::report {
 AllanPlot::AllanPlot(const NoiseIdentification& id, int triad, QWidget* parent) : QwtPlot(parent) {
   const bool gyro = triad == 0;
   const double k = gyro ? units::to_deg_per_h(1.0) : units::to_ug(1.0);
-  setTitle(gyro ? QStringLiteral("Gyros") : QStringLiteral("Accelerometers"));
+  setTitle(gyro ? Report::tr("Gyros") : Report::tr("Accelerometers"));
   setCanvasBackground(Qt::white);
   setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine);
   setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
-  setAxisTitle(QwtPlot::xBottom, QStringLiteral("averaging time \u03c4 (s)"));
+  setAxisTitle(QwtPlot::xBottom, Report::tr("averaging time τ (s)"));
   setAxisTitle(QwtPlot::yLeft,
-               gyro ? QStringLiteral("Allan deviation (deg/h)") : QStringLiteral("Allan deviation (ug)"));
+               gyro ? Report::tr("Allan deviation (deg/h)") : Report::tr("Allan deviation (ug)"));
   auto* grid = new QwtPlotGrid;
   grid->setPen(QColor(0xd8, 0xd8, 0xd8), 0.0, Qt::DotLine);
   grid->enableXMin(true);
@@ -66,7 +67,7 @@ AllanPlot::AllanPlot(const NoiseIdentification& id, int triad, QWidget* parent) 
     confidence->setSamples(bars);
     confidence->setItemAttribute(QwtPlotItem::Legend, false);
     confidence->attach(this);
-    auto* fitted = new QwtPlotCurve(QStringLiteral("fit %1").arg(names[a]));
+    auto* fitted = new QwtPlotCurve(Report::tr("fit %1").arg(names[a]));
     // Darker and above the data: where the fit describes the curve it lies on it.
     fitted->setPen(colours[a].darker(170), 1.4, Qt::DashLine);
     fitted->setZ(curve->z() + 1.0);

@@ -1,4 +1,5 @@
 #include "rinscal/report/convergence_plot.h"
+#include "report_text.h"
 
 #include <qwt_legend.h>
 #include <qwt_plot_canvas.h>
@@ -35,24 +36,24 @@ std::vector<int> range(int first, std::initializer_list<int> offsets) {
 
 }  // namespace
 
-const std::vector<ConvergenceFigure>& convergenceFigures() {
-  // Parameter indices in state order (calib_param_names()).
-  static const std::vector<ConvergenceFigure> figures = {
-      {QStringLiteral("Biases"),
-       {{QStringLiteral("Gyro bias (deg/h)"), range(6, {0, 1, 2})},
-        {QStringLiteral("Accelerometer bias (ug)"), range(24, {0, 1, 2})}}},
-      {QStringLiteral("Scale factors"),
-       {{QStringLiteral("Gyro scale factor (ppm)"), {0, 3, 5}},
-        {QStringLiteral("Accelerometer scale factor (ppm)"), {9, 13, 17}}}},
-      {QStringLiteral("Misalignments"),
-       {{QStringLiteral("Gyro misalignment (arcsec)"), {1, 2, 4}},
-        {QStringLiteral("Accelerometer misalignment (arcsec)"), {12, 15, 10, 16, 11, 14}}}},
-      {QStringLiteral("Lever arms and quadratic terms"),
-       {{QStringLiteral("Accelerometer quadratic term (ug/g^2)"), range(18, {0, 1, 2})},
-        {QStringLiteral("Inner lever arm (mm)"), range(21, {0, 1, 2})},
-        {QStringLiteral("Outer lever arm (mm)"), range(27, {0, 1, 2})}}},
+std::vector<ConvergenceFigure> convergenceFigures() {
+  // Parameter indices in state order (calib_param_names()); made at each
+  // call, in the language installed then.
+  return {
+      {Report::tr("Biases"),
+       {{Report::tr("Gyro bias (deg/h)"), range(6, {0, 1, 2})},
+        {Report::tr("Accelerometer bias (ug)"), range(24, {0, 1, 2})}}},
+      {Report::tr("Scale factors"),
+       {{Report::tr("Gyro scale factor (ppm)"), {0, 3, 5}},
+        {Report::tr("Accelerometer scale factor (ppm)"), {9, 13, 17}}}},
+      {Report::tr("Misalignments"),
+       {{Report::tr("Gyro misalignment (arcsec)"), {1, 2, 4}},
+        {Report::tr("Accelerometer misalignment (arcsec)"), {12, 15, 10, 16, 11, 14}}}},
+      {Report::tr("Lever arms and quadratic terms"),
+       {{Report::tr("Accelerometer quadratic term (ug/g^2)"), range(18, {0, 1, 2})},
+        {Report::tr("Inner lever arm (mm)"), range(21, {0, 1, 2})},
+        {Report::tr("Outer lever arm (mm)"), range(27, {0, 1, 2})}}},
   };
-  return figures;
 }
 
 ConvergencePlot::ConvergencePlot(const std::vector<HistoryPoint>& history, std::vector<int> parameters,
@@ -67,7 +68,7 @@ ConvergencePlot::ConvergencePlot(const std::vector<HistoryPoint>& history, std::
     canvas->setLineWidth(1);
   }
   unit_ = parameters_.empty() ? QString() : QString::fromLatin1(calib_param_units()[parameters_[0]].unit);
-  setAxisTitle(QwtPlot::xBottom, QwtText(QStringLiteral("data time (s)"), QwtText::PlainText));
+  setAxisTitle(QwtPlot::xBottom, QwtText(Report::tr("data time (s)"), QwtText::PlainText));
   setAxisTitle(QwtPlot::yLeft, QwtText(unit_, QwtText::PlainText));
   auto* grid = new QwtPlotGrid;
   grid->setMajorPen(QColor(0xd0, 0xd0, 0xd0), 0.0, Qt::DotLine);
@@ -109,7 +110,7 @@ void ConvergencePlot::setReference(const std::optional<CalibVector>& reference) 
       p.sigmas[k]->setOffset(offset);
     }
   QwtText t = axisTitle(QwtPlot::yLeft);
-  t.setText(reference_ ? QStringLiteral("error (%1)").arg(unit_) : unit_);
+  t.setText(reference_ ? Report::tr("error (%1)").arg(unit_) : unit_);
   setAxisTitle(QwtPlot::yLeft, t);
   replot();
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "report_text.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal::report {
@@ -12,11 +13,11 @@ QString noiseTermName(NoiseTermKind kind, int triad) {
     case NoiseTermKind::White:
       return gyro ? QStringLiteral("ARW") : QStringLiteral("VRW");
     case NoiseTermKind::BiasInstability:
-      return QStringLiteral("Bias instability");
+      return Report::tr("Bias instability");
     case NoiseTermKind::Quantization:
-      return QStringLiteral("Quantization");
+      return Report::tr("Quantization");
     case NoiseTermKind::RateRandomWalk:
-      return gyro ? QStringLiteral("Rate random walk") : QStringLiteral("Accel. random walk");
+      return gyro ? Report::tr("Rate random walk") : Report::tr("Accel. random walk");
   }
   return {};
 }
@@ -79,13 +80,13 @@ QString noiseTermText(const NoiseTerms& terms, NoiseTermKind kind, int triad, bo
 QString noiseOriginText(NoiseOrigin origin) {
   switch (origin) {
     case NoiseOrigin::Defaults:
-      return QStringLiteral("the default");
+      return Report::tr("the default");
     case NoiseOrigin::Identified:
-      return QStringLiteral("identified from the data");
+      return Report::tr("identified from the data");
     case NoiseOrigin::Unit:
-      return QStringLiteral("declared by the unit");
+      return Report::tr("declared by the unit");
     case NoiseOrigin::Settings:
-      return QStringLiteral("from the settings");
+      return Report::tr("from the settings");
   }
   return {};
 }

@@ -11,6 +11,8 @@
 #include <QFileInfo>
 #include <QFont>
 #include <QFontMetricsF>
+#include <QGuiApplication>
+#include <QLocale>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <vector>
 
+#include "report_text.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/allan_plot.h"
 #include "rinscal/report/convergence_plot.h"
@@ -41,6 +44,13 @@ const char* const kFontFamily = "DejaVu Sans";
 
 QString dash() { return QStringLiteral("\u2014"); }
 
+QString number(double v, int decimals) { return QString::number(v, 'f', decimals); }
+
+// In the reader's locale, in the form the translation gives; UTC always.
+QString dateTimeText(const QDateTime& utc) {
+  return QLocale().toString(utc, Report::tr("yyyy-MM-dd HH:mm:ss 'UTC'", "date format (QDateTime)"));
+}
+
 // A column of a table: caption, width (mm) and alignment.
 struct Column {
   QString caption;
@@ -52,7 +62,7 @@ struct Column {
 class Document {
  public:
   Document(QPdfWriter& writer, const ReportData& data, int pages,
-           QString title = QStringLiteral("IMU calibration acceptance report"))
+           QString title = Report::tr("IMU calibration acceptance report"))
       : writer_(writer), data_(data), pages_(pages), title_(std::move(title)), painter_(&writer) {
     scale_ = writer.resolution() / 25.4;
     if (!painter_.isActive()) return;  // cannot write the file: ok() says so
@@ -72,7 +82,11 @@ class Document {
   int page() const { return page_; }
 
   static QFont font(double points, bool bold = false, bool mono = false) {
-    QFont f(QString::fromLatin1(mono ? "DejaVu Sans Mono" : kFontFamily));
+    QFont f;
+    // DejaVu has no Chinese: after it the family the installed language
+    // adds to the application font (language.h). Qt embeds the glyphs used of each.
+    f.setFamilies(QStringList{QString::fromLatin1(mono ? "DejaVu Sans Mono" : kFontFamily)} +
+                  QGuiApplication::font().families());
     f.setPointSizeF(points);
     f.setBold(bold);
     // No ligatures: "fi" stays two letters, so serials and names copy and search as typed.
@@ -141,7 +155,7 @@ class Document {
   void beginPage() {
     y = kTop;
     text(kLeft, y, kContentW * 0.6, 4.5, QStringLiteral("RINScal \u00b7 ") + title_, font(7.5), kGrey);
-    text(kLeft + kContentW * 0.4, y, kContentW * 0.6, 4.5, QStringLiteral("Unit ") + data_.unitSerial,
+    text(kLeft + kContentW * 0.4, y, kContentW * 0.6, 4.5, Report::tr("Unit %1").arg(data_.unitSerial),
          font(7.5), kGrey, Qt::AlignRight | Qt::AlignVCenter);
     y += 5.0;
     line(kLeft, y, kLeft + kContentW, y);
@@ -151,11 +165,10 @@ class Document {
     const double fy = kPageH - kBottom;
     line(kLeft, fy - 1.0, kLeft + kContentW, fy - 1.0);
     text(kLeft, fy, kContentW * 0.75, 4.5,
-         data_.softwareVersion + QStringLiteral(" \u00b7 generated ") +
-             data_.createdUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
-         font(7), kGrey);
+         Report::tr("%1 · generated %2").arg(data_.softwareVersion, dateTimeText(data_.createdUtc)), font(7),
+         kGrey);
     text(kLeft + kContentW * 0.5, fy, kContentW * 0.5, 4.5,
-         QStringLiteral("Page %1 of %2").arg(page_).arg(pages_), font(7), kGrey,
+         Report::tr("Page %1 of %2").arg(page_).arg(pages_), font(7), kGrey,
          Qt::AlignRight | Qt::AlignVCenter);
   }
 
@@ -168,11 +181,9 @@ class Document {
   int page_ = 1;
 };
 
-QString number(double v, int decimals) { return QString::number(v, 'f', decimals); }
-
 QString hms(double s) {
   const long t = std::lround(s);
-  return QStringLiteral("%1 s (%2:%3:%4)")
+  return Report::tr("%1 s (%2:%3:%4)")
       .arg(number(s, 1))
       .arg(t / 3600)
       .arg((t / 60) % 60, 2, 10, QLatin1Char('0'))
@@ -181,7 +192,7 @@ QString hms(double s) {
 
 QString siteText(const Site& s) {
   const double lat = units::to_deg(s.latitude_rad), lon = units::to_deg(s.longitude_rad);
-  return QStringLiteral("%1\u00b0 %2, %3\u00b0 %4, height %5 m")
+  return Report::tr("%1° %2, %3° %4, height %5 m")
       .arg(number(std::abs(lat), 4), lat >= 0 ? QStringLiteral("N") : QStringLiteral("S"))
       .arg(number(std::abs(lon), 4), lon >= 0 ? QStringLiteral("E") : QStringLiteral("W"))
       .arg(number(s.height_m, 1));
@@ -195,9 +206,9 @@ void banner(Document& d, bool ok, const QString& detail, const QString& note) {
   d.painter().setPen(QPen(ok ? kPassInk : kFailInk, d.px(0.5)));
   d.painter().setBrush(Qt::NoBrush);
   d.painter().drawRect(d.rect(kLeft, d.y, kContentW, h));
-  d.text(kLeft + 5.0, d.y + 1.5, 70.0, 9.0, ok ? QStringLiteral("ACCEPTED") : QStringLiteral("REJECTED"),
+  d.text(kLeft + 5.0, d.y + 1.5, 70.0, 9.0, ok ? Report::tr("ACCEPTED") : Report::tr("REJECTED"),
          Document::font(17, true), ok ? kPassInk : kFailInk);
-  d.text(kLeft + 5.0, d.y + 10.0, kContentW - 10.0, 5.5, QStringLiteral("Overall verdict: ") + detail,
+  d.text(kLeft + 5.0, d.y + 10.0, kContentW - 10.0, 5.5, Report::tr("Overall verdict: ") + detail,
          Document::font(8.5), kInk);
   d.text(kLeft + 75.0, d.y + 1.5, kContentW - 80.0, 9.0, note, Document::font(8), kGrey,
          Qt::AlignRight | Qt::AlignVCenter);
@@ -208,41 +219,42 @@ void verdictBanner(Document& d, const ReportData& r) {
   const bool ok = r.acceptance.passed;
   const int failed = r.acceptance.failed_count();
   const QString detail =
-      ok ? QStringLiteral("All %1 parameters within the acceptance limits.").arg(kNumCalibParams)
-         : QStringLiteral("%1 of %2 parameters outside the acceptance limits (rows marked FAIL).")
+      ok ? Report::tr("All %1 parameters within the acceptance limits.").arg(kNumCalibParams)
+         : Report::tr("%1 of %2 parameters outside the acceptance limits (rows marked FAIL).")
                .arg(failed)
                .arg(kNumCalibParams);
   banner(d, ok, detail,
-         QStringLiteral("Limits: ") + r.limitsName +
-             (r.acceptance.has_previous ? QStringLiteral("\nChange against the active set of session %1")
+         Report::tr("Limits: ") + r.limitsName +
+             (r.acceptance.has_previous ? Report::tr("\nChange against the active set of session %1")
                                               .arg(r.previousSession.value_or(0))
-                                        : QStringLiteral("\nNo previous active parameter set to compare")));
+                                        : Report::tr("\nNo previous active parameter set to compare")));
 }
 
 void sessionBlock(Document& d, const ReportData& r) {
-  d.heading(QStringLiteral("Session"));
+  d.heading(Report::tr("Session"));
   const QString sha = r.logSha256.isEmpty() ? dash() : r.logSha256;
+  const QString shaKey = Report::tr("Log SHA-256"), notesKey = Report::tr("Notes");
   const std::vector<std::pair<QString, QString>> rows = {
-      {QStringLiteral("Unit serial"), r.unitSerial},
-      {QStringLiteral("Operator"), r.operatorName},
-      {QStringLiteral("Date and time"), r.createdUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'"))},
-      {QStringLiteral("Software"), r.softwareVersion},
-      {QStringLiteral("Site"), siteText(r.site)},
-      {QStringLiteral("Log file"), r.logName},
-      {QStringLiteral("Log SHA-256"), sha},
-      {QStringLiteral("Duration"), hms(r.durationS)},
-      {QStringLiteral("Sample rate"), number(r.rateHz, 0) + QStringLiteral(" Hz")},
-      {QStringLiteral("Scheme"), r.scheme},
-      {QStringLiteral("Archive"),
-       r.sessionId ? QStringLiteral("session %1").arg(*r.sessionId) : QStringLiteral("not archived")},
-      {QStringLiteral("Notes"), r.notes.isEmpty() ? dash() : r.notes},
+      {Report::tr("Unit serial"), r.unitSerial},
+      {Report::tr("Operator"), r.operatorName},
+      {Report::tr("Date and time"), dateTimeText(r.createdUtc)},
+      {Report::tr("Software"), r.softwareVersion},
+      {Report::tr("Site"), siteText(r.site)},
+      {Report::tr("Log file"), r.logName},
+      {shaKey, sha},
+      {Report::tr("Duration"), hms(r.durationS)},
+      {Report::tr("Sample rate"), number(r.rateHz, 0) + QStringLiteral(" Hz")},
+      {Report::tr("Scheme"), r.scheme},
+      {Report::tr("Archive"),
+       r.sessionId ? Report::tr("session %1").arg(*r.sessionId) : Report::tr("not archived")},
+      {notesKey, r.notes.isEmpty() ? dash() : r.notes},
   };
   const QFont key = Document::font(8.5, true), value = Document::font(8.5);
   const QFont mono = Document::font(7.8, false, true);
   const double rowH = 4.9;
   for (const auto& [k, v] : rows) {
-    const bool isSha = k == QLatin1String("Log SHA-256");
-    const bool isNotes = k == QLatin1String("Notes");
+    const bool isSha = k == shaKey;
+    const bool isNotes = k == notesKey;
     d.text(kLeft, d.y, 34.0, rowH, k, key, kGrey, Qt::AlignLeft | Qt::AlignTop);
     const double used = d.text(kLeft + 36.0, d.y, kContentW - 36.0, isNotes ? 3 * rowH : rowH, v,
                                isSha ? mono : value, kInk, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
@@ -251,17 +263,17 @@ void sessionBlock(Document& d, const ReportData& r) {
 }
 
 void pathBlock(Document& d, const ReportData& r, std::size_t first, std::size_t count) {
-  d.heading(first == 0 ? QStringLiteral("Rotation path: ") + QString::fromStdString(r.path.name)
-                       : QStringLiteral("Rotation path (continued)"));
+  d.heading(first == 0 ? Report::tr("Rotation path: ") + QString::fromStdString(r.path.name)
+                       : Report::tr("Rotation path (continued)"));
   const auto letters = attitude_letters_per_step(r.path);
-  const std::vector<Column> cols = {{QStringLiteral("Step"), 14, Qt::AlignRight},
-                                    {QStringLiteral("Start (s)"), 22, Qt::AlignRight},
-                                    {QStringLiteral("Axis"), 20, Qt::AlignLeft},
-                                    {QStringLiteral("Angle (\u00b0)"), 24, Qt::AlignRight},
-                                    {QStringLiteral("Rate (\u00b0/s)"), 24, Qt::AlignRight},
-                                    {QStringLiteral("Accel. (\u00b0/s\u00b2)"), 26, Qt::AlignRight},
-                                    {QStringLiteral("Motion (s)"), 22, Qt::AlignRight},
-                                    {QStringLiteral("Attitude after"), kContentW - 152, Qt::AlignCenter}};
+  const std::vector<Column> cols = {{Report::tr("Step"), 14, Qt::AlignRight},
+                                    {Report::tr("Start (s)"), 22, Qt::AlignRight},
+                                    {Report::tr("Axis"), 20, Qt::AlignLeft},
+                                    {Report::tr("Angle (°)"), 24, Qt::AlignRight},
+                                    {Report::tr("Rate (°/s)"), 24, Qt::AlignRight},
+                                    {Report::tr("Accel. (°/s²)"), 26, Qt::AlignRight},
+                                    {Report::tr("Motion (s)"), 22, Qt::AlignRight},
+                                    {Report::tr("Attitude after"), kContentW - 152, Qt::AlignCenter}};
   const double rowH = 4.3;
   d.tableHeader(cols, rowH + 0.6);
   const QFont f = Document::font(7.8), mono = Document::font(7.8, true, true);
@@ -270,7 +282,7 @@ void pathBlock(Document& d, const ReportData& r, std::size_t first, std::size_t 
     if (row == 0) {
       cells = QStringList{QStringLiteral("0"),
                           QStringLiteral("0.0"),
-                          QStringLiteral("start"),
+                          Report::tr("start"),
                           dash(),
                           dash(),
                           dash(),
@@ -280,7 +292,7 @@ void pathBlock(Document& d, const ReportData& r, std::size_t first, std::size_t 
       const RotationStep& s = r.path.steps[row - 1];
       cells = QStringList{QString::number(row),
                           number(s.start_s, 1),
-                          s.axis == GimbalAxis::Inner ? QStringLiteral("inner") : QStringLiteral("outer"),
+                          s.axis == GimbalAxis::Inner ? Report::tr("inner") : Report::tr("outer"),
                           QStringLiteral("%1%2")
                               .arg(s.angle_deg >= 0 ? QStringLiteral("+") : QString())
                               .arg(number(s.angle_deg, 1)),
@@ -302,22 +314,22 @@ void pathBlock(Document& d, const ReportData& r, std::size_t first, std::size_t 
   d.y += 1.5;
   if (first + count == r.path.steps.size() + 1)
     d.text(kLeft, d.y, kContentW, 4.0,
-           QStringLiteral("Session end %1 s. Attitude: where the IMU x, y, z axes point (E W N S U D), base "
-                          "aligned with East-North-Up.")
+           Report::tr("Session end %1 s. Attitude: where the IMU x, y, z axes point (E W N S U D), base "
+                      "aligned with East-North-Up.")
                .arg(number(r.path.end_s, 0)),
            Document::font(7), kGrey);
   d.y += 4.5;
 }
 
 void diagnosticsBlock(Document& d, const ReportData& r) {
-  d.heading(QStringLiteral("Filter diagnostics"));
-  const std::vector<Column> cols = {{QStringLiteral("Pass"), 14, Qt::AlignRight},
-                                    {QStringLiteral("Round"), 16, Qt::AlignRight},
-                                    {QStringLiteral("Direction"), 26, Qt::AlignLeft},
-                                    {QStringLiteral("Measurements"), 30, Qt::AlignRight},
-                                    {QStringLiteral("Mean NIS (6 rows)"), 34, Qt::AlignRight},
-                                    {QStringLiteral("Velocity rows"), 26, Qt::AlignRight},
-                                    {QStringLiteral("Position rows"), 26, Qt::AlignRight},
+  d.heading(Report::tr("Filter diagnostics"));
+  const std::vector<Column> cols = {{Report::tr("Pass"), 14, Qt::AlignRight},
+                                    {Report::tr("Round"), 16, Qt::AlignRight},
+                                    {Report::tr("Direction"), 26, Qt::AlignLeft},
+                                    {Report::tr("Measurements"), 30, Qt::AlignRight},
+                                    {Report::tr("Mean NIS (6 rows)"), 34, Qt::AlignRight},
+                                    {Report::tr("Velocity rows"), 26, Qt::AlignRight},
+                                    {Report::tr("Position rows"), 26, Qt::AlignRight},
                                     {QString(), kContentW - 172, Qt::AlignLeft}};
   const double rowH = 4.5;
   d.tableHeader(cols, rowH + 0.6);
@@ -327,7 +339,7 @@ void diagnosticsBlock(Document& d, const ReportData& r) {
     const QStringList cells = {
         QString::number(++i),
         QString::number(p.round),
-        p.direction == TimeDirection::Forward ? QStringLiteral("forward") : QStringLiteral("reverse"),
+        p.direction == TimeDirection::Forward ? Report::tr("forward") : Report::tr("reverse"),
         QString::number(p.measurements),
         number(p.mean_nis, 2),
         number(p.velocity_nis(), 3),
@@ -338,16 +350,16 @@ void diagnosticsBlock(Document& d, const ReportData& r) {
   d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
   d.y += 1.5;
   QString note =
-      QStringLiteral(
+      Report::tr(
           "Normalised innovation squared of the 6 measurement rows (velocity and position of the "
-          "rotation centre) and, per row, z\u00b2/S: a consistent filter reads at most 1 per row. It reads "
+          "rotation centre) and, per row, z²/S: a consistent filter reads at most 1 per row. It reads "
           "well under 1 while the measurement noise is sized for a real base's vibration, as the defaults "
           "are (1 mm/s, 1 cm); sized down until a still base reads 1, the sigma becomes optimistic "
           "(docs/accuracy.md). Above 1.5 per row on average the sigma is not accepted. "
-          "Alignment heading 1-sigma: %1\u00b0.")
+          "Alignment heading 1-sigma: %1°.")
           .arg(number(units::to_deg(r.result->alignment_heading_sigma_rad), 4));
   for (const std::string& w : r.result->warnings)
-    note += QStringLiteral("\nWarning: ") + QString::fromStdString(w);
+    note += Report::tr("\nWarning: ") + QString::fromStdString(w);
   d.y += d.text(kLeft, d.y, kContentW, 20.0, note, Document::font(7), kGrey,
                 Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += 2.0;
@@ -359,36 +371,35 @@ void diagnosticsBlock(Document& d, const ReportData& r) {
 void noiseBlock(Document& d, const ReportData& r) {
   const NoiseReport& n = r.result->noise;
   const NoiseIdentification& id = n.identified;
-  d.heading(QStringLiteral("Sensor noise"));
-  QString text = QStringLiteral("The filter used ARW %1 deg/\u221ah (%2) and VRW %3 ug/\u221aHz (%4). ")
+  d.heading(Report::tr("Sensor noise"));
+  QString text = Report::tr("The filter used ARW %1 deg/√h (%2) and VRW %3 ug/√Hz (%4). ")
                      .arg(QString::number(units::to_deg_per_sqrt_h(n.gyro_arw_rad_sqrt_s), 'g', 3),
                           noiseOriginText(n.gyro_origin),
                           QString::number(units::to_ug_per_sqrt_hz(n.accel_vrw_m_s_sqrt_s), 'g', 3),
                           noiseOriginText(n.accel_origin));
-  text += id.dwells.empty()
-              ? QString::fromStdString(id.reason) + QStringLiteral(".")
-              : QStringLiteral(
-                    "The data's %1 static dwell(s), %2 s in all, show the terms below "
-                    "(overlapping Allan deviation, IEEE Std 952 / 1293; \u00b1 1-sigma, \u201c<\u201d a "
-                    "term the curve does not show). ")
-                    .arg(id.dwells.size())
-                    .arg(number(id.static_s, 0));
+  text += id.dwells.empty() ? QString::fromStdString(id.reason) + QStringLiteral(".")
+                            : Report::tr(
+                                  "The data's %n static dwell(s), %1 s in all, show the terms below "
+                                  "(overlapping Allan deviation, IEEE Std 952 / 1293; ± 1-sigma, “<” a "
+                                  "term the curve does not show). ",
+                                  nullptr, static_cast<int>(id.dwells.size()))
+                                  .arg(number(id.static_s, 0));
   if (!id.reason.empty() && !id.dwells.empty())
     text += QString::fromStdString(id.reason) + QStringLiteral(". ");
   text += r.acceptance.consistency_problems.empty()
-              ? QStringLiteral("Consistency: the sigma agrees with the data.")
-              : QStringLiteral("Consistency: FAILED, the calibration is not accepted on its sigma:");
+              ? Report::tr("Consistency: the sigma agrees with the data.")
+              : Report::tr("Consistency: FAILED, the calibration is not accepted on its sigma:");
   for (const std::string& p : r.acceptance.consistency_problems)
     text += QStringLiteral("\n\u2022 ") + QString::fromStdString(p);
   d.y += d.text(kLeft, d.y, kContentW, 30.0, text, Document::font(7.8), kInk,
                 Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += 2.0;
   if (id.dwells.empty()) return;
-  const std::vector<Column> cols = {{QStringLiteral("Axis"), 18, Qt::AlignLeft},
-                                    {QStringLiteral("White noise"), 38, Qt::AlignRight},
-                                    {QStringLiteral("Bias instability"), 36, Qt::AlignRight},
-                                    {QStringLiteral("Quantization"), 36, Qt::AlignRight},
-                                    {QStringLiteral("Rate random walk"), 36, Qt::AlignRight},
+  const std::vector<Column> cols = {{Report::tr("Axis"), 18, Qt::AlignLeft},
+                                    {Report::tr("White noise"), 38, Qt::AlignRight},
+                                    {Report::tr("Bias instability"), 36, Qt::AlignRight},
+                                    {Report::tr("Quantization"), 36, Qt::AlignRight},
+                                    {Report::tr("Rate random walk"), 36, Qt::AlignRight},
                                     {QString(), kContentW - 164, Qt::AlignLeft}};
   const double rowH = 4.5;
   d.tableHeader(cols, rowH + 0.6);
@@ -415,30 +426,30 @@ void noiseBlock(Document& d, const ReportData& r) {
     d.y += plotH;
   }
   d.text(kLeft, d.y, kContentW, 5.0,
-         QStringLiteral("Allan deviation of each axis with 1-sigma bars; dashed: the fitted terms."),
+         Report::tr("Allan deviation of each axis with 1-sigma bars; dashed: the fitted terms."),
          Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += 7.0;
 }
 
 // "PASS", or "FAIL" with what failed: \u03c3 (1-sigma above its limit), \u0394 (change above its limit).
 QString verdictText(const ParamVerdict& v, bool sigmaFails, bool changeFails) {
-  if (v.passed) return QStringLiteral("PASS");
-  QString s = QStringLiteral("FAIL");
+  if (v.passed) return Report::tr("PASS");
+  QString s = Report::tr("FAIL");
   if (sigmaFails) s += QStringLiteral(" \u03c3");
   if (changeFails) s += QStringLiteral(" \u0394");
   return s;
 }
 
 void parameterTable(Document& d, const ReportData& r) {
-  d.heading(QStringLiteral("Calibrated parameters"));
-  const std::vector<Column> cols = {{QStringLiteral("Parameter"), 37, Qt::AlignLeft},
-                                    {QStringLiteral("Unit"), 13, Qt::AlignLeft},
-                                    {QStringLiteral("Estimate"), 21, Qt::AlignRight},
-                                    {QStringLiteral("1-sigma"), 17, Qt::AlignRight},
-                                    {QStringLiteral("Previous"), 21, Qt::AlignRight},
-                                    {QStringLiteral("Change"), 18, Qt::AlignRight},
-                                    {QStringLiteral("Limit"), 30, Qt::AlignLeft},
-                                    {QStringLiteral("Verdict"), kContentW - 157, Qt::AlignCenter}};
+  d.heading(Report::tr("Calibrated parameters"));
+  const std::vector<Column> cols = {{Report::tr("Parameter"), 37, Qt::AlignLeft},
+                                    {Report::tr("Unit"), 13, Qt::AlignLeft},
+                                    {Report::tr("Estimate"), 21, Qt::AlignRight},
+                                    {Report::tr("1-sigma"), 17, Qt::AlignRight},
+                                    {Report::tr("Previous"), 21, Qt::AlignRight},
+                                    {Report::tr("Change"), 18, Qt::AlignRight},
+                                    {Report::tr("Limit"), 30, Qt::AlignLeft},
+                                    {Report::tr("Verdict"), kContentW - 157, Qt::AlignCenter}};
   const double rowH = 4.25;
   d.tableHeader(cols, rowH + 1.0);
   const QFont f = Document::font(7.6), bold = Document::font(7.6, true),
@@ -450,8 +461,7 @@ void parameterTable(Document& d, const ReportData& r) {
     if (static_cast<int>(u.group) != lastGroup) {
       lastGroup = static_cast<int>(u.group);
       d.fill(kLeft, d.y, kContentW, rowH, kGroupFill);
-      d.text(kLeft + 1.2, d.y, kContentW, rowH, QString::fromLatin1(param_group_title(u.group)), group,
-             kGrey);
+      d.text(kLeft + 1.2, d.y, kContentW, rowH, paramGroupTitle(u.group), group, kGrey);
       d.y += rowH;
     }
     // The cell whose limit is exceeded is red too, so the reason shows in the row.
@@ -483,11 +493,11 @@ void parameterTable(Document& d, const ReportData& r) {
   }
   d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
   d.y += 1.5;
-  const QString note = QStringLiteral(
+  const QString note = Report::tr(
       "1-sigma: the filter covariance after the first complete pass. Change: estimate minus the unit's "
       "active "
-      "parameter set before this session. Limit: \u03c3 maximum 1-sigma, |\u0394| maximum change (user units "
-      "of the row). FAIL \u03c3: the 1-sigma exceeds its limit; FAIL \u0394: the change exceeds its limit; "
+      "parameter set before this session. Limit: σ maximum 1-sigma, |Δ| maximum change (user units "
+      "of the row). FAIL σ: the 1-sigma exceeds its limit; FAIL Δ: the change exceeds its limit; "
       "the "
       "exceeding value is printed in bold red.");
   d.y += d.text(kLeft, d.y, kContentW, 40.0, note, Document::font(7), kGrey,
@@ -496,28 +506,28 @@ void parameterTable(Document& d, const ReportData& r) {
 }
 
 void signatureBlock(Document& d, const ReportData& r) {
-  d.heading(QStringLiteral("Sign-off"));
+  d.heading(Report::tr("Sign-off"));
   const double w = (kContentW - 2 * 6.0) / 3.0, h = 27.0;
-  const QString roles[3] = {QStringLiteral("Calibrated by"), QStringLiteral("Checked by (quality)"),
-                            QStringLiteral("Released by")};
+  const QString roles[3] = {Report::tr("Calibrated by"), Report::tr("Checked by (quality)"),
+                            Report::tr("Released by")};
   for (int i = 0; i < 3; ++i) {
     const double x = kLeft + i * (w + 6.0);
     d.painter().setPen(QPen(kRule, d.px(0.25)));
     d.painter().setBrush(Qt::NoBrush);
     d.painter().drawRect(d.rect(x, d.y, w, h));
     d.text(x + 2.0, d.y + 1.0, w - 4.0, 4.5, roles[i], Document::font(7.8, true), kInk);
-    d.text(x + 2.0, d.y + 6.0, w - 4.0, 4.5, QStringLiteral("Name: ") + (i == 0 ? r.operatorName : QString()),
+    d.text(x + 2.0, d.y + 6.0, w - 4.0, 4.5, Report::tr("Name: ") + (i == 0 ? r.operatorName : QString()),
            Document::font(7.8), kInk, Qt::AlignLeft | Qt::AlignVCenter);
-    d.text(x + 2.0, d.y + 13.0, w - 4.0, 4.5, QStringLiteral("Signature:"), Document::font(7.8), kGrey);
+    d.text(x + 2.0, d.y + 13.0, w - 4.0, 4.5, Report::tr("Signature:"), Document::font(7.8), kGrey);
     d.line(x + 17.0, d.y + 17.0, x + w - 3.0, d.y + 17.0);
-    d.text(x + 2.0, d.y + 20.5, w - 4.0, 4.5, QStringLiteral("Date:"), Document::font(7.8), kGrey);
+    d.text(x + 2.0, d.y + 20.5, w - 4.0, 4.5, Report::tr("Date:"), Document::font(7.8), kGrey);
     d.line(x + 17.0, d.y + 24.5, x + w - 3.0, d.y + 24.5);
   }
   d.y += h + 2.0;
 }
 
 void figureBlock(Document& d, const ReportData& r, const ConvergenceFigure& fig, int number, double height) {
-  d.heading(QStringLiteral("Figure %1. Convergence: %2").arg(number).arg(fig.caption.toLower()));
+  d.heading(Report::tr("Figure %1. Convergence: %2").arg(number).arg(fig.caption.toLower()));
   const double captionH = 5.0;
   const double each = (height - captionH - 12.0) / static_cast<double>(fig.plots.size());
   QwtPlotRenderer renderer;
@@ -532,15 +542,39 @@ void figureBlock(Document& d, const ReportData& r, const ConvergenceFigure& fig,
     renderer.render(&plot, &d.painter(), target);
     d.y += each;
   }
-  d.text(kLeft, d.y, kContentW, captionH,
-         QStringLiteral(
-             "Estimate and \u00b11-sigma band over data time; solid: forward pass, dotted: reverse "
-             "pass (backtracking runs the reverse pass first, from the end of the data to its start)."),
-         Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  d.text(
+      kLeft, d.y, kContentW, captionH,
+      Report::tr("Estimate and ±1-sigma band over data time; solid: forward pass, dotted: reverse "
+                 "pass (backtracking runs the reverse pass first, from the end of the data to its start)."),
+      Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += captionH + 2.0;
 }
 
 }  // namespace
+
+QString paramGroupTitle(ParamGroup group) {
+  switch (group) {
+    case ParamGroup::GyroScale:
+      return Report::tr("Gyro scale factor");
+    case ParamGroup::GyroMisalignment:
+      return Report::tr("Gyro misalignment");
+    case ParamGroup::GyroBias:
+      return Report::tr("Gyro bias");
+    case ParamGroup::AccelScale:
+      return Report::tr("Accelerometer scale factor");
+    case ParamGroup::AccelMisalignment:
+      return Report::tr("Accelerometer misalignment");
+    case ParamGroup::AccelQuadratic:
+      return Report::tr("Accelerometer quadratic term");
+    case ParamGroup::InnerLever:
+      return Report::tr("Inner lever arm");
+    case ParamGroup::AccelBias:
+      return Report::tr("Accelerometer bias");
+    case ParamGroup::OuterLever:
+      return Report::tr("Outer lever arm");
+  }
+  return {};
+}
 
 std::vector<int> table4Order() {
   const ParamGroup order[] = {
@@ -575,7 +609,7 @@ QString writeReportPdf(const ReportData& r, const QString& filename) {
   QPdfWriter writer(filename);
   writer.setResolution(300);
   writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
-  writer.setTitle(QStringLiteral("IMU calibration acceptance report, unit ") + r.unitSerial);
+  writer.setTitle(Report::tr("IMU calibration acceptance report, unit ") + r.unitSerial);
   writer.setCreator(r.softwareVersion);
 
   // Page 1 holds the header and the first path rows; long paths continue on pages of their own.
@@ -587,11 +621,11 @@ QString writeReportPdf(const ReportData& r, const QString& filename) {
   {
     Document d(writer, r, pages);
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
-    d.text(kLeft, d.y, kContentW, 9.0, QStringLiteral("IMU calibration acceptance report"),
+    d.text(kLeft, d.y, kContentW, 9.0, Report::tr("IMU calibration acceptance report"),
            Document::font(18, true));
     d.y += 9.5;
     d.text(kLeft, d.y, kContentW, 5.0,
-           QStringLiteral(
+           Report::tr(
                "Dual-axis RINS self-calibration, 39-state Kalman filter (Li et al., Sensors 2022, 22, 5036)"),
            Document::font(8.5), kGrey);
     d.y += 8.0;
@@ -643,41 +677,41 @@ void verificationPlot(Document& d, const VerificationReportData& r, Verification
 }
 
 void verificationFigures(Document& d, const VerificationReportData& r) {
-  d.heading(QStringLiteral("Figures"));
-  const std::vector<Column> cols = {{QStringLiteral("Figure"), 86.0, Qt::AlignLeft},
-                                    {QStringLiteral("With the parameters"), 44.0, Qt::AlignRight},
-                                    {QStringLiteral("Uncompensated"), 44.0, Qt::AlignRight}};
+  d.heading(Report::tr("Figures"));
+  const std::vector<Column> cols = {{Report::tr("Figure"), 86.0, Qt::AlignLeft},
+                                    {Report::tr("With the parameters"), 44.0, Qt::AlignRight},
+                                    {Report::tr("Uncompensated"), 44.0, Qt::AlignRight}};
   const double rowH = 4.8;
   d.tableHeader(cols, rowH);
   const VerificationSummary &c = r.compensated->summary, &u = r.uncompensated->summary;
   const auto row = [&](const QString& what, double a, double b, int decimals) {
     d.tableRow(cols, {what, number(a, decimals), number(b, decimals)}, rowH, Document::font(8));
   };
-  row(QStringLiteral("Radial error growth (nmi/h)"), units::to_nmi_per_h(c.drift_m_s),
+  row(Report::tr("Radial error growth (nmi/h)"), units::to_nmi_per_h(c.drift_m_s),
       units::to_nmi_per_h(u.drift_m_s), 4);
-  row(QStringLiteral("Noise-limited expectation, RMS (nmi/h)"), units::to_nmi_per_h(c.predicted_drift_m_s),
+  row(Report::tr("Noise-limited expectation, RMS (nmi/h)"), units::to_nmi_per_h(c.predicted_drift_m_s),
       units::to_nmi_per_h(u.predicted_drift_m_s), 4);
-  row(QStringLiteral("Largest radial error (m)"), c.max_position_error_m, u.max_position_error_m, 1);
-  row(QStringLiteral("Largest radial error (nmi)"), units::to_nmi(c.max_position_error_m),
+  row(Report::tr("Largest radial error (m)"), c.max_position_error_m, u.max_position_error_m, 1);
+  row(Report::tr("Largest radial error (nmi)"), units::to_nmi(c.max_position_error_m),
       units::to_nmi(u.max_position_error_m), 3);
-  row(QStringLiteral("Final radial error (m)"), c.final_position_error_m, u.final_position_error_m, 1);
-  row(QStringLiteral("Largest horizontal velocity error (m/s)"), c.max_velocity_error_m_s,
+  row(Report::tr("Final radial error (m)"), c.final_position_error_m, u.final_position_error_m, 1);
+  row(Report::tr("Largest horizontal velocity error (m/s)"), c.max_velocity_error_m_s,
       u.max_velocity_error_m_s, 3);
-  row(QStringLiteral("Final heading error (arcsec)"), units::to_arcsec(c.final_heading_error_rad),
+  row(Report::tr("Final heading error (arcsec)"), units::to_arcsec(c.final_heading_error_rad),
       units::to_arcsec(u.final_heading_error_rad), 1);
-  row(QStringLiteral("Largest heading error (arcsec)"), units::to_arcsec(c.max_heading_error_rad),
+  row(Report::tr("Largest heading error (arcsec)"), units::to_arcsec(c.max_heading_error_rad),
       units::to_arcsec(u.max_heading_error_rad), 1);
   d.line(kLeft, d.y, kLeft + kContentW, d.y);
   d.y += 1.0;
-  const double used = d.text(
-      kLeft, d.y, kContentW, 12.0,
-      QStringLiteral("Growth: least-squares slope through the origin of the radial error of the rotation "
-                     "centre against time. Noise-limited: the same slope of the RMS radial error that "
-                     "the fine alignment and the sensor white noise predict (propagated covariance). "
-                     "Heading against %1.")
-          .arg(r.compensated->attitude_from_log ? QStringLiteral("the base attitude the log declares")
-                                                : QStringLiteral("the attitude after the alignment")),
-      Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  const double used =
+      d.text(kLeft, d.y, kContentW, 12.0,
+             Report::tr("Growth: least-squares slope through the origin of the radial error of the rotation "
+                        "centre against time. Noise-limited: the same slope of the RMS radial error that "
+                        "the fine alignment and the sensor white noise predict (propagated covariance). "
+                        "Heading against %1.")
+                 .arg(r.compensated->attitude_from_log ? Report::tr("the base attitude the log declares")
+                                                       : Report::tr("the attitude after the alignment")),
+             Document::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += used + 1.0;
 }
 
@@ -689,7 +723,7 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
   QPdfWriter writer(filename);
   writer.setResolution(300);
   writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
-  writer.setTitle(QStringLiteral("Verification by free inertial navigation, unit ") + r.unitSerial);
+  writer.setTitle(Report::tr("Verification by free inertial navigation, unit ") + r.unitSerial);
   writer.setCreator(r.softwareVersion);
   // The page header and footer of the acceptance report.
   ReportData frame;
@@ -697,42 +731,42 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
   frame.softwareVersion = r.softwareVersion;
   frame.createdUtc = r.createdUtc;
   {
-    Document d(writer, frame, 1, QStringLiteral("verification by free inertial navigation"));
+    Document d(writer, frame, 1, Report::tr("verification by free inertial navigation"));
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
-    d.text(kLeft, d.y, kContentW, 9.0, QStringLiteral("Verification by free inertial navigation"),
+    d.text(kLeft, d.y, kContentW, 9.0, Report::tr("Verification by free inertial navigation"),
            Document::font(18, true));
     d.y += 9.5;
     d.text(kLeft, d.y, kContentW, 5.0,
-           QStringLiteral("Fine alignment on the initial static dwell, then free inertial navigation with "
-                          "rotation modulation"),
+           Report::tr("Fine alignment on the initial static dwell, then free inertial navigation with "
+                      "rotation modulation"),
            Document::font(8.5), kGrey);
     d.y += 8.0;
     const double drift = units::to_nmi_per_h(r.compensated->summary.drift_m_s);
     banner(d, r.verdict.passed,
            r.verdict.limit_m_s
-               ? QStringLiteral("radial error growth %1 nmi/h, limit %2 nmi/h.")
+               ? Report::tr("radial error growth %1 nmi/h, limit %2 nmi/h.")
                      .arg(number(drift, 4), number(units::to_nmi_per_h(*r.verdict.limit_m_s), 4))
-               : QStringLiteral("radial error growth %1 nmi/h; the limits set no drift limit.")
+               : Report::tr("radial error growth %1 nmi/h; the limits set no drift limit.")
                      .arg(number(drift, 4)),
-           QStringLiteral("Limits: ") + r.limitsName);
-    d.heading(QStringLiteral("Session"));
+           Report::tr("Limits: ") + r.limitsName);
+    d.heading(Report::tr("Session"));
     const std::vector<std::pair<QString, QString>> rows = {
-        {QStringLiteral("Unit serial"), r.unitSerial},
-        {QStringLiteral("Operator"), r.operatorName},
-        {QStringLiteral("Date and time"), r.createdUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'"))},
-        {QStringLiteral("Site"), siteText(r.site)},
-        {QStringLiteral("Log"), r.logName},
-        {QStringLiteral("Parameters"), r.parametersName},
-        {QStringLiteral("Duration"),
-         hms(r.durationS) + QStringLiteral(" at ") + number(r.rateHz, 0) + QStringLiteral(" Hz")},
-        {QStringLiteral("Alignment"),
-         QStringLiteral("%1 s static; heading 1-sigma %2 arcsec, level %3 arcsec")
+        {Report::tr("Unit serial"), r.unitSerial},
+        {Report::tr("Operator"), r.operatorName},
+        {Report::tr("Date and time"), dateTimeText(r.createdUtc)},
+        {Report::tr("Site"), siteText(r.site)},
+        {Report::tr("Log"), r.logName},
+        {Report::tr("Parameters"), r.parametersName},
+        {Report::tr("Duration"),
+         hms(r.durationS) + Report::tr(" at ") + number(r.rateHz, 0) + Report::tr(" Hz")},
+        {Report::tr("Alignment"),
+         Report::tr("%1 s static; heading 1-sigma %2 arcsec, level %3 arcsec")
              .arg(number(r.compensated->alignment_s, 1))
              .arg(number(units::to_arcsec(r.compensated->alignment_heading_sigma_rad), 1))
              .arg(number(units::to_arcsec(r.compensated->alignment_level_sigma_rad), 2))},
-        {QStringLiteral("Free navigation"), hms(r.compensated->summary.navigation_s)},
-        {QStringLiteral("Sensor noise"),
-         QStringLiteral("ARW %1 deg/\u221ah (%2), VRW %3 ug/\u221aHz (%4), for the noise-limited expectation")
+        {Report::tr("Free navigation"), hms(r.compensated->summary.navigation_s)},
+        {Report::tr("Sensor noise"),
+         Report::tr("ARW %1 deg/√h (%2), VRW %3 ug/√Hz (%4), for the noise-limited expectation")
              .arg(number(units::to_deg_per_sqrt_h(r.compensated->noise.gyro_arw_rad_sqrt_s), 5))
              .arg(noiseOriginText(r.compensated->noise.gyro_origin))
              .arg(number(units::to_ug_per_sqrt_hz(r.compensated->noise.accel_vrw_m_s_sqrt_s), 1))
@@ -748,9 +782,9 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
     verificationFigures(d, r);
     // The rest of the page, shared by the two figures and their headings.
     const double plotH = (kPageH - kBottom - 4.0 - d.y - 2.0 * 11.5) / 2.0;
-    d.heading(QStringLiteral("Figure 1. Radial position error of the rotation centre"));
+    d.heading(Report::tr("Figure 1. Radial position error of the rotation centre"));
     verificationPlot(d, r, VerificationPlot::Quantity::RadialError, plotH);
-    d.heading(QStringLiteral("Figure 2. Heading error"));
+    d.heading(Report::tr("Figure 2. Heading error"));
     verificationPlot(d, r, VerificationPlot::Quantity::Heading, plotH);
   }
   if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)

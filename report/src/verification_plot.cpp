@@ -9,6 +9,7 @@
 #include <QPen>
 #include <algorithm>
 
+#include "report_text.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal::report {
@@ -58,23 +59,23 @@ VerificationPlot::VerificationPlot(const VerificationResult& compensated,
   grid->setPen(QPen(QColor(0xdd, 0xdd, 0xdd), 0.0, Qt::DotLine));
   grid->attach(this);
   const QColor comp(0x1f, 0x5f, 0xa8), nominal(0xc0, 0x39, 0x2b), noise(0x70, 0x70, 0x70);
-  setAxisTitle(QwtPlot::xBottom, QStringLiteral("time since the alignment (h)"));
+  setAxisTitle(QwtPlot::xBottom, Report::tr("time since the alignment (h)"));
   if (quantity == Quantity::RadialError) {
     setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
-    setAxisTitle(QwtPlot::yLeft, QStringLiteral("radial error (m)"));
-    addCurve(*this, QStringLiteral("with the parameters"), compensated.series, radialM, QPen(comp, 1.4));
-    addCurve(*this, QStringLiteral("3\u00d7 noise-limited RMS"), compensated.series, predicted3SigmaM,
+    setAxisTitle(QwtPlot::yLeft, Report::tr("radial error (m)"));
+    addCurve(*this, Report::tr("with the parameters"), compensated.series, radialM, QPen(comp, 1.4));
+    addCurve(*this, Report::tr("3× noise-limited RMS"), compensated.series, predicted3SigmaM,
              QPen(noise, 1.0, Qt::DashLine));
-    addCurve(*this, QStringLiteral("uncompensated"), uncompensated.series, radialM, QPen(nominal, 1.4));
+    addCurve(*this, Report::tr("uncompensated"), uncompensated.series, radialM, QPen(nominal, 1.4));
   } else {
     enableAxis(QwtPlot::yRight, true);
-    setAxisTitle(QwtPlot::yLeft, QStringLiteral("heading error (arcsec)"));
-    setAxisTitle(QwtPlot::yRight, QStringLiteral("heading error (arcsec)"));
+    setAxisTitle(QwtPlot::yLeft, Report::tr("heading error (arcsec)"));
+    setAxisTitle(QwtPlot::yRight, Report::tr("heading error (arcsec)"));
     setAxisMaxMajor(QwtPlot::yLeft, 5);
     setAxisMaxMajor(QwtPlot::yRight, 5);
-    addCurve(*this, QStringLiteral("with the parameters (left axis)"), compensated.series, headingArcsec,
+    addCurve(*this, Report::tr("with the parameters (left axis)"), compensated.series, headingArcsec,
              QPen(comp, 1.4));
-    addCurve(*this, QStringLiteral("uncompensated (right axis)"), uncompensated.series, headingArcsec,
+    addCurve(*this, Report::tr("uncompensated (right axis)"), uncompensated.series, headingArcsec,
              QPen(nominal, 1.4), QwtPlot::yRight);
   }
   setAxisScale(QwtPlot::xBottom, 0.0, std::max(compensated.summary.navigation_s, 1.0) / units::kHour);

@@ -23,6 +23,7 @@
 #include "rinscal/db/session_support.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/noise_text.h"
+#include "rinscal/report/report.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
@@ -221,9 +222,8 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
         spin(priorBox, param_group_key(g), 0.0, 1e6, 4, QStringLiteral(" ") + QString::fromLatin1(u.unit));
     s->setObjectName(QStringLiteral("prior_%1").arg(QLatin1String(param_group_key(g))));
     priors_[static_cast<std::size_t>(g)] = s;
-    priorGrid->addRow(QString::fromLatin1(param_group_title(g))
-                          .replace(QStringLiteral("Accelerometer"), QStringLiteral("Accel.")),
-                      s);
+    priorGrid->addRow(
+        report::paramGroupTitle(g).replace(QStringLiteral("Accelerometer"), QStringLiteral("Accel.")), s);
   }
   auto* resetDefaults = new QPushButton(tr("Reset to defaults"), priorBox);
   resetDefaults->setObjectName(QStringLiteral("resetDefaultsButton"));

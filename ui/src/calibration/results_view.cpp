@@ -46,7 +46,7 @@ QString stateText(db::SessionState s) {
 
 QString parameterCaption(int i) {
   const QString name = QString::fromLatin1(calib_param_names()[i]);
-  const QString group = QString::fromLatin1(param_group_title(calib_param_units()[i].group))
+  const QString group = report::paramGroupTitle(calib_param_units()[i].group)
                             .replace(QStringLiteral("Accelerometer"), QStringLiteral("Accel."));
   return group + QLatin1Char(' ') + name.mid(name.lastIndexOf(QLatin1Char('.')) + 1);
 }

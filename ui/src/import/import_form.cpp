@@ -1,6 +1,7 @@
 #include "rinscal/ui/import/import_form.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -33,6 +34,9 @@ QString fieldName(const QString& prefix, const char* base) {
 // A signed column of the file: +5 is column 5, -4 column 4 negated. 0 is no
 // column: the form passes it on and the parser names the field.
 class SignedColumnBox : public QSpinBox {
+  // No Q_OBJECT (no signals of its own); without this tr() would take QSpinBox's context.
+  Q_DECLARE_TR_FUNCTIONS(rinscal::ui::SignedColumnBox)
+
  public:
   explicit SignedColumnBox(QWidget* parent) : QSpinBox(parent) {
     setRange(-9999, 9999);

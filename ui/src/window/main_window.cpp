@@ -1,6 +1,7 @@
 #include "rinscal/ui/window/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -11,6 +12,7 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QProgressBar>
@@ -24,6 +26,7 @@
 #include <QUrl>
 
 #include "rinscal/math/units.h"
+#include "rinscal/report/language.h"
 #include "rinscal/report/library_versions.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/ui/calibration/calibration_workbench.h"
@@ -46,8 +49,11 @@ namespace {
 constexpr int kLayoutVersion = 1;
 constexpr int kMaxRecent = 8;
 const char* kRecentKey = "recentFiles";
-const char* kPathFilter = "Rotation paths (*.json);;All files (*)";
-const char* kLogFilter = "IMU logs (*.rlog *.csv);;All files (*)";
+const char* kLanguageKey = "language";
+const char* kPathFilter =
+    QT_TRANSLATE_NOOP("rinscal::ui::MainWindow", "Rotation paths (*.json);;All files (*)");
+const char* kLogFilter =
+    QT_TRANSLATE_NOOP("rinscal::ui::MainWindow", "IMU logs (*.rlog *.csv);;All files (*)");
 
 QIcon icon(const char* name) { return QIcon(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(name))); }
 
@@ -247,6 +253,18 @@ void MainWindow::createMenus() {
   view->addAction(toolbar_->toggleViewAction());
   view->addSeparator();
   view->addAction(resetLayoutAction_);
+  QMenu* language = view->addMenu(tr("&Language"));
+  language->setObjectName(QStringLiteral("menuLanguage"));
+  auto* languages = new QActionGroup(language);
+  const QString current = windowLanguage();
+  for (const QString& l : report::languages()) {
+    QAction* a = language->addAction(report::languageName(l));
+    a->setObjectName(QStringLiteral("actionLanguage_") + l);
+    a->setCheckable(true);
+    a->setChecked(l == current);
+    languages->addAction(a);
+    connect(a, &QAction::triggered, this, [this, l] { chooseLanguage(l); });
+  }
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->setObjectName(QStringLiteral("menuHelp"));
@@ -401,6 +419,20 @@ void MainWindow::promptOpenPath() {
   if (!confirmDiscardPath()) return;
   const QString f = dialogs_->openFileName(this, tr("Open rotation path"), QString(), tr(kPathFilter));
   if (!f.isEmpty()) openPathFile(f);
+}
+
+QString windowLanguage() {
+  const QString chosen = QSettings().value(QLatin1String(kLanguageKey)).toString();
+  return report::languages().contains(chosen) ? chosen : report::languageFor(QLocale::system());
+}
+
+// The translators are installed before the first widget is built (app/gui),
+// so the new language takes at the next start.
+void MainWindow::chooseLanguage(const QString& language) {
+  if (language == windowLanguage()) return;
+  QSettings().setValue(QLatin1String(kLanguageKey), language);
+  dialogs_->information(this, tr("Language"),
+                        tr("RINScal speaks %1 from its next start.").arg(report::languageName(language)));
 }
 
 void MainWindow::openFile(const QString& fileName) {

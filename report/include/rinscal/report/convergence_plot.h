@@ -80,7 +80,7 @@ struct ConvergenceFigure {
   QString caption;
   std::vector<std::pair<QString, std::vector<int>>> plots;
 };
-const std::vector<ConvergenceFigure>& convergenceFigures();
+std::vector<ConvergenceFigure> convergenceFigures();
 
 // A plot's fonts in points (title bold and 15 % larger), for print (the
 // report) or screen.

@@ -39,6 +39,9 @@ struct ReportData {
 // 5 for gyro bias in deg/h, 3 for every other group).
 QString formatUserValue(double value_user, ParamGroup group);
 
+// param_group_title() in the language installed (language.h): "Gyro bias", "陀螺零偏".
+QString paramGroupTitle(ParamGroup group);
+
 // Parameter indices in the row order of the paper's Table 4: gyro, then
 // accelerometer, then lever arms; state order inside a group.
 std::vector<int> table4Order();

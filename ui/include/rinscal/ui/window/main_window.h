@@ -87,6 +87,7 @@ class MainWindow : public QMainWindow {
   void promptOpenLog();
   void promptImportLog();
   void promptOpenPath();
+  void chooseLanguage(const QString& language);
 
   std::unique_ptr<DialogProvider> dialogs_;
   PathTableModel* model_ = nullptr;
@@ -131,6 +132,10 @@ class MainWindow : public QMainWindow {
 // A movable, floatable, closable dock of `window` holding `content`; its
 // object name keys the saved layout.
 QDockWidget* newDock(QMainWindow* window, QWidget* content, const QString& title, const char* objectName);
+
+// The language the window speaks (report/language.h): the one chosen under
+// View > Language (QSettings "language"), else the system locale's.
+QString windowLanguage();
 
 // Must run before QApplication is constructed: sets the OpenGL format VTK
 // needs and registers the resources compiled into this static library.
