@@ -204,7 +204,8 @@ int runCalibration(const Options& o) {
     rd.durationS = durationS;
     rd.rateHz = header.rate_hz;
     rd.path = sessionPath;
-    rd.scheme = db::schemeDescription(settings);
+    rd.scheme = settings.scheme;
+    rd.rounds = settings.rounds;
     rd.result = &result;
     rd.acceptance = acceptance;
     rd.limitsName = QString::fromStdString(limits.name);

@@ -132,7 +132,8 @@ int runDeviceJob(const Options& options) {
     rd.durationS = p.dataTimeS;
     rd.rateHz = session.header().rate_hz;
     rd.path = session.settings().path;
-    rd.scheme = db::schemeDescription(session.settings().calibration);
+    rd.scheme = session.settings().calibration.scheme;
+    rd.rounds = session.settings().calibration.rounds;
     rd.result = &r;
     rd.acceptance = acceptance;
     rd.limitsName = QString::fromStdString(session.limitsName());

@@ -38,7 +38,10 @@ QString languageFor(const QLocale& locale) {
   return all.contains(bare) ? bare : kEnglish;
 }
 
-QString languageName(const QString& language) { return QLocale(language).nativeLanguageName(); }
+QString languageName(const QString& language) {
+  // Qt names "en" for its default territory ("American English").
+  return language == kEnglish ? QStringLiteral("English") : QLocale(language).nativeLanguageName();
+}
 
 LanguageScope::LanguageScope(const QString& language) {
   if (!languages().contains(language)) return;

@@ -244,7 +244,7 @@ void sessionBlock(Document& d, const ReportData& r) {
       {shaKey, sha},
       {Report::tr("Duration"), hms(r.durationS)},
       {Report::tr("Sample rate"), number(r.rateHz, 0) + QStringLiteral(" Hz")},
-      {Report::tr("Scheme"), r.scheme},
+      {Report::tr("Scheme"), schemeText(r.scheme, r.rounds)},
       {Report::tr("Archive"),
        r.sessionId ? Report::tr("session %1").arg(*r.sessionId) : Report::tr("not archived")},
       {notesKey, r.notes.isEmpty() ? dash() : r.notes},
@@ -551,6 +551,11 @@ void figureBlock(Document& d, const ReportData& r, const ConvergenceFigure& fig,
 }
 
 }  // namespace
+
+QString schemeText(Scheme scheme, int rounds) {
+  return scheme == Scheme::Backtracking ? Report::tr("backtracking, %n round(s)", nullptr, rounds)
+                                        : Report::tr("traditional (one forward pass)");
+}
 
 QString paramGroupTitle(ParamGroup group) {
   switch (group) {

@@ -807,6 +807,16 @@ Warning: </source>
         <source>uncompensated (right axis)</source>
         <translation>未补偿（右轴）</translation>
     </message>
+    <message numerus="yes">
+        <source>backtracking, %n round(s)</source>
+        <translation>
+            <numerusform>回溯，%n 轮</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>traditional (one forward pass)</source>
+        <translation>传统（一次正向滤波）</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>
@@ -1197,6 +1207,18 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
     <message>
         <source>Data time %1 s · elapsed %2</source>
         <translation>数据时间 %1 s · 已用时 %2</translation>
+    </message>
+    <message>
+        <source>Navigation grade (paper)</source>
+        <translation>导航级（论文）</translation>
+    </message>
+    <message>
+        <source>Degraded (5 × noise)</source>
+        <translation>降级（5 倍噪声）</translation>
+    </message>
+    <message>
+        <source>Noise-free</source>
+        <translation>无噪声</translation>
     </message>
 </context>
 <context>
@@ -2263,6 +2285,14 @@ line %1: %2</source>
         <source>%1 rotations · total %2 s · moving %3 s · dwell %4 s before the first, %5 s after the last, shortest %6 s</source>
         <translation>%1 次转动 · 共 %2 s · 转动 %3 s · 首次转动前停留 %4 s，末次转动后 %5 s，最短 %6 s</translation>
     </message>
+    <message>
+        <source>inner</source>
+        <translation>内框</translation>
+    </message>
+    <message>
+        <source>outer</source>
+        <translation>外框</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::ResultsTableModel</name>
@@ -2313,6 +2343,74 @@ line %1: %2</source>
     <message>
         <source>REJECTED</source>
         <translation>验收不合格</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>完成</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>记录中</translation>
+    </message>
+    <message>
+        <source>device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <source>log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>simulation</source>
+        <translation>仿真</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>估计值</translation>
+    </message>
+    <message>
+        <source>1-sigma</source>
+        <translation>1σ</translation>
+    </message>
+    <message>
+        <source>Active set</source>
+        <translation>有效参数组</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>变化量</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>结论</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>真值</translation>
     </message>
 </context>
 <context>
@@ -2547,6 +2645,38 @@ Software: %4%5</source>
 Ended: %1</source>
         <translation>
 结束于：%1</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>编号</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>产品</translation>
+    </message>
+    <message>
+        <source>Started (UTC)</source>
+        <translation>开始时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>来源</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>结论</translation>
+    </message>
+    <message>
+        <source>Verified</source>
+        <translation>验证</translation>
     </message>
 </context>
 <context>

@@ -82,3 +82,7 @@ endif()
 # log calibrated against the native one, profiles, drops. Offscreen only.
 rinscal_qtest_nodisplay(test_import_dialog test_import_dialog.cpp)
 target_include_directories(test_import_dialog PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+# The window in Simplified Chinese (issue 22): every string of the window and
+# its docks, before and after a short calibration run, Chinese. Offscreen only.
+rinscal_qtest_nodisplay(test_chinese test_chinese.cpp)

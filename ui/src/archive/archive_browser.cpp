@@ -111,13 +111,13 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
       case Operator:
         return r.operatorName;
       case Source:
-        return db::toString(r.source);
+        return sessionSourceText(r.source);
       case State:
         // A session still "recording" that began before this program started
         // was cut off (the program or the machine died): say so.
         return r.state == db::SessionState::Recording && r.startedUtc < programStartUtc()
                    ? tr("interrupted")
-                   : db::toString(r.state);
+                   : sessionStateText(r.state);
       case Verdict:
         return row.passed ? (*row.passed ? tr("accepted") : tr("rejected")) : QStringLiteral("\u2014");
       case Verified:
@@ -143,8 +143,9 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
 
 QVariant SessionListModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
-  static const char* const names[] = {"ID",     "Unit",  "Started (UTC)", "Operator",
-                                      "Source", "State", "Verdict",       "Verified"};
+  static const char* const names[] = {
+      QT_TR_NOOP("ID"),     QT_TR_NOOP("Unit"),  QT_TR_NOOP("Started (UTC)"), QT_TR_NOOP("Operator"),
+      QT_TR_NOOP("Source"), QT_TR_NOOP("State"), QT_TR_NOOP("Verdict"),       QT_TR_NOOP("Verified")};
   return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
 }
 

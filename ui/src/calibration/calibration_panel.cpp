@@ -74,9 +74,9 @@ QString minutesSeconds(double s) {
 
 const std::array<SensorGradeChoice, 3>& sensorGradeChoices() {
   static const std::array<SensorGradeChoice, 3> choices = {{
-      {"Navigation grade (paper)", 1.0},
-      {"Degraded (5 \u00d7 noise)", 5.0},
-      {"Noise-free", 0.0},
+      {QT_TRANSLATE_NOOP("rinscal::ui::CalibrationPanel", "Navigation grade (paper)"), 1.0},
+      {QT_TRANSLATE_NOOP("rinscal::ui::CalibrationPanel", "Degraded (5 \u00d7 noise)"), 5.0},
+      {QT_TRANSLATE_NOOP("rinscal::ui::CalibrationPanel", "Noise-free"), 0.0},
   }};
   return choices;
 }
@@ -141,7 +141,7 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   heading_ = spin(scenarioBox_, "baseHeading", -180.0, 360.0, 2, tr(" \u00b0"));
   grade_ = new QComboBox(scenarioBox_);
   grade_->setObjectName(QStringLiteral("sensorGrade"));
-  for (const SensorGradeChoice& c : sensorGradeChoices()) grade_->addItem(QString::fromUtf8(c.name));
+  for (const SensorGradeChoice& c : sensorGradeChoices()) grade_->addItem(tr(c.name));
   grade_->setToolTip(
       tr("Navigation grade: ring-laser gyros 0.0005 deg/\u221ah, quartz accelerometers "
          "20 ug/\u221aHz (the paper's Section 5); degraded: five times that noise"));

@@ -59,6 +59,7 @@ report::ReportData reportData(const CalibrationOutcome& o) {
   rd.rateHz = o.rateHz;
   rd.path = o.path;
   rd.scheme = o.scheme;
+  rd.rounds = o.rounds;
   rd.result = o.result.get();
   rd.acceptance = o.acceptance;
   rd.limitsName = o.limitsName;
@@ -94,10 +95,8 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
   }
   const QJsonObject settings = QJsonDocument::fromJson(session->settingsJson.toUtf8()).object();
   const QString scheme = settings.value(QStringLiteral("scheme")).toString();
-  o.scheme = scheme == QLatin1String("traditional")
-                 ? QStringLiteral("traditional (one forward pass)")
-                 : QStringLiteral("backtracking, %1 round(s)")
-                       .arg(settings.value(QStringLiteral("rounds")).toInt(1));
+  o.scheme = scheme == QLatin1String("traditional") ? Scheme::Traditional : Scheme::Backtracking;
+  o.rounds = settings.value(QStringLiteral("rounds")).toInt(1);
 
   auto result = std::make_shared<CalibrationResult>();
   bool haveEstimate = false;
@@ -335,7 +334,8 @@ void CalibrationController::onWorkerFinished(const std::shared_ptr<const Calibra
   o.notes = job_.notes;
   o.startedUtc = startedUtc_;
   o.path = job_.path;
-  o.scheme = db::schemeDescription(job_.settings);
+  o.scheme = job_.settings.scheme;
+  o.rounds = job_.settings.rounds;
   if (job_.scenario) o.truth = job_.scenario->truth;
   o.previous = previous_;
   o.previousSession = previousSession_;

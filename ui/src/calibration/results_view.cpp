@@ -28,21 +28,33 @@ const QColor kPassInk(0x1b, 0x6e, 0x2e), kPassFill(0xe3, 0xf2, 0xe6), kFailInk(0
 
 QString dash() { return QStringLiteral("\u2014"); }
 
-QString stateText(db::SessionState s) {
+}  // namespace
+
+QString sessionStateText(db::SessionState s) {
   switch (s) {
     case db::SessionState::Complete:
-      return QStringLiteral("complete");
+      return ResultsTableModel::tr("complete");
     case db::SessionState::Aborted:
-      return QStringLiteral("aborted");
+      return ResultsTableModel::tr("aborted");
     case db::SessionState::Failed:
-      return QStringLiteral("failed");
+      return ResultsTableModel::tr("failed");
     case db::SessionState::Recording:
       break;
   }
-  return QStringLiteral("recording");
+  return ResultsTableModel::tr("recording");
 }
 
-}  // namespace
+QString sessionSourceText(db::SessionSource s) {
+  switch (s) {
+    case db::SessionSource::Device:
+      return ResultsTableModel::tr("device");
+    case db::SessionSource::Log:
+      return ResultsTableModel::tr("log");
+    case db::SessionSource::Simulation:
+      break;
+  }
+  return ResultsTableModel::tr("simulation");
+}
 
 QString parameterCaption(int i) {
   const QString name = QString::fromLatin1(calib_param_names()[i]);
@@ -99,7 +111,7 @@ QString ResultsTableModel::cell(int row, int column) const {
     case Verdict:
       if (!outcome_->hasAcceptance)
         return outcome_->state == db::SessionState::Aborted ? tr("aborted") : dash();
-      return v.passed ? QStringLiteral("PASS") : QStringLiteral("FAIL");
+      return v.passed ? tr("PASS") : tr("FAIL");
     case Truth:
       return outcome_->truth ? report::formatUserValue(outcome_->truth->to_vector()[i] / k, u.group) : dash();
     case Error:
@@ -171,8 +183,10 @@ QVariant ResultsTableModel::headerData(int section, Qt::Orientation orientation,
     }
   }
   if (role != Qt::DisplayRole) return {};
-  static const char* const names[] = {"Parameter", "Unit",    "Estimate", "1-sigma", "Active set",
-                                      "Change",    "Verdict", "Limit",    "Truth",   "Error/\u03c3"};
+  static const char* const names[] = {
+      QT_TR_NOOP("Parameter"),  QT_TR_NOOP("Unit"),   QT_TR_NOOP("Estimate"), QT_TR_NOOP("1-sigma"),
+      QT_TR_NOOP("Active set"), QT_TR_NOOP("Change"), QT_TR_NOOP("Verdict"),  QT_TR_NOOP("Limit"),
+      QT_TR_NOOP("Truth"),      "Error/\u03c3"};
   return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
 }
 
@@ -195,9 +209,10 @@ QString ResultsTableModel::toText() const {
     return parts.join(QStringLiteral("  ")).trimmed() + QLatin1Char('\n');
   };
   QString out = tr("RINScal calibration: unit %1, operator %2, %3, session %4, %5\n")
-                    .arg(outcome_->unitSerial, outcome_->operatorName, outcome_->scheme,
+                    .arg(outcome_->unitSerial, outcome_->operatorName,
+                         report::schemeText(outcome_->scheme, outcome_->rounds),
                          outcome_->sessionId ? QString::number(*outcome_->sessionId) : tr("not archived"),
-                         stateText(outcome_->state));
+                         sessionStateText(outcome_->state));
   if (outcome_->hasAcceptance)
     out += tr("Verdict: %1 against %2\n")
                .arg(outcome_->acceptance.passed ? tr("ACCEPTED") : tr("REJECTED"), outcome_->limitsName);
@@ -343,7 +358,8 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
   verdict_->setText(text);
   verdict_->setStyleSheet(QStringLiteral("QLabel { font-size: 13pt; font-weight: bold; %1 }").arg(style));
   QStringList h;
-  h << tr("Unit %1").arg(o.unitSerial) << tr("operator %1").arg(o.operatorName) << o.scheme;
+  h << tr("Unit %1").arg(o.unitSerial) << tr("operator %1").arg(o.operatorName)
+    << report::schemeText(o.scheme, o.rounds);
   if (o.durationS > 0) h << tr("%1 s of data").arg(o.durationS, 0, 'f', 0);
   h << (o.sessionId ? tr("archive session %1").arg(*o.sessionId) : tr("not archived"));
   h << (o.previous ? tr("compared with the active set of session %1").arg(o.previousSession.value_or(0))

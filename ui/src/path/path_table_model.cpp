@@ -90,7 +90,8 @@ QVariant PathTableModel::data(const QModelIndex& index, int role) const {
       case StartColumn:
         return num(s.start_s, 3);
       case AxisColumn:
-        return s.axis == GimbalAxis::Inner ? QStringLiteral("inner") : QStringLiteral("outer");
+        if (edit) return s.axis == GimbalAxis::Inner ? QStringLiteral("inner") : QStringLiteral("outer");
+        return s.axis == GimbalAxis::Inner ? tr("inner") : tr("outer");
       case AngleColumn:
         return num(s.angle_deg, 3);
       case RateColumn:

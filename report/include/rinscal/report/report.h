@@ -27,13 +27,18 @@ struct ReportData {
   QString logName, logSha256;  // SHA-256 empty when there is no file
   double durationS = 0.0, rateHz = 0.0;
   RotationPath path;
-  QString scheme;
+  Scheme scheme = Scheme::Backtracking;
+  int rounds = 1;                             // of backtracking
   const CalibrationResult* result = nullptr;  // with its history
   AcceptanceResult acceptance;
   QString limitsName;
   std::optional<qint64> previousSession;  // the session of the active set compared with
   std::optional<qint64> sessionId;        // this run in the archive
 };
+
+// "backtracking, 3 round(s)" or "traditional (one forward pass)", in the
+// language installed (language.h).
+QString schemeText(Scheme scheme, int rounds);
 
 // A value in user units as the report prints it (fixed decimals per group:
 // 5 for gyro bias in deg/h, 3 for every other group).

@@ -57,7 +57,8 @@ struct CalibrationOutcome {
   Site site;
   double durationS = 0.0, rateHz = 0.0;
   RotationPath path;
-  QString scheme;  // db::schemeDescription()
+  Scheme scheme = Scheme::Backtracking;
+  int rounds = 1;  // of backtracking
   std::optional<ImuErrors> truth;
   std::optional<ImuErrors> previous;  // the unit's active set the run is compared with
   std::optional<qint64> previousSession;

@@ -25,6 +25,11 @@ class DialogProvider;
 // "Gyro bias x", "Accel. misalignment yz": a parameter (state order) for people.
 QString parameterCaption(int i);
 
+// A session's state and source as the window shows them, in its language;
+// db::toString() gives the words the archive stores.
+QString sessionStateText(db::SessionState state);
+QString sessionSourceText(db::SessionSource source);
+
 class ResultsTableModel : public QAbstractTableModel {
   Q_OBJECT
 
