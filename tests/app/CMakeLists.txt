@@ -113,3 +113,10 @@ set_tests_properties(app.noise_identification PROPERTIES TIMEOUT 300)
 add_test(NAME app.import_foreign_layouts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_import.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/import)
 set_tests_properties(app.import_foreign_layouts PROPERTIES TIMEOUT 900)
+
+# The acceptance report in Simplified Chinese (issue 22): pdftotext, pdffonts.
+find_program(PDFFONTS pdffonts REQUIRED)
+add_test(NAME app.batch_report_zh_CN
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_report_zh.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/report_zh
+          ${CMAKE_BINARY_DIR}/screenshots)
+set_tests_properties(app.batch_report_zh_CN PROPERTIES TIMEOUT 120)
