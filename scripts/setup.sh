@@ -13,6 +13,7 @@ packages=(
   clang clang-format clang-tidy libclang-rt-14-dev
   postgresql libqt5sql5-psql libqt6sql6-psql
   xvfb xauth poppler-utils jq sqlite3
+  qttools5-dev qttools5-dev-tools qttranslations5-l10n fonts-noto-cjk
 )
 
 missing=()

@@ -14,6 +14,8 @@
 #include <QPen>
 #include <algorithm>
 
+#include "report_text.h"
+
 namespace rinscal::report {
 namespace {
 
@@ -76,21 +78,21 @@ UnitHistoryPlot::UnitHistoryPlot(const UnitHistory& h, int p, QWidget* parent) :
   }
   if (r.sessions > 0 && !h.sessions.empty()) {
     const double first = h.sessions.front().time_s * 1000.0, last = h.sessions.back().time_s * 1000.0;
-    auto* band = new QwtPlotIntervalCurve(QStringLiteral("accepted mean \u00b1 sd"));
+    auto* band = new QwtPlotIntervalCurve(Report::tr("accepted mean ± sd"));
     band->setBrush(QColor(0x1f, 0x5f, 0xbf, 0x22));
     band->setPen(QPen(Qt::NoPen));
     band->setSamples(QVector<QwtIntervalSample>{{first, (r.mean - r.sd) / k, (r.mean + r.sd) / k},
                                                 {last, (r.mean - r.sd) / k, (r.mean + r.sd) / k}});
     band->attach(this);
-    auto* mean = new QwtPlotCurve(QStringLiteral("accepted mean"));
+    auto* mean = new QwtPlotCurve(Report::tr("accepted mean"));
     mean->setPen(kAccepted.darker(130), 1.0, Qt::DashLine);
     mean->setSamples(QVector<QPointF>{{first, r.mean / k}, {last, r.mean / k}});
     mean->setItemAttribute(QwtPlotItem::Legend, false);
     mean->attach(this);
   }
-  attachSessions(this, QStringLiteral("accepted \u00b1 1\u03c3"), kAccepted, points[0], bars[0]);
-  attachSessions(this, QStringLiteral("rejected"), kRejected, points[1], bars[1]);
-  attachSessions(this, QStringLiteral("outlier"), kOutlier, points[2], bars[2]);
+  attachSessions(this, Report::tr("accepted ± 1σ"), kAccepted, points[0], bars[0]);
+  attachSessions(this, Report::tr("rejected"), kRejected, points[1], bars[1]);
+  attachSessions(this, Report::tr("outlier"), kOutlier, points[2], bars[2]);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
   setAutoReplot(false);
 }

@@ -122,3 +122,10 @@ add_test(NAME pg.app.archive_server
           $<TARGET_FILE:rinscal_archive_writer> ${CMAKE_CURRENT_BINARY_DIR}/archive_server)
 set_tests_properties(pg.app.archive_server PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED pg_server
   ENVIRONMENT "RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}")
+
+# The acceptance report in Simplified Chinese (issue 22): pdftotext, pdffonts.
+find_program(PDFFONTS pdffonts REQUIRED)
+add_test(NAME app.batch_report_zh_CN
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_report_zh.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/report_zh
+          ${CMAKE_BINARY_DIR}/screenshots)
+set_tests_properties(app.batch_report_zh_CN PROPERTIES TIMEOUT 120)

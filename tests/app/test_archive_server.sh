@@ -81,6 +81,14 @@ for db in "$history" history.sqlite; do
   grep -v "^report written" out.txt > "history-$([ "$db" = history.sqlite ] && echo file || echo server).txt"
 done
 cmp <(tail -n +2 history-file.txt) <(tail -n +2 history-server.txt) || fail "the file and the server give other figures"
+# The same report in Chinese (--language): headings and table in Chinese,
+# parameter names as they are. pdftotext gives some ideographs as their
+# Kangxi radicals (test_report_zh.sh); NFKC maps them back.
+expect_exit 0 "$rinscal" --batch --unit-history RINS-H --db history.sqlite --report history-zh.pdf --language zh_CN
+pdftotext -layout history-zh.pdf - | perl -CSD -MUnicode::Normalize -pe 's/([\x{2F00}-\x{2FD5}])/NFKC($1)/ge' > history-zh.txt
+for text in "标定历史" "产品 RINS-H：24 次会话，22 次验收合格" "验收合格会话的重复性" "标准差 / 1σ" "accel.bias.y"; do
+  grep -qF "$text" history-zh.txt || fail "Chinese report: no \"$text\""
+done
 expect_exit 2 "$rinscal" --batch --unit-history NOPE --db "$history"
 grep -q "unit NOPE has no finished session with an estimate" err.txt || fail "unknown unit: $(cat err.txt)"
 echo "archive server: pushes, history and hostile text OK"

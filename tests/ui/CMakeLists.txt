@@ -91,3 +91,7 @@ target_compile_definitions(test_unit_history PRIVATE RINSCAL_ARCHIVE_WRITER="$<T
 add_dependencies(test_unit_history rinscal_archive_writer)
 set_tests_properties(test_unit_history.offscreen PROPERTIES FIXTURES_REQUIRED pg_server
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RINSCAL_SCREENSHOT_DIR=${RINSCAL_SCREENSHOT_DIR};RINSCAL_SCREENSHOT_TAG=offscreen;RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}")
+
+# The window in Simplified Chinese (issue 22): every string of the window and
+# its docks, before and after a short calibration run, Chinese. Offscreen only.
+rinscal_qtest_nodisplay(test_chinese test_chinese.cpp)

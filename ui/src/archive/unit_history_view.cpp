@@ -34,21 +34,20 @@ UnitHistoryView::UnitHistoryView(QWidget* parent) : QWidget(parent) {
   summary_->setObjectName(QStringLiteral("historySummary"));
   summary_->setWordWrap(true);
   auto* top = new QHBoxLayout;
-  top->addWidget(new QLabel(tr("Unit"), this));
+  top->addWidget(new QLabel(tr("Unit", "the RINS unit whose history is shown"), this));
   top->addWidget(unit_);
   top->addWidget(new QLabel(tr("Parameter"), this));
   top->addWidget(parameter_, 1);
 
   table_ = new QTableWidget(kNumCalibParams, 8, this);
   table_->setObjectName(QStringLiteral("repeatabilityTable"));
-  table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Unit"), tr("Sessions"), tr("Mean"), tr("Std. dev."),
-                                     tr("Mean 1\u03c3"), tr("Std. dev. / 1\u03c3"),
+  table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Unit", "of measure"), tr("Sessions"), tr("Mean"),
+                                     tr("Std. dev."), tr("Mean 1σ"), tr("Std. dev. / 1σ"),
                                      tr("Outliers (session)")});
-  table_->setToolTip(
-      tr("Over the accepted sessions, outliers left out. An outlier lies more than %1 robust "
-         "standard deviations from the median. Std. dev. / 1\u03c3 near 1: the sigmas are honest "
-         "and the unit is stable between sessions.")
-          .arg(kOutlierZ));
+  table_->setToolTip(tr("Over the accepted sessions, outliers left out. An outlier lies more than %1 robust "
+                        "standard deviations from the median. Std. dev. / 1σ near 1: the sigmas are honest "
+                        "and the unit is stable between sessions.")
+                         .arg(kOutlierZ));
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);

@@ -27,7 +27,8 @@ struct ReportData {
   QString logName, logSha256;  // SHA-256 empty when there is no file
   double durationS = 0.0, rateHz = 0.0;
   RotationPath path;
-  QString scheme;
+  Scheme scheme = Scheme::Backtracking;
+  int rounds = 1;                             // of backtracking
   const CalibrationResult* result = nullptr;  // with its history
   AcceptanceResult acceptance;
   QString limitsName;
@@ -35,9 +36,16 @@ struct ReportData {
   std::optional<qint64> sessionId;        // this run in the archive
 };
 
+// "backtracking, 3 round(s)" or "traditional (one forward pass)", in the
+// language installed (language.h).
+QString schemeText(Scheme scheme, int rounds);
+
 // A value in user units as the report prints it (fixed decimals per group:
 // 5 for gyro bias in deg/h, 3 for every other group).
 QString formatUserValue(double value_user, ParamGroup group);
+
+// param_group_title() in the language installed (language.h): "Gyro bias", "陀螺零偏".
+QString paramGroupTitle(ParamGroup group);
 
 // Parameter indices in the row order of the paper's Table 4: gyro, then
 // accelerometer, then lever arms; state order inside a group.
