@@ -25,12 +25,6 @@ QString softwareVersion() {
   return QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
 }
 
-QString schemeDescription(const CalibrationSettings& settings) {
-  return settings.scheme == Scheme::Backtracking
-             ? QStringLiteral("backtracking, %1 round(s)").arg(settings.rounds)
-             : QStringLiteral("traditional (one forward pass)");
-}
-
 bool becomesActive(const ArchivedRun& run) {
   return run.state == SessionState::Complete && !run.acceptanceJson.isEmpty() && run.passed;
 }

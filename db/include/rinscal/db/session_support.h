@@ -19,8 +19,6 @@ QString sha256Of(const QString& filename);
 QString loginName();
 // "0.1.0 (git revision)", as the archive records it.
 QString softwareVersion();
-// "backtracking, 2 round(s)" or "traditional (one forward pass)", as the report prints it.
-QString schemeDescription(const CalibrationSettings& settings);
 
 // What a run leaves in its session.
 struct ArchivedRun {
