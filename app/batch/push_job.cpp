@@ -16,9 +16,7 @@ int runDbPush(const Options& o) {
   open_archive(from, o, o.value("db-push"));
   open_archive(to, o, o.value("db"));
   const bool verbose = !o.isSet("quiet");
-  if (verbose)
-    std::printf("pushing %s (station %s) into %s\n", qPrintable(from.path()), qPrintable(from.station()),
-                qPrintable(to.path()));
+  if (verbose) std::printf("pushing %s into %s\n", qPrintable(from.path()), qPrintable(to.path()));
   const db::PushReport r = db::pushSessions(from, to, [&](const db::PushedSession& p) {
     if (verbose)
       std::printf("copied session %lld (unit %s, uid %s) as session %lld%s\n",
