@@ -37,7 +37,7 @@ grep -q "^archived as session 1 in a.sqlite, now the active parameter set of the
 grep -q "^acceptance: ACCEPTED against short test session" run.txt || fail "verdict: $(grep acceptance run.txt)"
 grep -q '"format": "rinscal-params/1"' out.json || fail "json"
 "$rinscal" --batch --list-sessions --db a.sqlite > list.txt
-grep -Eq "^ +1  RINS-EMU-7 .* ci +device +complete .*rec.rlog" list.txt || fail "archive row: $(cat list.txt)"
+grep -Eq "^ +1  RINS-EMU-7 .* ci +[^ ]+ +device +complete .*rec.rlog" list.txt || fail "archive row: $(cat list.txt)"
 
 wait_emulator   # --once: it exits after the session
 grep -q "sent intact" emu.txt || fail "emulator summary: $(cat emu.txt)"
