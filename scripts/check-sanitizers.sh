@@ -7,6 +7,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 # ccache: paths relative to the tree, so clones in other folders share the cache.
 export CCACHE_BASEDIR="$root"
+# These builds carry debug info (-g), for which ccache hashes the working
+# folder unless told not to: without this, every fresh clone recompiled them.
+export CCACHE_NOHASHDIR=1
 run_suite() {  # name sanitizers gui ctest-regex targets...
   local name=$1 sanitizers=$2 gui=$3 regex=$4
   shift 4
