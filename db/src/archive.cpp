@@ -1043,7 +1043,8 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
   }
   out.id = q.lastInsertId().toLongLong();
   out.copied = true;
-  std::optional<qint64> toActivate;
+  std::optional<qint64> toActivate;  // the copy of the set active in the bundle
+  QDateTime activeCreated;
   for (const ParameterSetRecord& p : b.parameterSets) {
     q.prepare(
         QStringLiteral("INSERT INTO parameter_sets (session_id, unit_id, kind, params_json, created_utc)"
@@ -1054,7 +1055,10 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
     bind(q, p.paramsJson);
     bind(q, isoUtc(p.createdUtc));
     if (!exec(q)) return std::nullopt;
-    if (p.active) toActivate = q.lastInsertId().toLongLong();
+    if (p.active) {
+      toActivate = q.lastInsertId().toLongLong();
+      activeCreated = p.createdUtc;
+    }
   }
   for (const AcceptanceRecord& a : b.acceptance)
     if (!insertVerdictRow("acceptance_results", out.id, kAcceptanceColumns,
@@ -1079,16 +1083,13 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
   if (toActivate) {
     // The newest active set wins: a station pushing an old session does not
     // undo a newer calibration archived here.
-    const ParameterSetRecord* pushed = nullptr;
-    for (const ParameterSetRecord& p : b.parameterSets)
-      if (p.active) pushed = &p;
     q.prepare(QStringLiteral("SELECT id FROM units WHERE id = ?") + QLatin1String(dialect_->lockRows));
     bind(q, *unit);
     if (!exec(q)) return std::nullopt;
     q.prepare(QStringLiteral("SELECT created_utc FROM parameter_sets WHERE unit_id = ? AND active = 1"));
     bind(q, *unit);
     if (!exec(q)) return std::nullopt;
-    const bool newer = !q.next() || fromIso(q.value(0)) <= pushed->createdUtc;
+    const bool newer = !q.next() || fromIso(q.value(0)) <= activeCreated;
     if (newer) {
       if (!activateInTransaction(*toActivate)) return std::nullopt;
       out.activated = true;
