@@ -552,6 +552,30 @@ void figureBlock(Document& d, const ReportData& r, const ConvergenceFigure& fig,
   d.y += captionH + 2.0;
 }
 
+// Every report: A4 portrait at 300 dpi, no printer margins (the pages draw their own).
+void setUpA4(QPdfWriter& writer, const QString& title, const QString& creator) {
+  writer.setResolution(300);
+  writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
+  writer.setTitle(title);
+  writer.setCreator(creator);
+}
+
+// What the page header and footer of a report other than the acceptance report show.
+ReportData pageFrame(const QString& unitSerial, const QString& softwareVersion, const QDateTime& createdUtc) {
+  ReportData frame;
+  frame.unitSerial = unitSerial;
+  frame.softwareVersion = softwareVersion;
+  frame.createdUtc = createdUtc;
+  return frame;
+}
+
+// After the writer is gone: an empty string when the file is there, else why not.
+QString writtenOrError(const QString& filename) {
+  if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
+    return QStringLiteral("%1: cannot write").arg(filename);
+  return {};
+}
+
 }  // namespace
 
 QString schemeText(Scheme scheme, int rounds) {
@@ -614,10 +638,7 @@ QString formatUserValue(double value_user, ParamGroup group) {
 QString writeReportPdf(const ReportData& r, const QString& filename) {
   if (!r.result) return QStringLiteral("%1: no calibration result to report").arg(filename);
   QPdfWriter writer(filename);
-  writer.setResolution(300);
-  writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
-  writer.setTitle(Report::tr("IMU calibration acceptance report, unit ") + r.unitSerial);
-  writer.setCreator(r.softwareVersion);
+  setUpA4(writer, Report::tr("IMU calibration acceptance report, unit ") + r.unitSerial, r.softwareVersion);
 
   // Page 1 holds the header and the first path rows; long paths continue on pages of their own.
   const std::size_t pathRows = r.path.steps.size() + 1;
@@ -663,9 +684,7 @@ QString writeReportPdf(const ReportData& r, const QString& filename) {
     d.newPage();
     noiseBlock(d, r);
   }
-  if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
-    return QStringLiteral("%1: cannot write").arg(filename);
-  return {};
+  return writtenOrError(filename);
 }
 
 namespace {
@@ -728,15 +747,10 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
   if (!r.compensated || !r.uncompensated)
     return QStringLiteral("%1: no verification to report").arg(filename);
   QPdfWriter writer(filename);
-  writer.setResolution(300);
-  writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
-  writer.setTitle(Report::tr("Verification by free inertial navigation, unit ") + r.unitSerial);
-  writer.setCreator(r.softwareVersion);
+  setUpA4(writer, Report::tr("Verification by free inertial navigation, unit ") + r.unitSerial,
+          r.softwareVersion);
   // The page header and footer of the acceptance report.
-  ReportData frame;
-  frame.unitSerial = r.unitSerial;
-  frame.softwareVersion = r.softwareVersion;
-  frame.createdUtc = r.createdUtc;
+  const ReportData frame = pageFrame(r.unitSerial, r.softwareVersion, r.createdUtc);
   {
     Document d(writer, frame, 1, Report::tr("verification by free inertial navigation"));
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
@@ -794,9 +808,7 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
     d.heading(Report::tr("Figure 2. Heading error"));
     verificationPlot(d, r, VerificationPlot::Quantity::Heading, plotH);
   }
-  if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
-    return QStringLiteral("%1: cannot write").arg(filename);
-  return {};
+  return writtenOrError(filename);
 }
 
 QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filename) {
@@ -804,14 +816,8 @@ QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filen
     return QStringLiteral("%1: no sessions to report").arg(filename);
   const UnitHistory& h = r.history->history;
   QPdfWriter writer(filename);
-  writer.setResolution(300);
-  writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
-  writer.setTitle(Report::tr("Unit history, unit %1").arg(r.unitSerial));
-  writer.setCreator(r.softwareVersion);
-  ReportData frame;
-  frame.unitSerial = r.unitSerial;
-  frame.softwareVersion = r.softwareVersion;
-  frame.createdUtc = r.createdUtc;
+  setUpA4(writer, Report::tr("Unit history, unit %1").arg(r.unitSerial), r.softwareVersion);
+  const ReportData frame = pageFrame(r.unitSerial, r.softwareVersion, r.createdUtc);
   constexpr int kPlotsPerPage = 8;  // two columns of four
   const int pages = 1 + (kNumCalibParams + kPlotsPerPage - 1) / kPlotsPerPage;
   {
@@ -885,9 +891,7 @@ QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filen
                       d.rect(kLeft + (slot % 2) * cellW, d.y + (slot / 2) * cellH, cellW - 2.0, cellH - 2.0));
     }
   }
-  if (!QFileInfo(filename).isFile() || QFileInfo(filename).size() == 0)
-    return QStringLiteral("%1: cannot write").arg(filename);
-  return {};
+  return writtenOrError(filename);
 }
 
 }  // namespace rinscal::report
