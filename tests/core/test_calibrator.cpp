@@ -203,15 +203,33 @@ TEST(Calibrator, DroppedSamplesAreInterpolated) {
 using StepFixture = rinscal::testing::FilterStep;
 
 TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
-  // One time update and one measurement update: the same arithmetic with the
-  // exact zeros skipped, so equal to round-off: 1e-12 of each entry's scale
-  // for the time update; 1e-9 for the multiplied-out Joseph form, whose
-  // terms cancel to the posterior (the prior entries are 1e3 times larger).
+  // Ten time updates of a gimbal turning 0.35 rad/s, with process noise, as
+  // ten dense steps and as one composed CovarianceInterval, then one
+  // measurement update: the same arithmetic with the exact zeros skipped and
+  // reassociated, so equal to round-off: 1e-12 of each entry's scale for the
+  // time updates; 1e-9 for the multiplied-out Joseph form, whose terms cancel
+  // to the posterior (the prior entries are 1e3 times larger).
   StepFixture f;
   StateMatrix Pd = f.P, Ps = f.P;
-  propagate_covariance(Pd, f.F, 0.01, true);
-  propagate_covariance(Ps, f.F, 0.01, false);
+  const double T = 0.01, qa = 1e-14, qv = 1e-8;
+  CovarianceInterval interval;
+  for (int k = 0; k < 10; ++k) {
+    LinearisationPoint lp = f.lp;
+    lp.C_n_I = f.lp.C_n_I * dcm_from_rotvec(f.lp.w_I * T * k);
+    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
+    propagate_covariance(Pd, error_dynamics(lp), T, true);
+    Pd.diagonal().segment<3>(idx::ATT).array() += qa;
+    Pd.diagonal().segment<3>(idx::VEL).array() += qv;
+    interval.add_step(error_dynamics_blocks(lp), T, qa, qv);
+  }
+  interval.apply(Ps);
+  EXPECT_TRUE(interval.empty());
   EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-12);
+  // One step through propagate_covariance: the same as its dense form.
+  StateMatrix P1d = f.P, P1s = f.P;
+  propagate_covariance(P1d, f.F, T, true);
+  propagate_covariance(P1s, f.F, T, false);
+  EXPECT_LT(StepFixture::difference(P1d, P1s), 1e-12);
   GainMatrix Kd, Ks;
   Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Sd, Ss;
   ASSERT_TRUE(update_covariance(Pd, f.H, f.r, true, Kd, Sd));
@@ -220,12 +238,18 @@ TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
   EXPECT_LT((Kd - Ks).norm() / Kd.norm(), 1e-12);
 }
 
-TEST(Calibrator, StructuredCovarianceUpdatesMatchTheDenseReference) {
-  // A closed-loop round (reverse, forward), structured against dense:
-  // round-off of 1e-16 per step, fed back through the 60000 updates of a
-  // covariance whose entries span 20 orders of magnitude, grows to about 1e-8
-  // of the estimates (printed below). The bound, 1e-6 of a sigma, is far
-  // below anything that matters and far above that round-off.
+TEST(Calibrator, FastTimeUpdatesMatchTheDenseReferenceOverARun) {
+  // A closed-loop round (reverse, forward) of 600 s, the fast time updates
+  // (two-speed mechanisation, composed covariance steps) against the dense
+  // reference (each sample mechanised alone, dense 39x39 steps). The
+  // covariance arithmetic alone agrees to round-off (the test above; over a
+  // whole run 8e-9 sigma). What differs is the mechanisation's truncation
+  // between 1 and 4 samples per navigation update, third order in the
+  // rotation over a step (Navigation.ErrorFreeTable2SessionStaysOnTruth):
+  // 6e-4 sigma at most, measured. The bound, 1e-2 sigma, is far below what
+  // matters (a calibration's error is about one sigma) and catches a real
+  // difference of method, such as the second-order rotation term (0.1
+  // sigma without it).
   Scenario sc = short_scenario();
   sc.duration_s = 600.0;
   sc.path.steps.resize(6);
@@ -248,10 +272,10 @@ TEST(Calibrator, StructuredCovarianceUpdatesMatchTheDenseReference) {
   for (int i = 0; i < kNumCalibParams; ++i) {
     worst_rel = std::max(worst_rel, std::abs(a[i] - b[i]) / std::max(std::abs(b[i]), sb[i]));
     worst_sigma = std::max(worst_sigma, std::abs(a[i] - b[i]) / sb[i]);
-    EXPECT_LE(std::abs(a[i] - b[i]), 1e-6 * sb[i]) << calib_param_names()[i];
-    EXPECT_LE(std::abs(sa[i] - sb[i]), 1e-6 * sb[i]) << calib_param_names()[i];
+    EXPECT_LE(std::abs(a[i] - b[i]), 1e-2 * sb[i]) << calib_param_names()[i];
+    EXPECT_LE(std::abs(sa[i] - sb[i]), 1e-2 * sb[i]) << calib_param_names()[i];
   }
-  std::printf("structured vs dense: %.2g relative, %.2g sigma at most\n", worst_rel, worst_sigma);
+  std::printf("fast vs dense: %.2g relative, %.2g sigma at most\n", worst_rel, worst_sigma);
 }
 
 TEST(Calibrator, OnlineBacktrackingCatchesUpWithLiveData) {

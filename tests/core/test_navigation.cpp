@@ -42,26 +42,43 @@ Vec3 position_error_m(const Site& a, const Site& b) {
 
 }  // namespace
 
-TEST(Navigation, ErrorFreeTable2SessionStaysOnTruth) {
+// An error-free Table 2 session at 1000 Hz navigated from the truth with
+// `per_update` samples per navigation update (1: the classic two-sample
+// algorithm; 10: the filter's two-speed use, one update per 10 ms step).
+NavErrors navigate_clean_session(int per_update) {
   Simulator sim(clean_scenario());
   Strapdown ins(nav_from_truth(sim.truth_at(0.0)), TimeDirection::Forward);
   ImuSample s;
   NavErrors e;
   double prev_t = 0.0;
-  while (sim.next(s)) {
-    ins.update(s.dtheta_rad, s.dv_m_s, s.t_s - prev_t);
+  for (long k = 1; sim.next(s); ++k) {
+    ins.add_sample(s.dtheta_rad, s.dv_m_s, s.t_s - prev_t);
     prev_t = s.t_s;
-    if (std::fmod(s.t_s + 1e-9, 1.0) < 1e-6) {
+    if (k % per_update == 0) ins.complete_update();
+    if (k % 1000 == 0) {
       const TruthState t = sim.truth_at(s.t_s);
       e.max_v = std::max(e.max_v, (ins.state().v_n - t.v_n).norm());
       e.max_pos = std::max(e.max_pos, position_error_m(ins.state().position, t.position).norm());
       e.max_att = std::max(e.max_att, rotvec_from_dcm(ins.state().C_n_I() * t.C_n_I.transpose()).norm());
     }
   }
-  std::printf("max velocity error %.3g m/s, position %.3g m, attitude %.3g arcsec\n", e.max_v, e.max_pos,
-              units::to_arcsec(e.max_att));
-  EXPECT_LT(e.max_v, 1e-3);
-  EXPECT_LT(e.max_pos, 1.0);
+  std::printf("%d sample(s) per update: max velocity error %.3g m/s, position %.3g m, attitude %.3g arcsec\n",
+              per_update, e.max_v, e.max_pos, units::to_arcsec(e.max_att));
+  return e;
+}
+
+TEST(Navigation, ErrorFreeTable2SessionStaysOnTruth) {
+  // What is left is the algorithms' truncation (third order in the 10 ms
+  // rotation) and the simulator's own: 4e-7 m/s, 1.5e-5 m and 2e-5 arcsec
+  // measured at most. Without the second-order rotation term of the velocity
+  // update it was 7e-5 m/s per sample and 7e-3 m/s with 10 samples per update,
+  // which these bounds catch.
+  for (int per_update : {1, 10}) {
+    const NavErrors e = navigate_clean_session(per_update);
+    EXPECT_LT(e.max_v, 1e-5);
+    EXPECT_LT(e.max_pos, 1e-3);
+    EXPECT_LT(units::to_arcsec(e.max_att), 1e-3);
+  }
 }
 
 TEST(Navigation, ReverseFromTheFinalStateRecoversTheStart) {

@@ -12,6 +12,7 @@ namespace rinscal::testing {
 
 struct FilterStep {
   StateMatrix P;
+  LinearisationPoint lp;
   StateMatrix F;
   MeasurementMatrix H;
   Eigen::Matrix<double, 6, 1> r;
@@ -26,7 +27,6 @@ struct FilterStep {
     for (int i = 0; i < kNumStates; ++i)
       for (int j = 0; j < i; ++j) L(i, j) = 0.3 * g(rng);
     P = sig.asDiagonal() * (L * L.transpose()) * sig.asDiagonal();
-    LinearisationPoint lp;
     lp.C_n_I = dcm_from_rotvec(Vec3(0.3, -1.1, 0.7));
     lp.v_n = Vec3(0.01, -0.02, 0.005);
     lp.position = default_scenario().site;

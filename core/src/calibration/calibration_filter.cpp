@@ -26,7 +26,7 @@ FilterSettings default_filter_settings() {
   return s;
 }
 
-StateMatrix error_dynamics(const LinearisationPoint& p) {
+ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p) {
   const Mat3& C = p.C_n_I;
   const Vec3& w_I = p.w_I;
   const Vec3& f_I = p.f_I;
@@ -54,17 +54,19 @@ StateMatrix error_dynamics(const LinearisationPoint& p) {
   Mpp(1, 0) = v.x() * tl / (rn * cl);
   Mpp(1, 2) = -v.x() / (rn * rn * cl);
 
-  StateMatrix F = StateMatrix::Zero();
-  F.block<3, 3>(idx::ATT, idx::ATT) = -skew(w_ie + w_en);
-  F.block<3, 3>(idx::ATT, idx::VEL) = Mav;
-  F.block<3, 3>(idx::ATT, idx::POS) = M1 + M2;
-  F.block<3, 3>(idx::VEL, idx::ATT) = skew(f_n);
-  F.block<3, 3>(idx::VEL, idx::VEL) = skew(v) * Mav - skew(2.0 * w_ie + w_en);
-  F.block<3, 3>(idx::VEL, idx::POS) = skew(v) * (2.0 * M1 + M2);
+  ErrorDynamics F;
+  auto& N = F.nav;
+  N.block<3, 3>(idx::ATT, idx::ATT) = -skew(w_ie + w_en);
+  N.block<3, 3>(idx::ATT, idx::VEL) = Mav;
+  N.block<3, 3>(idx::ATT, idx::POS) = M1 + M2;
+  N.block<3, 3>(idx::VEL, idx::ATT) = skew(f_n);
+  N.block<3, 3>(idx::VEL, idx::VEL) = skew(v) * Mav - skew(2.0 * w_ie + w_en);
+  N.block<3, 3>(idx::VEL, idx::POS) = skew(v) * (2.0 * M1 + M2);
   // Gravity falls with height: an error dh feeds back as 2 g / R dh (vertical channel).
-  F(idx::VEL + 2, idx::POS + 2) += 2.0 * normal_gravity(L, h) / std::sqrt(rm * rn);
-  F.block<3, 3>(idx::POS, idx::VEL) = Mpv;
-  F.block<3, 3>(idx::POS, idx::POS) = Mpp;
+  N(idx::VEL + 2, idx::POS + 2) += 2.0 * normal_gravity(L, h) / std::sqrt(rm * rn);
+  N.block<3, 3>(idx::POS, idx::ATT).setZero();
+  N.block<3, 3>(idx::POS, idx::VEL) = Mpv;
+  N.block<3, 3>(idx::POS, idx::POS) = Mpp;
 
   // Gyro errors (Eq. 9, M_g; Eq. 20): columns of the rate the mechanisation
   // was fed; the bias enters with the sign of time.
@@ -75,15 +77,30 @@ StateMatrix error_dynamics(const LinearisationPoint& p) {
   Mg(1, 3) = w_I.y();
   Mg(2, 4) = w_I.y();
   Mg(2, 5) = w_I.z();
-  F.block<3, 6>(idx::ATT, idx::GYRO_MATRIX) = -C * Mg;
-  F.block<3, 3>(idx::ATT, idx::GYRO_BIAS) = -sign * C;
+  F.gyro.leftCols<6>() = -C * Mg;
+  F.gyro.rightCols<3>() = -sign * C;
   // Accelerometer errors (M_a): [fx I, fy I, fz I, diag(f^2), -diag(|w|^2 - w_j^2), I].
-  for (int j = 0; j < 3; ++j) F.block<3, 3>(idx::VEL, idx::ACCEL_MATRIX + 3 * j) = C * f_I[j];
-  F.block<3, 3>(idx::VEL, idx::ACCEL_QUAD) = C * f_I.cwiseProduct(f_I).asDiagonal();
-  F.block<3, 3>(idx::VEL, idx::INNER_LEVER) = -C * (Vec3::Constant(w2.sum()) - w2).asDiagonal();
-  F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS) = C;
-
+  constexpr int quad = idx::ACCEL_QUAD - idx::ACCEL_MATRIX, inner = idx::INNER_LEVER - idx::ACCEL_MATRIX,
+                bias = idx::ACCEL_BIAS - idx::ACCEL_MATRIX;
+  for (int j = 0; j < 3; ++j) F.accel.middleCols<3>(3 * j) = C * f_I[j];
+  F.accel.middleCols<3>(quad) = C * f_I.cwiseProduct(f_I).asDiagonal();
+  F.accel.middleCols<3>(inner) = -C * (Vec3::Constant(w2.sum()) - w2).asDiagonal();
+  F.accel.middleCols<3>(bias) = C;
   return F;
+}
+
+StateMatrix error_dynamics(const LinearisationPoint& p) {
+  const ErrorDynamics b = error_dynamics_blocks(p);
+  StateMatrix F = StateMatrix::Zero();
+  F.topLeftCorner<idx::CALIB, idx::CALIB>() = b.nav;
+  F.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX) = b.gyro;
+  F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX) = b.accel;
+  return F;
+}
+
+ErrorDynamics error_dynamics_blocks(const StateMatrix& F) {
+  return {F.topLeftCorner<idx::CALIB, idx::CALIB>(), F.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX),
+          F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX)};
 }
 
 CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l) {
@@ -120,6 +137,54 @@ Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Sit
   return r;
 }
 
+void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att, double q_vel) {
+  // Phi_k = [phi G B; 0 I] with phi = I + A + A^2 / 2, G = I + A / 2
+  // (A = Fnn T, B = Fnc T), the two terms of (F T)^2 / 2.
+  constexpr int n = idx::CALIB;
+  const Eigen::Matrix<double, n, n> A = f.nav * T;
+  Step& s = steps_.emplace_back();
+  s.phi = A.lazyProduct(A) * 0.5 + A;
+  s.phi.diagonal().array() += 1.0;
+  s.G = 0.5 * A.leftCols<6>();
+  s.G.topRows<6>().diagonal().array() += 1.0;
+  s.gyro = f.gyro * T;
+  s.accel = f.accel * T;
+  s.q_att = q_att;
+  s.q_vel = q_vel;
+}
+
+void CovarianceInterval::apply(StateMatrix& P) {
+  if (steps_.empty()) return;
+  constexpr int n = idx::CALIB, c = kNumCalibParams, m = kGyroStates + kAccelStates;
+  static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m,
+                "the coupled calibration states come first, the outer lever arm last");
+  // Backwards from the last step, with Psi the product of the steps after
+  // step k: Phi = Psi_0, Gamma = sum Psi_k+1 G_k B_k, Q = sum Psi_k+1 Q_k Psi_k+1^T.
+  Eigen::Matrix<double, n, n> psi = Eigen::Matrix<double, n, n>::Identity();
+  Eigen::Matrix<double, n, m> gamma = Eigen::Matrix<double, n, m>::Zero();
+  Eigen::Matrix<double, n, n> Q = Eigen::Matrix<double, n, n>::Zero();
+  for (auto s = steps_.rbegin(); s != steps_.rend(); ++s) {
+    const Eigen::Matrix<double, n, 6> W = psi.lazyProduct(s->G);
+    gamma.leftCols<kGyroStates>().noalias() += W.leftCols<3>().lazyProduct(s->gyro);
+    gamma.rightCols<kAccelStates>().noalias() += W.rightCols<3>().lazyProduct(s->accel);
+    Q.noalias() += s->q_att * psi.leftCols<3>().lazyProduct(psi.leftCols<3>().transpose());
+    Q.noalias() += s->q_vel * psi.middleCols<3>(3).lazyProduct(psi.middleCols<3>(3).transpose());
+    psi = psi.lazyProduct(s->phi).eval();
+  }
+  steps_.clear();
+  // [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q leaves P_cc alone:
+  //   P_nc' = Phi P_nc + Gamma P_mc
+  //   P_nn' = (Phi P_nn + Gamma P_mn) Phi^T + P_nm' Gamma^T + Q   (m: the coupled states)
+  const Eigen::Matrix<double, n, c> p_nc =
+      psi.lazyProduct(P.topRightCorner<n, c>()) + gamma.lazyProduct(P.block<m, c>(n, n));
+  const Eigen::Matrix<double, n, n> M =
+      psi.lazyProduct(P.topLeftCorner<n, n>()) + gamma.lazyProduct(P.block<m, n>(n, 0));
+  P.topLeftCorner<n, n>() =
+      M.lazyProduct(psi.transpose()) + p_nc.leftCols<m>().lazyProduct(gamma.transpose()) + Q;
+  P.topRightCorner<n, c>() = p_nc;
+  P.bottomLeftCorner<c, n>() = p_nc.transpose();
+}
+
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense) {
   if (dense) {
     const StateMatrix FT = F * T;
@@ -127,38 +192,9 @@ void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool d
     P = Phi * P * Phi.transpose();
     return;
   }
-  // The calibration states are constant: F = [Fnn Fnc; 0 0], so
-  // Phi = I + F T + (F T)^2 / 2 = [Phi_nn Phi_nc; 0 I] with
-  // Phi_nn = I + A + A^2 / 2 and Phi_nc = G B, G = I + A / 2 (A = Fnn T,
-  // B = Fnc T), and Phi P Phi^T leaves P_cc alone:
-  //   P_nc' = Phi_nn P_nc + G (B P_cc)
-  //   P_nn' = (Phi_nn P_nn + G (B P_cn)) Phi_nn^T + (P_nc' B^T) G^T.
-  // B has two non-zero blocks (error_dynamics): attitude rows x the 9 gyro
-  // states, velocity rows x the 18 accelerometer states.
-  constexpr int n = idx::CALIB, c = kNumCalibParams;
-  constexpr int gyro = idx::GYRO_MATRIX - idx::CALIB, accel = idx::ACCEL_MATRIX - idx::CALIB;
-  constexpr int ng = 9, na = 18;
-  const Eigen::Matrix<double, n, n> A = F.topLeftCorner<n, n>() * T;
-  const Eigen::Matrix<double, 3, ng> Bg = F.block<3, ng>(idx::ATT, idx::CALIB + gyro) * T;
-  const Eigen::Matrix<double, 3, na> Ba = F.block<3, na>(idx::VEL, idx::CALIB + accel) * T;
-  const Eigen::Matrix<double, n, n> phi_nn = Eigen::Matrix<double, n, n>::Identity() + A + 0.5 * A * A;
-  const Eigen::Matrix<double, n, 6> G6 = Eigen::Matrix<double, n, 6>::Identity() + 0.5 * A.leftCols<6>();
-  const auto Pcc = P.bottomRightCorner<c, c>();
-  const auto Pcn = P.bottomLeftCorner<c, n>();
-  Eigen::Matrix<double, 6, c> BPcc;
-  BPcc.topRows<3>() = Bg * Pcc.middleRows<ng>(gyro);
-  BPcc.bottomRows<3>() = Ba * Pcc.middleRows<na>(accel);
-  Eigen::Matrix<double, 6, n> BPcn;
-  BPcn.topRows<3>() = Bg * Pcn.middleRows<ng>(gyro);
-  BPcn.bottomRows<3>() = Ba * Pcn.middleRows<na>(accel);
-  const Eigen::Matrix<double, n, c> p_nc = phi_nn * P.topRightCorner<n, c>() + G6 * BPcc;
-  const Eigen::Matrix<double, n, n> m = phi_nn * P.topLeftCorner<n, n>() + G6 * BPcn;
-  Eigen::Matrix<double, n, 6> pBt;
-  pBt.leftCols<3>() = p_nc.middleCols<ng>(gyro) * Bg.transpose();
-  pBt.rightCols<3>() = p_nc.middleCols<na>(accel) * Ba.transpose();
-  P.topLeftCorner<n, n>() = m * phi_nn.transpose() + pBt * G6.transpose();
-  P.topRightCorner<n, c>() = p_nc;
-  P.bottomLeftCorner<c, n>() = p_nc.transpose();
+  CovarianceInterval step;
+  step.add_step(error_dynamics_blocks(F), T, 0.0, 0.0);
+  step.apply(P);
 }
 
 bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
@@ -216,6 +252,7 @@ CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site&
 void CalibrationFilter::set_direction(TimeDirection d) {
   if (d == nav_.direction()) return;
   if (interval_s_ > 0.0) time_update();
+  apply_time_updates();
   nav_.set_direction(d);
   // The velocity (and so its error) changes sign with time; every other
   // state keeps its meaning (the gyro-bias column of F changes sign instead, Eq. 20).
@@ -227,7 +264,10 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
   Vec3 dtheta, dv;
   compensation_.apply(dtheta_raw, dv_raw, dt, dtheta, dv);
   if (nav_.direction() == TimeDirection::Reverse) dtheta = -dtheta;
-  nav_.update(dtheta, dv, dt);
+  if (settings_.dense_reference)
+    nav_.update(dtheta, dv, dt);
+  else
+    nav_.add_sample(dtheta, dv, dt);
   const Vec3 w = dtheta / dt;
   sum_w_ += dtheta;
   sum_f_ += dv;
@@ -242,12 +282,14 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
   if (since_measurement_s_ >= 1.0 / settings_.measurement_rate_hz - 0.5 * dt) {
     since_measurement_s_ = 0.0;
     if (interval_s_ > 0.0) time_update();
-    if (!measurement_update() || !covariance_ok()) return false;
+    apply_time_updates();
+    if (!covariance_ok() || !measurement_update() || !covariance_ok()) return false;
   }
   return true;
 }
 
 bool CalibrationFilter::process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt) {
+  apply_time_updates();
   P_.diagonal().segment<3>(idx::ATT).array() += 0.5 * settings_.gyro_quantum_rad * settings_.gyro_quantum_rad;
   P_.diagonal().segment<3>(idx::VEL).array() +=
       0.5 * settings_.accel_quantum_m_s * settings_.accel_quantum_m_s;
@@ -257,6 +299,7 @@ bool CalibrationFilter::process_interpolated(const Vec3& dtheta_raw, const Vec3&
 void CalibrationFilter::bridge_gap(const Vec3& dtheta_I, double gap_s, double attitude_sigma,
                                    double velocity_sigma, double position_sigma) {
   if (interval_s_ > 0.0) time_update();
+  apply_time_updates();
   const NavState& n = nav_.state();
   const Mat3 C = n.C_n_I();
   const Vec3 earth_I = C.transpose() * earth_rate_n(n.position.latitude_rad);
@@ -279,6 +322,7 @@ void CalibrationFilter::bridge_gap(const Vec3& dtheta_I, double gap_s, double at
 }
 
 void CalibrationFilter::time_update() {
+  nav_.complete_update();
   const double T = interval_s_;
   const NavState& n = nav_.state();
   LinearisationPoint lp{n.C_n_I(), n.v_n, n.position, sum_w_ / T, sum_f_ / T, sum_w2_ / T, nav_.direction()};
@@ -288,14 +332,20 @@ void CalibrationFilter::time_update() {
   sum_w2_.setZero();
   interval_s_ = 0.0;
 
-  propagate_covariance(P_, error_dynamics(lp), T, settings_.dense_reference);
   // G W G^T: white rate noise through -C, specific-force noise through C;
   // C is orthonormal, so both stay isotropic.
   const double qa = settings_.gyro_arw_rad_sqrt_s * settings_.gyro_arw_rad_sqrt_s * T;
   const double qv = settings_.accel_vrw_m_s_sqrt_s * settings_.accel_vrw_m_s_sqrt_s * T;
+  if (!settings_.dense_reference) {
+    pending_.add_step(error_dynamics_blocks(lp), T, qa, qv);
+    return;
+  }
+  propagate_covariance(P_, error_dynamics(lp), T, true);
   P_.diagonal().segment<3>(idx::ATT).array() += qa;
   P_.diagonal().segment<3>(idx::VEL).array() += qv;
 }
+
+void CalibrationFilter::apply_time_updates() { pending_.apply(P_); }
 
 bool CalibrationFilter::measurement_update() {
   const NavState& n = nav_.state();

@@ -14,11 +14,25 @@ void Strapdown::set_direction(TimeDirection d) {
   has_previous_ = false;
 }
 
-Vec3 Strapdown::velocity_update(const Vec3& dtheta, const Vec3& dv, double dt, const Vec3& w_n_ie,
-                                const Vec3& w_n_en) const {
-  // Rotation (dtheta x dv / 2) and two-sample sculling compensation.
-  Vec3 dv_I = dv + 0.5 * dtheta.cross(dv);
-  if (has_previous_) dv_I += (prev_dtheta_.cross(dv) + prev_dv_.cross(dtheta)) / 12.0;
+void Strapdown::add_sample(const Vec3& dtheta, const Vec3& dv, double dt) {
+  // Savage's recursions: alpha and nu are the interval's increments so far;
+  // the previous sample (also from the last interval) enters with 1/6.
+  Vec3 a = alpha_, n = nu_;
+  if (has_previous_) {
+    a += prev_dtheta_ / 6.0;
+    n += prev_dv_ / 6.0;
+  }
+  beta_ += 0.5 * a.cross(dtheta);
+  gamma_ += 0.5 * (a.cross(dv) + n.cross(dtheta));
+  alpha_ += dtheta;
+  nu_ += dv;
+  interval_s_ += dt;
+  prev_dtheta_ = dtheta;
+  prev_dv_ = dv;
+  has_previous_ = true;
+}
+
+Vec3 Strapdown::velocity_update(const Vec3& dv_I, double dt, const Vec3& w_n_ie, const Vec3& w_n_en) const {
   // The n frame turns by zeta = w_n_in dt over the interval: use its midpoint.
   const Vec3 zeta = (w_n_ie + w_n_en) * dt;
   const Vec3 dv_n = nav_.C_n_I() * dv_I - 0.5 * zeta.cross(nav_.C_n_I() * dv_I);
@@ -38,24 +52,30 @@ void Strapdown::position_update(const Vec3& v_old, double dt) {
   p.height_m += v_mid.z() * dt;
 }
 
-void Strapdown::attitude_update(const Vec3& dtheta, const Vec3& w_n_in, double dt) {
-  Vec3 phi = dtheta;
-  if (has_previous_) phi += prev_dtheta_.cross(dtheta) / 12.0;  // two-sample coning
+void Strapdown::attitude_update(const Vec3& phi, const Vec3& w_n_in, double dt) {
   nav_.q_n_I = (quat_from_rotvec(-w_n_in * dt) * nav_.q_n_I * quat_from_rotvec(phi)).normalized();
 }
 
-void Strapdown::update(const Vec3& dtheta, const Vec3& dv, double dt) {
+void Strapdown::complete_update() {
+  const double dt = interval_s_;
+  if (dt <= 0.0) return;
   const double L = nav_.position.latitude_rad, h = nav_.position.height_m;
   const Vec3 w_n_ie = earth_rate_sign() * earth_rate_n(L);
   const Vec3 w_n_en = transport_rate_n(nav_.v_n, L, h);
   const Vec3 v_old = nav_.v_n;
-  nav_.v_n = velocity_update(dtheta, dv, dt, w_n_ie, w_n_en);
-  f_n_ = (nav_.v_n - v_old) / dt - gravity_n(L, h) + (2.0 * w_n_ie + w_n_en).cross(v_old);
+  // Specific force increment with the sculling and rotation terms, the
+  // latter to second order: over a 10 ms update at 10 deg/s, dropping the
+  // alpha x (alpha x nu) / 6 of Savage's (1 - sin a / a) / a^2 term biases
+  // the velocity by 1e-7 m/s per update, millimetres per second over a path.
+  const Vec3 rotation = 0.5 * alpha_.cross(nu_) + alpha_.cross(alpha_.cross(nu_)) / 6.0;
+  nav_.v_n = velocity_update(nu_ + rotation + gamma_, dt, w_n_ie, w_n_en);
   position_update(v_old, dt);
-  attitude_update(dtheta, w_n_ie + w_n_en, dt);
-  prev_dtheta_ = dtheta;
-  prev_dv_ = dv;
-  has_previous_ = true;
+  attitude_update(alpha_ + beta_, w_n_ie + w_n_en, dt);
+  alpha_.setZero();
+  beta_.setZero();
+  nu_.setZero();
+  gamma_.setZero();
+  interval_s_ = 0.0;
 }
 
 }  // namespace rinscal

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "rinscal/nav/imu.h"
 #include "rinscal/nav/strapdown.h"
@@ -40,9 +41,12 @@ struct FilterSettings {
   ImuErrors prior_sigma;
   double initial_velocity_sigma_m_s = 0.01;
   double initial_position_sigma_m = 0.1;
-  // Covariance updates: false exploits the model's structure (constant
-  // calibration states, H on 12 columns); true runs the plain dense 39x39
-  // products, kept as the reference the structured ones are tested against.
+  // Time updates: false runs the mechanisation in two speeds (strapdown.h;
+  // its navigation update once per covariance step) and composes the
+  // covariance steps between two measurement updates into one transition
+  // applied to P (CovarianceInterval); true mechanises each sample on its
+  // own and runs the plain dense 39x39 products every step: the reference
+  // the fast path is tested against.
   bool dense_reference = false;
   // Verification (rinscal/verification/free_navigation.h): the calibration
   // is given, not estimated. Its states then have zero covariance, stay
@@ -68,7 +72,19 @@ struct LinearisationPoint {
 };
 
 // F of the continuous error dynamics (docs/filter.md; paper Eq. 9, 20).
+// The calibration states are constant, so F = [Fnn Fnc; 0 0], and Fnc has
+// two non-zero blocks: attitude rows x the 9 gyro states, velocity rows x
+// the 18 accelerometer states (the outer lever arm enters only H).
+inline constexpr int kGyroStates = 9, kAccelStates = 18;
+struct ErrorDynamics {
+  Eigen::Matrix<double, idx::CALIB, idx::CALIB> nav;
+  Eigen::Matrix<double, 3, kGyroStates> gyro;
+  Eigen::Matrix<double, 3, kAccelStates> accel;
+};
+ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p);
+// The same as the full matrix, and its blocks back from it.
 StateMatrix error_dynamics(const LinearisationPoint& p);
+ErrorDynamics error_dynamics_blocks(const StateMatrix& F);
 
 // Measurement of the rotation centre through the outer lever arm l_I
 // (docs/filter.md; paper Eq. 11-13): where the IMU solution puts the centre
@@ -80,9 +96,34 @@ struct CentreMeasurement {
   MeasurementMatrix H;
 };
 CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l_I);
-// Covariance time update P <- Phi P Phi^T over T with Phi = I + F T + (F T)^2 / 2
-// (process noise not included). `dense` selects the plain 39x39 reference;
-// otherwise the structure F = [Fnn Fnc; 0 0] is used (docs/filter.md).
+// Covariance time updates P <- Phi_k P Phi_k^T + Q_k, Phi_k = I + F_k T_k +
+// (F_k T_k)^2 / 2, with Q_k the white rate and specific-force noise over
+// T_k on the attitude and velocity diagonal (G W G^T: C is orthonormal), for
+// the steps between two measurement updates: composed into one transition
+// [Phi Gamma; 0 I] (calibration states constant) and one Q, then applied to
+// P once. Composing the n x n navigation blocks backwards from the last step
+// costs less per step than updating the 9 x 30 cross-covariance, the
+// dominant product of a per-step update (docs/filter.md, "Time update").
+class CovarianceInterval {
+ public:
+  void add_step(const ErrorDynamics& f, double T, double q_att, double q_vel);
+  // Applies the steps added since the last call; none: P unchanged.
+  void apply(StateMatrix& P);
+  bool empty() const { return steps_.empty(); }
+
+ private:
+  struct Step {
+    Eigen::Matrix<double, idx::CALIB, idx::CALIB> phi;
+    Eigen::Matrix<double, idx::CALIB, 6> G;  // Phi_nc = G [B_gyro; B_accel]
+    Eigen::Matrix<double, 3, kGyroStates> gyro;
+    Eigen::Matrix<double, 3, kAccelStates> accel;
+    double q_att, q_vel;
+  };
+  std::vector<Step> steps_;
+};
+
+// One step over T (no process noise): `dense` selects the plain 39x39
+// products, the reference; otherwise CovarianceInterval with that one step.
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense);
 
 // Measurement update of P for H and noise r (diagonal of R), Joseph form.
@@ -135,9 +176,10 @@ class CalibrationFilter {
   TimeDirection direction() const { return nav_.direction(); }
 
   const ImuErrors& estimate() const { return estimate_; }
+  // As of the last measurement update (or direction change, gap): the
+  // time updates in between are applied together (CovarianceInterval). They
+  // leave the calibration block alone, so its sigmas are current.
   const StateMatrix& covariance() const { return P_; }
-  // Reset of the whole covariance to P, e.g. for a covariance-only study.
-  void set_covariance(const StateMatrix& P) { P_ = P; }
   const NavState& nav() const { return nav_.state(); }
   const StateVector& last_correction() const { return last_correction_; }
   const std::string& error() const { return error_; }
@@ -161,6 +203,7 @@ class CalibrationFilter {
   std::string error_;
   NisStats nis_;
   bool horizontal_measurements_ = true;
+  CovarianceInterval pending_;  // time updates since the last measurement update
 
   // Means over the current filter interval of what the mechanisation was fed.
   Vec3 sum_w_ = Vec3::Zero(), sum_f_ = Vec3::Zero(), sum_w2_ = Vec3::Zero();
@@ -168,6 +211,7 @@ class CalibrationFilter {
   Vec3 last_w_I_ = Vec3::Zero();  // mean rate of the last interval (lever-arm velocity)
 
   void time_update();
+  void apply_time_updates();
   bool measurement_update();
   void feed_back(const StateVector& x);
   bool covariance_ok();
