@@ -51,20 +51,28 @@ void BM_MechanisationReverse(benchmark::State& state) { mechanisation(state, Tim
 
 using rinscal::testing::FilterStep;
 
+// The time updates of one measurement interval: 10 covariance steps of 10 ms.
 void time_update(benchmark::State& state, bool dense) {
   const FilterStep f;
+  const ErrorDynamics blocks = error_dynamics_blocks(f.F);
   StateMatrix P = f.P;
+  CovarianceInterval interval;
   for (auto _ : state) {
-    propagate_covariance(P, f.F, 0.01, dense);
+    for (int k = 0; k < 10; ++k)
+      if (dense)
+        propagate_covariance(P, f.F, 0.01, true);
+      else
+        interval.add_step(blocks, 0.01, 1e-14, 1e-8);
+    interval.apply(P);
     benchmark::DoNotOptimize(P.data());
     state.PauseTiming();
     P = f.P;  // keep the numbers in range
     state.ResumeTiming();
   }
+  state.SetLabel("10 steps");
 }
 void BM_TimeUpdateDense(benchmark::State& state) { time_update(state, true); }
 void BM_TimeUpdateStructured(benchmark::State& state) { time_update(state, false); }
-
 void measurement_update(benchmark::State& state, bool dense) {
   const FilterStep f;
   StateMatrix P = f.P;

@@ -3,11 +3,13 @@
 // seed, printing a Table 4-shaped table for the first seed and, over all
 // seeds, the RMS error and RMS(error/sigma) per parameter for both schemes.
 //
-// rinscal-bench perf: per-step covariance update times dense and structured
-// (ratio in the same run), the 30-minute 1000 Hz session end to end
-// (simulator throughput, backtracking and traditional wall time, samples per
-// second, real-time factor, peak resident memory), log reader speeds, and
-// the scaling of processing time with session length and IMU rate.
+// rinscal-bench perf: the covariance time and measurement updates of one
+// measurement interval and the mechanisation per sample, fast and dense
+// reference (ratios in the same run); the 30-minute session end to end at
+// 200, 1000 and 2000 Hz (backtracking with 3 and 1 rounds, traditional, and
+// at 1000 Hz the dense reference; samples per second, real-time factor) with
+// the split of the 1000 Hz run by stage; simulator throughput, peak resident
+// memory, log reader speeds, and the scaling with session length.
 //
 // rinscal-bench verify: the shipped 4-hour 200 Hz verification scenario
 // written to a native log (streamed), then verified from the file as
@@ -45,6 +47,7 @@
 #include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "rinscal/io/imu_csv.h"
 #include "rinscal/io/native_log.h"
@@ -85,14 +88,17 @@ double peak_rss_mb() {
 
 // Simulates `sc` straight into a calibrator (no copy) and runs it.
 struct EndToEnd {
-  double simulate_s = 0.0, calibrate_s = 0.0;
+  double simulate_s = 0.0, calibrate_s = 0.0, identify_s = 0.0;
   std::size_t samples = 0;
   int passes = 0;
 };
-EndToEnd end_to_end(const Scenario& sc, Scheme scheme) {
+EndToEnd end_to_end(const Scenario& sc, Scheme scheme, int rounds = CalibrationSettings{}.rounds,
+                    bool dense = false) {
   EndToEnd e;
   CalibrationSettings cs;
   cs.scheme = scheme;
+  cs.rounds = rounds;
+  cs.filter.dense_reference = dense;
   Calibrator cal(sc.site, cs);
   Simulator sim(sc);
   auto t0 = std::chrono::steady_clock::now();
@@ -108,6 +114,10 @@ EndToEnd end_to_end(const Scenario& sc, Scheme scheme) {
     std::exit(3);
   }
   e.passes = static_cast<int>(r.passes.size());
+  // The noise identification run() starts with, timed again on its own.
+  t0 = std::chrono::steady_clock::now();
+  identify_noise(cal.samples(), e.samples, cs.static_rate_threshold_rad_s);
+  e.identify_s = seconds_since(t0);
   return e;
 }
 
@@ -119,45 +129,100 @@ double per_call_us(int calls, F&& f) {
 }
 
 int perf() {
-  // Per step: a covariance with the filter's scales, F and H of a turning gimbal.
+  // Per measurement interval of the default filter (10 covariance steps of
+  // 10 ms, one measurement update) and per sample of the mechanisation:
+  // a covariance with the filter's scales, F and H of a turning gimbal.
+  double interval_us[2], update_us[2], mech_ns[2];
   {
     const rinscal::testing::FilterStep step;
-    const StateMatrix& P0 = step.P;
-    const StateMatrix& F = step.F;
-    const MeasurementMatrix& H = step.H;
-    const Eigen::Matrix<double, 6, 1>& r = step.r;
-    double t[2][2];
+    const ErrorDynamics blocks = error_dynamics_blocks(step.F);
     for (int dense = 0; dense < 2; ++dense) {
-      StateMatrix P = P0;
-      // Over a 1 ms step P stays in range for the 20000 repetitions.
-      t[dense][0] = per_call_us(20000, [&] { propagate_covariance(P, F, 1e-3, dense == 1); });
+      StateMatrix P = step.P;
+      CovarianceInterval interval;
+      // Over 10 ms steps P stays in range for the repetitions.
+      interval_us[dense] = per_call_us(2000, [&] {
+        for (int k = 0; k < 10; ++k)
+          if (dense)
+            propagate_covariance(P, step.F, 0.01, true);
+          else
+            interval.add_step(blocks, 0.01, 1e-14, 1e-8);
+        interval.apply(P);
+        P = step.P;
+      });
       GainMatrix K;
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
-      t[dense][1] = per_call_us(20000, [&] {
-        P = P0;
-        update_covariance(P, H, r, dense == 1, K, S);
+      update_us[dense] = per_call_us(20000, [&] {
+        P = step.P;
+        update_covariance(P, step.H, step.r, dense == 1, K, S);
       });
     }
-    std::printf(
-        "covariance time update:        dense %7.2f us, structured %7.2f us, structured/dense %.3f (%.1fx)\n",
-        t[1][0], t[0][0], t[0][0] / t[1][0], t[1][0] / t[0][0]);
-    std::printf(
-        "covariance measurement update: dense %7.2f us, structured %7.2f us, structured/dense %.3f (%.1fx)\n",
-        t[1][1], t[0][1], t[0][1] / t[1][1], t[1][1] / t[0][1]);
+    // The mechanisation of a turning gimbal at 1000 Hz, with the compensation:
+    // each sample its own update (dense reference) or 10 per update.
+    const Compensation comp(default_scenario().truth);
+    for (int dense = 0; dense < 2; ++dense) {
+      NavState init;
+      init.position = default_scenario().site;
+      Strapdown ins(init, TimeDirection::Forward);
+      const Vec3 w(0.17, 0.01, 0.0), f(0.1, 0.2, 9.8);
+      long k = 0;
+      mech_ns[dense] = 1e3 * per_call_us(2000000, [&] {
+                         Vec3 dth, dv;
+                         comp.apply(w * 1e-3, f * 1e-3, 1e-3, dth, dv);
+                         ins.add_sample(dth, dv, 1e-3);
+                         if (dense || ++k % 10 == 0) ins.complete_update();
+                       });
+    }
+    std::printf("per measurement interval (10 covariance steps of 10 ms, one update) and per sample:\n");
+    std::printf("  covariance time updates: dense %7.2f us, fast %7.2f us, %.1fx\n", interval_us[1],
+                interval_us[0], interval_us[1] / interval_us[0]);
+    std::printf("  measurement update:      dense %7.2f us, fast %7.2f us, %.1fx\n", update_us[1],
+                update_us[0], update_us[1] / update_us[0]);
+    std::printf("  mechanisation:           one sample per update %5.0f ns, 10 per update %5.0f ns, %.1fx\n",
+                mech_ns[1], mech_ns[0], mech_ns[1] / mech_ns[0]);
   }
 
-  // End to end: the default 30-minute session at 1000 Hz.
+  // End to end: the default 30-minute session at 200, 1000 and 2000 Hz.
   const Scenario base = default_scenario();
+  std::printf(
+      "\n30-minute session, the default 3 rounds unless said (time in the calibrator, not simulating):\n");
+  std::printf("%7s %-28s %9s %8s %14s %11s\n", "rate", "run", "samples", "time_s", "M_samples/s*pass",
+              "real_time");
+  for (double rate : {200.0, 1000.0, 2000.0}) {
+    Scenario sc = base;
+    sc.rate_hz = rate;
+    struct Run {
+      const char* name;
+      Scheme scheme;
+      int rounds;
+      bool dense;
+    };
+    std::vector<Run> runs = {{"backtracking", Scheme::Backtracking, 3, false},
+                             {"backtracking, 1 round", Scheme::Backtracking, 1, false},
+                             {"traditional", Scheme::Traditional, 1, false}};
+    if (rate == 1000.0) runs.push_back({"backtracking, dense reference", Scheme::Backtracking, 3, true});
+    for (const Run& run : runs) {
+      const EndToEnd e = end_to_end(sc, run.scheme, run.rounds, run.dense);
+      std::printf("%5.0f Hz %-28s %9zu %8.2f %14.2f %10.0fx\n", rate, run.name, e.samples, e.calibrate_s,
+                  e.passes * e.samples / e.calibrate_s / 1e6, sc.duration_s / e.calibrate_s);
+      if (rate == 1000.0 && run.rounds == 3 && !run.dense) {
+        // Where the time goes: the per-call figures above times the calls.
+        const double passes = e.passes, seconds = sc.duration_s;
+        const double mech = passes * e.samples * mech_ns[0] * 1e-9;
+        const double tu = passes * seconds * 10.0 * interval_us[0] * 1e-6;
+        const double mu = passes * seconds * 10.0 * update_us[0] * 1e-6;
+        const double rest = e.calibrate_s - mech - tu - mu - e.identify_s;
+        std::printf(
+            "         split: mechanisation %.2f s, covariance time updates %.2f s, measurement updates %.2f "
+            "s,"
+            " noise identification %.2f s, the rest (loop, history, alignment) %.2f s\n",
+            mech, tu, mu, e.identify_s, rest);
+      }
+    }
+  }
+
   const EndToEnd bt = end_to_end(base, Scheme::Backtracking);
-  const double rss = peak_rss_mb();
-  const EndToEnd tr = end_to_end(base, Scheme::Traditional);
-  std::printf("\n30-minute 1000 Hz session (%zu samples, %.0f MB of samples):\n", bt.samples,
-              static_cast<double>(bt.samples * sizeof(ImuSample)) / 1e6);
-  std::printf("  simulator:    %6.2f s, %.2f M samples/s\n", bt.simulate_s, bt.samples / bt.simulate_s / 1e6);
-  for (const auto& [name, e] : {std::pair{"backtracking", bt}, std::pair{"traditional ", tr}})
-    std::printf("  %s: %6.2f s for %d pass(es), %.2f M samples/s, %.0fx real time\n", name, e.calibrate_s,
-                e.passes, e.passes * e.samples / e.calibrate_s / 1e6, base.duration_s / e.calibrate_s);
-  std::printf("  peak resident memory after the backtracking run: %.0f MB\n", rss);
+  std::printf("  simulator: %.2f M samples/s; peak resident memory after the 1000 Hz runs: %.0f MB\n",
+              bt.samples / bt.simulate_s / 1e6, peak_rss_mb());
 
   // Log readers on the same session.
   {
@@ -187,8 +252,7 @@ int perf() {
   std::printf("\nscaling (backtracking, one round)\n%10s %8s %12s %10s %14s\n", "length", "rate", "samples",
               "time_s", "us_per_sample");
   const RotationPath t2 = table2_path();
-  for (const auto& [minutes, rate] : {std::pair{10, 1000.0}, std::pair{30, 1000.0}, std::pair{60, 1000.0},
-                                      std::pair{30, 200.0}, std::pair{30, 2000.0}}) {
+  for (const auto& [minutes, rate] : {std::pair{10, 1000.0}, std::pair{30, 1000.0}, std::pair{60, 1000.0}}) {
     Scenario sc = base;
     sc.rate_hz = rate;
     sc.duration_s = sc.path.end_s = 60.0 * minutes;
@@ -199,7 +263,7 @@ int perf() {
         st.start_s += 1800.0 * rep;
         if (st.start_s + step_duration_s(st) < sc.duration_s - 60.0) sc.path.steps.push_back(st);
       }
-    const EndToEnd e = end_to_end(sc, Scheme::Backtracking);
+    const EndToEnd e = end_to_end(sc, Scheme::Backtracking, 1);
     std::printf("%7d min %6.0f Hz %12zu %10.2f %14.3f\n", minutes, rate, e.samples, e.calibrate_s,
                 e.calibrate_s / (e.passes * e.samples) * 1e6);
   }

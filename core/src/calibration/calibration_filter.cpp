@@ -138,19 +138,7 @@ Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Sit
 }
 
 void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att, double q_vel) {
-  // Phi_k = [phi G B; 0 I] with phi = I + A + A^2 / 2, G = I + A / 2
-  // (A = Fnn T, B = Fnc T), the two terms of (F T)^2 / 2.
-  constexpr int n = idx::CALIB;
-  const Eigen::Matrix<double, n, n> A = f.nav * T;
-  Step& s = steps_.emplace_back();
-  s.phi = A.lazyProduct(A) * 0.5 + A;
-  s.phi.diagonal().array() += 1.0;
-  s.G = 0.5 * A.leftCols<6>();
-  s.G.topRows<6>().diagonal().array() += 1.0;
-  s.gyro = f.gyro * T;
-  s.accel = f.accel * T;
-  s.q_att = q_att;
-  s.q_vel = q_vel;
+  steps_.push_back({f.nav * T, f.gyro * T, f.accel * T, q_att, q_vel});
 }
 
 void CovarianceInterval::apply(StateMatrix& P) {
@@ -158,31 +146,32 @@ void CovarianceInterval::apply(StateMatrix& P) {
   constexpr int n = idx::CALIB, c = kNumCalibParams, m = kGyroStates + kAccelStates;
   static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m,
                 "the coupled calibration states come first, the outer lever arm last");
-  // Backwards from the last step, with Psi the product of the steps after
-  // step k: Phi = Psi_0, Gamma = sum Psi_k+1 G_k B_k, Q = sum Psi_k+1 Q_k Psi_k+1^T.
+  // Step k: Phi_k = [phi G B; 0 I] with phi = I + A + A^2 / 2 and G = I + A / 2,
+  // the two terms of (F T)^2 / 2. Backwards from the last step, with Psi the
+  // product of the phi after step k: Phi = Psi_0, Gamma = sum Psi_k+1 G_k B_k,
+  // Q = sum Psi_k+1 Q_k Psi_k+1^T. Psi G and Psi phi share Y = Psi A.
   Eigen::Matrix<double, n, n> psi = Eigen::Matrix<double, n, n>::Identity();
   Eigen::Matrix<double, n, m> gamma = Eigen::Matrix<double, n, m>::Zero();
   Eigen::Matrix<double, n, n> Q = Eigen::Matrix<double, n, n>::Zero();
   for (auto s = steps_.rbegin(); s != steps_.rend(); ++s) {
-    const Eigen::Matrix<double, n, 6> W = psi.lazyProduct(s->G);
+    const Eigen::Matrix<double, n, n> Y = psi.lazyProduct(s->A);
+    const Eigen::Matrix<double, n, 6> W = psi.leftCols<6>() + 0.5 * Y.leftCols<6>();
     gamma.leftCols<kGyroStates>().noalias() += W.leftCols<3>().lazyProduct(s->gyro);
     gamma.rightCols<kAccelStates>().noalias() += W.rightCols<3>().lazyProduct(s->accel);
     Q.noalias() += s->q_att * psi.leftCols<3>().lazyProduct(psi.leftCols<3>().transpose());
     Q.noalias() += s->q_vel * psi.middleCols<3>(3).lazyProduct(psi.middleCols<3>(3).transpose());
-    psi = psi.lazyProduct(s->phi).eval();
+    psi += Y + 0.5 * Y.lazyProduct(s->A);
   }
   steps_.clear();
-  // [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q leaves P_cc alone:
-  //   P_nc' = Phi P_nc + Gamma P_mc
-  //   P_nn' = (Phi P_nn + Gamma P_mn) Phi^T + P_nm' Gamma^T + Q   (m: the coupled states)
-  const Eigen::Matrix<double, n, c> p_nc =
-      psi.lazyProduct(P.topRightCorner<n, c>()) + gamma.lazyProduct(P.block<m, c>(n, n));
-  const Eigen::Matrix<double, n, n> M =
-      psi.lazyProduct(P.topLeftCorner<n, n>()) + gamma.lazyProduct(P.block<m, n>(n, 0));
-  P.topLeftCorner<n, n>() =
-      M.lazyProduct(psi.transpose()) + p_nc.leftCols<m>().lazyProduct(gamma.transpose()) + Q;
-  P.topRightCorner<n, c>() = p_nc;
-  P.bottomLeftCorner<c, n>() = p_nc.transpose();
+  // [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q leaves P_cc alone. With the
+  // navigation and the coupled states first, X = [Phi Gamma] P_(n+m),all:
+  //   P_nc' = X_c,   P_nn' = X_(n+m) [Phi Gamma]^T + Q.
+  Eigen::Matrix<double, n, n + m> T;
+  T << psi, gamma;
+  const Eigen::Matrix<double, n, kNumStates> X = T.lazyProduct(P.topRows<n + m>());
+  P.topLeftCorner<n, n>() = X.leftCols<n + m>().lazyProduct(T.transpose()) + Q;
+  P.topRightCorner<n, c>() = X.rightCols<c>();
+  P.bottomLeftCorner<c, n>() = X.rightCols<c>().transpose();
 }
 
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense) {
@@ -217,19 +206,27 @@ bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
   K = ldlt.solve(PHt.transpose()).transpose();
   // Joseph form, (I - K H) P (I - K H)^T + K R K^T; structured, the same
-  // expression multiplied out into rank-6 terms: P - K (P H^T)^T - (P H^T) K^T + K S K^T.
+  // expression multiplied out, P - K (P H^T)^T - (P H^T) K^T + K S K^T,
+  // regrouped as P + [K  P H^T] [D; -K^T] with D = S K^T - (P H^T)^T, and
+  // added to the lower triangle only, column by column (Eigen's triangular
+  // product packs its operands, which costs more than it saves at this size).
+  // D vanishes for the exact gain, and the first-order effect of an error
+  // in K still cancels (K S = P H^T).
   if (dense) {
     StateMatrix IKH = StateMatrix::Identity();
     IKH.noalias() -= K * H;
     P = IKH * P * IKH.transpose();
     P.noalias() += K * r.asDiagonal() * K.transpose();
-  } else {
-    // K (P H^T)^T and (P H^T) K^T are transposes of each other.
-    const StateMatrix X = K * PHt.transpose();
-    P -= X + X.transpose();
-    P.noalias() += (K * S) * K.transpose();
+    P = 0.5 * (P + P.transpose()).eval();
+    return true;
   }
-  P = 0.5 * (P + P.transpose()).eval();
+  Eigen::Matrix<double, kNumStates, 12> U;
+  U << K, PHt;
+  Eigen::Matrix<double, 12, kNumStates> V;
+  V << S * K.transpose() - PHt.transpose(), -K.transpose();
+  for (int j = 0; j < kNumStates; ++j)
+    P.col(j).tail(kNumStates - j).noalias() += U.bottomRows(kNumStates - j) * V.col(j);
+  P = P.selfadjointView<Eigen::Lower>();
   return true;
 }
 
@@ -277,7 +274,7 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
   // Half a sample of slack so that rates that divide evenly never drift.
   if (interval_s_ >= 1.0 / settings_.filter_rate_hz - 0.5 * dt) {
     time_update();
-    if (!covariance_ok()) return false;
+    if (settings_.dense_reference && !covariance_ok()) return false;
   }
   if (since_measurement_s_ >= 1.0 / settings_.measurement_rate_hz - 0.5 * dt) {
     since_measurement_s_ = 0.0;

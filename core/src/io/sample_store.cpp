@@ -9,7 +9,9 @@ void SampleStore::push(const ImuSample& s) {
   if (n >= kCapacity)
     throw std::length_error("sample store full (" + std::to_string(kCapacity) + " samples)");
   auto& chunk = chunks_[n / kChunk];
-  if (!chunk) chunk = std::make_unique<Stored[]>(kChunk);
+  // Not value-initialised: every slot is written before it is published,
+  // and zeroing 4 MB per chunk was a tenth of reading a log.
+  if (!chunk) chunk.reset(new Stored[kChunk]);
   chunk[n % kChunk] = {s.t_s, s.dtheta_rad, s.dv_m_s, static_cast<float>(s.outer_rad),
                        static_cast<float>(s.inner_rad)};
   size_.store(n + 1, std::memory_order_release);

@@ -101,14 +101,15 @@ Compensation::Compensation(const ImuErrors& e)
 
 void Compensation::apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt, Vec3& dtheta_out,
                          Vec3& dv_out) const {
+  const double per_s = 1.0 / dt;
   dtheta_out = gyro_inverse * (dtheta_meas - errors.gyro_bias * dt);
-  const Vec3 w = dtheta_out / dt;
+  const Vec3 w = dtheta_out * per_s;
   const Vec3 linear = dv_meas - (errors.accel_bias + inner_lever_arm_force(w, errors.inner_lever_arm)) * dt;
   // Ka2 f^2 is a few 1e-4 m/s^2 and each fixed-point step shrinks the error
   // by 2 Ka2 |f| (~1e-4): three steps leave < 1e-15 m/s^2.
   Vec3 dv = accel_inverse * linear;
   for (int i = 0; i < 3; ++i) {
-    const Vec3 f = dv / dt;
+    const Vec3 f = dv * per_s;
     dv = accel_inverse * (linear - errors.accel_quadratic.cwiseProduct(f.cwiseProduct(f)) * dt);
   }
   dv_out = dv;

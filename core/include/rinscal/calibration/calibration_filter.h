@@ -113,9 +113,8 @@ class CovarianceInterval {
 
  private:
   struct Step {
-    Eigen::Matrix<double, idx::CALIB, idx::CALIB> phi;
-    Eigen::Matrix<double, idx::CALIB, 6> G;  // Phi_nc = G [B_gyro; B_accel]
-    Eigen::Matrix<double, 3, kGyroStates> gyro;
+    Eigen::Matrix<double, idx::CALIB, idx::CALIB> A;  // Fnn T
+    Eigen::Matrix<double, 3, kGyroStates> gyro;       // the blocks of B = Fnc T
     Eigen::Matrix<double, 3, kAccelStates> accel;
     double q_att, q_vel;
   };
