@@ -50,7 +50,10 @@ class SampleStore {
     Vec3 dv_m_s;
     float outer_rad, inner_rad;
   };
-  std::array<std::unique_ptr<Stored[]>, kMaxChunks> chunks_;
+  struct Free {
+    void operator()(Stored* p) const;
+  };
+  std::array<std::unique_ptr<Stored[], Free>, kMaxChunks> chunks_;
   std::atomic<std::size_t> size_{0};
 };
 
