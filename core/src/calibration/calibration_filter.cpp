@@ -138,24 +138,31 @@ Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Sit
 }
 
 void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att, double q_vel) {
-  steps_.push_back({f.nav * T, f.gyro * T, f.accel * T, q_att, q_vel});
+  Step& s = steps_.emplace_back();
+  s.A.setZero();
+  s.A.topLeftCorner<idx::CALIB, idx::CALIB>() = f.nav * T;
+  s.gyro = f.gyro * T;
+  s.accel = f.accel * T;
+  s.q_att = q_att;
+  s.q_vel = q_vel;
 }
 
 void CovarianceInterval::apply(StateMatrix& P) {
   if (steps_.empty()) return;
-  constexpr int n = idx::CALIB, c = kNumCalibParams, m = kGyroStates + kAccelStates;
+  constexpr int n = idx::CALIB, c = kNumCalibParams, m = kGyroStates + kAccelStates, np = kPadded;
   static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m,
                 "the coupled calibration states come first, the outer lever arm last");
   // Step k: Phi_k = [phi G B; 0 I] with phi = I + A + A^2 / 2 and G = I + A / 2,
   // the two terms of (F T)^2 / 2. Backwards from the last step, with Psi the
   // product of the phi after step k: Phi = Psi_0, Gamma = sum Psi_k+1 G_k B_k,
-  // Q = sum Psi_k+1 Q_k Psi_k+1^T. Psi G and Psi phi share Y = Psi A.
-  Eigen::Matrix<double, n, n> psi = Eigen::Matrix<double, n, n>::Identity();
-  Eigen::Matrix<double, n, m> gamma = Eigen::Matrix<double, n, m>::Zero();
-  Eigen::Matrix<double, n, n> Q = Eigen::Matrix<double, n, n>::Zero();
+  // Q = sum Psi_k+1 Q_k Psi_k+1^T. Psi G and Psi phi share Y = Psi A. The
+  // padding row stays zero in Y, W, Gamma and Q.
+  Padded psi = Padded::Identity();
+  Eigen::Matrix<double, np, m> gamma = Eigen::Matrix<double, np, m>::Zero();
+  Padded Q = Padded::Zero();
   for (auto s = steps_.rbegin(); s != steps_.rend(); ++s) {
-    const Eigen::Matrix<double, n, n> Y = psi.lazyProduct(s->A);
-    const Eigen::Matrix<double, n, 6> W = psi.leftCols<6>() + 0.5 * Y.leftCols<6>();
+    const Padded Y = psi.lazyProduct(s->A);
+    const Eigen::Matrix<double, np, 6> W = psi.leftCols<6>() + 0.5 * Y.leftCols<6>();
     gamma.leftCols<kGyroStates>().noalias() += W.leftCols<3>().lazyProduct(s->gyro);
     gamma.rightCols<kAccelStates>().noalias() += W.rightCols<3>().lazyProduct(s->accel);
     Q.noalias() += s->q_att * psi.leftCols<3>().lazyProduct(psi.leftCols<3>().transpose());
@@ -166,12 +173,13 @@ void CovarianceInterval::apply(StateMatrix& P) {
   // [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q leaves P_cc alone. With the
   // navigation and the coupled states first, X = [Phi Gamma] P_(n+m),all:
   //   P_nc' = X_c,   P_nn' = X_(n+m) [Phi Gamma]^T + Q.
-  Eigen::Matrix<double, n, n + m> T;
-  T << psi, gamma;
-  const Eigen::Matrix<double, n, kNumStates> X = T.lazyProduct(P.topRows<n + m>());
-  P.topLeftCorner<n, n>() = X.leftCols<n + m>().lazyProduct(T.transpose()) + Q;
-  P.topRightCorner<n, c>() = X.rightCols<c>();
-  P.bottomLeftCorner<c, n>() = X.rightCols<c>().transpose();
+  Eigen::Matrix<double, np, n + m> T;
+  T << psi.leftCols<n>(), gamma;
+  const Eigen::Matrix<double, np, kNumStates> X = T.lazyProduct(P.topRows<n + m>());
+  const Padded Pnn = X.leftCols<n + m>().lazyProduct(T.transpose()) + Q;
+  P.topLeftCorner<n, n>() = Pnn.topLeftCorner<n, n>();
+  P.topRightCorner<n, c>() = X.topRightCorner<n, c>();
+  P.bottomLeftCorner<c, n>() = X.topRightCorner<n, c>().transpose();
 }
 
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense) {

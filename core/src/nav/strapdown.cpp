@@ -64,9 +64,9 @@ void Strapdown::complete_update() {
   const Vec3 w_n_en = transport_rate_n(nav_.v_n, L, h);
   const Vec3 v_old = nav_.v_n;
   // Specific force increment with the sculling and rotation terms, the
-  // latter to second order: over a 10 ms update at 10 deg/s, dropping the
+  // latter to second order: over a 10 ms update at 20 deg/s (Table 2), dropping the
   // alpha x (alpha x nu) / 6 of Savage's (1 - sin a / a) / a^2 term biases
-  // the velocity by w^2 f T^3 / 6 = 5e-8 m/s per update, millimetres per
+  // the velocity by w^2 f T^3 / 6 = 2e-7 m/s per update, millimetres per
   // second over a path.
   const Vec3 rotation = 0.5 * alpha_.cross(nu_) + alpha_.cross(alpha_.cross(nu_)) / 6.0;
   nav_.v_n = velocity_update(nu_ + rotation + gamma_, dt, w_n_ie, w_n_en);

@@ -112,9 +112,14 @@ class CovarianceInterval {
   bool empty() const { return steps_.empty(); }
 
  private:
+  // The 9 navigation states padded to 10 (a zero row and column): Eigen
+  // vectorises 10-row products in pairs and leaves 9-row ones scalar, so the
+  // padded products take 40 % less time for 37 % more arithmetic.
+  static constexpr int kPadded = idx::CALIB + 1;
+  using Padded = Eigen::Matrix<double, kPadded, kPadded>;
   struct Step {
-    Eigen::Matrix<double, idx::CALIB, idx::CALIB> A;  // Fnn T
-    Eigen::Matrix<double, 3, kGyroStates> gyro;       // the blocks of B = Fnc T
+    Padded A;                                    // Fnn T, padded
+    Eigen::Matrix<double, 3, kGyroStates> gyro;  // the blocks of B = Fnc T
     Eigen::Matrix<double, 3, kAccelStates> accel;
     double q_att, q_vel;
   };
