@@ -210,19 +210,20 @@ int perf() {
         const double mech = passes * e.samples * mech_ns[0] * 1e-9;
         const double tu = passes * seconds * 10.0 * interval_us[0] * 1e-6;
         const double mu = passes * seconds * 10.0 * update_us[0] * 1e-6;
-        const double rest = e.calibrate_s - mech - tu - mu - e.identify_s;
         std::printf(
-            "         split: mechanisation %.2f s, covariance time updates %.2f s, measurement updates %.2f "
-            "s,"
-            " noise identification %.2f s, the rest (loop, history, alignment) %.2f s\n",
-            mech, tu, mu, e.identify_s, rest);
+            "         split, estimated as the per-call figures above times the calls: mechanisation %.2f s,"
+            " covariance time updates %.2f s, measurement updates %.2f s, noise identification %.2f s"
+            " (timed); %.2f s of the %.2f s measured\n",
+            mech, tu, mu, e.identify_s, mech + tu + mu + e.identify_s, e.calibrate_s);
       }
     }
   }
 
   const EndToEnd bt = end_to_end(base, Scheme::Backtracking);
-  std::printf("  simulator: %.2f M samples/s; peak resident memory after the 1000 Hz runs: %.0f MB\n",
-              bt.samples / bt.simulate_s / 1e6, peak_rss_mb());
+  std::printf(
+      "  simulator: %.2f M samples/s; peak resident memory of this bench (the 2000 Hz session: 3.6 M "
+      "samples): %.0f MB\n",
+      bt.samples / bt.simulate_s / 1e6, peak_rss_mb());
 
   // Log readers on the same session.
   {
