@@ -43,6 +43,7 @@ add_library(rinscal_core STATIC
   src/calibration/calibration_filter.cpp
   src/calibration/calibrator.cpp
   src/calibration/observability.cpp
+  src/calibration/path_design.cpp
   src/calibration/acceptance.cpp
   src/calibration/unit_history.cpp
   src/calibration/noise_identification.cpp

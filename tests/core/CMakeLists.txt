@@ -6,6 +6,7 @@ rinscal_gtest(test_core
   test_simulator.cpp
   test_calibrator.cpp
   test_observability.cpp
+  test_path_design.cpp
   test_faults.cpp
   test_imu_csv.cpp
   test_native_log.cpp

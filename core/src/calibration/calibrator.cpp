@@ -64,6 +64,17 @@ std::size_t static_dwell_end(const SampleStore& s, std::size_t n, double thresho
   return n;
 }
 
+void alignment_sigmas(const FilterSettings& fs, const Site& site, double dwell_s, double& level_sigma,
+                      double& heading_sigma) {
+  const double L = site.latitude_rad;
+  level_sigma = std::hypot(fs.prior_sigma.accel_bias.head<2>().norm() / std::sqrt(2.0),
+                           fs.accel_vrw_m_s_sqrt_s / std::sqrt(dwell_s)) /
+                normal_gravity(L, site.height_m);
+  heading_sigma = std::hypot(fs.prior_sigma.gyro_bias.head<2>().norm() / std::sqrt(2.0),
+                             fs.gyro_arw_rad_sqrt_s / std::sqrt(dwell_s)) /
+                  (wgs84::kOmegaIe * std::cos(L));
+}
+
 DwellAlignment align_on_dwell(const SampleStore& s, std::size_t a, std::size_t b, double dt, const Site& site,
                               const ImuErrors& estimate, const FilterSettings& fs) {
   const Compensation comp0(estimate);
@@ -77,12 +88,7 @@ DwellAlignment align_on_dwell(const SampleStore& s, std::size_t a, std::size_t b
   const double T_align = static_cast<double>(b - a) * dt;
   const double L = site.latitude_rad;
   DwellAlignment out;
-  out.level_sigma_rad = std::hypot(fs.prior_sigma.accel_bias.head<2>().norm() / std::sqrt(2.0),
-                                   fs.accel_vrw_m_s_sqrt_s / std::sqrt(T_align)) /
-                        normal_gravity(L, site.height_m);
-  out.heading_sigma_rad = std::hypot(fs.prior_sigma.gyro_bias.head<2>().norm() / std::sqrt(2.0),
-                                     fs.gyro_arw_rad_sqrt_s / std::sqrt(T_align)) /
-                          (wgs84::kOmegaIe * std::cos(L));
+  alignment_sigmas(fs, site, T_align, out.level_sigma_rad, out.heading_sigma_rad);
   NavState& nav = out.nav;
   nav.q_n_I = Quat(align_from_means(sum_f / T_align, sum_w / T_align, L));
   nav.position = site;

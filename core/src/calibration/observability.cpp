@@ -1,6 +1,7 @@
 #include "rinscal/calibration/observability.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "rinscal/gimbal/gimbal.h"
@@ -9,7 +10,9 @@ namespace rinscal {
 namespace {
 
 // The error-free motion of the IMU at t: what F and H are linearised about.
-LinearisationPoint nominal_point(const GimbalTrajectory& g, const Site& site, const Mat3& C_n_b, double t) {
+// In reverse time the mechanisation is fed the negated rate (Eq. 18-20).
+LinearisationPoint nominal_point(const GimbalTrajectory& g, const Site& site, const Mat3& C_n_b, double t,
+                                 TimeDirection direction = TimeDirection::Forward) {
   const GimbalMotion m = g.at(t);
   LinearisationPoint p;
   p.C_n_I = C_n_b * m.C_b_I;
@@ -18,6 +21,8 @@ LinearisationPoint nominal_point(const GimbalTrajectory& g, const Site& site, co
   p.w_I = p.C_n_I.transpose() * earth_rate_n(site.latitude_rad) + m.w_I_bI;
   p.f_I = p.C_n_I.transpose() * -gravity_n(site.latitude_rad, site.height_m);
   p.w2_I = p.w_I.cwiseProduct(p.w_I);
+  if (direction == TimeDirection::Reverse) p.w_I = -p.w_I;
+  p.direction = direction;
   return p;
 }
 
@@ -106,6 +111,88 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
         res.coupled.emplace_back(i, j);
   }
   return res;
+}
+
+ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
+                                    const SigmaPredictionSettings& st) {
+  const CalibrationSettings& cs = st.calibration;
+  const FilterSettings& fs = cs.filter;
+  const GimbalTrajectory g(path);
+  const bool reverse = cs.scheme == Scheme::Backtracking;
+  const TimeDirection direction = reverse ? TimeDirection::Reverse : TimeDirection::Forward;
+  const double end = path.end_s;
+  // The gimbal's motion, [start, end) per step: outside them F is constant.
+  std::vector<std::pair<double, double>> motion;
+  for (const RotationStep& s : path.steps) motion.emplace_back(s.start_s, s.start_s + step_duration_s(s));
+  // Whether the data time interval [a, b] is free of motion.
+  const auto still = [&motion](double a, double b) {
+    return std::none_of(motion.begin(), motion.end(),
+                        [a, b](const std::pair<double, double>& m) { return m.first < b && m.second > a; });
+  };
+
+  // The filter starts from the alignment on the dwell of the pass's first
+  // data: the last dwell for backtracking, the first for the traditional
+  // scheme. The calibrator finds the dwell in the data with a 0.1 s window and
+  // a window of margin; 0.15 s is that on average (the alignment sigma hardly
+  // depends on it: the a-priori biases dominate).
+  const double dwell = motion.empty() ? end : reverse ? end - motion.back().second : motion.front().first;
+  double level_sigma = 0.0, heading_sigma = 0.0;
+  alignment_sigmas(fs, site, std::max(dwell - 0.15, 0.1), level_sigma, heading_sigma);
+  NavState nav;
+  nav.position = site;
+  StateMatrix P = CalibrationFilter(fs, site, nav, cs.initial_estimate, level_sigma, heading_sigma, direction)
+                      .covariance();
+  const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, site);
+  const double qa = fs.gyro_arw_rad_sqrt_s * fs.gyro_arw_rad_sqrt_s;
+  const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
+  const Vec3& l_I = cs.initial_estimate.outer_lever_arm;
+  const auto time_update = [&](const LinearisationPoint& p, double T) {
+    propagate_covariance(P, error_dynamics(p), T, fs.dense_reference);
+    P.diagonal().segment<3>(idx::ATT).array() += qa * T;
+    P.diagonal().segment<3>(idx::VEL).array() += qv * T;
+  };
+  GainMatrix K;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+  const auto measure = [&](const LinearisationPoint& p, double n) {
+    update_covariance(P, centre_measurement(p, l_I).H, r / n, fs.dense_reference, K, ldlt);
+  };
+
+  // u: time along the pass from its start; the data time is end - u in reverse.
+  const double Tf = 1.0 / fs.filter_rate_hz, Tm = 1.0 / fs.measurement_rate_hz;
+  const auto data_time = [&](double u) { return reverse ? end - u : u; };
+  for (double u = 0.0; u < end - 1e-9;) {
+    // A dwell: as many whole measurement intervals as fit in dwell_step_s,
+    // one time update over them and their measurements lumped into one.
+    const int n = std::max(1, static_cast<int>(std::floor(st.dwell_step_s / Tm + 1e-9)));
+    double span = std::min(n * Tm, end - u);
+    while (span > Tm &&
+           !still(std::min(data_time(u), data_time(u + span)), std::max(data_time(u), data_time(u + span))))
+      span = std::max(Tm, span - Tm);
+    const double a = std::min(data_time(u), data_time(u + span)),
+                 b = std::max(data_time(u), data_time(u + span));
+    if (still(a, b)) {
+      const LinearisationPoint p = nominal_point(g, site, st.C_n_b, 0.5 * (a + b), direction);
+      time_update(p, span);
+      measure(p, std::max(1.0, std::round(span / Tm)));
+      u += span;
+      continue;
+    }
+    // Motion: the calibrator's cadence, a time update per filter interval
+    // linearised about the attitude at its end (in processing order) and the
+    // mean rate over it, then the measurement with that rate.
+    LinearisationPoint last;
+    for (double v = 0.0; v < span - 1e-9;) {
+      const double T = std::min(Tf, span - v);
+      const double t0 = data_time(u + v), t1 = data_time(u + v + T);
+      last = nominal_point(g, site, st.C_n_b, 0.5 * (t0 + t1), direction);
+      last.C_n_I = st.C_n_b * g.at(t1).C_b_I;
+      time_update(last, T);
+      v += T;
+    }
+    measure(last, 1.0);
+    u += span;
+  }
+  return ImuErrors::from_vector(P.diagonal().tail<kNumCalibParams>().cwiseMax(0.0).cwiseSqrt());
 }
 
 }  // namespace rinscal

@@ -131,6 +131,12 @@ struct DwellAlignment {
   double level_sigma_rad = 0.0;
   double heading_sigma_rad = 0.0;
 };
+// Those expected 1-sigma level and heading errors for a dwell of dwell_s
+// seconds: the a-priori horizontal accelerometer and gyro biases and the
+// white noise averaged over the dwell (also what the path designer's
+// prediction starts from, observability.h).
+void alignment_sigmas(const FilterSettings& fs, const Site& site, double dwell_s, double& level_sigma_rad,
+                      double& heading_sigma_rad);
 DwellAlignment align_on_dwell(const SampleStore& s, std::size_t a, std::size_t b, double dt_s,
                               const Site& site, const ImuErrors& estimate, const FilterSettings& fs);
 

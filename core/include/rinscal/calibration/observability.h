@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rinscal/calibration/calibration_filter.h"
+#include "rinscal/calibration/calibrator.h"
 #include "rinscal/gimbal/path.h"
 
 namespace rinscal {
@@ -45,5 +46,27 @@ struct ObservabilityResult {
 
 ObservabilityResult analyse_observability(const RotationPath& path, const Site& site,
                                           const ObservabilitySettings& settings = {});
+
+// The 1-sigma a calibration of a session on `path` will report
+// (CalibrationResult::sigma: the covariance after the first complete pass,
+// the reverse pass for backtracking), predicted from the path alone: the
+// calibrator's own covariance equations (propagate_covariance,
+// update_covariance) along the error-free motion, at its filter and
+// measurement rates, from its prior and the alignment sigmas of the dwell it
+// aligns on, with calibration.filter's noise (no identification: the data do
+// not exist yet) and the lever arm of calibration.initial_estimate.
+struct SigmaPredictionSettings {
+  CalibrationSettings calibration;
+  Mat3 C_n_b = Mat3::Identity();  // base attitude
+  // In a dwell nothing moves, so F is constant and the covariance is
+  // propagated in steps of this length with the measurements over a step
+  // lumped into one of noise R / n (n measurements). 0.1 s (the measurement
+  // interval) is the calibrator's cadence; the designer scores with coarser
+  // steps (a test bounds what that changes). While the gimbal turns the
+  // prediction always steps at the filter rate, as the calibrator does.
+  double dwell_step_s = 0.1;
+};
+ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
+                                    const SigmaPredictionSettings& settings = {});
 
 }  // namespace rinscal
