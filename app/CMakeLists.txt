@@ -19,6 +19,7 @@ add_library(rinscal_batch STATIC
   batch/push_job.cpp
   batch/unit_history_job.cpp
   batch/path_job.cpp
+  batch/design_job.cpp
 )
 target_include_directories(rinscal_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/batch)
 target_link_libraries(rinscal_batch PUBLIC rinscal_device rinscal_report rinscal_db rinscal_core)

@@ -57,8 +57,9 @@ std::vector<QCommandLineOption> optionTable() {
       {"path", QStringLiteral("Rotation path (rinscal-path/1 JSON); default Table 2."), "FILE"},
       // Simulation
       {"rate", QStringLiteral("Simulation: IMU rate (Hz, at least 50)."), "HZ"},
-      {"seed", QStringLiteral("Simulation: base seed of the noise sources."), "N"},
-      {"duration", QStringLiteral("Simulation: session length (s)."), "S"},
+      {"seed", QStringLiteral("Simulation: base seed of the noise sources; --design-path: of the search."),
+       "N"},
+      {"duration", QStringLiteral("Simulation, --design-path: session length (s)."), "S"},
       {"save-log",
        QStringLiteral("Write the input samples: .csv as IMU CSV, .imr as NovAtel IMR (no angles: see"
                       " --save-gimbal-log), any other name as native log."),
@@ -118,6 +119,17 @@ std::vector<QCommandLineOption> optionTable() {
       // Other jobs
       {"show-path", QStringLiteral("Print the rotation path with the attitude after each step, then exit."),
        nullptr},
+      {"design-path",
+       QStringLiteral(
+           "Design a rotation path that meets the 1-sigma of --limits (default limits) at the noise of"
+           " --settings (default noise): for --duration S, or as short as possible (--shortest,"
+           " the default); --seed N; writes --save-path, prints its predicted sigma beside Table"
+           " 2's, then exits (1 when the best path found misses a limit)."),
+       nullptr},
+      {"shortest", QStringLiteral("--design-path: the shortest session that meets the limits (default)."),
+       nullptr},
+      {"save-path", QStringLiteral("--design-path: write the designed path (rinscal-path/1 JSON)."),
+       "OUT.json"},
       {"list-sessions", QStringLiteral("Print the archived sessions (of --unit, if given), then exit."),
        nullptr},
       {"db-push",
@@ -163,10 +175,15 @@ struct Job {
   int (*run)(const Options&);
 };
 const Job kJobs[] = {
-    {"show-path", runShowPath}, {"list-sessions", runListSessions},
-    {"device", runDeviceJob},   {"export-csv", runExportCsv},
-    {"allan", runAllan},        {"verify", runVerify},
-    {"db-push", runDbPush},     {"unit-history", runUnitHistory},
+    {"show-path", runShowPath},
+    {"list-sessions", runListSessions},
+    {"device", runDeviceJob},
+    {"export-csv", runExportCsv},
+    {"allan", runAllan},
+    {"verify", runVerify},
+    {"db-push", runDbPush},
+    {"unit-history", runUnitHistory},
+    {"design-path", runDesignPath},
 };
 
 }  // namespace
@@ -222,6 +239,8 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "Archive:      rinscal --batch --db-push STATION.sqlite --db postgresql://USER@HOST:PORT/DBNAME\n"
           "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
           "OUT.pdf]\n"
+          "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"
+          "                [--settings FILE] [--seed N] --save-path OUT.json\n"
           "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +
       QString::fromLatin1(kExitCodes));
   const QCommandLineOption help = parser.addHelpOption();

@@ -15,6 +15,7 @@ int runVerify(const Options& options);        // --verify            (verify_job
 int runDeviceJob(const Options& options);     // --device            (device_job.cpp)
 int runDbPush(const Options& options);        // --db-push           (push_job.cpp)
 int runUnitHistory(const Options& options);   // --unit-history      (unit_history_job.cpp)
+int runDesignPath(const Options& options);    // --design-path       (design_job.cpp)
 int runCalibration(const Options& options);   // --log / --simulate  (calibration_job.cpp)
 
 }  // namespace rinscal::app

@@ -34,6 +34,8 @@ void open_archive(db::Archive& archive, const Options& o, const QString& locatio
 void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& truth,
                  const AcceptanceResult& acceptance);
 void print_acceptance(const AcceptanceResult& a, const std::string& limits_name);
+// The path's steps with the attitude letters after each (path_job.cpp).
+void print_path(const RotationPath& path);
 // "backtracking calibration, 2 passes: reverse NIS 5.98; forward NIS 6.01;"
 void print_passes(const char* what, const CalibrationResult& r);
 

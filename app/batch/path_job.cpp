@@ -4,10 +4,10 @@
 
 #include "batch.h"
 #include "jobs.h"
+#include "output.h"
 #include "rinscal/gimbal/path.h"
 
 namespace rinscal::app {
-namespace {
 
 void print_path(const RotationPath& path) {
   const auto letters = attitude_letters_per_step(path);
@@ -22,8 +22,6 @@ void print_path(const RotationPath& path) {
                 step_duration_s(s), letters[i + 1].c_str());
   }
 }
-
-}  // namespace
 
 int runShowPath(const Options& options) {
   print_path(options.isSet("path") ? load_path(options.text("path")) : table2_path());

@@ -31,6 +31,14 @@
 // backtracking round (1 to MAX, default 4) at 0.3, 1 and 3 times the default
 // noise: RMS error per group and RMS(error/sigma), and the time per round.
 //
+// rinscal-bench design [--seeds N] [--rate HZ]: the shortest path the
+// designer finds that meets the default limits' 1-sigma at the default noise
+// (rinscal/calibration/path_design.h), its predicted sigma per group beside
+// Table 2's, and a Monte Carlo of it: N seeds (default 10) simulated with
+// the default scenario's truth and calibrated by the real Calibrator
+// (default settings: backtracking, 3 rounds, noise identified), RMS(error /
+// predicted sigma) and RMS(error / reported sigma) per group.
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
@@ -53,6 +61,7 @@
 #include "filter_step.h"
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
+#include "rinscal/calibration/path_design.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
@@ -69,6 +78,7 @@ int usage() {
                "[--meas-velocity-sigma M_S]"
                " [--meas-position-sigma M]\n"
                "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
+               "       rinscal-bench design [--seeds N] [--rate HZ]\n"
                "       rinscal-bench verify\n");
   return 2;
 }
@@ -500,6 +510,95 @@ int accuracy(int seeds, double rate_hz) {
   return 0;
 }
 
+int design_study(int seeds, double rate_hz) {
+  const Scenario base = default_scenario();
+  const AcceptanceLimits limits = default_limits();
+  DesignSettings st;
+  st.constraints.duration_s.reset();
+  const auto t0 = std::chrono::steady_clock::now();
+  const PathDesign d = design_path(base.site, st, [](const DesignProgress& p) {
+    std::fprintf(stderr, "\rdesign %3.0f %%: %4.0f s, worst sigma/limit %.3f   ", 100 * p.fraction,
+                 p.duration_s, p.best_ratio);
+  });
+  std::fprintf(stderr, "\n");
+  if (!d.ok || !d.meets_limits) {
+    std::fprintf(stderr, "no design meets the limits: %s (worst ratio %.3f)\n", d.error.c_str(),
+                 d.worst_ratio);
+    return 1;
+  }
+  const double design_s = seconds_since(t0);
+  const RotationPath t2 = table2_path();
+  const CalibVector predicted = d.sigma.to_vector();
+  const CalibVector table2 = predict_calibration_sigma(t2, base.site, st.prediction).to_vector();
+  std::printf("shortest designed path meeting \"%s\" (1-sigma) at the default noise:\n", limits.name.c_str());
+  std::printf(
+      "  %.0f s (%.1f min) against Table 2's %.0f s: %.0f s (%.0f %%) saved; %zu rotations at %.0f deg/s\n",
+      d.path.end_s, d.path.end_s / 60.0, t2.end_s, t2.end_s - d.path.end_s,
+      100.0 * (1.0 - d.path.end_s / t2.end_s), d.path.steps.size(), d.path.steps.front().rate_deg_s);
+  std::printf("  worst predicted sigma / limit %.3f (Table 2: %.3f); %ld candidates scored in %.1f s\n",
+              d.worst_ratio, worst_sigma_ratio(limits, ImuErrors::from_vector(table2)), d.evaluations,
+              design_s);
+  std::printf("  path:");
+  for (const RotationStep& s : d.path.steps)
+    std::printf(" %.1f:%s%+.0f", s.start_s, s.axis == GimbalAxis::Inner ? "I" : "O", s.angle_deg);
+  std::printf(" end %.1f\n", d.path.end_s);
+  std::fflush(stdout);
+
+  // Monte Carlo of the designed path.
+  constexpr int kGroups = kNumParamGroups;
+  int count[kGroups] = {};
+  for (int i = 0; i < kNumCalibParams; ++i) ++count[group_of_parameter(i)];
+  std::array<double, kGroups> sq_pred{}, sq_rep{}, sq_err{};
+  const CalibVector truth = base.truth.to_vector();
+  Scenario designed = base;
+  designed.path = d.path;
+  designed.duration_s = d.path.end_s;
+  double calibrate_s = 0.0;
+  CalibVector reported_sigma = CalibVector::Zero();
+  for (int seed = 0; seed < seeds; ++seed) {
+    const Scenario sc = seeded(designed, seed, rate_hz);
+    Simulator sim(sc);
+    std::vector<ImuSample> samples(sim.sample_count());
+    for (auto& smp : samples) sim.next(smp);
+    const CalibrationResult r =
+        calibrate(sc.site, Scheme::Backtracking, samples, samples.size(), &calibrate_s);
+    const CalibVector e = r.estimate.to_vector() - truth;
+    const CalibVector sg = r.sigma.to_vector();
+    reported_sigma += sg / seeds;
+    for (int i = 0; i < kNumCalibParams; ++i) {
+      const int g = group_of_parameter(i);
+      sq_pred[g] += std::pow(e[i] / predicted[i], 2);
+      sq_rep[g] += std::pow(e[i] / sg[i], 2);
+      sq_err[g] += std::pow(e[i] / calib_param_units()[i].si_per_unit, 2);
+    }
+    std::fprintf(stderr, "seed %d done\n", seed);
+  }
+  std::printf(
+      "\nper group (user units): largest predicted 1-sigma, designed and Table 2, the limit;\n"
+      "Monte Carlo of the designed path, %d seeds at %.0f Hz: RMS error, RMS(error / predicted sigma),\n"
+      "RMS(error / reported sigma), and the reported sigma over the predicted (mean)\n",
+      seeds, rate_hz);
+  std::printf("%-28s %10s %10s %8s %10s %8s %8s %8s\n", "group", "designed", "table2", "limit", "rms_err",
+              "z_pred", "z_rep", "rep/pred");
+  for (int g = 0; g < kGroups; ++g) {
+    double designed_max = 0.0, table2_max = 0.0, rep_over_pred = 0.0, k = 1.0;
+    for (int i = 0; i < kNumCalibParams; ++i) {
+      if (group_of_parameter(i) != g) continue;
+      k = calib_param_units()[i].si_per_unit;
+      designed_max = std::max(designed_max, predicted[i] / k);
+      table2_max = std::max(table2_max, table2[i] / k);
+      rep_over_pred += reported_sigma[i] / predicted[i] / count[g];
+    }
+    const auto limit = limits.groups[g].max_sigma;
+    std::printf("%-28s %10.4g %10.4g %8.4g %10.4g %8.2f %8.2f %8.3f\n",
+                group_name(static_cast<ParamGroup>(g)), designed_max, table2_max, limit ? *limit / k : 0.0,
+                std::sqrt(sq_err[g] / (count[g] * seeds)), std::sqrt(sq_pred[g] / (count[g] * seeds)),
+                std::sqrt(sq_rep[g] / (count[g] * seeds)), rep_over_pred);
+  }
+  std::printf("\ncalibration time per seed: %.2f s\n", calibrate_s / seeds);
+  return 0;
+}
+
 void print_verification(const char* what, const VerificationResult& r) {
   if (!r.ok) {
     std::fprintf(stderr, "%s: %s\n", what, r.error.c_str());
@@ -580,9 +679,10 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "perf") return argc == 2 ? perf() : usage();
   if (command == "verify") return argc == 2 ? verify() : usage();
-  if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds")
+  if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds" &&
+      command != "design")
     return usage();
-  int seeds = 1, rounds = command == "rounds" ? 4 : CalibrationSettings{}.rounds;
+  int seeds = command == "design" ? 10 : 1, rounds = command == "rounds" ? 4 : CalibrationSettings{}.rounds;
   double rate = 1000.0, meas_v = 0.0, meas_p = 0.0;
   bool with_truth = false;
   for (int i = 2; i < argc; ++i)
@@ -607,6 +707,7 @@ int main(int argc, char** argv) {
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
+  if (command == "design") return design_study(seeds, rate);
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
   return command == "accuracy" ? accuracy(seeds, rate) : traditional_time(seeds, rate);
 }
