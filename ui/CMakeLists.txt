@@ -12,9 +12,11 @@ add_library(rinscal_ui STATIC
   include/rinscal/ui/path/path_editor.h
   include/rinscal/ui/path/path_table_model.h
   include/rinscal/ui/path/observability_panel.h
+  include/rinscal/ui/path/path_design_dialog.h
   src/path/path_editor.cpp
   src/path/path_table_model.cpp
   src/path/observability_panel.cpp
+  src/path/path_design_dialog.cpp
   # gimbal/: the VTK 3-D gimbal view and its playback along the path
   include/rinscal/ui/gimbal/gimbal_scene.h
   include/rinscal/ui/gimbal/gimbal_view.h

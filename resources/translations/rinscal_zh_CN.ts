@@ -143,6 +143,10 @@
         <source>coupled: %1</source>
         <translation>耦合：%1</translation>
     </message>
+    <message>
+        <source>Predicted calibration 1-sigma: at most %1 % of the default limits (%2)</source>
+        <translation>预测标定 1σ：最大为默认限值的 %1 %（%2）</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>
@@ -2136,6 +2140,22 @@ line %1: %2</source>
         <source>&lt;h3&gt;RINScal %1&lt;/h3&gt;&lt;p&gt;Self-calibration workstation for dual-axis rotational inertial navigation systems.&lt;/p&gt;&lt;p&gt;Revision %2&lt;/p&gt;&lt;pre&gt;%3&lt;/pre&gt;</source>
         <translation>&lt;h3&gt;RINScal %1&lt;/h3&gt;&lt;p&gt;双轴旋转惯性导航系统自标定工作站。&lt;/p&gt;&lt;p&gt;修订版本 %2&lt;/p&gt;&lt;pre&gt;%3&lt;/pre&gt;</translation>
     </message>
+    <message>
+        <source>&amp;Path</source>
+        <translation>转位方案(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Design...</source>
+        <translation>设计(&amp;D)...</translation>
+    </message>
+    <message>
+        <source>Search for a shorter path that still meets the acceptance limits</source>
+        <translation>搜索仍满足验收限值的更短转位方案</translation>
+    </message>
+    <message>
+        <source>Design path</source>
+        <translation>设计转位方案</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::NoiseTermsModel</name>
@@ -2208,6 +2228,135 @@ line %1: %2</source>
     <message>
         <source>Change limit</source>
         <translation>变化限值</translation>
+    </message>
+</context>
+<context>
+    <name>rinscal::ui::PathDesignDialog</name>
+    <message>
+        <source>Design a rotation path</source>
+        <translation>设计转位方案</translation>
+    </message>
+    <message>
+        <source>Session length:</source>
+        <translation>会话时长：</translation>
+    </message>
+    <message>
+        <source>As short as possible (up to 30 minutes)</source>
+        <translation>尽可能短（最长 30 分钟）</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source> deg/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Rotation rate, at most the gimbal&apos;s limit; the acceleration is the gimbal&apos;s limit</source>
+        <translation>转动角速率，不超过框架限值；角加速度取框架限值</translation>
+    </message>
+    <message>
+        <source>The same seed and constraints give the same path</source>
+        <translation>相同的种子和约束得到相同的转位方案</translation>
+    </message>
+    <message>
+        <source>Quick</source>
+        <translation>快速</translation>
+    </message>
+    <message>
+        <source>Normal</source>
+        <translation>常规</translation>
+    </message>
+    <message>
+        <source>Thorough</source>
+        <translation>充分</translation>
+    </message>
+    <message>
+        <source>Constraints</source>
+        <translation>约束</translation>
+    </message>
+    <message>
+        <source>Minimum dwell:</source>
+        <translation>最短停留：</translation>
+    </message>
+    <message>
+        <source>Rotation rate:</source>
+        <translation>转动角速率：</translation>
+    </message>
+    <message>
+        <source>Acceptance limits (1-sigma):</source>
+        <translation>验收限值（1σ）：</translation>
+    </message>
+    <message>
+        <source>Search effort:</source>
+        <translation>搜索强度：</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>种子：</translation>
+    </message>
+    <message>
+        <source>Rotations of ±90 and ±180 degrees about either axis; the calibration predicted is the default backtracking one with the default sensor noise.</source>
+        <translation>绕任一轴转动 ±90° 和 ±180°；预测的标定为默认传感器噪声下的默认回溯标定。</translation>
+    </message>
+    <message>
+        <source>Press Design to search.</source>
+        <translation>按“设计”开始搜索。</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>参数组</translation>
+    </message>
+    <message>
+        <source>Predicted 1-sigma</source>
+        <translation>预测 1σ</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <source>&amp;Design</source>
+        <translation>设计(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Stop</source>
+        <translation>停止(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Use path</source>
+        <translation>使用该方案(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Searching...</source>
+        <translation>正在搜索……</translation>
+    </message>
+    <message>
+        <source>Searching: %1 s sessions, best so far %2 % of the limits</source>
+        <translation>正在搜索：%1 s 会话，目前最优为限值的 %2 %</translation>
+    </message>
+    <message>
+        <source>Stopped; no path designed.</source>
+        <translation>已停止；未设计出转位方案。</translation>
+    </message>
+    <message>
+        <source>Cannot design: %1</source>
+        <translation>无法设计：%1</translation>
+    </message>
+    <message>
+        <source>meets every limit</source>
+        <translation>满足全部限值</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;misses a limit&lt;/b&gt; (the best found)</source>
+        <translation>&lt;b&gt;未满足某项限值&lt;/b&gt;（已找到的最优方案）</translation>
+    </message>
+    <message numerus="yes">
+        <source>Designed: %1 s, %n rotation(s), %2; the largest predicted 1-sigma is %3 % of its limit. Table 2 takes 1800 s.</source>
+        <translation>
+            <numerusform>已设计：%1 s，%n 次转动，%2；最大的预测 1σ 为其限值的 %3 %。表 2 需 1800 s。</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -130,7 +130,9 @@ add_test(NAME app.batch_report_zh_CN
           ${CMAKE_BINARY_DIR}/screenshots)
 set_tests_properties(app.batch_report_zh_CN PROPERTIES TIMEOUT 120)
 
-# Path design (issue 23): --design-path for a length and the shortest, and its bad input.
+# Path design (issue 23): --design-path for a length and the shortest, its bad
+# input, and a designed path in a device session on the emulator.
 add_test(NAME app.design_path
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_design_path.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/design)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_design_path.sh $<TARGET_FILE:rinscal>
+          $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/design)
 set_tests_properties(app.design_path PROPERTIES TIMEOUT 600)

@@ -3,13 +3,18 @@
 # path for a session length and the shortest one, as rinscal-path/1 files
 # that the path validation and a simulated calibration take; the same seed
 # gives the same path; bad usage and input exit 2 with a message naming the
-# cause, and a session too short to meet the limits exits 1. No display.
+# cause, and a session too short to meet the limits exits 1; a designed
+# path runs a device session on the emulator. No display.
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 rinscal=$1
-work=$2
+emulator=$2
+work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 # shellcheck source=common.sh
-source "$(dirname "$0")/common.sh"
+source "$here/common.sh"
+# shellcheck source=emulator.sh
+source "$here/emulator.sh"
 
 # Loose limits (two groups), so that short sessions meet them and the searches take seconds.
 cat > loose.json <<'JSON'
@@ -27,7 +32,14 @@ expect_exit 0 "$rinscal" --batch --show-path --path d120.json
 rc=0
 "$rinscal" --batch --simulate --path d120.json --duration 120 --rate 200 --limits loose.json > sim.txt 2>&1 || rc=$?
 [ "$rc" -le 1 ] || fail "calibration of the designed path: exit $rc: $(tail -3 sim.txt)"
-grep -q "^Acceptance" sim.txt || grep -qi "accept" sim.txt || fail "no verdict: $(tail -3 sim.txt)"
+grep -q "^acceptance: " sim.txt || fail "no verdict: $(tail -3 sim.txt)"
+# And a device session on the emulator (200 Hz, 100x real time) drives the gimbal through it.
+start_emulator --speed 100 --rate 200 --once --idle-exit 20 --serial RINS-EMU-23
+"$rinscal" --batch --device "tcp://127.0.0.1:$port" --path d120.json --db dev.sqlite --operator ci \
+  --limits loose.json > dev.txt 2> err.txt || [ $? -eq 1 ] || fail "device session: $(cat err.txt; tail -5 dev.txt)"
+grep -q "^device session complete: 24000 samples recorded" dev.txt || fail "device: $(grep 'device session' dev.txt)"
+grep -q "^backtracking calibration online" dev.txt || fail "device passes: $(tail -5 dev.txt)"
+wait_emulator
 
 # As short as possible (the default without --duration), twice with one seed: the same file.
 expect_exit 0 "$rinscal" --batch --design-path --shortest --limits loose.json --seed 7 --save-path s1.json

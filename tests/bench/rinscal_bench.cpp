@@ -31,13 +31,14 @@
 // backtracking round (1 to MAX, default 4) at 0.3, 1 and 3 times the default
 // noise: RMS error per group and RMS(error/sigma), and the time per round.
 //
-// rinscal-bench design [--seeds N] [--rate HZ]: the shortest path the
+// rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]: the shortest path the
 // designer finds that meets the default limits' 1-sigma at the default noise
 // (rinscal/calibration/path_design.h), its predicted sigma per group beside
 // Table 2's, and a Monte Carlo of it: N seeds (default 10) simulated with
 // the default scenario's truth and calibrated by the real Calibrator
-// (default settings: backtracking, 3 rounds, noise identified), RMS(error /
-// predicted sigma) and RMS(error / reported sigma) per group.
+// (default settings, noise identified, MAX rounds, default 5: the estimate
+// after each round is shown), per group RMS(error / predicted sigma) after
+// each round and RMS(error / reported sigma) after the default 3.
 //
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
@@ -78,7 +79,7 @@ int usage() {
                "[--meas-velocity-sigma M_S]"
                " [--meas-position-sigma M]\n"
                "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
-               "       rinscal-bench design [--seeds N] [--rate HZ]\n"
+               "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
                "       rinscal-bench verify\n");
   return 2;
 }
@@ -510,7 +511,7 @@ int accuracy(int seeds, double rate_hz) {
   return 0;
 }
 
-int design_study(int seeds, double rate_hz) {
+int design_study(int seeds, double rate_hz, int max_rounds) {
   const Scenario base = default_scenario();
   const AcceptanceLimits limits = default_limits();
   DesignSettings st;
@@ -544,11 +545,15 @@ int design_study(int seeds, double rate_hz) {
   std::printf(" end %.1f\n", d.path.end_s);
   std::fflush(stdout);
 
-  // Monte Carlo of the designed path.
+  // Monte Carlo of the designed path: one calibration of max_rounds rounds
+  // per seed gives the estimate after each round (its forward pass); the
+  // default is CalibrationSettings{}.rounds.
   constexpr int kGroups = kNumParamGroups;
+  const int default_round = CalibrationSettings{}.rounds;
   int count[kGroups] = {};
   for (int i = 0; i < kNumCalibParams; ++i) ++count[group_of_parameter(i)];
-  std::array<double, kGroups> sq_pred{}, sq_rep{}, sq_err{};
+  std::vector<std::array<double, kGroups>> sq_round(static_cast<std::size_t>(max_rounds));
+  std::array<double, kGroups> sq_rep{}, sq_err{};
   const CalibVector truth = base.truth.to_vector();
   Scenario designed = base;
   designed.path = d.path;
@@ -558,28 +563,42 @@ int design_study(int seeds, double rate_hz) {
   for (int seed = 0; seed < seeds; ++seed) {
     const Scenario sc = seeded(designed, seed, rate_hz);
     Simulator sim(sc);
-    std::vector<ImuSample> samples(sim.sample_count());
-    for (auto& smp : samples) sim.next(smp);
-    const CalibrationResult r =
-        calibrate(sc.site, Scheme::Backtracking, samples, samples.size(), &calibrate_s);
-    const CalibVector e = r.estimate.to_vector() - truth;
+    CalibrationSettings cs;
+    cs.rounds = max_rounds;
+    Calibrator cal(sc.site, cs);
+    ImuSample smp;
+    while (sim.next(smp)) cal.push(smp);
+    const auto t1 = std::chrono::steady_clock::now();
+    const CalibrationResult r = cal.run();
+    calibrate_s += seconds_since(t1);
+    if (!r.ok) {
+      std::fprintf(stderr, "%s\n", r.error.c_str());
+      return 3;
+    }
     const CalibVector sg = r.sigma.to_vector();
     reported_sigma += sg / seeds;
-    for (int i = 0; i < kNumCalibParams; ++i) {
-      const int g = group_of_parameter(i);
-      sq_pred[g] += std::pow(e[i] / predicted[i], 2);
-      sq_rep[g] += std::pow(e[i] / sg[i], 2);
-      sq_err[g] += std::pow(e[i] / calib_param_units()[i].si_per_unit, 2);
+    for (int k = 0; k < max_rounds; ++k) {
+      const CalibVector e = r.passes[static_cast<std::size_t>(2 * k + 1)].estimate.to_vector() - truth;
+      for (int i = 0; i < kNumCalibParams; ++i) {
+        const int g = group_of_parameter(i);
+        sq_round[static_cast<std::size_t>(k)][g] += std::pow(e[i] / predicted[i], 2);
+        if (k + 1 != default_round) continue;
+        sq_rep[g] += std::pow(e[i] / sg[i], 2);
+        sq_err[g] += std::pow(e[i] / calib_param_units()[i].si_per_unit, 2);
+      }
     }
     std::fprintf(stderr, "seed %d done\n", seed);
   }
   std::printf(
       "\nper group (user units): largest predicted 1-sigma, designed and Table 2, the limit;\n"
-      "Monte Carlo of the designed path, %d seeds at %.0f Hz: RMS error, RMS(error / predicted sigma),\n"
-      "RMS(error / reported sigma), and the reported sigma over the predicted (mean)\n",
-      seeds, rate_hz);
-  std::printf("%-28s %10s %10s %8s %10s %8s %8s %8s\n", "group", "designed", "table2", "limit", "rms_err",
-              "z_pred", "z_rep", "rep/pred");
+      "Monte Carlo of the designed path, %d seeds at %.0f Hz: after %d rounds (the default) the RMS error,\n"
+      "RMS(error / reported sigma) and the reported sigma over the predicted (mean); RMS(error / predicted\n"
+      "sigma) after each round\n",
+      seeds, rate_hz, default_round);
+  std::printf("%-28s %10s %10s %8s %10s %7s %8s", "group", "designed", "table2", "limit", "rms_err", "z_rep",
+              "rep/pred");
+  for (int k = 0; k < max_rounds; ++k) std::printf("   z_r%d", k + 1);
+  std::printf("\n");
   for (int g = 0; g < kGroups; ++g) {
     double designed_max = 0.0, table2_max = 0.0, rep_over_pred = 0.0, k = 1.0;
     for (int i = 0; i < kNumCalibParams; ++i) {
@@ -590,12 +609,15 @@ int design_study(int seeds, double rate_hz) {
       rep_over_pred += reported_sigma[i] / predicted[i] / count[g];
     }
     const auto limit = limits.groups[g].max_sigma;
-    std::printf("%-28s %10.4g %10.4g %8.4g %10.4g %8.2f %8.2f %8.3f\n",
-                group_name(static_cast<ParamGroup>(g)), designed_max, table2_max, limit ? *limit / k : 0.0,
-                std::sqrt(sq_err[g] / (count[g] * seeds)), std::sqrt(sq_pred[g] / (count[g] * seeds)),
-                std::sqrt(sq_rep[g] / (count[g] * seeds)), rep_over_pred);
+    const double n = count[g] * seeds;
+    std::printf("%-28s %10.4g %10.4g %8.4g %10.4g %7.2f %8.3f", group_name(static_cast<ParamGroup>(g)),
+                designed_max, table2_max, limit ? *limit / k : 0.0, std::sqrt(sq_err[g] / n),
+                std::sqrt(sq_rep[g] / n), rep_over_pred);
+    for (int r = 0; r < max_rounds; ++r)
+      std::printf(" %6.2f", std::sqrt(sq_round[static_cast<std::size_t>(r)][g] / n));
+    std::printf("\n");
   }
-  std::printf("\ncalibration time per seed: %.2f s\n", calibrate_s / seeds);
+  std::printf("\ncalibration time per seed (%d rounds): %.2f s\n", max_rounds, calibrate_s / seeds);
   return 0;
 }
 
@@ -682,7 +704,9 @@ int main(int argc, char** argv) {
   if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds" &&
       command != "design")
     return usage();
-  int seeds = command == "design" ? 10 : 1, rounds = command == "rounds" ? 4 : CalibrationSettings{}.rounds;
+  int seeds = command == "design" ? 10 : 1, rounds = command == "rounds"   ? 4
+                                                     : command == "design" ? 5
+                                                                           : CalibrationSettings{}.rounds;
   double rate = 1000.0, meas_v = 0.0, meas_p = 0.0;
   bool with_truth = false;
   for (int i = 2; i < argc; ++i)
@@ -696,7 +720,8 @@ int main(int argc, char** argv) {
       seeds = std::atoi(argv[i + 1]);
     else if (std::strcmp(argv[i], "--rate") == 0)
       rate = std::atof(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--rounds") == 0 && (command == "noise" || command == "rounds"))
+    else if (std::strcmp(argv[i], "--rounds") == 0 &&
+             (command == "noise" || command == "rounds" || command == "design"))
       rounds = std::atoi(argv[i + 1]);
     else if (std::strcmp(argv[i], "--meas-velocity-sigma") == 0 && command == "noise")
       meas_v = std::atof(argv[i + 1]);
@@ -707,7 +732,7 @@ int main(int argc, char** argv) {
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
-  if (command == "design") return design_study(seeds, rate);
+  if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
   return command == "accuracy" ? accuracy(seeds, rate) : traditional_time(seeds, rate);
 }

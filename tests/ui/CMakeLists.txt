@@ -42,6 +42,8 @@ function(rinscal_qtest_xvfb name)
 endfunction()
 
 rinscal_qtest(test_main_window test_main_window.cpp)
+# Path > Design... (issue 23): the dialog end to end, with the gimbal view under Xvfb.
+rinscal_qtest(test_path_design test_path_design.cpp)
 rinscal_qtest_nodisplay(test_path_model test_path_model.cpp)
 rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)
 

@@ -70,8 +70,9 @@ class TestMainWindow : public QObject {
     auto w = makeWindow();
     QStringList titles;
     for (QAction* a : w->menuBar()->actions()) titles << a->text().remove(QLatin1Char('&'));
-    QCOMPARE(titles, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"), QStringLiteral("Session"),
-                                  QStringLiteral("Device"), QStringLiteral("View"), QStringLiteral("Help")}));
+    QCOMPARE(titles, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"), QStringLiteral("Path"),
+                                  QStringLiteral("Session"), QStringLiteral("Device"), QStringLiteral("View"),
+                                  QStringLiteral("Help")}));
     auto* source = w->findChild<QLabel*>(QStringLiteral("sourceLabel"));
     QVERIFY(source && source->text().startsWith(QStringLiteral("Source:")));
     QVERIFY(w->findChild<QLabel*>(QStringLiteral("unitLabel"))->text().startsWith(QStringLiteral("Unit:")));

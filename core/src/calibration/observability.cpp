@@ -110,6 +110,10 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
       if (std::abs(res.correlation(i, j)) > 0.99 && res.sigma_ratio[i] > 0.1 && res.sigma_ratio[j] > 0.1)
         res.coupled.emplace_back(i, j);
   }
+  SigmaPredictionSettings prediction;
+  prediction.calibration.filter = fs;
+  prediction.C_n_b = st.C_n_b;
+  res.predicted_sigma = predict_calibration_sigma(path, site, prediction);
   return res;
 }
 

@@ -354,6 +354,7 @@ PathDesign design_path(const Site& site, const DesignSettings& st,
     d.ok = true;
     d.plan = search.plan_of(best.first);
     d.path = plan_path(d.plan, c, "Designed: " + format_s(duration) + " s");
+    d.path.end_s = duration;  // what the plan fills; the sum of its parts may differ by rounding
     d.sigma = predict_calibration_sigma(d.path, site, st.prediction);
     d.worst_ratio = worst_sigma_ratio(st.limits, d.sigma);
     d.meets_limits = d.worst_ratio <= 1.0;

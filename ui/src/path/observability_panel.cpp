@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rinscal/calibration/acceptance.h"
 #include "rinscal/nav/imu.h"
+#include "rinscal/report/report.h"
 #include "rinscal/ui/calibration/worker_thread.h"
 
 namespace rinscal::ui {
@@ -45,6 +47,32 @@ ObservabilitySummary summarise_observability(const ObservabilityResult& result) 
                          : QObject::tr("not excited: %1").arg(s.notExcited.join(QStringLiteral(", ")));
   s.coupledText = s.coupled.isEmpty() ? QObject::tr("no coupled pairs")
                                       : QObject::tr("coupled: %1").arg(s.coupled.join(QStringLiteral(", ")));
+  // Per group, the largest predicted sigma over the group's shipped limit.
+  const AcceptanceLimits limits = default_limits();
+  const CalibVector sigma = result.predicted_sigma.to_vector();
+  double worst = 0.0;
+  int worstGroup = 0;
+  QStringList details;
+  for (int g = 0; g < kNumParamGroups; ++g) {
+    const auto group = static_cast<ParamGroup>(g);
+    double largest = 0.0;
+    for (int i = 0; i < kNumCalibParams; ++i)
+      if (group_of_parameter(i) == g) largest = std::max(largest, sigma[i]);
+    const ParamUnit unit = param_group_unit(group);
+    const auto max = limits.groups[g].max_sigma;
+    details << QStringLiteral("%1: %2 %3 (%4)")
+                   .arg(report::paramGroupTitle(group),
+                        report::formatUserValue(largest / unit.si_per_unit, group),
+                        QString::fromLatin1(unit.unit), report::formatLimit(limits.groups[g], group));
+    if (max && largest / *max > worst) {
+      worst = largest / *max;
+      worstGroup = g;
+    }
+  }
+  s.predictionText = QObject::tr("Predicted calibration 1-sigma: at most %1 % of the default limits (%2)")
+                         .arg(100.0 * worst, 0, 'f', 0)
+                         .arg(report::paramGroupTitle(static_cast<ParamGroup>(worstGroup)));
+  s.predictionDetails = details.join(QLatin1Char('\n'));
   return s;
 }
 
@@ -215,8 +243,12 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   coupled_->setWordWrap(true);
   layout->addWidget(status_);
   layout->addWidget(bars_, 1);
+  prediction_ = new QLabel(this);
+  prediction_->setObjectName(QStringLiteral("predictionLabel"));
+  prediction_->setWordWrap(true);
   layout->addWidget(notExcited_);
   layout->addWidget(coupled_);
+  layout->addWidget(prediction_);
 
   connect(&runner_, &ObservabilityRunner::started, this, [this] {
     bars_->setStale(true);
@@ -240,6 +272,8 @@ void ObservabilityPanel::showResult(const ObservabilityResult& result) {
                                  ? QStringLiteral("color: #2e7d4f;")
                                  : QStringLiteral("color: #b3261e; font-weight: bold;"));
   coupled_->setText(summary_.coupledText);
+  prediction_->setText(summary_.predictionText);
+  prediction_->setToolTip(summary_.predictionDetails);
   coupled_->setStyleSheet(summary_.coupled.isEmpty() ? QStringLiteral("color: #2e7d4f;")
                                                      : QStringLiteral("color: #9a5b00;"));
   Q_EMIT updated();

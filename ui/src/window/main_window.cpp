@@ -36,6 +36,7 @@
 #include "rinscal/ui/gimbal/playback_controller.h"
 #include "rinscal/ui/import/import_dialog.h"
 #include "rinscal/ui/path/observability_panel.h"
+#include "rinscal/ui/path/path_design_dialog.h"
 #include "rinscal/ui/path/path_editor.h"
 #include "rinscal/ui/path/path_table_model.h"
 #include "rinscal/ui/window/dialog_provider.h"
@@ -225,6 +226,13 @@ void MainWindow::createMenus() {
   edit->addAction(redoAction_);
   edit->addSeparator();
   for (QAction* a : editor_->stepActions()) edit->addAction(a);
+
+  QMenu* pathMenu = menuBar()->addMenu(tr("&Path"));
+  pathMenu->setObjectName(QStringLiteral("menuPath"));
+  QAction* design = pathMenu->addAction(tr("&Design..."));
+  design->setObjectName(QStringLiteral("actionDesignPath"));
+  design->setToolTip(tr("Search for a shorter path that still meets the acceptance limits"));
+  connect(design, &QAction::triggered, this, &MainWindow::designPath);
 
   QMenu* session = menuBar()->addMenu(tr("&Session"));
   session->setObjectName(QStringLiteral("menuSession"));
@@ -579,6 +587,17 @@ void MainWindow::showAbout() {
                            "rotational inertial navigation systems.</p><p>Revision %2</p><pre>%3</pre>")
                             .arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision),
                                  report::libraryVersions().toHtmlEscaped()));
+}
+
+void MainWindow::designPath() {
+  // Window-modal, not blocking: the search runs on the dialog's worker
+  // thread while the window keeps drawing; the result is one undoable edit.
+  auto* dialog = new PathDesignDialog(default_scenario().site, dialogs_.get(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this, dialog] {
+    if (dialog->result()) model_->setPath(dialog->result()->path, tr("Design path"));
+  });
+  dialog->open();
 }
 
 }  // namespace rinscal::ui

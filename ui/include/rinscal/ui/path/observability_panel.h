@@ -32,6 +32,10 @@ struct ObservabilitySummary {
   QStringList coupled;             // "a ~ b"
   QString notExcitedText;          // "not excited: a, b" or "every parameter is excited"
   QString coupledText;             // "coupled: a ~ b, ..." or "no coupled pairs"
+  // The predicted calibration 1-sigma against the shipped limits: the
+  // largest ratio's group and percentage, and every group (tooltip).
+  QString predictionText;
+  QString predictionDetails;
 };
 ObservabilitySummary summarise_observability(const ObservabilityResult& result);
 
@@ -112,6 +116,7 @@ class ObservabilityPanel : public QWidget {
   QLabel* status_;
   QLabel* notExcited_;
   QLabel* coupled_;
+  QLabel* prediction_;
   ObservabilitySummary summary_;
   bool hasResult_ = false;
 };

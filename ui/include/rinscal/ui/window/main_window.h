@@ -62,6 +62,8 @@ class MainWindow : public QMainWindow {
   ImportDialog* importLogFile(const QString& fileName);
   void newSession();
   void newPathFromTable2();
+  // Path > Design...: the path designer dialog; its path replaces the edited one as one undoable edit.
+  void designPath();
   bool savePath();
   bool savePathAs();
 
