@@ -32,13 +32,9 @@ std::string term_text(const NoiseTerm& t, double to_user) {
 
 int runAllan(const Options& o) {
   if (!o.isSet("log")) throw Failure{kBadInput, "--allan analyses a --log FILE"};
-  const std::unique_ptr<LogReader> reader = openLog(o);
-  const LogHeader header = reader->header();
+  LogHeader header;
   SampleStore samples;
-  std::vector<ImuSample> block;
-  while (reader->next(block))
-    for (const ImuSample& s : block) samples.push(to_increments(header, s));
-  for (const std::string& w : reader->warnings()) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
+  readLogSamples(o, &header, samples);
   const NoiseIdentification id =
       identify_noise(samples, samples.size(), CalibrationSettings{}.static_rate_threshold_rad_s);
   if (id.dwells.empty()) throw Failure{kBadInput, o.text("log") + ": " + id.reason};

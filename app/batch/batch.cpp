@@ -122,7 +122,8 @@ std::vector<QCommandLineOption> optionTable() {
       {"design-path",
        QStringLiteral(
            "Design a rotation path that meets the 1-sigma of --limits (default limits) at the noise of"
-           " --settings (default noise): for --duration S, or as short as possible (--shortest,"
+           " --settings, else of --log (identified from its static dwells), else the defaults: for"
+           " --duration S, or as short as possible (--shortest,"
            " the default); --seed N; writes --save-path, prints its predicted sigma beside Table"
            " 2's, then exits (1 when the best path found misses a limit)."),
        nullptr},
@@ -240,7 +241,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
           "OUT.pdf]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"
-          "                [--settings FILE] [--seed N] --save-path OUT.json\n"
+          "                [--settings FILE] [--log FILE] [--seed N] --save-path OUT.json\n"
           "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +
       QString::fromLatin1(kExitCodes));
   const QCommandLineOption help = parser.addHelpOption();

@@ -1,5 +1,5 @@
 // rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]
-// [--settings FILE] [--seed N] --save-path OUT.json: the path designer
+// [--settings FILE | --log FILE] [--seed N] --save-path OUT.json: the path designer
 // (rinscal/calibration/path_design.h) for the default site and gimbal; the
 // path as rinscal-path/1, its predicted 1-sigma per parameter beside Table 2's
 // at the same noise, and the time saved. Exit 1 when the best path found
@@ -9,6 +9,7 @@
 
 #include "batch.h"
 #include "jobs.h"
+#include "log_input.h"
 #include "output.h"
 #include "rinscal/calibration/path_design.h"
 #include "rinscal/simulation/scenario.h"
@@ -21,7 +22,22 @@ int runDesignPath(const Options& o) {
     throw Failure{kBadInput, "give --duration S or --shortest, not both"};
   const bool verbose = !o.isSet("quiet");
   DesignSettings st;
-  st.prediction.calibration = calibration_settings(o);
+  CalibrationSettings& cs = st.prediction.calibration;
+  cs = calibration_settings(o);
+  // The white noise: --settings', else the unit's as its log's static dwells
+  // show it (--log, as a calibration of that log would take it), else the defaults.
+  NoiseIdentification identified;
+  identified.reason = "no --log to identify the noise from";
+  if (o.isSet("log")) {
+    LogHeader header;
+    SampleStore samples;
+    readLogSamples(o, &header, samples);
+    identified = identify_noise(samples, samples.size(), cs.static_rate_threshold_rad_s);
+    if (identified.dwells.empty()) throw Failure{kBadInput, o.text("log") + ": " + identified.reason};
+  }
+  const NoiseReport noise = resolve_noise(cs, identified);
+  cs.filter.gyro_arw_rad_sqrt_s = noise.gyro_arw_rad_sqrt_s;
+  cs.filter.accel_vrw_m_s_sqrt_s = noise.accel_vrw_m_s_sqrt_s;
   const LimitsOption limits = limits_option(o);
   st.limits = limits.limits;
   // Without --duration: as short as possible.
@@ -43,6 +59,7 @@ int runDesignPath(const Options& o) {
   const CalibVector designed = d.sigma.to_vector();
   const CalibVector table2 = predict_calibration_sigma(t2, site, st.prediction).to_vector();
   if (verbose) {
+    print_noise(noise);
     print_path(d.path);
     std::printf("\npredicted 1-sigma (the calibration's reported sigma), against %s\n", limits.name.c_str());
     std::printf("%-24s %11s %11s %11s %7s\n", "parameter", "designed", "table2", "limit", "unit");

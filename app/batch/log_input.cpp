@@ -1,5 +1,7 @@
 #include "log_input.h"
 
+#include <cstdio>
+
 #include "batch.h"
 #include "rinscal/io/import_profile.h"
 
@@ -14,6 +16,15 @@ std::unique_ptr<LogReader> openLog(const Options& o) {
   if (!o.isSet("import-profile")) return std::make_unique<LogReader>(log);
   LogImport import{load_import_profile(o.text("import-profile")), o.text("gimbal-log")};
   return std::make_unique<LogReader>(log, import);
+}
+
+void readLogSamples(const Options& o, LogHeader* header, SampleStore& samples) {
+  const std::unique_ptr<LogReader> reader = openLog(o);
+  *header = reader->header();
+  std::vector<ImuSample> block;
+  while (reader->next(block))
+    for (const ImuSample& s : block) samples.push(to_increments(*header, s));
+  for (const std::string& w : reader->warnings()) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
 }
 
 }  // namespace rinscal::app

@@ -2,9 +2,10 @@
 # Path design (issue 23) through rinscal --batch --design-path: a designed
 # path for a session length and the shortest one, as rinscal-path/1 files
 # that the path validation and a simulated calibration take; the same seed
-# gives the same path; bad usage and input exit 2 with a message naming the
-# cause, and a session too short to meet the limits exits 1; a designed
-# path runs a device session on the emulator. No display.
+# gives the same path; the noise comes from a log; bad usage and input exit
+# 2 with a message naming the cause, and a session too short to meet the
+# limits exits 1; a designed path runs a device session on the emulator.
+# No display.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 rinscal=$1
@@ -40,6 +41,16 @@ start_emulator --speed 100 --rate 200 --once --idle-exit 20 --serial RINS-EMU-23
 grep -q "^device session complete: 24000 samples recorded" dev.txt || fail "device: $(grep 'device session' dev.txt)"
 grep -q "^backtracking calibration online" dev.txt || fail "device passes: $(tail -5 dev.txt)"
 wait_emulator
+
+# The noise of the unit, identified from its log's static dwells (the 600 s test path, 200 Hz).
+rc=0
+"$rinscal" --batch --simulate --path "$here/short_path.json" --duration 600 --rate 200 --save-log t2.rlog \
+  > t2.txt 2>&1 || rc=$?
+[ "$rc" -le 1 ] || fail "simulated log: exit $rc: $(tail -3 t2.txt)"
+expect_exit 0 "$rinscal" --batch --design-path --duration 120 --limits loose.json --log t2.rlog --save-path dl.json
+grep -q "^noise: ARW .* VRW .* (identified from the data)" out.txt || fail "log noise: $(grep noise: out.txt)"
+expect_exit 2 "$rinscal" --batch --design-path --duration 120 --log missing.rlog --save-path x.json
+grep -q "missing.rlog" err.txt || fail "missing log: $(cat err.txt)"
 
 # As short as possible (the default without --duration), twice with one seed: the same file.
 expect_exit 0 "$rinscal" --batch --design-path --shortest --limits loose.json --seed 7 --save-path s1.json

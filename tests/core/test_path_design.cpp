@@ -216,6 +216,11 @@ TEST(PathDesign, SaysWhyItCannotDesign) {
   EXPECT_EQ(d.error,
             "a session of 15 s is too short: a path needs at least 22 s (two dwells of 10 s and a rotation)");
   st.constraints.duration_s = 60.0;
+  st.constraints.rate_deg_s = st.constraints.gimbal.max_rate_deg_s + 1.0;
+  d = design_path(kSite, st);
+  EXPECT_FALSE(d.ok);
+  EXPECT_EQ(d.error, "the rotation rate or acceleration exceeds the gimbal's limits");
+  st.constraints.rate_deg_s = 0.0;
   st.limits = AcceptanceLimits{};
   d = design_path(kSite, st);
   EXPECT_FALSE(d.ok);

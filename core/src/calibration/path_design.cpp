@@ -306,6 +306,10 @@ PathDesign design_path(const Site& site, const DesignSettings& st,
     out.error = "the design constraints need rotation angles, a positive minimum dwell and dwell grid";
     return out;
   }
+  if (rate_of(c) > c.gimbal.max_rate_deg_s || accel_of(c) > c.gimbal.max_accel_deg_s2) {
+    out.error = "the rotation rate or acceleration exceeds the gimbal's limits";
+    return out;
+  }
   if (!std::isfinite(worst_sigma_ratio(st.limits, ImuErrors{}))) {
     out.error = "the acceptance limits set no maximum 1-sigma: there is nothing to design for";
     return out;
