@@ -2253,10 +2253,6 @@ line %1: %2</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <source>Rotation rate, at most the gimbal&apos;s limit; the acceleration is the gimbal&apos;s limit</source>
-        <translation>转动角速率，不超过框架限值；角加速度取框架限值</translation>
-    </message>
-    <message>
         <source>The same seed and constraints give the same path</source>
         <translation>相同的种子和约束得到相同的转位方案</translation>
     </message>
@@ -2357,6 +2353,10 @@ line %1: %2</source>
         <translation>
             <numerusform>已设计：%1 s，%n 次转动，%2；最大的预测 1σ 为其限值的 %3 %。表 2 需 1800 s。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Rotation rate, at most the gimbal&apos;s limit; the acceleration is Table 2&apos;s 20 deg/s^2. Table 2&apos;s 20 deg/s is the rate the calibration&apos;s sigma is validated at</source>
+        <translation>转动角速率，不超过框架限值；角加速度取表 2 的 20 °/s²。表 2 的 20 °/s 是标定 1σ 经过验证的角速率</translation>
     </message>
 </context>
 <context>

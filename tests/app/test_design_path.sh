@@ -55,7 +55,7 @@ grep -q "missing.rlog" err.txt || fail "missing log: $(cat err.txt)"
 # As short as possible (the default without --duration), twice with one seed: the same file.
 expect_exit 0 "$rinscal" --batch --design-path --shortest --limits loose.json --seed 7 --save-path s1.json
 end=$(jq .end_s s1.json)
-awk -v e="$end" 'BEGIN { exit !(e >= 22 && e <= 300) }' || fail "shortest: $end s"
+awk -v e="$end" 'BEGIN { exit !(e >= 26 && e <= 300) }' || fail "shortest: $end s"
 grep -q "designed ${end%.*} s against Table 2's 1800 s" out.txt || fail "shortest summary: $(tail -2 out.txt)"
 expect_exit 0 "$rinscal" --batch --design-path --limits loose.json --seed 7 --save-path s2.json
 cmp -s s1.json s2.json || fail "same seed, another path"
@@ -71,7 +71,7 @@ grep -q "bad.json" err.txt && grep -q "gyro_bias.max_sigma" err.txt || fail "bad
 expect_exit 2 "$rinscal" --batch --design-path --limits missing.json --save-path x.json
 grep -q "missing.json" err.txt || fail "missing limits: $(cat err.txt)"
 expect_exit 2 "$rinscal" --batch --design-path --duration 15 --save-path x.json
-grep -q "a session of 15 s is too short: a path needs at least 22 s" err.txt || fail "too short: $(cat err.txt)"
+grep -q "a session of 15 s is too short: a path needs at least 26 s" err.txt || fail "too short: $(cat err.txt)"
 expect_exit 2 "$rinscal" --batch --design-path --duration abc --save-path x.json
 grep -q -- "--duration: expected a number" err.txt || fail "duration: $(cat err.txt)"
 [ ! -e x.json ] || fail "a failed design wrote its file"

@@ -35,9 +35,11 @@ CalibVector calibrator_sigma(const RotationPath& path, Scheme scheme) {
   return r.sigma.to_vector();
 }
 
-// A path of fast rotations of both axes, as the designer makes them.
+// A path of fast rotations of both axes at the gimbal's limits.
 RotationPath fast_path() {
   DesignConstraints c;
+  c.rate_deg_s = c.gimbal.max_rate_deg_s;
+  c.accel_deg_s2 = c.gimbal.max_accel_deg_s2;
   PathPlan plan;
   plan.rotations = {{GimbalAxis::Outer, 90},  {GimbalAxis::Inner, 180}, {GimbalAxis::Outer, -90},
                     {GimbalAxis::Inner, -90}, {GimbalAxis::Outer, 180}, {GimbalAxis::Inner, 90}};
@@ -74,11 +76,12 @@ TEST(SigmaPrediction, IsWhatTheCalibratorReports) {
 
 namespace {
 
-// A search space small enough to enumerate: 40 s sessions of minimum dwells
-// of 10 s on a 5 s grid hold one or two rotations (8 choices each), 128 plans.
+// A search space small enough to enumerate: 50 s sessions of minimum dwells
+// of 10 s on a 5 s grid hold one or two rotations (8 choices each; two
+// 180-degree rotations do not fit), 136 plans.
 DesignSettings tiny_space() {
   DesignSettings st;
-  st.constraints.duration_s = 40.0;
+  st.constraints.duration_s = 50.0;
   st.constraints.min_dwell_s = 10.0;
   st.constraints.dwell_grid_s = 5.0;
   st.starts = 3;
@@ -107,7 +110,7 @@ double brute_force(const DesignSettings& st, PathPlan& best, int& count) {
     }
   };
   const auto rotation_s = [&](const PlannedRotation& r) {
-    return step_duration_s({0.0, r.axis, r.angle_deg, c.gimbal.max_rate_deg_s, c.gimbal.max_accel_deg_s2});
+    return step_duration_s({0.0, r.axis, r.angle_deg, c.rate_deg_s, c.accel_deg_s2});
   };
   for (const PlannedRotation& a : choices) {
     // One rotation: 2 dwells.
@@ -214,7 +217,7 @@ TEST(PathDesign, SaysWhyItCannotDesign) {
   PathDesign d = design_path(kSite, st);
   EXPECT_FALSE(d.ok);
   EXPECT_EQ(d.error,
-            "a session of 15 s is too short: a path needs at least 22 s (two dwells of 10 s and a rotation)");
+            "a session of 15 s is too short: a path needs at least 26 s (two dwells of 10 s and a rotation)");
   st.constraints.duration_s = 60.0;
   st.constraints.rate_deg_s = st.constraints.gimbal.max_rate_deg_s + 1.0;
   d = design_path(kSite, st);

@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -59,9 +60,11 @@ PathDesignDialog::PathDesignDialog(const Site& site, DialogProvider* dialogs, QW
   rate_->setObjectName(QStringLiteral("designRate"));
   rate_->setRange(1.0, defaults.gimbal.max_rate_deg_s);
   rate_->setDecimals(0);
-  rate_->setValue(defaults.gimbal.max_rate_deg_s);
+  rate_->setValue(defaults.rate_deg_s);
   rate_->setSuffix(tr(" deg/s"));
-  rate_->setToolTip(tr("Rotation rate, at most the gimbal's limit; the acceleration is the gimbal's limit"));
+  rate_->setToolTip(
+      tr("Rotation rate, at most the gimbal's limit; the acceleration is Table 2's 20 deg/s^2. "
+         "Table 2's 20 deg/s is the rate the calibration's sigma is validated at"));
   seed_ = new QSpinBox(this);
   seed_->setObjectName(QStringLiteral("designSeed"));
   seed_->setRange(0, 1000000);
@@ -113,6 +116,9 @@ PathDesignDialog::PathDesignDialog(const Site& site, DialogProvider* dialogs, QW
   sigmaTable_->horizontalHeader()->setStretchLastSection(true);
   sigmaTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   sigmaTable_->setSelectionMode(QAbstractItemView::NoSelection);
+  // Every group in view without scrolling.
+  sigmaTable_->setMinimumHeight(sigmaTable_->verticalHeader()->defaultSectionSize() * kNumParamGroups +
+                                sigmaTable_->horizontalHeader()->sizeHint().height() + 4);
 
   designButton_ = new QPushButton(tr("&Design"), this);
   designButton_->setObjectName(QStringLiteral("designStartButton"));
@@ -143,7 +149,7 @@ PathDesignDialog::PathDesignDialog(const Site& site, DialogProvider* dialogs, QW
   poll_.setInterval(40);  // 25 Hz
   connect(&poll_, &QTimer::timeout, this, &PathDesignDialog::pollProgress);
   updateEnabled();
-  resize(600, 780);
+  resize(std::max(640, sizeHint().width()), sizeHint().height());
 }
 
 PathDesignDialog::~PathDesignDialog() {

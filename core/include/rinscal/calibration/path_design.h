@@ -26,10 +26,15 @@ namespace rinscal {
 
 struct DesignConstraints {
   GimbalLimits gimbal = default_gimbal_limits();
-  // The rotation profile; 0: the gimbal's limit (the fastest rotation takes
-  // the least time and turns the inner lever arm hardest).
-  double rate_deg_s = 0.0;
-  double accel_deg_s2 = 0.0;
+  // The rotation profile, within the gimbal's limits (0: the limit).
+  // Table 2's 20 deg/s and 20 deg/s^2 by default, the profile the calibrator
+  // is validated at: at the gimbal's 60 deg/s and 200 deg/s^2 the Monte Carlo
+  // of a designed path shows gyro-bias errors of 2.8 times their sigma after
+  // the first pass even from a perfect compensation (1.3 at 20 deg/s): an
+  // effect of fast rotation the filter does not model, so its sigma, and the
+  // prediction, would be optimistic (docs/accuracy.md, "Path design").
+  double rate_deg_s = 20.0;
+  double accel_deg_s2 = 20.0;
   double min_dwell_s = 10.0;  // every dwell, the first and the last included
   double dwell_grid_s = 5.0;  // dwells are the minimum plus multiples of this
   int max_rotations = 40;     // in one path
