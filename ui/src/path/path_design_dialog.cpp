@@ -31,6 +31,18 @@ struct Effort {
 };
 constexpr std::array<Effort, 3> kEfforts = {{{1, 15}, {3, 40}, {6, 80}}};
 
+// A spin box of whole numbers (seconds, deg/s), named for the tests.
+QDoubleSpinBox* wholeSpin(QWidget* parent, const char* name, double lo, double hi, double value,
+                          const QString& suffix) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setObjectName(QLatin1String(name));
+  s->setRange(lo, hi);
+  s->setDecimals(0);
+  s->setValue(value);
+  s->setSuffix(suffix);
+  return s;
+}
+
 }  // namespace
 
 PathDesignDialog::PathDesignDialog(const Site& site, DialogProvider* dialogs, QWidget* parent)
@@ -44,24 +56,11 @@ PathDesignDialog::PathDesignDialog(const Site& site, DialogProvider* dialogs, QW
   shortestMode_ = new QRadioButton(tr("As short as possible (up to 30 minutes)"), this);
   shortestMode_->setObjectName(QStringLiteral("designShortestMode"));
   shortestMode_->setChecked(true);
-  duration_ = new QDoubleSpinBox(this);
-  duration_->setObjectName(QStringLiteral("designDuration"));
-  duration_->setRange(std::ceil(shortest_plan_s(defaults)), defaults.longest_s);
-  duration_->setDecimals(0);
-  duration_->setValue(600.0);
-  duration_->setSuffix(tr(" s"));
-  minDwell_ = new QDoubleSpinBox(this);
-  minDwell_->setObjectName(QStringLiteral("designMinDwell"));
-  minDwell_->setRange(1.0, 300.0);
-  minDwell_->setDecimals(0);
-  minDwell_->setValue(defaults.min_dwell_s);
-  minDwell_->setSuffix(tr(" s"));
-  rate_ = new QDoubleSpinBox(this);
-  rate_->setObjectName(QStringLiteral("designRate"));
-  rate_->setRange(1.0, defaults.gimbal.max_rate_deg_s);
-  rate_->setDecimals(0);
-  rate_->setValue(defaults.rate_deg_s);
-  rate_->setSuffix(tr(" deg/s"));
+  duration_ = wholeSpin(this, "designDuration", std::ceil(shortest_plan_s(defaults)), defaults.longest_s,
+                        600.0, tr(" s"));
+  minDwell_ = wholeSpin(this, "designMinDwell", 1.0, 300.0, defaults.min_dwell_s, tr(" s"));
+  rate_ =
+      wholeSpin(this, "designRate", 1.0, defaults.gimbal.max_rate_deg_s, defaults.rate_deg_s, tr(" deg/s"));
   rate_->setToolTip(
       tr("Rotation rate, at most the gimbal's limit; the acceleration is Table 2's 20 deg/s^2. "
          "Table 2's 20 deg/s is the rate the calibration's sigma is validated at"));
