@@ -33,6 +33,15 @@
 // backtracking round (1 to MAX, default 4) at 0.3, 1 and 3 times the default
 // noise: RMS error per group and RMS(error/sigma), and the time per round.
 //
+// rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]: the shortest path the
+// designer finds that meets the default limits' 1-sigma at the default noise
+// (rinscal/calibration/path_design.h), its predicted sigma per group beside
+// Table 2's, and a Monte Carlo of it: N seeds (default 10) simulated with
+// the default scenario's truth and calibrated by the real Calibrator
+// (default settings, noise identified, MAX rounds, default 5: the estimate
+// after each round is shown), per group RMS(error / predicted sigma) after
+// each round and RMS(error / reported sigma) after the default 3.
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
@@ -56,6 +65,7 @@
 #include "filter_step.h"
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
+#include "rinscal/calibration/path_design.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
@@ -72,6 +82,7 @@ int usage() {
                "[--meas-velocity-sigma M_S]"
                " [--meas-position-sigma M]\n"
                "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
+               "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
                "       rinscal-bench verify\n");
   return 2;
 }
@@ -565,6 +576,116 @@ int accuracy(int seeds, double rate_hz) {
   return 0;
 }
 
+int design_study(int seeds, double rate_hz, int max_rounds) {
+  const Scenario base = default_scenario();
+  const AcceptanceLimits limits = default_limits();
+  DesignSettings st;
+  st.constraints.duration_s.reset();
+  const auto t0 = std::chrono::steady_clock::now();
+  const PathDesign d = design_path(base.site, st, [](const DesignProgress& p) {
+    std::fprintf(stderr, "\rdesign %3.0f %%: %4.0f s, worst sigma/limit %.3f   ", 100 * p.fraction,
+                 p.duration_s, p.best_ratio);
+  });
+  std::fprintf(stderr, "\n");
+  if (!d.ok || !d.meets_limits) {
+    std::fprintf(stderr, "no design meets the limits: %s (worst ratio %.3f)\n", d.error.c_str(),
+                 d.worst_ratio);
+    return 1;
+  }
+  const double design_s = seconds_since(t0);
+  const RotationPath t2 = table2_path();
+  const CalibVector predicted = d.sigma.to_vector();
+  const CalibVector table2 = predict_calibration_sigma(t2, base.site, st.prediction).to_vector();
+  std::printf("shortest designed path meeting \"%s\" (1-sigma) at the default noise:\n", limits.name.c_str());
+  std::printf(
+      "  %.0f s (%.1f min) against Table 2's %.0f s: %.0f s (%.0f %%) saved; %zu rotations at %.0f deg/s\n",
+      d.path.end_s, d.path.end_s / 60.0, t2.end_s, t2.end_s - d.path.end_s,
+      100.0 * (1.0 - d.path.end_s / t2.end_s), d.path.steps.size(), d.path.steps.front().rate_deg_s);
+  std::printf("  worst predicted sigma / limit %.3f (Table 2: %.3f); %ld candidates scored in %.1f s\n",
+              d.worst_ratio, worst_sigma_ratio(limits, ImuErrors::from_vector(table2)), d.evaluations,
+              design_s);
+  std::printf("  path:");
+  for (const RotationStep& s : d.path.steps)
+    std::printf(" %.1f:%s%+.0f", s.start_s, s.axis == GimbalAxis::Inner ? "I" : "O", s.angle_deg);
+  std::printf(" end %.1f\n", d.path.end_s);
+  std::fflush(stdout);
+
+  // Monte Carlo of the designed path: one calibration of max_rounds rounds
+  // per seed gives the estimate after each round (its forward pass); the
+  // default is CalibrationSettings{}.rounds.
+  constexpr int kGroups = kNumParamGroups;
+  const int default_round = CalibrationSettings{}.rounds;
+  int count[kGroups] = {};
+  for (int i = 0; i < kNumCalibParams; ++i) ++count[group_of_parameter(i)];
+  std::vector<std::array<double, kGroups>> sq_round(static_cast<std::size_t>(max_rounds));
+  std::array<double, kGroups> sq_rep{}, sq_err{};
+  const CalibVector truth = base.truth.to_vector();
+  Scenario designed = base;
+  designed.path = d.path;
+  designed.duration_s = d.path.end_s;
+  double calibrate_s = 0.0;
+  CalibVector reported_sigma = CalibVector::Zero();
+  for (int seed = 0; seed < seeds; ++seed) {
+    const Scenario sc = seeded(designed, seed, rate_hz);
+    Simulator sim(sc);
+    CalibrationSettings cs;
+    cs.rounds = max_rounds;
+    Calibrator cal(sc.site, cs);
+    ImuSample smp;
+    while (sim.next(smp)) cal.push(smp);
+    const auto t1 = std::chrono::steady_clock::now();
+    const CalibrationResult r = cal.run();
+    calibrate_s += seconds_since(t1);
+    if (!r.ok) {
+      std::fprintf(stderr, "%s\n", r.error.c_str());
+      return 3;
+    }
+    const CalibVector sg = r.sigma.to_vector();
+    reported_sigma += sg / seeds;
+    for (int k = 0; k < max_rounds; ++k) {
+      const CalibVector e = r.passes[static_cast<std::size_t>(2 * k + 1)].estimate.to_vector() - truth;
+      for (int i = 0; i < kNumCalibParams; ++i) {
+        const int g = group_of_parameter(i);
+        sq_round[static_cast<std::size_t>(k)][g] += std::pow(e[i] / predicted[i], 2);
+        if (k + 1 != default_round) continue;
+        sq_rep[g] += std::pow(e[i] / sg[i], 2);
+        sq_err[g] += std::pow(e[i] / calib_param_units()[i].si_per_unit, 2);
+      }
+    }
+    std::fprintf(stderr, "seed %d done\n", seed);
+  }
+  std::printf(
+      "\nper group (user units): largest predicted 1-sigma, designed and Table 2, the limit;\n"
+      "Monte Carlo of the designed path, %d seeds at %.0f Hz: after %d rounds (the default) the RMS error,\n"
+      "RMS(error / reported sigma) and the reported sigma over the predicted (mean); RMS(error / predicted\n"
+      "sigma) after each round\n",
+      seeds, rate_hz, default_round);
+  std::printf("%-28s %10s %10s %8s %10s %7s %8s", "group", "designed", "table2", "limit", "rms_err", "z_rep",
+              "rep/pred");
+  for (int k = 0; k < max_rounds; ++k) std::printf("   z_r%d", k + 1);
+  std::printf("\n");
+  for (int g = 0; g < kGroups; ++g) {
+    double designed_max = 0.0, table2_max = 0.0, rep_over_pred = 0.0, k = 1.0;
+    for (int i = 0; i < kNumCalibParams; ++i) {
+      if (group_of_parameter(i) != g) continue;
+      k = calib_param_units()[i].si_per_unit;
+      designed_max = std::max(designed_max, predicted[i] / k);
+      table2_max = std::max(table2_max, table2[i] / k);
+      rep_over_pred += reported_sigma[i] / predicted[i] / count[g];
+    }
+    const auto limit = limits.groups[g].max_sigma;
+    const double n = count[g] * seeds;
+    std::printf("%-28s %10.4g %10.4g %8.4g %10.4g %7.2f %8.3f", group_name(static_cast<ParamGroup>(g)),
+                designed_max, table2_max, limit ? *limit / k : 0.0, std::sqrt(sq_err[g] / n),
+                std::sqrt(sq_rep[g] / n), rep_over_pred);
+    for (int r = 0; r < max_rounds; ++r)
+      std::printf(" %6.2f", std::sqrt(sq_round[static_cast<std::size_t>(r)][g] / n));
+    std::printf("\n");
+  }
+  std::printf("\ncalibration time per seed (%d rounds): %.2f s\n", max_rounds, calibrate_s / seeds);
+  return 0;
+}
+
 void print_verification(const char* what, const VerificationResult& r) {
   if (!r.ok) {
     std::fprintf(stderr, "%s: %s\n", what, r.error.c_str());
@@ -645,9 +766,12 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "perf") return argc == 2 ? perf() : usage();
   if (command == "verify") return argc == 2 ? verify() : usage();
-  if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds")
+  if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds" &&
+      command != "design")
     return usage();
-  int seeds = 1, rounds = command == "rounds" ? 4 : CalibrationSettings{}.rounds;
+  int seeds = command == "design" ? 10 : 1, rounds = command == "rounds"   ? 4
+                                                     : command == "design" ? 5
+                                                                           : CalibrationSettings{}.rounds;
   double rate = 1000.0, meas_v = 0.0, meas_p = 0.0;
   bool with_truth = false;
   for (int i = 2; i < argc; ++i)
@@ -661,7 +785,8 @@ int main(int argc, char** argv) {
       seeds = std::atoi(argv[i + 1]);
     else if (std::strcmp(argv[i], "--rate") == 0)
       rate = std::atof(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--rounds") == 0 && (command == "noise" || command == "rounds"))
+    else if (std::strcmp(argv[i], "--rounds") == 0 &&
+             (command == "noise" || command == "rounds" || command == "design"))
       rounds = std::atoi(argv[i + 1]);
     else if (std::strcmp(argv[i], "--meas-velocity-sigma") == 0 && command == "noise")
       meas_v = std::atof(argv[i + 1]);
@@ -672,6 +797,7 @@ int main(int argc, char** argv) {
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
+  if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
   return command == "accuracy" ? accuracy(seeds, rate) : traditional_time(seeds, rate);
 }
