@@ -123,8 +123,12 @@ void ProgressLine::on_progress(const CalibrationProgress& p) {
   using namespace std::chrono;
   const auto now = steady_clock::now();
   const bool last = p.fraction >= 1.0;
-  if (printed_ && !last && now - last_ < milliseconds(250)) return;
+  // Every pass gets its line, however fast it runs; within one, 4 a second.
+  const bool new_pass = p.phase != phase_ || p.round != round_;
+  if (printed_ && !last && !new_pass && now - last_ < milliseconds(250)) return;
   last_ = now;
+  phase_ = p.phase;
+  round_ = p.round;
   printed_ = true;
   const double elapsed_s = duration<double>(now - start_).count();
   const char* phase = p.phase == Phase::Alignment ? "alignment"

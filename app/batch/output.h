@@ -112,6 +112,8 @@ class ProgressLine : public CalibrationObserver {
  private:
   bool terminal_;
   bool printed_ = false;
+  Phase phase_ = Phase::Alignment;
+  int round_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
 };
 
