@@ -54,16 +54,10 @@ using rinscal::testing::FilterStep;
 // The time updates of one measurement interval: 10 covariance steps of 10 ms.
 void time_update(benchmark::State& state, bool dense) {
   const FilterStep f;
-  const ErrorDynamics blocks = error_dynamics_blocks(f.F);
   StateMatrix P = f.P;
   CovarianceInterval interval;
   for (auto _ : state) {
-    for (int k = 0; k < 10; ++k)
-      if (dense)
-        propagate_covariance(P, f.F, 0.01, true);
-      else
-        interval.add_step(blocks, 0.01, 1e-14, 1e-8);
-    interval.apply(P);
+    f.interval_time_updates(P, dense, interval);
     benchmark::DoNotOptimize(P.data());
     state.PauseTiming();
     P = f.P;  // keep the numbers in range

@@ -146,19 +146,12 @@ int perf() {
   double interval_us[2], update_us[2], mech_ns[2];
   {
     const rinscal::testing::FilterStep step;
-    const ErrorDynamics blocks = error_dynamics_blocks(step.F);
     for (int dense = 0; dense < 2; ++dense) {
       StateMatrix P = step.P;
       CovarianceInterval interval;
-      // Over 10 ms steps P stays in range for the repetitions.
       interval_us[dense] = per_call_us(2000, [&] {
-        for (int k = 0; k < 10; ++k)
-          if (dense)
-            propagate_covariance(P, step.F, 0.01, true);
-          else
-            interval.add_step(blocks, 0.01, 1e-14, 1e-8);
-        interval.apply(P);
-        P = step.P;
+        step.interval_time_updates(P, dense == 1, interval);
+        P = step.P;  // keep the numbers in range
       });
       GainMatrix K;
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
