@@ -40,14 +40,14 @@ struct FilterStep {
 
   // The time updates of one measurement interval of the default filter:
   // 10 steps of 10 ms with this F, dense or composed in `interval`.
-  void interval_time_updates(StateMatrix& P_, bool dense, CovarianceInterval& interval) const {
+  void interval_time_updates(StateMatrix& cov, bool dense, CovarianceInterval& interval) const {
     const ErrorDynamics blocks = error_dynamics_blocks(F);
     for (int k = 0; k < 10; ++k)
       if (dense)
-        propagate_covariance(P_, F, 0.01, true);
+        propagate_covariance(cov, F, 0.01, true);
       else
         interval.add_step(blocks, 0.01, 1e-14, 1e-8);
-    interval.apply(P_);
+    interval.apply(cov);
   }
 
   // Largest difference of two covariances, relative to sqrt(P_ii P_jj).
