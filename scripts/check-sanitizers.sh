@@ -28,7 +28,9 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 run_suite asan "address;undefined" OFF "." test_core test_db rinscal_crash_child rinscal_archive_writer $fuzz_targets
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp
 # The threaded tests: core's online calibration and random cancels, the path
-# designer's scoring on both cores, the GUI calibration run and cancel, the
-# GUI verification, and device recording (headless and from the dock).
-run_suite tsan "thread" ON "Online|Cancel|^PathDesign\\.|^test_calibration_gui|^test_verification_view|^device\\.|^test_device_panel" \
+# designer's scoring on both cores (its determinism and cancel tests; the
+# brute-force and shortest searches run the same scoring longer, 8 minutes
+# under TSan), the GUI calibration run and cancel, the GUI verification, and
+# device recording (headless and from the dock).
+run_suite tsan "thread" ON "Online|Cancel|^PathDesign\\.IsDeterministic|^test_calibration_gui|^test_verification_view|^device\\.|^test_device_panel" \
   test_core test_calibration_gui test_verification_view test_device_session test_device_panel rinscal rins-emulator
