@@ -150,14 +150,22 @@ ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
   const double qa = fs.gyro_arw_rad_sqrt_s * fs.gyro_arw_rad_sqrt_s;
   const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
   const Vec3& l_I = cs.initial_estimate.outer_lever_arm;
+  // As the filter does: the time updates up to a measurement composed and
+  // applied together (CovarianceInterval), or dense steps for the reference.
+  CovarianceInterval interval;
   const auto time_update = [&](const LinearisationPoint& p, double T) {
-    propagate_covariance(P, error_dynamics(p), T, fs.dense_reference);
+    if (!fs.dense_reference) {
+      interval.add_step(error_dynamics_blocks(p), T, qa * T, qv * T);
+      return;
+    }
+    propagate_covariance(P, error_dynamics(p), T, true);
     P.diagonal().segment<3>(idx::ATT).array() += qa * T;
     P.diagonal().segment<3>(idx::VEL).array() += qv * T;
   };
   GainMatrix K;
   Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
   const auto measure = [&](const LinearisationPoint& p, double n) {
+    interval.apply(P);
     update_covariance(P, centre_measurement(p, l_I).H, r / n, fs.dense_reference, K, ldlt);
   };
 
