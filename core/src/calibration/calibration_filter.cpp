@@ -256,8 +256,7 @@ CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site&
 
 void CalibrationFilter::set_direction(TimeDirection d) {
   if (d == nav_.direction()) return;
-  if (interval_s_ > 0.0) time_update();
-  apply_time_updates();
+  finish_time_updates();
   nav_.set_direction(d);
   // The velocity (and so its error) changes sign with time; every other
   // state keeps its meaning (the gyro-bias column of F changes sign instead, Eq. 20).
@@ -286,8 +285,7 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
   }
   if (since_measurement_s_ >= 1.0 / settings_.measurement_rate_hz - 0.5 * dt) {
     since_measurement_s_ = 0.0;
-    if (interval_s_ > 0.0) time_update();
-    apply_time_updates();
+    finish_time_updates();
     if (!covariance_ok() || !measurement_update() || !covariance_ok()) return false;
   }
   return true;
@@ -303,8 +301,7 @@ bool CalibrationFilter::process_interpolated(const Vec3& dtheta_raw, const Vec3&
 
 void CalibrationFilter::bridge_gap(const Vec3& dtheta_I, double gap_s, double attitude_sigma,
                                    double velocity_sigma, double position_sigma) {
-  if (interval_s_ > 0.0) time_update();
-  apply_time_updates();
+  finish_time_updates();
   const NavState& n = nav_.state();
   const Mat3 C = n.C_n_I();
   const Vec3 earth_I = C.transpose() * earth_rate_n(n.position.latitude_rad);
@@ -351,6 +348,11 @@ void CalibrationFilter::time_update() {
 }
 
 void CalibrationFilter::apply_time_updates() { pending_.apply(P_); }
+
+void CalibrationFilter::finish_time_updates() {
+  if (interval_s_ > 0.0) time_update();
+  apply_time_updates();
+}
 
 bool CalibrationFilter::measurement_update() {
   const NavState& n = nav_.state();

@@ -216,6 +216,8 @@ class CalibrationFilter {
 
   void time_update();
   void apply_time_updates();
+  // The partial step too: P (and the navigation) current at this sample.
+  void finish_time_updates();
   bool measurement_update();
   void feed_back(const StateVector& x);
   bool covariance_ok();
