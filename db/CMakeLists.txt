@@ -1,10 +1,17 @@
 add_library(rinscal_db STATIC
-  src/sqlite_info.cpp
-  src/calibration_history.cpp
-  src/archive.cpp
-  src/session_support.cpp
-  src/dialect.cpp
+  src/archive/archive.cpp
+  src/archive/location.cpp
+  src/archive/migrations.cpp
+  src/archive/records.cpp
+  src/archive/bundle.cpp
+  src/archive/history_blob.cpp
+  src/archive/dialect.cpp
   src/archive_push.cpp
+  src/archive_run.cpp
+  src/calibration_history.cpp
+  src/provenance.cpp
+  src/sha256.cpp
+  src/sqlite_info.cpp
   src/unit_history.cpp
 )
 target_include_directories(rinscal_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,7 +12,8 @@
 
 #include "batch.h"
 #include "options.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/archive.h"
+#include "rinscal/db/provenance.h"
 #include "rinscal/io/settings_file.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/language.h"

@@ -11,7 +11,7 @@
 #include "batch.h"
 #include "jobs.h"
 #include "output.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/provenance.h"
 #include "rinscal/db/unit_history.h"
 #include "rinscal/report/language.h"
 #include "rinscal/report/unit_history_report.h"

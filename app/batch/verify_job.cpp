@@ -18,7 +18,7 @@
 #include "output.h"
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/provenance.h"
 #include "rinscal/io/params_json.h"
 #include "rinscal/io/settings_file.h"
 #include "rinscal/math/units.h"

@@ -9,7 +9,8 @@
 #include <cmath>
 
 #include "rinscal/db/archive.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/archive_run.h"
+#include "rinscal/db/provenance.h"
 #include "rinscal/io/native_log.h"
 #include "rinscal/io/settings_file.h"
 #include "rinscal/math/units.h"
@@ -276,8 +277,7 @@ void DeviceSession::start() {
     ns.logPath = QFileInfo(settings_.logFile).absoluteFilePath();
     ns.rotationPathJson = QString::fromStdString(path_to_json(settings_.path));
     ns.settingsJson = QString::fromStdString(settings_file_json(cs));
-    ns.softwareVersion =
-        QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
+    ns.softwareVersion = db::softwareVersion();
     ns.notes = QStringLiteral("device %1, %2, firmware %3")
                    .arg(settings_.endpoint.toUrl(), QString::fromStdString(id.model),
                         QString::fromStdString(id.firmware));

@@ -18,7 +18,7 @@
 
 #include "calibration_targets.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/sha256.h"
 #include "rinscal/device/device_session.h"
 #include "rinscal/io/native_log.h"
 #include "rinscal/io/params_json.h"

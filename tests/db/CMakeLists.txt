@@ -7,6 +7,8 @@ add_executable(test_db
   test_crash_safety.cpp
   test_calibration_history.cpp
   test_archive_faults.cpp
+  test_history_blob.cpp
+  test_provenance.cpp
 )
 find_package(SQLite3 REQUIRED)  # the lock test's second program uses SQLite directly
 target_link_libraries(test_db PRIVATE rinscal_db GTest::gtest SQLite::SQLite3)

@@ -20,7 +20,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/provenance.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/noise_text.h"
 #include "rinscal/report/report.h"

@@ -7,8 +7,10 @@
 #include <QJsonObject>
 #include <chrono>
 
+#include "rinscal/db/archive_run.h"
 #include "rinscal/db/calibration_history.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/provenance.h"
+#include "rinscal/db/sha256.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/simulated_session.h"
 #include "rinscal/ui/calibration/worker_thread.h"

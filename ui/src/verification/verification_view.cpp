@@ -15,7 +15,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/provenance.h"
 #include "rinscal/io/params_json.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/noise_text.h"

@@ -129,8 +129,8 @@ struct VerificationRecord {
 };
 
 // A generic table of convergence history: rows x columns, row-major, e.g. a
-// time column then estimates and sigmas. Stored as qCompress of the layout in
-// docs/formats.md ("Convergence history blob").
+// time column then estimates and sigmas. Stored as the blob of
+// history_blob.h.
 struct History {
   QStringList columns;
   std::vector<double> values;  // rows() * columns.size()

@@ -1,9 +1,7 @@
 #pragma once
-// What the batch mode and the GUI share around a calibration run: the
-// provenance written into the archive and the report, and the one way a
-// finished (or aborted) run is stored in its archive session.
+// What a finished (or aborted) calibration run leaves in its archive
+// session, and the one way it is stored there.
 
-#include <QString>
 #include <optional>
 #include <vector>
 
@@ -12,13 +10,6 @@
 #include "rinscal/io/params_json.h"
 
 namespace rinscal::db {
-
-// Lower-case hex SHA-256 of a file; empty when it cannot be read.
-QString sha256Of(const QString& filename);
-// $USER, or "unknown".
-QString loginName();
-// "0.1.0 (git revision)", as the archive records it.
-QString softwareVersion();
 
 // What a run leaves in its session.
 struct ArchivedRun {

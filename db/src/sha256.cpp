@@ -1,0 +1,16 @@
+#include "rinscal/db/sha256.h"
+
+#include <QCryptographicHash>
+#include <QFile>
+
+namespace rinscal::db {
+
+QString sha256Of(const QString& filename) {
+  QFile f(filename);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  QCryptographicHash hash(QCryptographicHash::Sha256);
+  if (!hash.addData(&f)) return {};
+  return QString::fromLatin1(hash.result().toHex());
+}
+
+}  // namespace rinscal::db
