@@ -27,17 +27,25 @@ file(CONFIGURE OUTPUT ${_qm_dir}/rinscal_translations.qrc CONTENT
 qt_add_resources(RINSCAL_TRANSLATION_RESOURCES ${_qm_dir}/rinscal_translations.qrc)
 
 add_library(rinscal_report STATIC
-  include/rinscal/report/convergence_plot.h
-  include/rinscal/report/report.h
+  include/rinscal/report/calibration_report.h
   include/rinscal/report/verification_report.h
+  include/rinscal/report/unit_history_report.h
+  src/pdf/page_document.h
+  src/pdf/page_document.cpp
+  src/pdf/value_text.h
+  src/pdf/value_text.cpp
+  src/pdf/calibration_report.cpp
+  src/pdf/verification_report.cpp
+  src/pdf/unit_history_report.cpp
+  include/rinscal/report/calibration_text.h
+  src/calibration_text.cpp
+  include/rinscal/report/convergence_plot.h
+  src/convergence_plot.cpp
   include/rinscal/report/verification_plot.h
   src/verification_plot.cpp
-  src/convergence_plot.cpp
-  src/report.cpp
   include/rinscal/report/allan_plot.h
   src/allan_plot.cpp
   include/rinscal/report/unit_history_plot.h
-  include/rinscal/report/unit_history_report.h
   src/unit_history_plot.cpp
   include/rinscal/report/noise_text.h
   src/noise_text.cpp
@@ -47,7 +55,8 @@ add_library(rinscal_report STATIC
   src/language.cpp
   ${RINSCAL_TRANSLATION_RESOURCES}
 )
-target_include_directories(rinscal_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rinscal_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Public: convergence_plot.h derives from QwtPlot.
 target_link_libraries(rinscal_report PUBLIC rinscal_db Qwt::Qwt Qt5::Gui)
 set_source_files_properties(src/library_versions.cpp PROPERTIES

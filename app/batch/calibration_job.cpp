@@ -29,7 +29,7 @@
 #include "rinscal/io/noise_file.h"
 #include "rinscal/io/params_json.h"
 #include "rinscal/io/settings_file.h"
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_report.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
 
@@ -187,7 +187,7 @@ int runCalibration(const Options& o) {
                   acceptance.passed ? ", now the active parameter set of the unit" : "");
   }
   if (o.isSet("report")) {
-    report::ReportData rd;
+    report::CalibrationReportData rd;
     rd.unitSerial = unitSerial;
     rd.operatorName = operatorText;
     rd.notes = o.value("notes");

@@ -123,7 +123,7 @@ int runDeviceJob(const Options& options) {
   if (options.isSet("history")) write_history(r, options.text("history"));
   if (options.isSet("report")) {
     const QString logFile = session.settings().logFile;
-    report::ReportData rd;
+    report::CalibrationReportData rd;
     rd.unitSerial = QString::fromStdString(session.header().unit_serial);
     rd.operatorName = s.operatorName;
     rd.notes = QStringLiteral("device %1").arg(url);

@@ -105,7 +105,7 @@ QString report_language(const Options& o) {
   return language;
 }
 
-void write_report(report::ReportData data, const Options& o, bool verbose) {
+void write_report(report::CalibrationReportData data, const Options& o, bool verbose) {
   if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
     throw Failure{kInternalError, "--report needs the widget application (start rinscal with --report)"};
   data.softwareVersion = QStringLiteral("rinscal ") + db::softwareVersion();
@@ -114,7 +114,7 @@ void write_report(report::ReportData data, const Options& o, bool verbose) {
   {
     // Only while the report is drawn, so that the command line stays English.
     const report::LanguageScope language(report_language(o));
-    err = report::writeReportPdf(data, o.value("report"));
+    err = report::writeCalibrationPdf(data, o.value("report"));
   }
   if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
   if (verbose) std::printf("report written to %s\n", qPrintable(o.value("report")));

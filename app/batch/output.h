@@ -15,7 +15,7 @@
 #include "rinscal/io/imr.h"
 #include "rinscal/io/imu_csv.h"
 #include "rinscal/io/native_log.h"
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_report.h"
 #include "rinscal/simulation/simulator.h"
 
 namespace rinscal::db {
@@ -65,7 +65,7 @@ QString report_language(const Options& o);
 // A --report that cannot be written fails before the long computation.
 void check_report_folder(const Options& o);
 // Writes --report with the provenance (software version, time) filled in.
-void write_report(report::ReportData data, const Options& o, bool verbose);
+void write_report(report::CalibrationReportData data, const Options& o, bool verbose);
 
 // --save-log: the input samples as IMU CSV (.csv), NovAtel IMR (.imr) or
 // native log (any other name); --save-gimbal-log: their encoder angles.

@@ -18,7 +18,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/ui/archive/unit_history_view.h"
 #include "rinscal/ui/calibration/results_view.h"
 #include "rinscal/ui/window/dialog_provider.h"

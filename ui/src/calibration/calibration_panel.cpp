@@ -22,8 +22,8 @@
 
 #include "rinscal/db/provenance.h"
 #include "rinscal/math/units.h"
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/report/noise_text.h"
-#include "rinscal/report/report.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
 #include "rinscal/ui/calibration/limits_chooser.h"

@@ -47,8 +47,8 @@ class CalibrationController::Observer : public CalibrationObserver {
   CalibrationProgress last_;
 };
 
-report::ReportData reportData(const CalibrationOutcome& o) {
-  report::ReportData rd;
+report::CalibrationReportData reportData(const CalibrationOutcome& o) {
+  report::CalibrationReportData rd;
   rd.unitSerial = o.unitSerial;
   rd.operatorName = o.operatorName;
   rd.notes = o.notes;

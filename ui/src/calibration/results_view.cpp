@@ -16,8 +16,9 @@
 #include "rinscal/io/compensation_file.h"
 #include "rinscal/io/params_json.h"
 #include "rinscal/math/units.h"
+#include "rinscal/report/calibration_report.h"
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/report/noise_text.h"
-#include "rinscal/report/report.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
 namespace rinscal::ui {
@@ -444,7 +445,7 @@ bool ResultsView::exportReport() {
   const QString f =
       askFile(tr("Export acceptance report"), tr("PDF documents (*.pdf)"), QStringLiteral(".pdf"));
   if (f.isEmpty()) return false;
-  const QString err = report::writeReportPdf(reportData(*model_->outcome()), f);
+  const QString err = report::writeCalibrationPdf(reportData(*model_->outcome()), f);
   if (!err.isEmpty()) {
     dialogs_->error(this, tr("Cannot write the report"), err);
     return false;

@@ -10,7 +10,7 @@
 
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/nav/imu.h"
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/ui/calibration/worker_thread.h"
 
 namespace rinscal::ui {

@@ -18,7 +18,7 @@
 #include <array>
 #include <cmath>
 
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
 #include "rinscal/ui/calibration/worker_thread.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // The verification report: one A4 page for rinscal --batch --verify, in the
-// acceptance report's layout (report.h): the drift limit's verdict, the
+// acceptance report's layout (calibration_report.h): the drift limit's verdict, the
 // session, the figures of the navigation with the parameters against the
 // uncompensated one, and plots of the radial position error and the heading
 // error over time. Needs a QApplication, never a display.

@@ -29,7 +29,7 @@
 #include "rinscal/db/archive.h"
 #include "rinscal/gimbal/path.h"
 #include "rinscal/io/imu_log.h"
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_report.h"
 #include "rinscal/simulation/simulator.h"
 
 namespace rinscal::ui {
@@ -70,8 +70,8 @@ struct CalibrationOutcome {
   QString limitsName, limitsJson;
 };
 
-// The report of an outcome (its result must be set and outlive the report::ReportData).
-report::ReportData reportData(const CalibrationOutcome& outcome);
+// The report of an outcome (its result must be set and outlive the report::CalibrationReportData).
+report::CalibrationReportData reportData(const CalibrationOutcome& outcome);
 
 // A session from the archive, with its stored history (no recomputation): the
 // estimate set, the truth when stored, the acceptance evaluated again with the

@@ -4,7 +4,7 @@
 // change, acceptance limit, verdict per row; truth and error when simulated)
 // with the overall verdict, the noise the filter used with its origin and
 // whether the sigma is consistent with the data; copy as text or CSV, export JSON, the compensation
-// file and the PDF report (report::writeReportPdf, as the batch mode), and "Make
+// file and the PDF report (report::writeCalibrationPdf, as the batch mode), and "Make
 // active for this unit" (confirmed through the dialog wrapper, audited by the archive).
 
 #include <QAbstractTableModel>
