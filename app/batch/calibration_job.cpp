@@ -18,7 +18,9 @@
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/archive_run.h"
+#include "rinscal/db/provenance.h"
+#include "rinscal/db/sha256.h"
 #include "rinscal/io/compensation_file.h"
 #include "rinscal/io/gimbal_log.h"
 #include "rinscal/io/imr.h"
@@ -27,7 +29,7 @@
 #include "rinscal/io/noise_file.h"
 #include "rinscal/io/params_json.h"
 #include "rinscal/io/settings_file.h"
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_report.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
 
@@ -185,7 +187,7 @@ int runCalibration(const Options& o) {
                   acceptance.passed ? ", now the active parameter set of the unit" : "");
   }
   if (o.isSet("report")) {
-    report::ReportData rd;
+    report::CalibrationReportData rd;
     rd.unitSerial = unitSerial;
     rd.operatorName = operatorText;
     rd.notes = o.value("notes");

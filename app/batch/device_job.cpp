@@ -10,7 +10,8 @@
 #include "batch.h"
 #include "jobs.h"
 #include "output.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/provenance.h"
+#include "rinscal/db/sha256.h"
 #include "rinscal/device/device_session.h"
 #include "rinscal/io/noise_file.h"
 #include "rinscal/io/params_json.h"
@@ -122,7 +123,7 @@ int runDeviceJob(const Options& options) {
   if (options.isSet("history")) write_history(r, options.text("history"));
   if (options.isSet("report")) {
     const QString logFile = session.settings().logFile;
-    report::ReportData rd;
+    report::CalibrationReportData rd;
     rd.unitSerial = QString::fromStdString(session.header().unit_serial);
     rd.operatorName = s.operatorName;
     rd.notes = QStringLiteral("device %1").arg(url);
