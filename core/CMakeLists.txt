@@ -42,6 +42,7 @@ add_library(rinscal_core STATIC
   # calibration/: the 39-state filter, the schemes, observability, acceptance
   src/calibration/calibration_filter.cpp
   src/calibration/calibrator.cpp
+  src/calibration/gap_crossing.cpp
   src/calibration/observability.cpp
   src/calibration/path_design.cpp
   src/calibration/acceptance.cpp

@@ -5,6 +5,7 @@ rinscal_gtest(test_core
   test_navigation.cpp
   test_simulator.cpp
   test_calibrator.cpp
+  test_gap_crossing.cpp
   test_observability.cpp
   test_path_design.cpp
   test_faults.cpp

@@ -154,6 +154,108 @@ TEST(Calibrator, StopFlagCancelsWithWhatWasComputed) {
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(r.passes.empty());
   EXPECT_FALSE(r.history.empty());
+  // No pass completed: the sigma is the covariance where the run stopped.
+  EXPECT_EQ(r.sigma.to_vector(), r.filter_sigma.to_vector());
+  EXPECT_TRUE(r.estimate.to_vector().allFinite());
+}
+
+TEST(Calibrator, AStoppedAndACompletedRunAreFilledInAlike) {
+  // One round of a 400 s session with one absurd sample, run to its end and
+  // stopped in the middle of its forward pass. Both results hold the filter
+  // where it ended, the rejected sample, and the sigma after the first
+  // complete pass, the reverse one: the same in both, bit for bit.
+  Scenario sc = short_scenario();
+  sc.duration_s = 400.0;
+  sc.path.steps.resize(2);
+  sc.path.end_s = 400.0;
+  std::vector<ImuSample> all = simulate(sc);
+  all[20000].dtheta_rad.x() = 1e6 * 0.005;
+  Calibrator cal(sc.site, settings(Scheme::Backtracking, 1));
+  for (const ImuSample& s : all) cal.push(s);
+  struct Stopper : CalibrationObserver {
+    std::atomic<bool> stop{false};
+    void on_progress(const CalibrationProgress& p) override {
+      if (p.phase == Phase::Forward && p.fraction > 0.75) stop = true;
+    }
+  } obs;
+  const CalibrationResult complete = cal.run();
+  const CalibrationResult stopped = cal.run(&obs, &obs.stop);
+  ASSERT_TRUE(complete.ok) << complete.error;
+  EXPECT_FALSE(complete.cancelled);
+  ASSERT_TRUE(stopped.cancelled) << stopped.error;
+  EXPECT_FALSE(stopped.ok);
+  EXPECT_TRUE(stopped.error.empty());
+  ASSERT_EQ(complete.passes.size(), 2u);
+  ASSERT_EQ(stopped.passes.size(), 1u);
+  EXPECT_EQ(stopped.passes[0].estimate.to_vector(), complete.passes[0].estimate.to_vector());
+  EXPECT_EQ(stopped.sigma.to_vector(), complete.sigma.to_vector());
+  // Where the stopped run ended: part of the way through the forward pass.
+  EXPECT_NE(stopped.estimate.to_vector(), complete.estimate.to_vector());
+  EXPECT_NE(stopped.filter_sigma.to_vector(), stopped.sigma.to_vector());
+  EXPECT_TRUE(stopped.estimate.to_vector().allFinite());
+  EXPECT_TRUE(stopped.filter_sigma.to_vector().allFinite());
+  EXPECT_NEAR(stopped.final_nav.position.latitude_rad, sc.site.latitude_rad, 1e-5);
+  EXPECT_LT(stopped.history.size(), complete.history.size());
+  ASSERT_EQ(complete.warnings.size(), 1u);
+  EXPECT_EQ(complete.warnings[0].rfind("sample rejected at t = 100.005000 s: angular rate", 0), 0u)
+      << complete.warnings[0];
+  EXPECT_EQ(stopped.warnings, complete.warnings);
+}
+
+TEST(Calibrator, StoppedWhileWaitingForOnlineDataCancelsWithNothingComputed) {
+  CalibrationSettings cs = settings();
+  cs.online = true;
+  cs.t_c_s = 1000.0;
+  const Scenario sc = short_scenario();
+  Calibrator cal(sc.site, cs);
+  Simulator sim(sc);
+  ImuSample s;
+  for (int i = 0; i < 1000 && sim.next(s); ++i) cal.push(s);
+  const std::atomic<bool> stop{true};
+  const CalibrationResult r = cal.run(nullptr, &stop);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.error.empty());
+  EXPECT_TRUE(r.passes.empty());
+  EXPECT_TRUE(r.history.empty());
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.estimate.to_vector(), CalibVector::Zero());
+}
+
+TEST(Calibrator, TooFewSamplesAreRefused) {
+  const Scenario sc = short_scenario();
+  Calibrator cal(sc.site, settings());
+  Simulator sim(sc);
+  ImuSample s;
+  for (std::size_t i = 0; i + 1 < Calibrator::kMinSamples && sim.next(s); ++i) cal.push(s);
+  const CalibrationResult r = cal.run();
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.cancelled);
+  EXPECT_EQ(r.error, "too few samples to calibrate (99)");
+  EXPECT_TRUE(r.history.empty());
+}
+
+TEST(Calibrator, DataWithoutADwellToAlignOnAreRefused) {
+  // Backtracking aligns on the dwell at the end of the data, the traditional
+  // scheme on the one at the start: data that end, or start, in the middle of
+  // the second turn (270-280 s) have none.
+  Scenario sc = short_scenario();
+  sc.duration_s = 300.0;
+  sc.path.steps.resize(2);
+  sc.path.end_s = 300.0;
+  Calibrator ends_turning(sc.site, settings(Scheme::Backtracking, 1));
+  Calibrator starts_turning(sc.site, settings(Scheme::Traditional));
+  for (const ImuSample& s : simulate(sc)) (s.t_s <= 275.0 ? ends_turning : starts_turning).push(s);
+  const CalibrationResult e = ends_turning.run(), b = starts_turning.run();
+  EXPECT_FALSE(e.ok);
+  EXPECT_EQ(e.error,
+            "no static dwell at the end of the data to align on (needed: at least 10 samples without gimbal "
+            "motion)");
+  EXPECT_TRUE(e.history.empty());
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.error,
+            "no static dwell at the start of the data to align on (needed: at least 10 samples without "
+            "gimbal motion)");
 }
 
 TEST(Calibrator, GapsAreCrossedNotIntegratedOver) {

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <thread>
 #include <utility>
 
+#include "rinscal/calibration/gap_crossing.h"
 #include "rinscal/calibration/noise_identification.h"
-#include "rinscal/gimbal/path.h"
 #include "rinscal/math/units.h"
 #include "rinscal/nav/alignment.h"
 
@@ -33,18 +34,10 @@ bool window_moving(const SampleStore& s, std::size_t a, std::size_t b, double th
   return sum.norm() / T > threshold;
 }
 
-// Gaps up to this long are filled by interpolation (dropped samples).
-constexpr double kInterpolatedGapS = 0.05;
-
-// Missing time before sample k beyond its own interval dt (0 without a gap);
-// a step over 1.5 intervals is a gap (as find_gaps in imu_log.h).
-double gap_before_s(const SampleStore& s, std::size_t k, double dt) {
-  if (k == 0) return 0.0;
-  const double step = s[k].t_s - s[k - 1].t_s;
-  return step > 1.5 * dt ? step - dt : 0.0;
-}
-
 StateVector sigma_of(const StateMatrix& P) { return P.diagonal().cwiseMax(0.0).cwiseSqrt(); }
+ImuErrors calibration_sigma_of(const StateMatrix& P) {
+  return ImuErrors::from_vector(sigma_of(P).tail<kNumCalibParams>());
+}
 
 // Start of the static dwell that ends at sample n ([begin, n)), from the
 // data itself, with one window of margin.
@@ -159,211 +152,294 @@ NoiseReport resolve_noise(const CalibrationSettings& settings, NoiseIdentificati
   return noise;
 }
 
-CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atomic<bool>* stop) const {
-  CalibrationResult result;
-  const SampleStore& s = samples_;
-  const bool online = settings_.online;
-  auto stopped = [&] { return stop && stop->load(std::memory_order_relaxed); };
-  auto finished = [&] { return !online || finished_.load(std::memory_order_acquire); };
+// One run() in its phases: prepare (the data, the noise, the alignment), the
+// passes of the scheme, finish. The members are what one phase hands on to
+// the next.
+class Calibrator::Run {
+ public:
+  Run(const Calibrator& calibrator, CalibrationObserver* observer, const std::atomic<bool>* stop);
+
+  // Waits for the online data, checks them, resolves the noise and aligns;
+  // false when the run ends here (take_result(): cancelled, or the error).
+  bool prepare();
+  int passes() const { return passes_; }
+  enum class End { Complete, Stopped, Diverged };
+  // Pass `pass` (0-based, in processing order) of the scheme.
+  End pass(int pass);
+  // The result of a run that ended at `end` after prepare().
+  CalibrationResult finish(End end);
+  CalibrationResult take_result() { return std::move(result_); }
+
+ private:
+  bool stopped() const { return stop_ && stop_->load(std::memory_order_relaxed); }
+  bool finished() const {
+    return !calibrator_.settings_.online || calibrator_.finished_.load(std::memory_order_acquire);
+  }
   // Online the data arrive at the live rate: a short sleep while waiting.
-  auto wait = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
-  if (online) {
-    while (!finished() && !(settings_.t_c_s > 0.0 && s.size() > 0 && s.back().t_s >= settings_.t_c_s)) {
-      if (stopped()) {
-        result.cancelled = true;
-        return result;
-      }
-      wait();
-    }
+  static void wait() { std::this_thread::sleep_for(std::chrono::milliseconds(2)); }
+
+  bool wait_for_data();
+  bool usable();
+  bool count_first_pass();
+  FilterSettings filter_settings();
+  bool align(const FilterSettings& fs);
+  bool step(std::size_t k, int pass, bool reverse);
+  bool cross(std::size_t k, int pass);
+  void record_history(double t_s, int pass);
+  void report_progress(std::size_t i, double t_s);
+  void summarise(int pass);
+  void report_rejected();
+
+  const Calibrator& calibrator_;
+  const CalibrationSettings& settings_;
+  const SampleStore& s_;
+  CalibrationObserver* observer_;
+  const std::atomic<bool>* stop_;
+  const bool backtracking_;
+  const int rounds_, passes_;
+  CalibrationResult result_;
+  CalibrationProgress progress_;
+  std::size_t n_ = 0;               // the samples the current pass covers
+  std::size_t progress_every_ = 1;  // samples between progress reports (and stop polls)
+  double dt_s_ = 0.0;               // the nominal sample interval
+  double done_ = 0.0;               // samples processed by the completed passes
+  std::optional<CalibrationFilter> filter_;
+};
+
+Calibrator::Run::Run(const Calibrator& calibrator, CalibrationObserver* observer,
+                     const std::atomic<bool>* stop)
+    : calibrator_(calibrator),
+      settings_(calibrator.settings_),
+      s_(calibrator.samples_),
+      observer_(observer),
+      stop_(stop),
+      backtracking_(settings_.scheme == Scheme::Backtracking),
+      rounds_(backtracking_ ? std::max(1, settings_.rounds) : 1),
+      passes_(backtracking_ ? 2 * rounds_ : 1) {
+  progress_.rounds = rounds_;
+}
+
+bool Calibrator::Run::prepare() {
+  if (!wait_for_data()) {
+    result_.cancelled = true;
+    return false;
   }
-  // The first pass covers the data up to t_c (online, when set), else all.
-  if (finished()) {
-    const std::lock_guard<std::mutex> lock(rejected_mutex_);
-    if (rejected_count_ * 100 > s.size() + rejected_count_) {
-      result.error = "the data are not usable: " + std::to_string(rejected_count_) + " of " +
-                     std::to_string(s.size() + rejected_count_) + " samples are invalid, the first at " +
-                     rejected_.front();
-      return result;
-    }
+  if (!usable() || !count_first_pass()) return false;
+  progress_every_ = std::max<std::size_t>(1, n_ / 500);
+  dt_s_ = nominal_interval_s(s_);
+  const FilterSettings fs = filter_settings();
+  progress_.phase = Phase::Alignment;
+  if (observer_) observer_->on_progress(progress_);
+  return align(fs);
+}
+
+// Online, until the data reach t_c (when set) or finish() is called; false
+// when stopped meanwhile.
+bool Calibrator::Run::wait_for_data() {
+  if (!settings_.online) return true;
+  const double t_c = settings_.t_c_s;
+  while (!finished() && !(t_c > 0.0 && s_.size() > 0 && s_.back().t_s >= t_c)) {
+    if (stopped()) return false;
+    wait();
   }
-  std::size_t N = s.size();
-  if (online && settings_.t_c_s > 0.0)
-    while (N > 0 && s[N - 1].t_s > settings_.t_c_s) --N;
-  if (N < kMinSamples) {
-    result.error = "too few samples to calibrate (" + std::to_string(N) + ")";
-    return result;
-  }
-  const bool backtracking = settings_.scheme == Scheme::Backtracking;
-  const int rounds = backtracking ? std::max(1, settings_.rounds) : 1;
-  const int passes = backtracking ? 2 * rounds : 1;
-  const std::size_t progress_every = std::max<std::size_t>(1, N / 500);
-  const double dt = nominal_interval_s(s);
-  // The white noise: identified from the data unless settings or the unit set it (noise_identification.h).
-  result.noise = resolve_noise(settings_, identify_noise(s, N, settings_.static_rate_threshold_rad_s));
-  const NoiseReport& noise = result.noise;
+  return true;
+}
+
+// The share of samples push() rejected, once all data are in (online with
+// data still to come, there is no verdict).
+bool Calibrator::Run::usable() {
+  if (!finished()) return true;
+  const std::lock_guard<std::mutex> lock(calibrator_.rejected_mutex_);
+  const std::size_t rejected = calibrator_.rejected_count_, total = s_.size() + rejected;
+  if (rejected * 100 <= total) return true;
+  result_.error = "the data are not usable: " + std::to_string(rejected) + " of " + std::to_string(total) +
+                  " samples are invalid, the first at " + calibrator_.rejected_.front();
+  return false;
+}
+
+// The first pass covers the data up to t_c (online, when set), else all.
+bool Calibrator::Run::count_first_pass() {
+  n_ = s_.size();
+  if (settings_.online && settings_.t_c_s > 0.0)
+    while (n_ > 0 && s_[n_ - 1].t_s > settings_.t_c_s) --n_;
+  if (n_ >= kMinSamples) return true;
+  result_.error = "too few samples to calibrate (" + std::to_string(n_) + ")";
+  return false;
+}
+
+// The filter's settings with the run's white noise: identified from the data
+// unless settings or the unit set it (noise_identification.h).
+FilterSettings Calibrator::Run::filter_settings() {
+  result_.noise = resolve_noise(settings_, identify_noise(s_, n_, settings_.static_rate_threshold_rad_s));
+  const NoiseReport& noise = result_.noise;
   // A triad the dwells do not resolve is said in the noise report; no dwell at all is a warning.
   if (settings_.noise_origin == NoiseOrigin::Defaults && settings_.identify_noise &&
       noise.identified.dwells.empty())
-    result.warnings.push_back(noise.identified.reason + "; the filter uses the default noise");
+    result_.warnings.push_back(noise.identified.reason + "; the filter uses the default noise");
   FilterSettings fs = settings_.filter;
   fs.gyro_arw_rad_sqrt_s = noise.gyro_arw_rad_sqrt_s;
   fs.accel_vrw_m_s_sqrt_s = noise.accel_vrw_m_s_sqrt_s;
+  return fs;
+}
 
-  CalibrationProgress progress;
-  progress.rounds = rounds;
-  progress.phase = Phase::Alignment;
-  if (observer) observer->on_progress(progress);
-
-  // Coarse alignment on the dwell that starts the first pass: at t_c (the
-  // end) for backtracking, at the start for the traditional scheme.
-  std::size_t a = 0, b = 0;
-  if (backtracking) {
-    a = static_dwell_begin(s, N, settings_.static_rate_threshold_rad_s);
-    b = N;
-  } else {
-    b = static_dwell_end(s, N, settings_.static_rate_threshold_rad_s);
-  }
+// Coarse alignment on the dwell that starts the first pass: at t_c (the end)
+// for backtracking, at the start for the traditional scheme; the filter
+// starts there.
+bool Calibrator::Run::align(const FilterSettings& fs) {
+  const double threshold = settings_.static_rate_threshold_rad_s;
+  const std::size_t a = backtracking_ ? static_dwell_begin(s_, n_, threshold) : 0;
+  const std::size_t b = backtracking_ ? n_ : static_dwell_end(s_, n_, threshold);
   if (b < a + 10) {
-    result.error = std::string("no static dwell at the ") + (backtracking ? "end" : "start") +
-                   " of the data to align on (needed: at least 10 samples without gimbal motion)";
-    return result;
+    result_.error = std::string("no static dwell at the ") + (backtracking_ ? "end" : "start") +
+                    " of the data to align on (needed: at least 10 samples without gimbal motion)";
+    return false;
   }
-  const DwellAlignment alignment = align_on_dwell(s, a, b, dt, site_, settings_.initial_estimate, fs);
-  result.alignment_heading_sigma_rad = alignment.heading_sigma_rad;
-  CalibrationFilter filter(fs, site_, alignment.nav, settings_.initial_estimate, alignment.level_sigma_rad,
-                           alignment.heading_sigma_rad,
-                           backtracking ? TimeDirection::Reverse : TimeDirection::Forward);
+  const DwellAlignment alignment =
+      align_on_dwell(s_, a, b, dt_s_, calibrator_.site_, settings_.initial_estimate, fs);
+  result_.alignment_heading_sigma_rad = alignment.heading_sigma_rad;
+  filter_.emplace(fs, calibrator_.site_, alignment.nav, settings_.initial_estimate, alignment.level_sigma_rad,
+                  alignment.heading_sigma_rad,
+                  backtracking_ ? TimeDirection::Reverse : TimeDirection::Forward);
+  return true;
+}
 
-  double done = 0.0;
-  auto history_point = [&](double t, int pass) {
-    HistoryPoint h;
-    h.t_s = t;
-    h.pass = pass;
-    h.direction = filter.direction();
-    h.estimate.head<idx::CALIB>() = filter.last_correction().head<idx::CALIB>();
-    h.estimate.tail<kNumCalibParams>() = filter.estimate().to_vector();
-    h.sigma = sigma_of(filter.covariance());
-    result.history.push_back(h);
-    if (observer) observer->on_history(h);
-  };
-
-  // A short gap (dropped samples) is filled with raw increments interpolated
-  // between its neighbours, which then go through the compensation and the
-  // filter like any sample. A longer one is crossed with what the gimbal
-  // encoders say happened in it (DESIGN: never integrate across a gap): their
-  // 20 arcsec, and the lever-arm motion (10 cm/s, 10 cm) of a turning gimbal,
-  // go into the covariance. Without encoders the gimbal is taken to have
-  // stood still, which holds in a dwell; the result says so.
-  auto cross_gap = [&](std::size_t before, std::size_t after, int pass) -> bool {
-    const double gap = gap_before_s(s, after, dt);
-    if (gap <= kInterpolatedGapS) {
-      const auto missing = static_cast<int>(std::lround(gap / dt));
-      for (int m = 1; m <= missing; ++m) {
-        const int j = filter.direction() == TimeDirection::Forward ? m : missing + 1 - m;
-        const double w = static_cast<double>(j) / (missing + 1);
-        if (!filter.process_interpolated((1 - w) * s[before].dtheta_rad + w * s[after].dtheta_rad,
-                                         (1 - w) * s[before].dv_m_s + w * s[after].dv_m_s, dt))
-          return false;
+Calibrator::Run::End Calibrator::Run::pass(int pass) {
+  const bool reverse = backtracking_ && pass % 2 == 0;
+  filter_->set_direction(reverse ? TimeDirection::Reverse : TimeDirection::Forward);
+  progress_.phase = reverse ? Phase::Reverse : Phase::Forward;
+  progress_.round = pass / 2 + 1;
+  // A later reverse pass covers the data there are when it starts; a
+  // forward pass runs on as long as data arrive (online).
+  if (reverse && pass > 0) n_ = s_.size();
+  double next_history_s = reverse ? s_[n_ - 1].t_s : s_[0].t_s;
+  for (std::size_t i = 0;; ++i) {
+    if (reverse ? i == n_ : i >= n_) {
+      if (reverse) break;
+      while ((n_ = s_.size()) <= i && !finished()) {
+        if (stopped()) return End::Stopped;
+        wait();
       }
-      return true;
+      if (i >= n_) break;
     }
-    const bool encoders = s[before].has_gimbal() && s[after].has_gimbal();
-    const Vec3 dtheta = encoders
-                            ? rotvec_from_dcm(dcm_b_I(s[before].outer_rad, s[before].inner_rad).transpose() *
-                                              dcm_b_I(s[after].outer_rad, s[after].inner_rad))
-                            : Vec3::Zero();
-    const bool turned = dtheta.norm() > 0.0;
-    filter.bridge_gap(dtheta, gap, turned ? units::arcsec(20.0) : 0.0, turned ? 0.1 : 0.0,
-                      turned ? 0.1 : 0.0);
-    if (pass == 0 && !encoders)
-      result.warnings.push_back("gap of " + std::to_string(gap) +
-                                " s after t = " + std::to_string(s[before].t_s) +
-                                " s crossed without encoder angles, assuming the gimbal stood still");
-    return true;
-  };
-  auto diverged = [&](double t) {
-    result.error = "filter diverged at t = " + std::to_string(t) + " s: " + filter.error();
-    return result;
-  };
-
-  auto cancel = [&] {
-    result.cancelled = true;
-    result.estimate = filter.estimate();
-    result.filter_sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
-    result.sigma = result.filter_sigma;
-    result.final_nav = filter.nav();
-    return result;
-  };
-  for (int pass = 0; pass < passes; ++pass) {
-    const bool reverse = backtracking && pass % 2 == 0;
-    filter.set_direction(reverse ? TimeDirection::Reverse : TimeDirection::Forward);
-    progress.phase = reverse ? Phase::Reverse : Phase::Forward;
-    progress.round = pass / 2 + 1;
-    // A later reverse pass covers the data there are when it starts; a
-    // forward pass runs on as long as data arrive (online).
-    if (reverse && pass > 0) N = s.size();
-    double next_history = reverse ? s[N - 1].t_s : s[0].t_s;
-    for (std::size_t i = 0;; ++i) {
-      if (reverse ? i == N : i >= N) {
-        if (reverse) break;
-        while ((N = s.size()) <= i && !finished()) {
-          if (stopped()) return cancel();
-          wait();
-        }
-        if (i >= N) break;
-      }
-      const std::size_t k = reverse ? N - 1 - i : i;
-      if (!reverse && gap_before_s(s, k, dt) > 0.0 && !cross_gap(k - 1, k, pass)) return diverged(s[k].t_s);
-      if (!filter.process(s[k].dtheta_rad, s[k].dv_m_s, dt)) return diverged(s[k].t_s);
-      if (reverse && gap_before_s(s, k, dt) > 0.0 && !cross_gap(k - 1, k, pass)) return diverged(s[k].t_s);
-      const double t = reverse ? s[k].t_s - dt : s[k].t_s;
-      if (reverse ? t <= next_history : t >= next_history) {
-        history_point(t, pass);
-        next_history += reverse ? -settings_.history_interval_s : settings_.history_interval_s;
-      }
-      if (i % progress_every == 0) {
-        if (stopped()) return cancel();
-        if (observer) {
-          const double total = static_cast<double>(passes) * static_cast<double>(s.size());
-          progress.fraction = std::min(1.0, (done + static_cast<double>(i)) / total);
-          progress.data_time_s = t;
-          progress.behind_s = s.back().t_s - t;
-          observer->on_progress(progress);
-        }
-      }
+    const std::size_t k = reverse ? n_ - 1 - i : i;
+    if (!step(k, pass, reverse)) {
+      result_.error = "filter diverged at t = " + std::to_string(s_[k].t_s) + " s: " + filter_->error();
+      return End::Diverged;
     }
-    done += static_cast<double>(N);
-    const auto nis = filter.take_nis();
-    PassSummary summary;
-    summary.round = pass / 2 + 1;
-    summary.direction = filter.direction();
-    summary.measurements = nis.count;
-    summary.mean_nis = nis.count ? nis.sum / nis.count : 0.0;
-    for (int row = 0; row < kMeasurementRows; ++row)
-      summary.row_nis[row] = nis.count ? nis.row_sum[row] / nis.count : 0.0;
-    summary.estimate = filter.estimate();
-    result.passes.push_back(summary);
-    if (pass == 0)
-      result.sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
+    const double t = reverse ? s_[k].t_s - dt_s_ : s_[k].t_s;
+    if (reverse ? t <= next_history_s : t >= next_history_s) {
+      record_history(t, pass);
+      next_history_s += reverse ? -settings_.history_interval_s : settings_.history_interval_s;
+    }
+    if (i % progress_every_ == 0) {
+      if (stopped()) return End::Stopped;
+      report_progress(i, t);
+    }
   }
-  {
-    const std::lock_guard<std::mutex> lock(rejected_mutex_);
-    for (const std::string& r : rejected_) result.warnings.push_back("sample rejected at " + r);
-    if (rejected_count_ > rejected_.size())
-      result.warnings.push_back("and " + std::to_string(rejected_count_ - rejected_.size()) +
-                                " more samples rejected");
-  }
-  result.ok = true;
-  result.estimate = filter.estimate();
-  result.filter_sigma = ImuErrors::from_vector(sigma_of(filter.covariance()).tail<kNumCalibParams>());
-  result.final_nav = filter.nav();
+  done_ += static_cast<double>(n_);
+  summarise(pass);
+  return End::Complete;
+}
+
+// Sample k through the filter, with the gap before it crossed where the
+// direction meets it: before the sample forward, after it in reverse. False
+// when the filter diverged.
+bool Calibrator::Run::step(std::size_t k, int pass, bool reverse) {
+  const bool gap = gap_before_s(s_, k, dt_s_) > 0.0;
+  if (!reverse && gap && !cross(k, pass)) return false;
+  if (!filter_->process(s_[k].dtheta_rad, s_[k].dv_m_s, dt_s_)) return false;
+  return !(reverse && gap) || cross(k, pass);
+}
+
+// The gap before sample k (gap_crossing.h); the first pass says where it
+// assumed the gimbal at rest.
+bool Calibrator::Run::cross(std::size_t k, int pass) {
+  const GapCrossing crossing = cross_gap(*filter_, s_, k, dt_s_);
+  if (crossing == GapCrossing::AssumingRest && pass == 0)
+    result_.warnings.push_back("gap of " + std::to_string(gap_before_s(s_, k, dt_s_)) +
+                               " s after t = " + std::to_string(s_[k - 1].t_s) +
+                               " s crossed without encoder angles, assuming the gimbal stood still");
+  return crossing != GapCrossing::Diverged;
+}
+
+void Calibrator::Run::record_history(double t, int pass) {
+  const CalibrationFilter& filter = *filter_;
+  HistoryPoint h;
+  h.t_s = t;
+  h.pass = pass;
+  h.direction = filter.direction();
+  h.estimate.head<idx::CALIB>() = filter.last_correction().head<idx::CALIB>();
+  h.estimate.tail<kNumCalibParams>() = filter.estimate().to_vector();
+  h.sigma = sigma_of(filter.covariance());
+  result_.history.push_back(h);
+  if (observer_) observer_->on_history(h);
+}
+
+// Sample i of the current pass, at t, processed.
+void Calibrator::Run::report_progress(std::size_t i, double t) {
+  if (!observer_) return;
+  const double total = static_cast<double>(passes_) * static_cast<double>(s_.size());
+  progress_.fraction = std::min(1.0, (done_ + static_cast<double>(i)) / total);
+  progress_.data_time_s = t;
+  progress_.behind_s = s_.back().t_s - t;
+  observer_->on_progress(progress_);
+}
+
+void Calibrator::Run::summarise(int pass) {
+  const auto nis = filter_->take_nis();
+  PassSummary summary;
+  summary.round = pass / 2 + 1;
+  summary.direction = filter_->direction();
+  summary.measurements = nis.count;
+  summary.mean_nis = nis.count ? nis.sum / nis.count : 0.0;
+  for (int row = 0; row < kMeasurementRows; ++row)
+    summary.row_nis[row] = nis.count ? nis.row_sum[row] / nis.count : 0.0;
+  summary.estimate = filter_->estimate();
+  result_.passes.push_back(summary);
+  if (pass == 0) result_.sigma = calibration_sigma_of(filter_->covariance());
+}
+
+void Calibrator::Run::report_rejected() {
+  const std::lock_guard<std::mutex> lock(calibrator_.rejected_mutex_);
+  for (const std::string& r : calibrator_.rejected_) result_.warnings.push_back("sample rejected at " + r);
+  if (calibrator_.rejected_count_ > calibrator_.rejected_.size())
+    result_.warnings.push_back("and " +
+                               std::to_string(calibrator_.rejected_count_ - calibrator_.rejected_.size()) +
+                               " more samples rejected");
+}
+
+// A completed and a stopped run are filled in alike: the filter's state where
+// it ended, the reported sigma after the first complete pass (the current
+// covariance when none completed), the samples rejected and the sigma
+// against the data. A diverged run keeps its error and what led to it.
+CalibrationResult Calibrator::Run::finish(End end) {
+  if (end == End::Diverged) return take_result();
+  const CalibrationFilter& filter = *filter_;
+  result_.ok = end == End::Complete;
+  result_.cancelled = end == End::Stopped;
+  result_.estimate = filter.estimate();
+  result_.filter_sigma = calibration_sigma_of(filter.covariance());
+  if (result_.passes.empty()) result_.sigma = result_.filter_sigma;
+  result_.final_nav = filter.nav();
+  report_rejected();
   std::vector<double> mean_nis;
-  for (const PassSummary& p : result.passes) mean_nis.push_back(p.mean_nis);
-  result.consistency = check_consistency(noise.identified, noise.gyro_arw_rad_sqrt_s,
-                                         noise.accel_vrw_m_s_sqrt_s, mean_nis, kMeasurementRows);
-  progress.fraction = 1.0;
-  if (observer) observer->on_progress(progress);
-  return result;
+  for (const PassSummary& p : result_.passes) mean_nis.push_back(p.mean_nis);
+  const NoiseReport& noise = result_.noise;
+  result_.consistency = check_consistency(noise.identified, noise.gyro_arw_rad_sqrt_s,
+                                          noise.accel_vrw_m_s_sqrt_s, mean_nis, kMeasurementRows);
+  if (result_.ok) {
+    progress_.fraction = 1.0;
+    if (observer_) observer_->on_progress(progress_);
+  }
+  return take_result();
+}
+
+CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atomic<bool>* stop) const {
+  Run job(*this, observer, stop);
+  if (!job.prepare()) return job.take_result();
+  Run::End end = Run::End::Complete;
+  for (int pass = 0; pass < job.passes() && end == Run::End::Complete; ++pass) end = job.pass(pass);
+  return job.finish(end);
 }
 
 }  // namespace rinscal

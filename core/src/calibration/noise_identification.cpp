@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "rinscal/math/units.h"
+#include "rinscal/nav/sample_gap.h"
 
 namespace rinscal {
 
@@ -41,7 +42,7 @@ std::vector<StaticInterval> static_dwells(const SampleStore& s, std::size_t n,
     for (std::size_t k = a; k < a + w; ++k) sum += s[k].dtheta_rad;
     const double t0 = a == 0 ? s[0].t_s - dt : s[a - 1].t_s, t1 = s[a + w - 1].t_s;
     // A gap in the data ends a dwell: the Allan sums assume uniform samples.
-    const bool gap = t1 - t0 > 1.5 * dt * static_cast<double>(w);
+    const bool gap = is_gap(t1 - t0, dt * static_cast<double>(w));
     const bool still = !gap && sum.norm() / (t1 - t0) <= static_rate_threshold_rad_s;
     if (still && !in_run) {
       run_t0 = t0;

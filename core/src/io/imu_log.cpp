@@ -10,6 +10,7 @@
 #include "import_reader.h"
 #include "rinscal/io/imu_csv.h"
 #include "rinscal/io/native_log.h"
+#include "rinscal/nav/sample_gap.h"
 
 namespace rinscal {
 
@@ -25,7 +26,7 @@ class GapScan {
     const double dt = 1.0 / rate_hz_;
     for (const ImuSample& s : samples) {
       const double step = s.t_s - prev_t_s_;
-      if (!first_ && step > 1.5 * dt) {
+      if (!first_ && is_gap(step, dt)) {
         // A step of k intervals means k - 1 samples are missing.
         const auto missing = static_cast<std::size_t>(std::llround(step / dt)) - 1;
         gaps_.push_back({prev_t_s_, step, missing});

@@ -8,6 +8,7 @@
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/gimbal/path.h"
 #include "rinscal/math/units.h"
+#include "rinscal/nav/sample_gap.h"
 
 namespace rinscal {
 namespace {
@@ -55,7 +56,7 @@ FreeNavigation::FreeNavigation(const Site& site, double rate_hz, const ImuErrors
 void FreeNavigation::push(const ImuSample& s) {
   if (!result_.error.empty()) return;
   // Free navigation integrates every increment: a lost one is a lost rotation.
-  if (samples_ > 0 && s.t_s - last_t_s_ > 1.5 * dt_) {
+  if (samples_ > 0 && is_gap(s.t_s - last_t_s_, dt_)) {
     result_.error = "gap of " + seconds(s.t_s - last_t_s_ - dt_) + " s after t = " + seconds(last_t_s_) +
                     " s: free navigation needs every sample";
     return;

@@ -170,6 +170,8 @@ class Calibrator {
                         const std::atomic<bool>* stop = nullptr) const;
 
  private:
+  class Run;  // one run() through its phases
+
   Site site_;
   CalibrationSettings settings_;
   SampleStore samples_;

@@ -44,8 +44,7 @@ struct ImuLog {
   std::vector<std::string> warnings;
 };
 
-// Every time step longer than 1.5 nominal intervals (1/rate_hz). The tolerance
-// absorbs clock jitter yet catches a single dropped sample (2 intervals).
+// Every gap (is_gap, nav/sample_gap.h) at the nominal interval 1/rate_hz.
 std::vector<LogGap> find_gaps(const std::vector<ImuSample>& samples, double rate_hz);
 
 // One-line summary of gaps for ImuLog::warnings ("3 gaps, 12 samples missing,
