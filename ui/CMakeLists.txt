@@ -1,5 +1,9 @@
 # The workstation window, one folder per feature (README, Layout).
 add_library(rinscal_ui STATIC
+  # common/: what several features share: work off the GUI thread, the font of aligned columns
+  include/rinscal/ui/common/worker_thread.h
+  include/rinscal/ui/common/fixed_pitch_font.h
+  src/common/fixed_pitch_font.cpp
   # window/: the main window, its menus and docks, dialogs, library versions
   include/rinscal/ui/window/main_window.h
   include/rinscal/ui/window/dialog_provider.h
@@ -31,7 +35,6 @@ add_library(rinscal_ui STATIC
   include/rinscal/ui/calibration/convergence_view.h
   include/rinscal/ui/calibration/log_loader.h
   include/rinscal/ui/calibration/results_view.h
-  include/rinscal/ui/calibration/worker_thread.h
   src/calibration/calibration_panel.cpp
   src/calibration/calibration_run.cpp
   src/calibration/calibration_workbench.cpp

@@ -1352,10 +1352,6 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
         <translation>验证</translation>
     </message>
     <message>
-        <source>&amp;Start calibration</source>
-        <translation>开始标定(&amp;S)</translation>
-    </message>
-    <message>
         <source>Run the calibration with the settings of the Calibration panel (Ctrl+R)</source>
         <translation>按“标定”面板的设置运行标定 (Ctrl+R)</translation>
     </message>
@@ -1981,10 +1977,6 @@ line %1: %2</source>
     <message>
         <source>&amp;Start calibration</source>
         <translation>开始标定(&amp;S)</translation>
-    </message>
-    <message>
-        <source>Calibration runs come with a later release</source>
-        <translation>标定运行将在后续版本中提供</translation>
     </message>
     <message>
         <source>&amp;Device</source>

@@ -85,6 +85,10 @@ endif()
 rinscal_qtest_nodisplay(test_import_dialog test_import_dialog.cpp)
 target_include_directories(test_import_dialog PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
+# The font of the views that line up columns where fontconfig's "monospace" is
+# not fixed pitch (the test sets its own fonts.conf).
+rinscal_qtest(test_fixed_pitch_font test_fixed_pitch_font.cpp)
+
 # The archive browser's unit history and archive field (issue 19), on the db
 # tests' PostgreSQL server (the pg_server fixture), with sessions written by
 # tests/db's archive writer. Offscreen only.

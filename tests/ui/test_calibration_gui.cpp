@@ -13,6 +13,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_plot_intervalcurve.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
@@ -159,12 +160,15 @@ class TestCalibrationGui : public QObject {
               wb->panel()->grab().save(screenshotPath(QStringLiteral("calibration_panel_midrun")));
               wb->convergence()->grab().save(screenshotPath(QStringLiteral("convergence_midrun")));
             });
+    auto* fileReport = w->findChild<QAction*>(QStringLiteral("actionExportReport"));
+    QVERIFY(!fileReport->isEnabled());  // no result yet
     QTest::mouseClick(wb->panel()->runButton(), Qt::LeftButton);
     QVERIFY(wb->controller()->isRunning());
     QVERIFY(!wb->panel()->runButton()->isEnabled());
     QVERIFY(wb->panel()->cancelButton()->isEnabled());
     QVERIFY(waitFinished(done));
     QVERIFY(grabbed);
+    QVERIFY(fileReport->isEnabled());
     const auto outcome = done.first().first().value<CalibrationOutcome>();
     QCOMPARE(int(outcome.state), int(db::SessionState::Complete));
     QVERIFY(outcome.result->ok);
@@ -218,6 +222,10 @@ class TestCalibrationGui : public QObject {
     dialogs_->queueFileName(file(QStringLiteral("report.pdf")));
     QVERIFY(wb->results()->exportReport());
     QVERIFY(QFileInfo(file(QStringLiteral("report.pdf"))).size() > 10000);
+    // File > Export report... writes the same report.
+    dialogs_->queueFileName(file(QStringLiteral("file-menu-report.pdf")));
+    fileReport->trigger();
+    QVERIFY(QFileInfo(file(QStringLiteral("file-menu-report.pdf"))).size() > 10000);
     dialogs_->queueFileName(file(QStringLiteral("plot.svg")));
     QCOMPARE(wb->convergence()->exportPlot(0, file(QStringLiteral("plot.svg"))), QString());
     QVERIFY(QFileInfo(file(QStringLiteral("plot.svg"))).size() > 0);

@@ -15,12 +15,14 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolBar>
 #include <QUrl>
 #include <QtTest>
 #include <fstream>
 
 #include "gui_test_support.h"
 #include "rinscal/simulation/scenario.h"
+#include "rinscal/ui/calibration/calibration_workbench.h"
 #include "rinscal/ui/calibration/log_loader.h"
 #include "rinscal/ui/gimbal/gimbal_scene.h"
 #include "rinscal/ui/gimbal/gimbal_view.h"
@@ -87,6 +89,34 @@ class TestMainWindow : public QObject {
     act(*w, "actionShortcuts")->trigger();
     QCOMPARE(dialogs_->messages().size(), 1);
     QVERIFY(dialogs_->messages()[0].text.contains(QStringLiteral("Open log")));
+  }
+
+  void calibrationDocksAndActionsGoWhereTheWindowSays() {
+    auto w = makeWindow();
+    const QList<QDockWidget*> docks = w->calibration()->docks();
+    auto* editor = w->findChild<QDockWidget*>(QStringLiteral("pathEditorDock"));
+    auto* gimbal = w->findChild<QDockWidget*>(QStringLiteral("gimbalDock"));
+    QCOMPARE(w->tabifiedDockWidgets(editor), QList<QDockWidget*>{docks[0]});
+    QCOMPARE(w->tabifiedDockWidgets(gimbal), docks.mid(1));
+    // View: the window's panels, the calibration docks, then the toolbar.
+    auto* view = w->findChild<QMenu*>(QStringLiteral("menuView"));
+    const QList<QAction*> toggles = view->actions().mid(0, 11);
+    QCOMPARE(toggles.mid(4, 6),
+             (QList<QAction*>{docks[0]->toggleViewAction(), docks[1]->toggleViewAction(),
+                              docks[2]->toggleViewAction(), docks[3]->toggleViewAction(),
+                              docks[4]->toggleViewAction(), docks[5]->toggleViewAction()}));
+    QCOMPARE(toggles[10], w->findChild<QToolBar*>(QStringLiteral("mainToolBar"))->toggleViewAction());
+    auto* session = w->findChild<QMenu*>(QStringLiteral("menuSession"));
+    QAction* start = act(*w, "actionStartCalibration");
+    QAction* cancel = act(*w, "actionCancelCalibration");
+    QVERIFY(session->actions().contains(start) && session->actions().contains(cancel));
+    QVERIFY(start->isEnabled());
+    QCOMPARE(start->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_R));
+    QCOMPARE(start->toolTip(),
+             QStringLiteral("Run the calibration with the settings of the Calibration panel (Ctrl+R)"));
+    QVERIFY(!cancel->isEnabled());
+    QCOMPARE(act(*w, "actionExportReport")->toolTip(),
+             QStringLiteral("The acceptance report of the results shown"));
   }
 
   void opensTable2ThroughTheDialogEditsAndUndoes() {

@@ -2,7 +2,6 @@
 
 #include <QComboBox>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
@@ -21,6 +20,7 @@
 #include "rinscal/report/report.h"
 #include "rinscal/ui/archive/unit_history_view.h"
 #include "rinscal/ui/calibration/results_view.h"
+#include "rinscal/ui/common/fixed_pitch_font.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
 namespace rinscal::ui {
@@ -233,9 +233,7 @@ QVariant ParameterComparisonModel::data(const QModelIndex& index, int role) cons
     case Qt::ForegroundRole:
       return beyond && index.column() == Difference ? QVariant(kFailInk) : QVariant();
     case Qt::FontRole: {
-      QFont f = index.column() >= First && index.column() <= Difference
-                    ? QFontDatabase::systemFont(QFontDatabase::FixedFont)
-                    : QFont();
+      QFont f = index.column() >= First && index.column() <= Difference ? fixedPitchFont() : QFont();
       if (beyond && index.column() == Difference) f.setBold(true);
       return f;
     }

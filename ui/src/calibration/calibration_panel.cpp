@@ -115,23 +115,39 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   simSource_->setObjectName(QStringLiteral("sourceSimulation"));
   deviceSource_ = new QRadioButton(tr("Connected device"), sourceBox);
   deviceSource_->setObjectName(QStringLiteral("sourceDevice"));
-  deviceSource_->setEnabled(false);
-  deviceSource_->setToolTip(tr("Device links come with a later release"));
   sourceGroup_->addButton(logSource_, static_cast<int>(db::SessionSource::Log));
   sourceGroup_->addButton(simSource_, static_cast<int>(db::SessionSource::Simulation));
   sourceGroup_->addButton(deviceSource_, static_cast<int>(db::SessionSource::Device));
   simSource_->setChecked(true);
-  logLabel_ = new QLabel(tr("no log open (File \u203a Open log)"), sourceBox);
-  logLabel_->setObjectName(QStringLiteral("logDescription"));
-  logLabel_->setEnabled(false);
-  logLabel_->setWordWrap(true);
-  logLabel_->setContentsMargins(22, 0, 0, 0);
+  // Under its source: what it offers, or what it needs first.
+  auto sourceDescription = [sourceBox](const QString& text, const char* name) {
+    auto* l = new QLabel(text, sourceBox);
+    l->setObjectName(QLatin1String(name));
+    l->setEnabled(false);
+    l->setWordWrap(true);
+    l->setContentsMargins(22, 0, 0, 0);
+    return l;
+  };
+  logLabel_ = sourceDescription(tr("no log open (File \u203a Open log)"), "logDescription");
+  deviceLabel_ =
+      sourceDescription(tr("connect to a unit in the Device dock first (Device \u203a Connect to RINS...)"),
+                        "deviceDescription");
   auto* sourceLayout = new QVBoxLayout(sourceBox);
   sourceLayout->setSpacing(2);
   sourceLayout->addWidget(logSource_);
   sourceLayout->addWidget(logLabel_);
   sourceLayout->addWidget(simSource_);
   sourceLayout->addWidget(deviceSource_);
+  sourceLayout->addWidget(deviceLabel_);
+  deviceNote_ = new QLabel(
+      tr("A session on this unit as the Device dock sets it up: its t_c, acceptance limits and recording; "
+         "online backtracking with the shipped filter settings and the noise the unit declares, else what "
+         "its static dwells show. The result comes to Results and the archive."),
+      this);
+  deviceNote_->setObjectName(QStringLiteral("deviceNote"));
+  deviceNote_->setWordWrap(true);
+  deviceNote_->setStyleSheet(QStringLiteral("color: #666;"));
+  deviceNote_->hide();  // as wide as the dock is: never what sizes it
 
   // Scenario.
   scenarioBox_ = new QGroupBox(tr("Simulated session"), this);
@@ -276,6 +292,7 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   auto* v = new QVBoxLayout(content);
   v->setContentsMargins(6, 6, 6, 6);
   v->addWidget(sourceBox);
+  v->addWidget(deviceNote_);
   v->addWidget(scenarioBox_);
   v->addWidget(settingsBox);
   v->addWidget(noiseBox);
@@ -283,6 +300,7 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   v->addWidget(sessionBox);
   v->addWidget(limitsBox);
   v->addStretch(1);
+  runSettingsBoxes_ = {settingsBox, noiseBox, priorBox, sessionBox, limitsBox};
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -471,6 +489,16 @@ void CalibrationPanel::setLogDescription(const QString& text, const QString& uni
   updateEnabled();
 }
 
+void CalibrationPanel::setDeviceDescription(const QString& text) {
+  haveDevice_ = !text.isEmpty();
+  deviceLabel_->setText(haveDevice_
+                            ? text
+                            : tr("connect to a unit in the Device dock first (Device \u203a Connect to "
+                                 "RINS...)"));
+  if (!haveDevice_ && source() == db::SessionSource::Device) setSource(db::SessionSource::Simulation);
+  updateEnabled();
+}
+
 void CalibrationPanel::setRunning(bool running) {
   running_ = running;
   if (running) {
@@ -503,8 +531,14 @@ void CalibrationPanel::updateEnabled() {
   logSource_->setEnabled(haveLog_ && !running_);
   logLabel_->setEnabled(haveLog_);
   simSource_->setEnabled(!running_);
+  deviceSource_->setEnabled(haveDevice_ && !running_);
+  deviceLabel_->setEnabled(haveDevice_);
   const bool sim = source() == db::SessionSource::Simulation;
+  const bool device = source() == db::SessionSource::Device;
   scenarioBox_->setEnabled(sim && !running_);
+  // A device session takes none of them: shown, they would say otherwise.
+  for (QWidget* box : runSettingsBoxes_) box->setVisible(!device);
+  deviceNote_->setVisible(device);
   for (QWidget* w :
        std::initializer_list<QWidget*>{scheme_, measurementRate_, unit_, operator_, notes_, limits_})
     w->setEnabled(!running_);
@@ -512,7 +546,8 @@ void CalibrationPanel::updateEnabled() {
   for (QWidget* w : std::initializer_list<QWidget*>{arw_, vrw_}) w->setEnabled(!running_);
   noiseAutomatic_->setEnabled(!running_ && noiseEdited_);
   rounds_->setEnabled(!running_ && scheme_->currentData().toInt() == static_cast<int>(Scheme::Backtracking));
-  run_->setEnabled(!running_ && (sim || (source() == db::SessionSource::Log && haveLog_)));
+  run_->setEnabled(!running_ &&
+                   (sim || (source() == db::SessionSource::Log && haveLog_) || (device && haveDevice_)));
   cancel_->setEnabled(running_);
   updateNoise();
 }

@@ -11,7 +11,7 @@
 #include "rinscal/db/session_support.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/simulated_session.h"
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 namespace {
@@ -227,9 +227,12 @@ void CalibrationController::drainMailbox() {
   if (m.progress) {
     const CalibrationProgress& p = *m.progress;
     const double elapsed = clock_.elapsed() / 1000.0;
-    const double eta = p.fraction > 0.02 ? elapsed * (1.0 - p.fraction) / p.fraction : -1.0;
-    Q_EMIT progressChanged(p, elapsed, eta);
+    Q_EMIT progressChanged(p, elapsed, remainingS(p.fraction, elapsed));
   }
+}
+
+double remainingS(double fraction, double elapsedS) {
+  return fraction > 0.02 ? elapsedS * (1.0 - fraction) / fraction : -1.0;
 }
 
 CalibrationController::CalibrationController(QObject* parent)

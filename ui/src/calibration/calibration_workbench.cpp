@@ -5,11 +5,11 @@
 #include <QFileInfo>
 #include <QKeySequence>
 #include <QMenu>
-#include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QThread>
+#include <algorithm>
 
 #include "rinscal/db/archive.h"
 #include "rinscal/simulation/scenario.h"
@@ -29,9 +29,35 @@
 #include "rinscal/ui/window/main_window.h"
 
 namespace rinscal::ui {
+namespace {
 
-CalibrationWorkbench::CalibrationWorkbench(MainWindow* window, const QString& archivePath)
-    : QObject(window), window_(window), archive_(std::make_unique<db::Archive>()) {
+// "Complete · accepted · session 12", "Cancelled · archived as aborted" (an
+// abort without a reason: the operator's cancel), "Aborted: why", "Failed: why".
+QString finishedText(db::SessionState state, bool accepted, const QString& why,
+                     std::optional<qint64> sessionId) {
+  QString text;
+  switch (state) {
+    case db::SessionState::Complete:
+      text = accepted ? CalibrationWorkbench::tr("Complete \u00b7 accepted")
+                      : CalibrationWorkbench::tr("Complete \u00b7 rejected");
+      break;
+    case db::SessionState::Aborted:
+      text = why.isEmpty() ? CalibrationWorkbench::tr("Cancelled \u00b7 archived as aborted")
+                           : CalibrationWorkbench::tr("Aborted: %1").arg(why);
+      break;
+    default:
+      text = CalibrationWorkbench::tr("Failed: %1").arg(why);
+      break;
+  }
+  if (sessionId) text += CalibrationWorkbench::tr(" \u00b7 session %1").arg(*sessionId);
+  return text;
+}
+
+}  // namespace
+
+CalibrationWorkbench::CalibrationWorkbench(MainWindow* window, const WindowParts& parts,
+                                           const QString& archivePath)
+    : QObject(window), window_(window), parts_(parts), archive_(std::make_unique<db::Archive>()) {
   setObjectName(QStringLiteral("calibrationWorkbench"));
   controller_ = new CalibrationController(this);
   panel_ = new CalibrationPanel(window->dialogs(), window);
@@ -85,58 +111,43 @@ void CalibrationWorkbench::createDocks() {
   noiseDock_ = newDock(window_, allan_, tr("Noise (Allan deviation)"), "noiseDock");
   verificationDock_ = newDock(window_, verification_, tr("Verification"), "verificationDock");
   // Beside the panels of the window: the calibration panel with the path
-  // editor, the plots, results and archive with the gimbal view.
-  auto* editor = window_->findChild<QDockWidget*>(QStringLiteral("pathEditorDock"));
-  auto* gimbal = window_->findChild<QDockWidget*>(QStringLiteral("gimbalDock"));
-  // Tabified straight away: added side by side first, their minimum heights
-  // would add up and grow the window.
-  if (editor) {
-    window_->tabifyDockWidget(editor, panelDock_);
-    editor->raise();
-  } else {
-    window_->addDockWidget(Qt::LeftDockWidgetArea, panelDock_);
-  }
-  QDockWidget* anchor = gimbal;
+  // editor, the plots, results and archive with the gimbal view. Tabified
+  // straight away: added side by side first, their minimum heights would add
+  // up and grow the window.
+  window_->tabifyDockWidget(parts_.pathEditorDock, panelDock_);
+  parts_.pathEditorDock->raise();
+  QDockWidget* anchor = parts_.gimbalDock;
   for (QDockWidget* d : {plotsDock_, resultsDock_, archiveDock_, noiseDock_, verificationDock_}) {
-    if (anchor)
-      window_->tabifyDockWidget(anchor, d);
-    else
-      window_->addDockWidget(Qt::RightDockWidgetArea, d);
+    window_->tabifyDockWidget(anchor, d);
     anchor = d;
   }
-  if (gimbal) gimbal->raise();
+  parts_.gimbalDock->raise();
 
-  runAction_ = window_->findChild<QAction*>(QStringLiteral("actionStartCalibration"));
-  if (!runAction_) runAction_ = new QAction(tr("&Start calibration"), window_);
-  runAction_->setEnabled(true);
-  runAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-  runAction_->setToolTip(tr("Run the calibration with the settings of the Calibration panel (Ctrl+R)"));
+  parts_.startCalibration->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  parts_.startCalibration->setToolTip(
+      tr("Run the calibration with the settings of the Calibration panel (Ctrl+R)"));
   cancelAction_ = new QAction(tr("&Cancel calibration"), window_);
   cancelAction_->setObjectName(QStringLiteral("actionCancelCalibration"));
   cancelAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAction_->setEnabled(false);
-  if (auto* session = window_->findChild<QMenu*>(QStringLiteral("menuSession")))
-    session->addAction(cancelAction_);
-  if (auto* view = window_->findChild<QMenu*>(QStringLiteral("menuView"))) {
-    QAction* before = view->actions().value(3);  // after the three panels of the window
-    for (QDockWidget* d : docks()) view->insertAction(before, d->toggleViewAction());
-  }
-  if (auto* report = window_->findChild<QAction*>(QStringLiteral("actionExportReport"))) {
-    report->setToolTip(tr("The acceptance report of the results shown"));
-    connect(report, &QAction::triggered, results_, &ResultsView::exportReport);
-  }
+  parts_.sessionMenu->addAction(cancelAction_);
+  for (QDockWidget* d : docks()) parts_.viewMenu->insertAction(parts_.viewMenuAnchor, d->toggleViewAction());
+  parts_.exportReport->setToolTip(tr("The acceptance report of the results shown"));
+  connect(parts_.exportReport, &QAction::triggered, results_, &ResultsView::exportReport);
+  // Available when the results' own report is: a complete run shown.
+  auto followReport = [this] { parts_.exportReport->setEnabled(results_->reportAction()->isEnabled()); };
+  followReport();
+  connect(results_->reportAction(), &QAction::changed, parts_.exportReport, followReport);
 }
 
 void CalibrationWorkbench::connectParts() {
   connect(panel_, &CalibrationPanel::runRequested, this, &CalibrationWorkbench::run);
   connect(panel_, &CalibrationPanel::cancelRequested, this, &CalibrationWorkbench::cancel);
-  connect(runAction_, &QAction::triggered, this, &CalibrationWorkbench::run);
+  connect(parts_.startCalibration, &QAction::triggered, this, &CalibrationWorkbench::run);
   connect(cancelAction_, &QAction::triggered, this, &CalibrationWorkbench::cancel);
 
   connect(controller_, &CalibrationController::started, this, [this] {
-    panel_->setRunning(true);
-    runAction_->setEnabled(false);
-    cancelAction_->setEnabled(true);
+    setRunning(true);
     plotsDock_->raise();
   });
   connect(controller_, &CalibrationController::stageChanged, panel_, &CalibrationPanel::showStage);
@@ -146,13 +157,7 @@ void CalibrationWorkbench::connectParts() {
   connect(controller_, &CalibrationController::finished, this, &CalibrationWorkbench::showOutcome);
   connect(controller_, &CalibrationController::archiveError, this,
           [this](const QString& message) { window_->dialogs()->error(window_, tr("Archive"), message); });
-  connect(browser_, &ArchiveBrowser::sessionOpened, this, [this](const CalibrationOutcome& o) {
-    convergence_->setTruth(o.truth);
-    convergence_->setHistory(o.result->history);
-    results_->setOutcome(o);
-    verification_->setResults(o);
-    resultsDock_->raise();
-  });
+  connect(browser_, &ArchiveBrowser::sessionOpened, this, &CalibrationWorkbench::showArchived);
   connect(browser_, &ArchiveBrowser::archiveRequested, this, [this](const QString& location) {
     const QString previous = archive_->isOpen() ? archive_->path() : QString();
     const QString err = openArchive(location);
@@ -176,6 +181,18 @@ void CalibrationWorkbench::connectParts() {
   });
   connect(verifier_, &VerificationController::finished, this, [this](const VerificationOutcome& o) {
     if (o.verificationId) browser_->refresh();  // its Verified column
+  });
+  DevicePanel* device = window_->devicePanel();
+  connect(device, &DevicePanel::sessionStateChanged, this, &CalibrationWorkbench::updateDeviceSource);
+  connect(device, &DevicePanel::sessionFinished, this, &CalibrationWorkbench::showDeviceSession);
+  connect(device, &DevicePanel::sessionProgress, this, [this](const device::DeviceSessionProgress& p) {
+    if (!deviceRun_) return;
+    // Done when the path is: the share of it the data have reached.
+    CalibrationProgress c = p.calibration;
+    c.fraction = p.endS > 0.0 ? std::clamp(p.dataTimeS / p.endS, 0.0, 1.0) : 0.0;
+    c.data_time_s = p.dataTimeS;
+    const double elapsed = deviceClock_.elapsed() / 1000.0;
+    panel_->showProgress(c, elapsed, remainingS(c.fraction, elapsed));
   });
   connect(noise_, &NoiseAnalysis::finished, this, [this](std::shared_ptr<const NoiseIdentification> id) {
     allan_->setIdentification(QFileInfo(window_->logLoader()->fileName()).fileName(), id);
@@ -207,8 +224,15 @@ void CalibrationWorkbench::updateLogSource() {
                             QString::fromStdString(log->header.unit_serial));
 }
 
+void CalibrationWorkbench::setRunning(bool running) {
+  panel_->setRunning(running);
+  parts_.startCalibration->setEnabled(!running);
+  cancelAction_->setEnabled(running);
+}
+
 bool CalibrationWorkbench::run() {
-  if (controller_->isRunning()) return false;
+  if (controller_->isRunning() || deviceRun_) return false;
+  if (panel_->source() == db::SessionSource::Device) return startDeviceSession();
   CalibrationJob job;
   job.source = panel_->source();
   job.settings = panel_->runSettings();
@@ -242,26 +266,36 @@ bool CalibrationWorkbench::run() {
   return true;
 }
 
-void CalibrationWorkbench::cancel() { controller_->cancel(); }
+bool CalibrationWorkbench::startDeviceSession() {
+  DevicePanel* device = window_->devicePanel();
+  if (!device->session() || device->session()->state() != device::DeviceSession::State::Identified) {
+    window_->dialogs()->error(window_, tr("Cannot start the calibration"),
+                              tr("No unit is ready in the Device dock: connect to one first."));
+    return false;
+  }
+  deviceRun_ = true;
+  deviceClock_.start();
+  setRunning(true);
+  convergence_->clear();
+  results_->clear();
+  device->startSession();
+  return true;
+}
+
+void CalibrationWorkbench::cancel() {
+  if (deviceRun_)
+    window_->devicePanel()->stopSession();
+  else
+    controller_->cancel();
+}
 
 void CalibrationWorkbench::showOutcome(const CalibrationOutcome& o) {
-  panel_->setRunning(false);
-  runAction_->setEnabled(true);
-  cancelAction_->setEnabled(false);
+  setRunning(false);
   convergence_->refreshNow();
-  QString text;
-  switch (o.state) {
-    case db::SessionState::Complete:
-      text = o.acceptance.passed ? tr("Complete \u00b7 accepted") : tr("Complete \u00b7 rejected");
-      break;
-    case db::SessionState::Aborted:
-      text = tr("Cancelled \u00b7 archived as aborted");
-      break;
-    default:
-      text = tr("Failed: %1").arg(QString::fromStdString(o.result->error));
-      break;
-  }
-  if (o.sessionId) text += tr(" \u00b7 session %1").arg(*o.sessionId);
+  const QString text =
+      finishedText(o.state, o.acceptance.passed,
+                   o.state == db::SessionState::Aborted ? QString() : QString::fromStdString(o.result->error),
+                   o.sessionId);
   panel_->showFinished(text, o.state == db::SessionState::Complete);
   window_->statusBar()->showMessage(text, 8000);
   if (o.state != db::SessionState::Failed) {
@@ -270,6 +304,43 @@ void CalibrationWorkbench::showOutcome(const CalibrationOutcome& o) {
     if (o.state == db::SessionState::Complete) resultsDock_->raise();
   }
   browser_->refresh();
+}
+
+void CalibrationWorkbench::showArchived(const CalibrationOutcome& o) {
+  convergence_->setTruth(o.truth);
+  convergence_->setHistory(o.result->history);
+  results_->setOutcome(o);
+  verification_->setResults(o);
+  resultsDock_->raise();
+}
+
+void CalibrationWorkbench::showDeviceSession() {
+  using State = device::DeviceSession::State;
+  const device::DeviceSession& s = *window_->devicePanel()->session();
+  // Read back from the archive as the browser would, when the session went into the one open here.
+  const bool here =
+      s.archiveSessionId() && archive_->isOpen() && archive_->path() == s.settings().archivePath;
+  if (s.state() == State::Complete && here)
+    if (const auto o = outcomeFromArchive(*archive_, *s.archiveSessionId())) showArchived(*o);
+  if (here) browser_->refresh();
+  if (deviceRun_) {
+    deviceRun_ = false;
+    setRunning(false);
+    const db::SessionState state = s.state() == State::Complete  ? db::SessionState::Complete
+                                   : s.state() == State::Aborted ? db::SessionState::Aborted
+                                                                 : db::SessionState::Failed;
+    const QString text = finishedText(state, s.acceptance().passed, s.endReason(), s.archiveSessionId());
+    panel_->showFinished(text, state == db::SessionState::Complete);
+    window_->statusBar()->showMessage(text, 8000);
+  }
+  updateDeviceSource();
+}
+
+void CalibrationWorkbench::updateDeviceSource() {
+  if (deviceRun_) return;  // the panel's session keeps its source until it ends
+  const device::DeviceSession* s = window_->devicePanel()->session();
+  const bool ready = s && s->state() == device::DeviceSession::State::Identified && s->identity();
+  panel_->setDeviceDescription(ready ? identityText(*s->identity()) : QString());
 }
 
 }  // namespace rinscal::ui

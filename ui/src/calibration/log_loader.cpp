@@ -2,7 +2,7 @@
 
 #include <QFile>
 
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 

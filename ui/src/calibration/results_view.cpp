@@ -3,7 +3,6 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -18,6 +17,7 @@
 #include "rinscal/math/units.h"
 #include "rinscal/report/noise_text.h"
 #include "rinscal/report/report.h"
+#include "rinscal/ui/common/fixed_pitch_font.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
 namespace rinscal::ui {
@@ -152,7 +152,7 @@ QVariant ResultsTableModel::data(const QModelIndex& index, int role) const {
       QFont f;
       if (index.column() == Verdict) f.setBold(true);
       if (index.column() >= Estimate && index.column() != Limit && index.column() != Verdict)
-        f = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+        f = fixedPitchFont();
       return f;
     }
     case Qt::ToolTipRole:

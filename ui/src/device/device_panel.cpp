@@ -14,6 +14,12 @@
 
 namespace rinscal::ui {
 
+QString identityText(const link::Identify& id) {
+  return DevicePanel::tr("%1 (%2), %3 Hz")
+      .arg(QString::fromStdString(id.serial), QString::fromStdString(id.model))
+      .arg(id.rate_hz, 0, 'f', 0);
+}
+
 QString linkStatsText(const device::LinkStats& s) {
   QString t =
       QStringLiteral("%1, %2 frames/s, %3 frames, %4 CRC errors, %5 sequence gaps (%6 frames missing)")
@@ -164,11 +170,13 @@ void DevicePanel::connectDevice() {
   session_ = std::make_unique<device::DeviceSession>(s);
   verdict_->clear();
   connect(session_.get(), &device::DeviceSession::identified, this,
-          [this](const QString& serial, const QString& model, double rateHz) {
-            identity_->setText(tr("%1 (%2), %3 Hz").arg(serial, model).arg(rateHz, 0, 'f', 0));
-          });
+          [this] { identity_->setText(identityText(*session_->identity())); });
   connect(session_.get(), &device::DeviceSession::progressChanged, this, &DevicePanel::showProgress);
-  connect(session_.get(), &device::DeviceSession::stateChanged, this, [this] { updateButtons(); });
+  connect(session_.get(), &device::DeviceSession::stateChanged, this,
+          [this](device::DeviceSessionProgress::State st) {
+            updateButtons();
+            Q_EMIT sessionStateChanged(st);
+          });
   connect(session_.get(), &device::DeviceSession::gimbalAngles, this, &DevicePanel::gimbalAngles);
   connect(session_.get(), &device::DeviceSession::message, this, &DevicePanel::message);
   connect(session_.get(), &device::DeviceSession::finished, this,
@@ -210,6 +218,7 @@ void DevicePanel::showProgress(const device::DeviceSessionProgress& p) {
   link_->setText(linkStatsText(p.link));
   sessionState_->setText(sessionText(p));
   behind_->setText(behindText(p));
+  Q_EMIT sessionProgress(p);
 }
 
 }  // namespace rinscal::ui

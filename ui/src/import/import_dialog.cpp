@@ -3,7 +3,6 @@
 #include <QDialogButtonBox>
 #include <QFile>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
@@ -20,6 +19,7 @@
 #include <exception>
 
 #include "rinscal/io/import_profile.h"
+#include "rinscal/ui/common/fixed_pitch_font.h"
 #include "rinscal/ui/import/import_form.h"
 #include "rinscal/ui/import/import_preview.h"
 #include "rinscal/ui/import/preview_plot.h"
@@ -39,14 +39,7 @@ QPlainTextEdit* newLinesView(QWidget* parent, const char* name) {
   v->setObjectName(QLatin1String(name));
   v->setReadOnly(true);
   v->setLineWrapMode(QPlainTextEdit::NoWrap);
-  // Columns line up: the platform's fixed font, or any monospace one where it
-  // names none (the offscreen platform answers a proportional font).
-  QFont font = QFontDatabase::systemFont(QFontDatabase::FixedFont);
-  if (!QFontInfo(font).fixedPitch()) {
-    font.setFamily(QStringLiteral("monospace"));
-    font.setStyleHint(QFont::TypeWriter);
-  }
-  v->setFont(font);
+  v->setFont(fixedPitchFont());  // columns line up
   return v;
 }
 

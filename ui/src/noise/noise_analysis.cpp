@@ -1,7 +1,7 @@
 #include "rinscal/ui/noise/noise_analysis.h"
 
 #include "rinscal/io/sample_store.h"
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 

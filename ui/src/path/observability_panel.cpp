@@ -11,7 +11,7 @@
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/nav/imu.h"
 #include "rinscal/report/report.h"
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 

@@ -20,7 +20,7 @@
 
 #include "rinscal/report/report.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 namespace {

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rinscal/ui/common/fixed_pitch_font.h"
+
 namespace rinscal::ui {
 
 // One undoable change: the whole path before and after (paths are a few dozen
@@ -113,10 +115,8 @@ QVariant PathTableModel::data(const QModelIndex& index, int role) const {
     return static_cast<int>((centred ? Qt::AlignHCenter : Qt::AlignRight) | Qt::AlignVCenter);
   }
   if (role == Qt::FontRole && col == AttitudeColumn) {
-    QFont f;
+    QFont f = fixedPitchFont();
     f.setBold(true);
-    f.setStyleHint(QFont::Monospace);
-    f.setFamily(QStringLiteral("monospace"));
     return f;
   }
   const std::string field = kFieldOfColumn[col];

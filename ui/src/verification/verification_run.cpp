@@ -4,7 +4,7 @@
 #include <QFileInfo>
 
 #include "rinscal/db/archive.h"
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 

@@ -97,7 +97,9 @@ MainWindow::MainWindow(QWidget* parent, std::unique_ptr<DialogProvider> dialogs)
   createMenus();
   createStatusBar();
   connectPanels();
-  calibration_ = new CalibrationWorkbench(this);  // its docks and actions
+  calibration_ =
+      new CalibrationWorkbench(this, {editorDock_, gimbalDock_, startCalibrationAction_, exportReportAction_,
+                                      sessionMenu_, viewMenu_, toolbar_->toggleViewAction()});
   defaultState_ = saveState(kLayoutVersion);
   sizeDocksOnShow_ = !restoreLayout();
   rebuildRecentMenu();
@@ -157,8 +159,6 @@ void MainWindow::createActions() {
                          QKeySequence(Qt::CTRL | Qt::Key_T), "table2");
   exportReportAction_ = action(this, "actionExportReport", tr("&Export report..."),
                                QKeySequence(Qt::CTRL | Qt::Key_E), "report");
-  exportReportAction_->setEnabled(false);
-  exportReportAction_->setToolTip(tr("Reports need a calibration result (a later release)"));
   quitAction_ = action(this, "actionQuit", tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q));
   // Spelled out (not QKeySequence::Undo): some platform themes (offscreen among them) map standard keys to
   // nothing.
@@ -234,14 +234,12 @@ void MainWindow::createMenus() {
   design->setToolTip(tr("Search for a shorter path that still meets the acceptance limits"));
   connect(design, &QAction::triggered, this, &MainWindow::designPath);
 
-  QMenu* session = menuBar()->addMenu(tr("&Session"));
-  session->setObjectName(QStringLiteral("menuSession"));
-  session->addAction(table2Action_);
-  session->addAction(playAction_);
-  QAction* calibrate = session->addAction(icon("calibrate"), tr("&Start calibration"));
-  calibrate->setObjectName(QStringLiteral("actionStartCalibration"));
-  calibrate->setEnabled(false);
-  calibrate->setToolTip(tr("Calibration runs come with a later release"));
+  sessionMenu_ = menuBar()->addMenu(tr("&Session"));
+  sessionMenu_->setObjectName(QStringLiteral("menuSession"));
+  sessionMenu_->addAction(table2Action_);
+  sessionMenu_->addAction(playAction_);
+  startCalibrationAction_ = sessionMenu_->addAction(icon("calibrate"), tr("&Start calibration"));
+  startCalibrationAction_->setObjectName(QStringLiteral("actionStartCalibration"));
 
   QMenu* device = menuBar()->addMenu(tr("&Device"));
   device->setObjectName(QStringLiteral("menuDevice"));
@@ -254,14 +252,14 @@ void MainWindow::createMenus() {
     device_->endpointEdit()->setFocus();
   });
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->setObjectName(QStringLiteral("menuView"));
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  viewMenu_->setObjectName(QStringLiteral("menuView"));
   for (QDockWidget* d : {editorDock_, gimbalDock_, observabilityDock_, deviceDock_})
-    view->addAction(d->toggleViewAction());
-  view->addAction(toolbar_->toggleViewAction());
-  view->addSeparator();
-  view->addAction(resetLayoutAction_);
-  QMenu* language = view->addMenu(tr("&Language"));
+    viewMenu_->addAction(d->toggleViewAction());
+  viewMenu_->addAction(toolbar_->toggleViewAction());
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(resetLayoutAction_);
+  QMenu* language = viewMenu_->addMenu(tr("&Language"));
   language->setObjectName(QStringLiteral("menuLanguage"));
   auto* languages = new QActionGroup(language);
   const QString current = windowLanguage();

@@ -1,17 +1,18 @@
 #pragma once
 // The calibration panel (a dock): the source of the data (the open log, a
-// simulated session edited as a form over rinscal::Scenario, later the
-// device), the calibration settings (scheme, rounds, measurement rate,
-// a-priori sigmas with their defaults), the sensor noise the run will use
-// (gyro ARW and accelerometer VRW with where they come from: the data, the
-// unit, the settings or the defaults, resolve_noise() of calibrator.h; an
-// edit makes them settings, "Automatic" returns to the data), the unit and
-// operator, the acceptance limits (LimitsChooser), Run / Cancel and the progress of a run (phase, round k of
-// N, percent, ETA). It only edits values and shows progress; CalibrationWorkbench runs the job.
+// simulated session edited as a form over rinscal::Scenario, or a session on
+// the unit connected in the Device dock, which that session sets up: the
+// panel's settings then give way to a note saying so), the calibration settings (scheme, rounds, measurement
+// rate, a-priori sigmas with their defaults), the sensor noise the run will use (gyro ARW and accelerometer
+// VRW with where they come from: the data, the unit, the settings or the defaults, resolve_noise() of
+// calibrator.h; an edit makes them settings, "Automatic" returns to the data), the unit and operator, the
+// acceptance limits (LimitsChooser), Run / Cancel and the progress of a run (phase, round k of N, percent,
+// ETA). It only edits values and shows progress; CalibrationWorkbench runs the job.
 
 #include <QWidget>
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
@@ -76,6 +77,9 @@ class CalibrationPanel : public QWidget {
   void setOperatorName(const QString& name);
   // What the "open log" source offers (empty: no log open).
   void setLogDescription(const QString& text, const QString& unitSerial);
+  // What the "connected device" source offers: the unit identified in the
+  // Device dock, ready for a session (empty: none).
+  void setDeviceDescription(const QString& text);
 
   // The limits the next run is judged against.
   LimitsChooser* limitsChooser() const { return limits_; }
@@ -105,6 +109,10 @@ class CalibrationPanel : public QWidget {
   QRadioButton* simSource_ = nullptr;
   QRadioButton* deviceSource_ = nullptr;
   QLabel* logLabel_ = nullptr;
+  QLabel* deviceLabel_ = nullptr;
+  QLabel* deviceNote_ = nullptr;
+  // What a run from the log or a simulation takes from the panel, and a device session does not.
+  std::vector<QWidget*> runSettingsBoxes_;
   QGroupBox* scenarioBox_ = nullptr;
   QDoubleSpinBox* latitude_ = nullptr;
   QDoubleSpinBox* longitude_ = nullptr;
@@ -136,6 +144,7 @@ class CalibrationPanel : public QWidget {
   QLabel* stage_ = nullptr;
   bool running_ = false;
   bool haveLog_ = false;
+  bool haveDevice_ = false;
   CalibrationSettings base_;  // fields the form does not show
   Scenario baseScenario_;
 };

@@ -80,6 +80,10 @@ report::ReportData reportData(const CalibrationOutcome& outcome);
 std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive, qint64 sessionId,
                                                      QString* error = nullptr);
 
+// The time a job that is `fraction` done after `elapsedS` still needs at that
+// pace (s); -1 while too early to say.
+double remainingS(double fraction, double elapsedS);
+
 class CalibrationController : public QObject {
   Q_OBJECT
 

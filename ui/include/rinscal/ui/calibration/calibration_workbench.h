@@ -3,18 +3,23 @@
 // calibration panel, the live convergence plots, the results, the archive
 // browser, the noise of the open log (Allan deviation) and the verification
 // by free navigation; one CalibrationController, one NoiseAnalysis, one
-// VerificationController and the session archive. Installed into
-// a MainWindow with a few lines there, so the window stays a frame.
+// VerificationController and the session archive. A run from the panel's
+// "connected device" source is the Device dock's session, started, followed
+// and cancelled from here; the result of any device session archived in the
+// open archive is shown as an archived one is. Installed into a MainWindow
+// with a few lines there, so the window stays a frame.
 //
 // The archive file: the constructor's path when given, else $RINSCAL_ARCHIVE,
 // else the setting "archive/path", else db::Archive::defaultPath().
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <memory>
 
 class QAction;
 class QDockWidget;
+class QMenu;
 
 namespace rinscal::db {
 class Archive;
@@ -38,7 +43,18 @@ class CalibrationWorkbench : public QObject {
   Q_OBJECT
 
  public:
-  explicit CalibrationWorkbench(MainWindow* window, const QString& archivePath = QString());
+  // Where the window takes the workbench's docks and actions.
+  struct WindowParts {
+    QDockWidget* pathEditorDock;  // the calibration panel is tabbed with it
+    QDockWidget* gimbalDock;      // the plots, results, archive, noise and verification with it
+    QAction* startCalibration;    // Session > Start calibration: run()
+    QAction* exportReport;        // File > Export report...: the report of the results shown
+    QMenu* sessionMenu;           // takes Cancel calibration
+    QMenu* viewMenu;              // takes the docks' toggles, before viewMenuAnchor
+    QAction* viewMenuAnchor;
+  };
+
+  CalibrationWorkbench(MainWindow* window, const WindowParts& parts, const QString& archivePath = QString());
   ~CalibrationWorkbench() override;
 
   // The archive path that applies (see above).
@@ -60,18 +76,26 @@ class CalibrationWorkbench : public QObject {
   QList<QDockWidget*> docks() const;
 
  public Q_SLOTS:
-  // Starts a run with the panel's settings; false (with a message) when it cannot.
+  // Starts a run with the panel's settings, or the Device dock's session; false (with a message) when
+  // it cannot.
   bool run();
   void cancel();
 
  private:
   void createDocks();
   void connectParts();
+  void setRunning(bool running);
+  bool startDeviceSession();
   void showOutcome(const CalibrationOutcome& outcome);
+  // An archived session in the plots, the results and the verification's parameters.
+  void showArchived(const CalibrationOutcome& outcome);
+  void showDeviceSession();
+  void updateDeviceSource();
   void updateLogSource();
   void analyseLogNoise();
 
   MainWindow* window_;
+  WindowParts parts_;
   std::unique_ptr<db::Archive> archive_;
   CalibrationController* controller_ = nullptr;
   CalibrationPanel* panel_ = nullptr;
@@ -88,8 +112,9 @@ class CalibrationWorkbench : public QObject {
   QDockWidget* archiveDock_ = nullptr;
   QDockWidget* noiseDock_ = nullptr;
   QDockWidget* verificationDock_ = nullptr;
-  QAction* runAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
+  bool deviceRun_ = false;  // the Device dock's session, started from the panel, runs
+  QElapsedTimer deviceClock_;
 };
 
 }  // namespace rinscal::ui

@@ -69,6 +69,8 @@ class ResultsView : public QWidget {
   QTableView* table() const { return table_; }
   QLabel* verdictLabel() const { return verdict_; }
   QLabel* noiseLabel() const { return noise_; }
+  // Export > PDF report..., enabled while a complete run is shown.
+  QAction* reportAction() const { return report_; }
 
  public Q_SLOTS:
   void setOutcome(const rinscal::ui::CalibrationOutcome& outcome);

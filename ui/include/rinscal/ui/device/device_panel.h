@@ -19,6 +19,8 @@ class QDoubleSpinBox;
 
 namespace rinscal::ui {
 
+// "SIM-0001 (RINS emulator), 1000 Hz": the unit as it identified itself.
+QString identityText(const link::Identify& id);
 QString linkStatsText(const device::LinkStats& s);
 QString sessionText(const device::DeviceSessionProgress& p);
 // "filter 12.3 s behind real time" during the forward pass, else what it does.
@@ -64,6 +66,8 @@ class DevicePanel : public QWidget {
   // Live encoder angles, for GimbalView::setGimbalAngles.
   void gimbalAngles(double t, double outerDeg, double innerDeg);
   void sessionStarted();
+  void sessionStateChanged(rinscal::device::DeviceSessionProgress::State state);
+  void sessionProgress(const rinscal::device::DeviceSessionProgress& progress);
   void sessionFinished(rinscal::device::DeviceSessionProgress::State state);
   void message(const QString& text);
 

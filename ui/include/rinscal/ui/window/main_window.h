@@ -105,6 +105,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* deviceDock_ = nullptr;
   QToolBar* toolbar_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QMenu* sessionMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
   QLabel* sourceLabel_ = nullptr;
   QLabel* unitLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
@@ -120,6 +122,7 @@ class MainWindow : public QMainWindow {
   QAction* savePathAsAction_ = nullptr;
   QAction* table2Action_ = nullptr;
   QAction* exportReportAction_ = nullptr;
+  QAction* startCalibrationAction_ = nullptr;
   QAction* quitAction_ = nullptr;
   QAction* undoAction_ = nullptr;
   QAction* redoAction_ = nullptr;
