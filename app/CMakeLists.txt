@@ -1,6 +1,7 @@
-# The headless front end (rinscal --batch): an option table, a dispatcher and a
-# file per job. It links no widget library beyond the report's Qwt and no VTK
-# (tests/layers), so batch jobs never load the 3-D stack.
+# The headless front end (rinscal --batch): an option table and a dispatcher,
+# the input of the jobs that read a log or a simulation (input/), and a file
+# per job (jobs/). It links no widget library beyond the report's Qwt and no
+# VTK (tests/layers), so batch jobs never load the 3-D stack.
 add_library(rinscal_batch STATIC
   batch/batch.h
   batch/batch.cpp
@@ -8,18 +9,20 @@ add_library(rinscal_batch STATIC
   batch/jobs.h
   batch/output.h
   batch/output.cpp
-  batch/log_input.h
-  batch/log_input.cpp
-  batch/calibration_job.cpp
-  batch/verify_job.cpp
-  batch/allan_job.cpp
-  batch/device_job.cpp
-  batch/export_csv_job.cpp
-  batch/list_sessions_job.cpp
-  batch/push_job.cpp
-  batch/unit_history_job.cpp
-  batch/path_job.cpp
-  batch/design_job.cpp
+  batch/input/job_input.h
+  batch/input/job_input.cpp
+  batch/input/sample_copy.h
+  batch/input/sample_copy.cpp
+  batch/jobs/calibration_job.cpp
+  batch/jobs/verify_job.cpp
+  batch/jobs/allan_job.cpp
+  batch/jobs/device_job.cpp
+  batch/jobs/export_csv_job.cpp
+  batch/jobs/list_sessions_job.cpp
+  batch/jobs/push_job.cpp
+  batch/jobs/unit_history_job.cpp
+  batch/jobs/path_job.cpp
+  batch/jobs/design_job.cpp
 )
 target_include_directories(rinscal_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/batch)
 target_link_libraries(rinscal_batch PUBLIC rinscal_device rinscal_report rinscal_db rinscal_core)
@@ -46,12 +49,33 @@ add_dependencies(rinscal rinscal_gui)
 install(TARGETS rinscal_gui LIBRARY DESTINATION lib/rinscal)
 
 # The emulated RINS (docs/protocol.md): no GUI, Qt Core and Network only.
+# The unit and its fault schedule are a library without Qt, which the tests link.
+add_library(rinscal_emulator STATIC
+  emulator/emulated_unit.h
+  emulator/emulated_unit.cpp
+  emulator/fault_schedule.h
+  emulator/fault_schedule.cpp
+)
+target_include_directories(rinscal_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/emulator)
+target_link_libraries(rinscal_emulator PUBLIC rinscal_core)
+rinscal_warnings(rinscal_emulator)
+
 add_executable(rins-emulator
   emulator/emulator_main.cpp
-  emulator/emulated_unit.cpp
-  emulator/emulated_unit.h
+  emulator/die.h
+  emulator/emulator_options.h
+  emulator/emulator_options.cpp
+  emulator/emulator_loop.h
+  emulator/emulator_loop.cpp
+  emulator/transmission.h
+  emulator/transmission.cpp
+  emulator/transport/transport.h
+  emulator/transport/tcp_transport.h
+  emulator/transport/tcp_transport.cpp
+  emulator/transport/pty_transport.h
+  emulator/transport/pty_transport.cpp
 )
-target_link_libraries(rins-emulator PRIVATE rinscal_core Qt5::Network Qt5::Core)
+target_link_libraries(rins-emulator PRIVATE rinscal_emulator Qt5::Network Qt5::Core)
 rinscal_warnings(rins-emulator)
 rinscal_qt_defaults(rins-emulator)
 install(TARGETS rins-emulator RUNTIME DESTINATION bin)

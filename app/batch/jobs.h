@@ -1,5 +1,5 @@
 #pragma once
-// The batch jobs, one file each; batch.cpp dispatches to the first whose
+// The batch jobs, one file each in jobs/; batch.cpp dispatches to the first whose
 // option is set, and to the calibration otherwise. Each returns the exit code
 // (batch.h) and throws Failure or a file error for bad input.
 

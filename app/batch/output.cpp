@@ -1,6 +1,5 @@
 #include "output.h"
 
-#include <QFileInfo>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -104,19 +103,23 @@ QString report_language(const Options& o) {
   return language;
 }
 
-void write_report(report::ReportData data, const Options& o, bool verbose) {
+void write_pdf(const Options& o, bool verbose, const std::function<QString(const QString& filename)>& draw) {
   if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
     throw Failure{kInternalError, "--report needs the widget application (start rinscal with --report)"};
-  data.softwareVersion = QStringLiteral("rinscal ") + db::softwareVersion();
-  data.createdUtc = QDateTime::currentDateTimeUtc();
   QString err;
   {
     // Only while the report is drawn, so that the command line stays English.
     const report::LanguageScope language(report_language(o));
-    err = report::writeReportPdf(data, o.value("report"));
+    err = draw(o.value("report"));
   }
   if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
   if (verbose) std::printf("report written to %s\n", qPrintable(o.value("report")));
+}
+
+void write_report(report::ReportData data, const Options& o, bool verbose) {
+  data.softwareVersion = QStringLiteral("rinscal ") + db::softwareVersion();
+  data.createdUtc = QDateTime::currentDateTimeUtc();
+  write_pdf(o, verbose, [&](const QString& filename) { return report::writeReportPdf(data, filename); });
 }
 
 void ProgressLine::on_progress(const CalibrationProgress& p) {
@@ -175,8 +178,12 @@ std::string read_text(const std::string& filename) {
   return text.str();
 }
 
+QString operator_name(const Options& o) {
+  return o.isSet("operator") ? o.value("operator") : db::loginName();
+}
+
 void open_archive(db::Archive& archive, const Options& o, const QString& location) {
-  archive.setActor(o.isSet("operator") ? o.value("operator") : db::loginName());
+  archive.setActor(operator_name(o));
   if (o.isSet("station")) archive.setStation(o.value("station"));
   const QString err = archive.open(location);
   if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
@@ -209,41 +216,6 @@ void write_history(const CalibrationResult& r, const std::string& filename) {
     out << '\n';
   }
   if (!out.flush()) throw Failure{kBadInput, filename + ": write failed"};
-}
-
-namespace {
-bool has_suffix(const std::string& filename, const char* suffix) {
-  return QFileInfo(QString::fromStdString(filename)).suffix().toLower() == QLatin1String(suffix);
-}
-}  // namespace
-
-SampleCopy::SampleCopy(const Options& o, const LogHeader& header) {
-  if (o.isSet("save-gimbal-log")) {
-    if (!header.has_gimbal) throw Failure{kBadInput, "--save-gimbal-log: the input has no gimbal angles"};
-    gimbal_.emplace(o.text("save-gimbal-log"));
-  }
-  if (!o.isSet("save-log")) return;
-  const std::string filename = o.text("save-log");
-  if (has_suffix(filename, "csv"))
-    csv_.emplace(filename, header);
-  else if (has_suffix(filename, "imr"))
-    imr_.emplace(filename, header);
-  else
-    native_.emplace(filename, header);
-}
-
-void SampleCopy::append(const ImuSample& s) {
-  if (csv_) csv_->append(s);
-  if (imr_) imr_->append(s);
-  if (native_) native_->append(s);
-  if (gimbal_) gimbal_->append(s);
-}
-
-void SampleCopy::close() {
-  if (csv_) csv_->close();
-  if (imr_) imr_->close();
-  if (native_) native_->close();
-  if (gimbal_) gimbal_->close();
 }
 
 // --settings and --noise: the filter's settings and where its white noise

@@ -5,18 +5,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "options.h"
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
-#include "rinscal/io/gimbal_log.h"
-#include "rinscal/io/imr.h"
-#include "rinscal/io/imu_csv.h"
-#include "rinscal/io/native_log.h"
 #include "rinscal/report/report.h"
-#include "rinscal/simulation/simulator.h"
 
 namespace rinscal::db {
 class Archive;
@@ -24,6 +20,8 @@ class Archive;
 
 namespace rinscal::app {
 
+// --operator, else the login name: who the archive and the report name.
+QString operator_name(const Options& o);
 // Opens location (--db, or the default for the jobs that read one) with
 // --operator as the actor and --station as the station; Failure (exit 2) with
 // the archive's message otherwise.
@@ -64,39 +62,12 @@ QString report_language(const Options& o);
 
 // A --report that cannot be written fails before the long computation.
 void check_report_folder(const Options& o);
-// Writes --report with the provenance (software version, time) filled in.
+// Writes --report with draw(filename) in the language of the report, then
+// says so (verbose); Failure for a report that cannot be written.
+void write_pdf(const Options& o, bool verbose, const std::function<QString(const QString& filename)>& draw);
+// Writes the acceptance report as --report with the provenance (software
+// version, time) filled in.
 void write_report(report::ReportData data, const Options& o, bool verbose);
-
-// --save-log: the input samples as IMU CSV (.csv), NovAtel IMR (.imr) or
-// native log (any other name); --save-gimbal-log: their encoder angles.
-// Written sample by sample, as they stream in.
-class SampleCopy {
- public:
-  SampleCopy(const Options& o, const LogHeader& header);
-  void append(const ImuSample& s);
-  void close();
-
- private:
-  std::optional<ImuCsvWriter> csv_;
-  std::optional<ImrWriter> imr_;
-  std::optional<NativeLogWriter> native_;
-  std::optional<GimbalLogWriter> gimbal_;
-};
-
-// A job's input, streamed sample by sample into take: the simulator's when
-// there is one, else the reader's blocks, then the reader's warnings on stderr.
-template <class Take>
-void stream_input(Simulator* simulator, LogReader* reader, Take&& take) {
-  if (simulator) {
-    ImuSample s;
-    while (simulator->next(s)) take(s);
-    return;
-  }
-  std::vector<ImuSample> block;
-  while (reader->next(block))
-    for (const ImuSample& s : block) take(s);
-  for (const std::string& w : reader->warnings()) std::fprintf(stderr, "rinscal: warning: %s\n", w.c_str());
-}
 
 // The progress line on stderr (--progress; on by default on a terminal): phase,
 // percent and ETA, at most four updates a second. On a terminal the line is

@@ -136,3 +136,7 @@ add_test(NAME app.design_path
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_design_path.sh $<TARGET_FILE:rinscal>
           $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/design)
 set_tests_properties(app.design_path PROPERTIES TIMEOUT 600)
+
+# The emulator's timed faults: which fires at which emulated time.
+rinscal_gtest(test_fault_schedule test_fault_schedule.cpp)
+target_link_libraries(test_fault_schedule PRIVATE rinscal_emulator)

@@ -1,8 +1,8 @@
 // rinscal --batch --log FILE --export-csv OUT.csv: a log converted to IMU CSV.
 
 #include "batch.h"
+#include "input/job_input.h"
 #include "jobs.h"
-#include "log_input.h"
 #include "rinscal/io/imu_csv.h"
 
 namespace rinscal::app {

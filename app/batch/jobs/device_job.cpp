@@ -41,7 +41,7 @@ int runDeviceJob(const Options& options) {
   s.endpoint = *endpoint;
   s.unitSerial = options.value("unit");
   s.archivePath = options.value("db");
-  s.operatorName = options.isSet("operator") ? options.value("operator") : db::loginName();
+  s.operatorName = operator_name(options);
   if (options.isSet("rounds")) s.calibration.rounds = static_cast<int>(options.number("rounds", 1.0));
   if (options.isSet("tc")) s.tcS = options.number("tc", 0.0);
   s.autoStart = true;

@@ -13,7 +13,6 @@
 #include "output.h"
 #include "rinscal/db/session_support.h"
 #include "rinscal/db/unit_history.h"
-#include "rinscal/report/language.h"
 #include "rinscal/report/unit_history_report.h"
 
 namespace rinscal::app {
@@ -94,10 +93,8 @@ int runUnitHistory(const Options& o) {
   if (o.isSet("report")) {
     const report::UnitHistoryReportData rd{serial, archive.path(), db::softwareVersion(),
                                            QDateTime::currentDateTimeUtc(), &*h};
-    const report::LanguageScope language(report_language(o));  // as write_report()
-    const QString err = report::writeUnitHistoryPdf(rd, o.value("report"));
-    if (!err.isEmpty()) throw Failure{kBadInput, str(err)};
-    if (!o.isSet("quiet")) std::printf("report written to %s\n", qPrintable(o.value("report")));
+    write_pdf(o, !o.isSet("quiet"),
+              [&](const QString& filename) { return report::writeUnitHistoryPdf(rd, filename); });
   }
   return kAccepted;
 }

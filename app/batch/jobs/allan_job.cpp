@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "batch.h"
+#include "input/job_input.h"
 #include "jobs.h"
-#include "log_input.h"
 #include "output.h"
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/io/imu_log.h"

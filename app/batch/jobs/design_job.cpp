@@ -8,8 +8,8 @@
 #include <cstdio>
 
 #include "batch.h"
+#include "input/job_input.h"
 #include "jobs.h"
-#include "log_input.h"
 #include "output.h"
 #include "rinscal/calibration/path_design.h"
 #include "rinscal/simulation/scenario.h"
