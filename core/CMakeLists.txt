@@ -20,21 +20,24 @@ add_library(rinscal_core STATIC
   # gimbal/: rotation paths and gimbal kinematics
   src/gimbal/path.cpp
   src/gimbal/gimbal.cpp
-  # io/: file formats, the link protocol, the sample store
-  src/io/sample_store.cpp
-  src/io/document_file.cpp
-  src/io/imu_log.cpp
-  src/io/imu_csv.cpp
-  src/io/native_log.cpp
-  src/io/import_profile.cpp
-  src/io/import_reader.cpp
-  src/io/imr.cpp
-  src/io/gimbal_log.cpp
-  src/io/params_json.cpp
-  src/io/settings_file.cpp
-  src/io/compensation_file.cpp
-  src/io/protocol.cpp
-  src/io/noise_file.cpp
+  # io/log/: IMU logs (native, CSV, NovAtel IMR, import profiles) and gimbal logs
+  src/io/log/imu_log.cpp
+  src/io/log/imu_csv.cpp
+  src/io/log/native_log.cpp
+  src/io/log/import_profile.cpp
+  src/io/log/import_reader.cpp
+  src/io/log/imr.cpp
+  src/io/log/gimbal_log.cpp
+  # io/document/: the JSON and text documents (parameter sets, settings, compensation, noise)
+  src/io/document/document_file.cpp
+  src/io/document/params_json.cpp
+  src/io/document/settings_file.cpp
+  src/io/document/compensation_file.cpp
+  src/io/document/noise_file.cpp
+  # io/link/: the device link's wire protocol
+  src/io/link/protocol.cpp
+  # io/store/: the in-memory store of a session's samples
+  src/io/store/sample_store.cpp
   # simulation/: the RINS simulator and scenarios
   src/simulation/simulator.cpp
   src/simulation/scenario.cpp

@@ -10,9 +10,9 @@
 #include "log_input.h"
 #include "output.h"
 #include "rinscal/calibration/calibrator.h"
-#include "rinscal/io/imu_log.h"
-#include "rinscal/io/noise_file.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/document/noise_file.h"
+#include "rinscal/io/log/imu_log.h"
+#include "rinscal/io/store/sample_store.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal::app {

@@ -12,8 +12,8 @@
 #include "output.h"
 #include "rinscal/db/session_support.h"
 #include "rinscal/device/device_session.h"
-#include "rinscal/io/noise_file.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/noise_file.h"
+#include "rinscal/io/document/params_json.h"
 
 namespace rinscal::app {
 

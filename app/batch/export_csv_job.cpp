@@ -3,7 +3,7 @@
 #include "batch.h"
 #include "jobs.h"
 #include "log_input.h"
-#include "rinscal/io/imu_csv.h"
+#include "rinscal/io/log/imu_csv.h"
 
 namespace rinscal::app {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "batch.h"
-#include "rinscal/io/import_profile.h"
+#include "rinscal/io/log/import_profile.h"
 
 namespace rinscal::app {
 

@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "options.h"
-#include "rinscal/io/imu_log.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/log/imu_log.h"
+#include "rinscal/io/store/sample_store.h"
 
 namespace rinscal::app {
 

@@ -13,7 +13,7 @@
 #include "batch.h"
 #include "options.h"
 #include "rinscal/db/session_support.h"
-#include "rinscal/io/settings_file.h"
+#include "rinscal/io/document/settings_file.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/language.h"
 #include "rinscal/report/noise_text.h"

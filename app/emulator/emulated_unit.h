@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "rinscal/io/protocol.h"
+#include "rinscal/io/link/protocol.h"
 #include "rinscal/simulation/simulator.h"
 
 namespace rinscal::emulator {

@@ -23,8 +23,8 @@
 #include <optional>
 
 #include "emulated_unit.h"
-#include "rinscal/io/native_log.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/simulation/scenario.h"
 
 namespace {

@@ -10,8 +10,8 @@
 
 #include "rinscal/db/archive.h"
 #include "rinscal/db/session_support.h"
-#include "rinscal/io/native_log.h"
-#include "rinscal/io/settings_file.h"
+#include "rinscal/io/document/settings_file.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/math/units.h"
 #include "rinscal/version.h"
 

@@ -20,8 +20,8 @@
 #include "rinscal/db/archive.h"
 #include "rinscal/db/session_support.h"
 #include "rinscal/device/device_session.h"
-#include "rinscal/io/native_log.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
+#include "rinscal/io/log/native_log.h"
 
 using namespace rinscal;
 using namespace rinscal::device;

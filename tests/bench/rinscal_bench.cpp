@@ -58,8 +58,8 @@
 #include <utility>
 #include <vector>
 
-#include "rinscal/io/imu_csv.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/imu_csv.h"
+#include "rinscal/io/log/native_log.h"
 
 #include "default_calibration.h"
 #include "filter_step.h"

@@ -1,26 +1,27 @@
+# One executable; the sources by the core group they test.
 rinscal_gtest(test_core
-  test_rotation.cpp
-  test_earth_gimbal.cpp
-  test_path.cpp
-  test_navigation.cpp
-  test_simulator.cpp
-  test_calibrator.cpp
-  test_observability.cpp
-  test_path_design.cpp
-  test_faults.cpp
-  test_imu_csv.cpp
-  test_native_log.cpp
-  test_log_reader.cpp
-  test_import.cpp
-  test_params_json.cpp
-  test_settings_file.cpp
-  test_compensation_file.cpp
-  test_acceptance.cpp
-  test_unit_history.cpp
-  test_protocol.cpp
-  test_allan.cpp
-  test_noise_identification.cpp
-  test_verification.cpp
+  math/test_rotation.cpp
+  nav/test_earth_gimbal.cpp
+  nav/test_navigation.cpp
+  gimbal/test_path.cpp
+  simulation/test_simulator.cpp
+  calibration/test_calibrator.cpp
+  calibration/test_observability.cpp
+  calibration/test_path_design.cpp
+  calibration/test_faults.cpp
+  calibration/test_acceptance.cpp
+  calibration/test_unit_history.cpp
+  calibration/test_noise_identification.cpp
+  io/test_imu_csv.cpp
+  io/test_native_log.cpp
+  io/test_log_reader.cpp
+  io/test_import.cpp
+  io/test_params_json.cpp
+  io/test_settings_file.cpp
+  io/test_compensation_file.cpp
+  io/test_protocol.cpp
+  noise/test_allan.cpp
+  verification/test_verification.cpp
 )
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

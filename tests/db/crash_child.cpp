@@ -13,7 +13,7 @@
 
 #include "crash_pattern.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/native_log.h"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include "crash_pattern.h"
 #include "qt_print.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/native_log.h"
 
 extern char** environ;
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rinscal/io/import_profile.h"
+#include "rinscal/io/log/import_profile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "fuzz_input_file.h"
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const rinscal::LogImport import{

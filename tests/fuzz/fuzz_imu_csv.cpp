@@ -3,8 +3,8 @@
 #include <cstdint>
 
 #include "fuzz_input_file.h"
-#include "rinscal/io/imu_csv.h"
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_csv.h"
+#include "rinscal/io/log/imu_log.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string file = fuzz_input_file(data, size, ".csv");

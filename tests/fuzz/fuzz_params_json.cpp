@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "rinscal/io/protocol.h"
+#include "rinscal/io/link/protocol.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rinscal::link;

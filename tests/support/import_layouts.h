@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <string>
 
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal::test {

@@ -22,7 +22,7 @@
 
 #include "gui_test_support.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
 #include "rinscal/ui/device/device_panel.h"
 #include "rinscal/ui/gimbal/gimbal_view.h"

@@ -6,9 +6,10 @@
 // The log: the shipped verification scenario (a 600 s dwell, then the
 // 16-position modulation) cut to its first hour at 50 Hz, about 1 s to
 // navigate twice. Compensated with the simulated truth it must drift within
-// 3x what the sensor noise explains (the bound of tests/core/
-// test_verification.cpp: a 2-D Gaussian's radial error passes 3x its RMS with
-// probability 1 % or less) and at least 10x slower than uncompensated.
+// 3x what the sensor noise explains (the bound of
+// tests/core/verification/test_verification.cpp: a 2-D Gaussian's radial
+// error passes 3x its RMS with probability 1 % or less) and at least 10x
+// slower than uncompensated.
 
 #include <qwt_plot_curve.h>
 #include <qwt_plot_item.h>
@@ -32,8 +33,8 @@
 #include "gui_test_support.h"
 #include "rinscal/db/archive.h"
 #include "rinscal/gimbal/path.h"
-#include "rinscal/io/native_log.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/verification_plot.h"
 #include "rinscal/simulation/scenario.h"
@@ -55,7 +56,7 @@ using rinscal::test::screenshotPath;
 
 namespace {
 
-// The noise bound of tests/core/test_verification.cpp (see above).
+// The noise bound of tests/core/verification/test_verification.cpp (see above).
 constexpr double kNoiseBound = 3.0;
 
 Scenario hourOfVerification() {

@@ -10,9 +10,9 @@
 
 #include "../io/decimal.h"
 #include "rinscal/calibration/calibrator.h"
-#include "rinscal/io/document_file.h"
-#include "rinscal/io/embedded.h"
-#include "rinscal/io/noise_file.h"
+#include "rinscal/io/document/document_file.h"
+#include "rinscal/io/document/embedded.h"
+#include "rinscal/io/document/noise_file.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal {

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "rinscal/io/document_file.h"
-#include "rinscal/io/embedded.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/document_file.h"
+#include "rinscal/io/document/embedded.h"
+#include "rinscal/io/document/params_json.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal {

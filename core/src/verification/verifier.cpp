@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rinscal/io/noise_file.h"
+#include "rinscal/io/document/noise_file.h"
 #include "rinscal/math/units.h"
 
 namespace rinscal {

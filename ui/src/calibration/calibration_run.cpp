@@ -1,5 +1,5 @@
 #include "rinscal/ui/calibration/calibration_run.h"
-#include "rinscal/io/settings_file.h"
+#include "rinscal/io/document/settings_file.h"
 
 #include <QFileInfo>
 #include <QJsonArray>

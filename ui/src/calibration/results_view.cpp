@@ -13,8 +13,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "rinscal/io/compensation_file.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/compensation_file.h"
+#include "rinscal/io/document/params_json.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/noise_text.h"
 #include "rinscal/report/report.h"

@@ -19,7 +19,7 @@
 #include <QVBoxLayout>
 #include <exception>
 
-#include "rinscal/io/import_profile.h"
+#include "rinscal/io/log/import_profile.h"
 #include "rinscal/ui/import/import_form.h"
 #include "rinscal/ui/import/import_preview.h"
 #include "rinscal/ui/import/preview_plot.h"

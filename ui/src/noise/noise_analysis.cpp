@@ -1,6 +1,6 @@
 #include "rinscal/ui/noise/noise_analysis.h"
 
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/store/sample_store.h"
 #include "rinscal/ui/calibration/worker_thread.h"
 
 namespace rinscal::ui {

@@ -16,7 +16,7 @@
 #include <QVBoxLayout>
 
 #include "rinscal/db/session_support.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/noise_text.h"
 #include "rinscal/report/verification_plot.h"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
 #include "rinscal/nav/imu.h"
 
 namespace rinscal {

@@ -13,7 +13,7 @@
 
 #include "rinscal/calibration/calibration_filter.h"
 #include "rinscal/calibration/noise_identification.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/store/sample_store.h"
 
 namespace rinscal {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/store/sample_store.h"
 #include "rinscal/noise/allan.h"
 
 namespace rinscal {

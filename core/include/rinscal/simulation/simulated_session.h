@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "rinscal/calibration/calibrator.h"
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 #include "rinscal/simulation/simulator.h"
 
 namespace rinscal {

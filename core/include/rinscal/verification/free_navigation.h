@@ -21,8 +21,8 @@
 
 #include "rinscal/calibration/calibration_filter.h"
 #include "rinscal/calibration/calibrator.h"
-#include "rinscal/io/imu_log.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/log/imu_log.h"
+#include "rinscal/io/store/sample_store.h"
 
 namespace rinscal {
 

@@ -18,7 +18,7 @@
 #include <optional>
 #include <vector>
 
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
 
 class QSqlError;
 class QSqlQuery;

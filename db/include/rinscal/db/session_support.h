@@ -9,7 +9,7 @@
 
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
 
 namespace rinscal::db {
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <optional>
 
-#include "rinscal/io/protocol.h"
+#include "rinscal/io/link/protocol.h"
 
 class QIODevice;
 

@@ -22,8 +22,8 @@
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/device/device_link.h"
 #include "rinscal/gimbal/path.h"
-#include "rinscal/io/imu_log.h"
-#include "rinscal/io/protocol.h"
+#include "rinscal/io/link/protocol.h"
+#include "rinscal/io/log/imu_log.h"
 
 namespace rinscal {
 class NativeLogWriter;

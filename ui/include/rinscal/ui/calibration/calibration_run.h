@@ -28,7 +28,7 @@
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/db/archive.h"
 #include "rinscal/gimbal/path.h"
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 #include "rinscal/report/report.h"
 #include "rinscal/simulation/simulator.h"
 

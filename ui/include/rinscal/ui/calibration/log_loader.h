@@ -13,7 +13,7 @@
 #include <memory>
 #include <optional>
 
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 
 namespace rinscal::ui {
 

@@ -12,7 +12,7 @@
 #include <QStringList>
 #include <optional>
 
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 
 class QLabel;
 class QPlainTextEdit;

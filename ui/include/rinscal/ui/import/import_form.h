@@ -11,7 +11,7 @@
 #include <QWidget>
 #include <memory>
 
-#include "rinscal/io/import_profile.h"
+#include "rinscal/io/log/import_profile.h"
 
 namespace rinscal::ui {
 

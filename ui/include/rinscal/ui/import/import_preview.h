@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 
 namespace rinscal::ui {
 

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "rinscal/calibration/noise_identification.h"
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 
 namespace rinscal::ui {
 

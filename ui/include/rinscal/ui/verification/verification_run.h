@@ -12,7 +12,7 @@
 #include <memory>
 #include <optional>
 
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
 #include "rinscal/verification/verifier.h"
 

@@ -4,7 +4,7 @@
 #include <QStringList>
 #include <memory>
 
-#include "rinscal/io/imu_log.h"
+#include "rinscal/io/log/imu_log.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
 class QAction;

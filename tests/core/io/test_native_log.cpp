@@ -1,0 +1,276 @@
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <filesystem>
+
+#include "rinscal/io/log/imu_csv.h"
+#include "rinscal/io/log/native_log.h"
+#include "test_files.h"
+
+using namespace rinscal;
+using rinscal::test::read_file;
+using rinscal::test::test_dir;
+using rinscal::test::write_file;
+
+namespace {
+
+// Bytes in a block of n samples with 7 or 9 doubles each (docs/formats.md).
+std::uint64_t block_bytes(std::size_t n, bool gimbal) { return 12 + n * (gimbal ? 9 : 7) * 8; }
+
+std::string error_of(const std::string& path) {
+  try {
+    read_native_log(path);
+  } catch (const LogError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// A file header with the given JSON text, a correct CRC and version 1.
+std::string file_header(const std::string& json) {
+  std::string h(kNativeLogMagic, sizeof kNativeLogMagic);
+  h += '\x01';
+  h += '\x00';
+  const auto n = static_cast<std::uint32_t>(json.size());
+  for (int i = 0; i < 4; ++i) h += static_cast<char>(n >> (8 * i));
+  h += json;
+  const auto crc = static_cast<std::uint32_t>(
+      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(h.data()), static_cast<uInt>(h.size())));
+  for (int i = 0; i < 4; ++i) h += static_cast<char>(crc >> (8 * i));
+  return h;
+}
+
+}  // namespace
+
+TEST(NativeLog, RoundTripIsBitIdentical) {
+  const auto dir = test_dir();
+  ImuLog log = test::random_log(2500, true);
+  log.header.raw_units = "pulses";
+  log.header.gyro_nominal_scale = Vec3(1.1e-6, 1.2e-6, 1.3e-6);
+  log.header.accel_nominal_scale = Vec3(2.1e-5, 2.2e-5, 2.3e-5);
+  const std::string path = (dir / "a.rlog").string();
+  write_native_log(log, path, 1000);
+  RecoveryReport report;
+  const ImuLog back = read_native_log(path, &report);
+  test::expect_same_samples(back.samples, log.samples);
+  EXPECT_EQ(back.header.rate_hz, log.header.rate_hz);
+  EXPECT_TRUE(test::same_bits(back.header.site.latitude_rad, log.header.site.latitude_rad));
+  EXPECT_TRUE(test::same_bits(back.header.site.longitude_rad, log.header.site.longitude_rad));
+  EXPECT_EQ(back.header.site.height_m, log.header.site.height_m);
+  EXPECT_EQ(back.header.unit_serial, "RINS-0042");
+  EXPECT_EQ(back.header.raw_units, "pulses");
+  EXPECT_EQ(back.header.gyro_nominal_scale, log.header.gyro_nominal_scale);
+  EXPECT_EQ(back.header.accel_nominal_scale, log.header.accel_nominal_scale);
+  EXPECT_TRUE(back.header.has_gimbal);
+  EXPECT_EQ(back.header.metadata, log.header.metadata);
+  EXPECT_TRUE(report.clean());
+  EXPECT_EQ(report.blocks, 3u);
+  EXPECT_EQ(report.samples, 2500u);
+  EXPECT_EQ(report.valid_end, report.file_size);
+  EXPECT_TRUE(back.warnings.empty());
+}
+
+TEST(NativeLog, PulseLogsConvertToIncrementsWithTheNominalScales) {
+  const auto dir = test_dir();
+  ImuLog log = test::random_log(10, false);
+  log.header.raw_units = "pulses";
+  log.header.gyro_nominal_scale = Vec3(1e-6, 2e-6, 4e-6);
+  log.header.accel_nominal_scale = Vec3(1e-5, 2e-5, 4e-5);
+  for (ImuSample& s : log.samples) s.dtheta_rad = s.dv_m_s = Vec3(3, -5, 7);  // counts
+  write_native_log(log, (dir / "p.rlog").string());
+  ImuLog back = read_native_log((dir / "p.rlog").string());
+  EXPECT_EQ(back.samples[4].dtheta_rad, Vec3(3, -5, 7));  // stored as recorded
+  convert_to_increments(back);
+  EXPECT_EQ(back.header.raw_units, "increments");
+  EXPECT_EQ(back.header.gyro_nominal_scale, Vec3::Ones());
+  // One multiplication each, exact to the last bit.
+  EXPECT_EQ(back.samples[4].dtheta_rad, Vec3(3 * 1e-6, -5 * 2e-6, 7 * 4e-6));
+  EXPECT_EQ(back.samples[4].dv_m_s, Vec3(3 * 1e-5, -5 * 2e-5, 7 * 4e-5));
+  EXPECT_EQ(back.samples[4].t_s, log.samples[4].t_s);
+}
+
+TEST(NativeLog, ReaderStreamsBlockByBlock) {
+  const auto dir = test_dir();
+  const ImuLog log = test::random_log(2500, false);
+  write_native_log(log, (dir / "a.rlog").string(), 1000);
+  NativeLogReader reader((dir / "a.rlog").string());
+  std::vector<ImuSample> block;
+  std::vector<std::size_t> sizes;
+  while (reader.next_block(block)) sizes.push_back(block.size());
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{1000, 1000, 500}));
+  EXPECT_FALSE(reader.header().has_gimbal);
+}
+
+TEST(NativeLog, WriterFlushesEveryBlockAndOnFlush) {
+  const auto dir = test_dir();
+  const std::string path = (dir / "rec.rlog").string();
+  const ImuLog log = test::random_log(1500, false);
+  NativeLogWriter w(path, log.header, 1000);
+  for (const ImuSample& s : log.samples) w.append(s);
+  EXPECT_EQ(read_native_log(path).samples.size(), 1000u);  // the 500 are still buffered
+  w.sync();
+  EXPECT_EQ(w.samples_in_file(), 1500u);
+  test::expect_same_samples(read_native_log(path).samples, log.samples);
+  w.close();
+}
+
+TEST(NativeLog, TruncationAnywhereInTheLastBlockKeepsEveryEarlierBlock) {
+  const auto dir = test_dir();
+  const std::string path = (dir / "t.rlog").string();
+  const ImuLog log = test::random_log(300, true);
+  write_native_log(log, path, 100);
+  const std::uint64_t size = std::filesystem::file_size(path);
+  const std::uint64_t last = size - block_bytes(100, true);
+  const std::vector<ImuSample> first(log.samples.begin(), log.samples.begin() + 200);
+  for (std::uint64_t cut = size - 1; cut >= last; --cut) {
+    std::filesystem::resize_file(path, cut);
+    RecoveryReport report;
+    const ImuLog back = read_native_log(path, &report);
+    ASSERT_EQ(back.samples.size(), 200u) << "cut at " << cut;
+    test::expect_same_samples(back.samples, first);
+    ASSERT_EQ(report.blocks, 2u);
+    ASSERT_EQ(report.valid_end, last);
+    if (cut == last) {
+      ASSERT_TRUE(report.clean());
+      continue;
+    }
+    ASSERT_EQ(report.skipped.size(), 1u) << cut;
+    EXPECT_EQ(report.skipped[0].offset, last);
+    EXPECT_EQ(report.skipped[0].length, cut - last);
+    // Once the count field is there the loss is known exactly (100 samples).
+    if (cut >= last + 8) {
+      EXPECT_EQ(report.skipped[0].samples, 100u) << cut;
+      EXPECT_FALSE(report.skipped[0].samples_estimated);
+    }
+  }
+}
+
+TEST(NativeLog, CorruptMiddleBlockIsSkippedAndReported) {
+  const auto dir = test_dir();
+  const std::string path = (dir / "c.rlog").string();
+  const ImuLog log = test::random_log(500, false);
+  write_native_log(log, path, 100);
+  std::string bytes = read_file(path);
+  const std::uint64_t header = bytes.size() - 5 * block_bytes(100, false);
+  const std::uint64_t third = header + 2 * block_bytes(100, false);
+  bytes[third + 8 + 1234] ^= 0x10;  // one bit of a sample in the third block
+  write_file(path, bytes);
+
+  RecoveryReport report;
+  const ImuLog back = read_native_log(path, &report);
+  std::vector<ImuSample> expected(log.samples.begin(), log.samples.begin() + 200);
+  expected.insert(expected.end(), log.samples.begin() + 300, log.samples.end());
+  test::expect_same_samples(back.samples, expected);
+  ASSERT_EQ(report.skipped.size(), 1u);
+  EXPECT_EQ(report.skipped[0].offset, third);
+  EXPECT_EQ(report.skipped[0].length, block_bytes(100, false));
+  EXPECT_EQ(report.skipped[0].samples, 100u);
+  EXPECT_FALSE(report.skipped[0].samples_estimated);
+  EXPECT_EQ(report.skipped[0].reason, "checksum mismatch");
+  EXPECT_EQ(report.blocks, 4u);
+  // The lost block is also a gap, so that integration restarts across it.
+  ASSERT_EQ(back.gaps.size(), 1u);
+  EXPECT_EQ(back.gaps[0].missing_samples, 100u);
+  ASSERT_EQ(back.warnings.size(), 2u);
+  EXPECT_EQ(back.warnings[0], path + ": byte " + std::to_string(third) +
+                                  ": skipped 5612 bytes (100 samples): checksum mismatch");
+}
+
+TEST(NativeLog, CorruptSampleCountIsSkippedWithAnEstimate) {
+  const auto dir = test_dir();
+  const std::string path = (dir / "n.rlog").string();
+  write_native_log(test::random_log(300, false), path, 100);
+  std::string bytes = read_file(path);
+  const std::uint64_t second = bytes.size() - 2 * block_bytes(100, false);
+  bytes[second + 7] = '\x7f';  // count becomes ~2^31
+  write_file(path, bytes);
+  RecoveryReport report;
+  EXPECT_EQ(read_native_log(path, &report).samples.size(), 200u);
+  ASSERT_EQ(report.skipped.size(), 1u);
+  EXPECT_EQ(report.skipped[0].offset, second);
+  EXPECT_EQ(report.skipped[0].reason, "block declares 2130706532 samples (at most 100)");
+  EXPECT_TRUE(report.skipped[0].samples_estimated);
+  EXPECT_EQ(report.skipped[0].samples, 100u);  // 5612 bytes / 56 bytes per sample, rounded down
+}
+
+TEST(NativeLog, AppendAfterCrashCutsTheTornTail) {
+  const auto dir = test_dir();
+  const std::string path = (dir / "a.rlog").string();
+  const ImuLog log = test::random_log(400, false);
+  write_native_log(ImuLog{log.header, {log.samples.begin(), log.samples.begin() + 200}, {}, {}}, path, 100);
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 10);  // tear the second block
+  RecoveryReport report;
+  {
+    NativeLogWriter w = NativeLogWriter::append_to(path, 100, &report);
+    EXPECT_EQ(w.samples_in_file(), 100u);
+    for (std::size_t i = 100; i < 400; ++i) w.append(log.samples[i]);
+    w.close();
+  }
+  ASSERT_EQ(report.skipped.size(), 1u);
+  EXPECT_EQ(report.skipped[0].samples, 100u);
+  RecoveryReport after;
+  test::expect_same_samples(read_native_log(path, &after).samples, log.samples);
+  EXPECT_TRUE(after.clean());
+}
+
+TEST(NativeLog, AbsurdOrForeignHeadersAreRefused) {
+  const auto dir = test_dir();
+  const std::string p = (dir / "h.rlog").string();
+  const std::string good =
+      R"({"rate_hz":1000,"latitude_rad":0.7,"longitude_rad":2,"height_m":50,"unit_serial":"","raw_units":"increments",)"
+      R"("gyro_nominal_scale":[1,1,1],"accel_nominal_scale":[1,1,1],)"
+      R"("columns":["t_s","dtheta_x","dtheta_y","dtheta_z","dv_x","dv_y","dv_z"],"metadata":[],)";
+  write_file(p, file_header(good + R"("max_block_samples":1000})"));
+  EXPECT_EQ(read_native_log(p).samples.size(), 0u);
+
+  write_file(p, file_header(good + R"("max_block_samples":1000000000})"));
+  EXPECT_EQ(error_of(p), p + ": byte 14: header: max_block_samples 1000000000 is absurd (at most 65536)");
+
+  std::string huge = file_header(good + R"("max_block_samples":1000})");
+  huge[10] = huge[11] = huge[12] = '\xff';
+  huge[13] = '\x7f';
+  write_file(p, huge);
+  EXPECT_EQ(error_of(p), p + ": byte 10: header length 2147483647 bytes is absurd (at most 1048576)");
+
+  std::string v2 = file_header(good + R"("max_block_samples":1000})");
+  v2[8] = '\x02';
+  write_file(p, v2);
+  EXPECT_EQ(error_of(p), p + ": byte 8: unsupported format version 2 (this program reads version 1)");
+
+  std::string flipped = file_header(good + R"("max_block_samples":1000})");
+  flipped[20] ^= 1;
+  write_file(p, flipped);
+  EXPECT_EQ(error_of(p), p + ": byte " + std::to_string(flipped.size() - 4) + ": header checksum mismatch");
+
+  write_file(p, file_header(R"({"rate_hz":1000})"));
+  EXPECT_EQ(error_of(p), p + ": byte 14: header: missing field latitude_rad");
+
+  write_file(p, "RINSLO");
+  EXPECT_EQ(error_of(p), p + ": byte 6: file ends inside the header");
+  write_file(p, "#rinscal-imu-csv 1\n");
+  EXPECT_EQ(error_of(p), p + ": byte 0: not a native RINScal log (no \"RINSLOG\" magic)");
+}
+
+TEST(NativeLog, WriterRefusesHeaderTextThatIsNotUtf8) {
+  const auto dir = test_dir();
+  ImuLog log = test::random_log(1, false);
+  log.header.metadata = {{"site",
+                          "Pr\xfc"
+                          "fstand"}};  // Latin-1, as an old tool might write it
+  const std::string path = (dir / "u.rlog").string();
+  try {
+    NativeLogWriter w(path, log.header);
+    FAIL() << "no error";
+  } catch (const LogError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": header text (serial or metadata) is not valid UTF-8");
+  }
+}
+
+TEST(ReadLog, DispatchesOnContentNotName) {
+  const auto dir = test_dir();
+  const ImuLog log = test::random_log(50, false);
+  write_native_log(log, (dir / "native.csv").string());
+  write_imu_csv(log, (dir / "text.rlog").string());
+  test::expect_same_samples(read_log((dir / "native.csv").string()).samples, log.samples);
+  test::expect_same_samples(read_log((dir / "text.rlog").string()).samples, log.samples);
+}
