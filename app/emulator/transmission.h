@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "emulated_unit.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/native_log.h"
 #include "transport/transport.h"
 
 namespace rinscal::emulator {

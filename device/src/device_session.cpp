@@ -11,8 +11,8 @@
 #include "rinscal/db/archive.h"
 #include "rinscal/db/archive_run.h"
 #include "rinscal/db/provenance.h"
-#include "rinscal/io/native_log.h"
-#include "rinscal/io/settings_file.h"
+#include "rinscal/io/log/native_log.h"
+#include "rinscal/io/document/settings_file.h"
 #include "rinscal/math/units.h"
 #include "rinscal/version.h"
 

@@ -25,7 +25,7 @@
 
 #include "gui_test_support.h"
 #include "rinscal/db/archive.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/ui/calibration/calibration_panel.h"
 #include "rinscal/ui/calibration/calibration_workbench.h"
 #include "rinscal/ui/calibration/convergence_view.h"

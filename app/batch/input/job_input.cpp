@@ -3,7 +3,7 @@
 #include <QFileInfo>
 
 #include "batch.h"
-#include "rinscal/io/import_profile.h"
+#include "rinscal/io/log/import_profile.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
 

@@ -15,8 +15,8 @@
 #include "input/sample_copy.h"
 #include "options.h"
 #include "rinscal/calibration/calibrator.h"
-#include "rinscal/io/imu_log.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/log/imu_log.h"
+#include "rinscal/io/store/sample_store.h"
 #include "rinscal/simulation/simulator.h"
 
 namespace rinscal::app {

@@ -6,10 +6,10 @@
 #include <optional>
 
 #include "options.h"
-#include "rinscal/io/gimbal_log.h"
-#include "rinscal/io/imr.h"
-#include "rinscal/io/imu_csv.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/gimbal_log.h"
+#include "rinscal/io/log/imr.h"
+#include "rinscal/io/log/imu_csv.h"
+#include "rinscal/io/log/native_log.h"
 
 namespace rinscal::app {
 

@@ -13,8 +13,8 @@
 #include "rinscal/db/provenance.h"
 #include "rinscal/db/sha256.h"
 #include "rinscal/device/device_session.h"
-#include "rinscal/io/noise_file.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/noise_file.h"
+#include "rinscal/io/document/params_json.h"
 
 namespace rinscal::app {
 

@@ -12,8 +12,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "rinscal/io/compensation_file.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/compensation_file.h"
+#include "rinscal/io/document/params_json.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/calibration_report.h"
 #include "rinscal/report/calibration_text.h"

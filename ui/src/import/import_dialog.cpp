@@ -18,7 +18,7 @@
 #include <QVBoxLayout>
 #include <exception>
 
-#include "rinscal/io/import_profile.h"
+#include "rinscal/io/log/import_profile.h"
 #include "rinscal/ui/common/fixed_pitch_font.h"
 #include "rinscal/ui/import/import_form.h"
 #include "rinscal/ui/import/import_preview.h"

@@ -11,7 +11,7 @@
 #include <cstddef>
 
 #include "rinscal/calibration/calibration_filter.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/store/sample_store.h"
 
 namespace rinscal {
 
