@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.21)
-# C is enabled because VTK's config needs MPI::MPI_C (PLATFORM.md).
+# C is enabled because VTK's config needs MPI::MPI_C (docs/design.md §8).
 project(rinscal VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -14,7 +14,7 @@ endif()
 
 set(RINSCAL_QT_MAJOR 5 CACHE STRING "Qt major version (5 or 6)")
 set_property(CACHE RINSCAL_QT_MAJOR PROPERTY STRINGS 5 6)
-# Debian ships Qwt and VTK's Qt module for Qt 5 only (PLATFORM.md), so the GUI
+# Debian ships Qwt and VTK's Qt module for Qt 5 only (docs/design.md §8), so the GUI
 # defaults to on with Qt 5 and off with Qt 6.
 if(RINSCAL_QT_MAJOR EQUAL 5)
   set(_gui_default ON)

@@ -1,4 +1,4 @@
-# The layering rules (README, Layout), checked when the build is configured:
+# The layering rules (docs/design.md §2), checked when the build is configured:
 #   app -> ui -> {device, report} -> db -> core, and
 #   core without Qt; device without Qt Widgets; the batch front end without
 #   the window (rinscal_ui) and VTK; the rinscal executable links neither,

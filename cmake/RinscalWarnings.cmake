@@ -6,7 +6,7 @@ function(rinscal_warnings target)
   endif()
 endfunction()
 
-# Qt code must stay Qt 6-clean (PLATFORM.md).
+# Qt code must stay Qt 6-clean (docs/design.md §8).
 function(rinscal_qt_defaults target)
   target_compile_definitions(${target} PRIVATE QT_NO_KEYWORDS QT_DISABLE_DEPRECATED_BEFORE=0x050F00)
   set_target_properties(${target} PROPERTIES AUTOMOC ON)

@@ -1,4 +1,4 @@
-# The workstation window, one folder per feature (README, Layout).
+# The workstation window, one folder per feature (docs/design.md §2).
 add_library(rinscal_ui STATIC
   # common/: what several features share: work off the GUI thread, the font of aligned columns
   include/rinscal/ui/common/worker_thread.h

@@ -82,7 +82,7 @@ add_test(NAME app.batch_device_session
           $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/device_batch)
 set_tests_properties(app.batch_device_session PROPERTIES TIMEOUT 300)
 
-# A unit reporting the serial "../../escaped/x": no path is built from it (issue 11).
+# A unit reporting the serial "../../escaped/x": no path is built from it.
 add_test(NAME app.hostile_names_build_no_paths
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_names.sh $<TARGET_FILE:rinscal>
           $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/hostile_names)
@@ -100,13 +100,13 @@ add_test(NAME layers.rinscal_executable_loads_no_vtk
   COMMAND bash -c "ldd \"$0\" > ldd.txt && ! grep -i vtk ldd.txt && grep -q libQt5Core ldd.txt" $<TARGET_FILE:rinscal>)
 set_tests_properties(layers.rinscal_executable_loads_no_vtk PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-# Noise from the data (issue 16): --allan against simulated truth, identified noise in the
+# Noise from the data: --allan against simulated truth, identified noise in the
 # calibration, the consistency verdict, --settings and --noise errors.
 add_test(NAME app.noise_identification
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_noise.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/noise)
 set_tests_properties(app.noise_identification PROPERTIES TIMEOUT 300)
 
-# Import (issue 17): the default session in three foreign layouts (rates with
+# Import: the default session in three foreign layouts (rates with
 # permuted axes and a decimal comma; pulses with a counter; NovAtel IMR with a
 # 100 Hz gimbal log) reads back to the native samples and calibrates to the
 # native estimates; profile and data errors name their field or line.
@@ -123,14 +123,14 @@ add_test(NAME pg.app.archive_server
 set_tests_properties(pg.app.archive_server PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED pg_server
   ENVIRONMENT "RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}")
 
-# The acceptance report in Simplified Chinese (issue 22): pdftotext, pdffonts.
+# The acceptance report in Simplified Chinese: pdftotext, pdffonts.
 find_program(PDFFONTS pdffonts REQUIRED)
 add_test(NAME app.batch_report_zh_CN
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_report_zh.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/report_zh
           ${CMAKE_BINARY_DIR}/screenshots)
 set_tests_properties(app.batch_report_zh_CN PROPERTIES TIMEOUT 120)
 
-# Path design (issue 23): --design-path for a length and the shortest, its bad
+# Path design: --design-path for a length and the shortest, its bad
 # input, and a designed path in a device session on the emulator.
 add_test(NAME app.design_path
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_design_path.sh $<TARGET_FILE:rinscal>

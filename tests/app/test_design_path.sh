@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Path design (issue 23) through rinscal --batch --design-path: a designed
+# Path design through rinscal --batch --design-path: a designed
 # path for a session length and the shortest one, as rinscal-path/1 files
 # that the path validation and a simulated calibration take; the same seed
 # gives the same path; the noise comes from a log; bad usage and input exit

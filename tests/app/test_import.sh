@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Import (issue 17) end to end: the default simulated session (Table 2,
+# Import end to end: the default simulated session (Table 2,
 # 1000 Hz, 30 min) saved as native log, as NovAtel IMR with a gimbal log, and
 # written by awk in two foreign text layouts:
 #   (a) rates in deg/s and g, time in ms, axes permuted with sign flips,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Noise from the data (issue 16), end to end through rinscal --batch:
+# Noise from the data, end to end through rinscal --batch:
 # --allan recovers the simulated noise of a Table 2 log and of a static log
 # with bias instability; a calibration identifies a noisier unit's noise and
 # is not accepted on a sigma its data contradict; --settings and --noise

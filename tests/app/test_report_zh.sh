@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The acceptance report in Simplified Chinese (issue 22): `rinscal --batch
+# The acceptance report in Simplified Chinese: `rinscal --batch
 # --language zh_CN` on the 10-minute session of test_report.sh. The PDF holds
 # the Chinese headings, captions, verdicts and sign-off with the parameter
 # names and units as they are, and embeds Noto Sans CJK SC; the command line

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Verification by free inertial navigation (issue 18), end to end through
+# Verification by free inertial navigation, end to end through
 # rinscal --batch --verify: the first hour of the shipped verification
 # scenario at 100 Hz simulated and written to a log, verified with the
 # simulated truth (drift within the noise-limited expectation, the nominal
@@ -46,7 +46,7 @@ head -3 v.csv | tail -1 | grep -q "^t_s,comp_east_m,.*,nominal_predicted_radial_
 # The whole shipped scenario, 4 hours at 200 Hz, navigated with the simulated
 # truth and with the estimate of the default 30-minute session calibrated at
 # 200 Hz (archived, then taken by --session): both within 3x the noise-limited
-# drift, the nominal model at least 10 times worse (README, Verification figures).
+# drift, the nominal model at least 10 times worse (docs/accuracy.md).
 rc=0; "$rinscal" --batch --simulate --rate 200 --db full.sqlite --quiet || rc=$?
 [ "$rc" -le 1 ] || fail "calibration exit $rc"
 expect_exit 0 "$rinscal" --batch --verify --simulate --json truth4h.json

@@ -1,4 +1,4 @@
-# The translations (issue 22): lupdate finds nothing unfinished, vanished or
+# The translations: lupdate finds nothing unfinished, vanished or
 # obsolete in resources/translations, and the check fails on planted strings.
 set(_lupdate $<TARGET_FILE:${QT_NS}::lupdate>)
 add_test(NAME i18n.translations_complete

@@ -1,5 +1,5 @@
 #pragma once
-// A log in layout (a) of issue 17, for the tests that import it (core's
+// A log in a unit's own layout, for the tests that import it (core's
 // test_import, the GUI's import dialog): rates in deg/s and g, time in ms,
 // permuted and negated axes, ';' between fields, decimal comma, three header
 // lines. Its profile:

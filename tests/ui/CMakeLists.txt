@@ -35,14 +35,14 @@ function(rinscal_qtest_nodisplay name)
   rinscal_qtest_add_offscreen(${name})
 endfunction()
 
-# Renders with VTK: Xvfb only (Debian's VTK has no offscreen GL, PLATFORM.md).
+# Renders with VTK: Xvfb only (Debian's VTK has no offscreen GL, docs/design.md §8).
 function(rinscal_qtest_xvfb name)
   rinscal_qtest_executable(${name} ${ARGN})
   rinscal_qtest_add_xvfb(${name})
 endfunction()
 
 rinscal_qtest(test_main_window test_main_window.cpp)
-# Path > Design... (issue 23): the dialog end to end, with the gimbal view under Xvfb.
+# Path > Design...: the dialog end to end, with the gimbal view under Xvfb.
 rinscal_qtest(test_path_design test_path_design.cpp)
 rinscal_qtest_nodisplay(test_path_model test_path_model.cpp)
 rinscal_qtest_xvfb(test_gimbal_view test_gimbal_view.cpp)
@@ -54,7 +54,7 @@ target_compile_definitions(test_device_panel PRIVATE RINS_EMULATOR="$<TARGET_FIL
 add_dependencies(test_device_panel rins-emulator)
 set_tests_properties(test_device_panel.offscreen PROPERTIES TIMEOUT 120)
 
-# The calibration docks (issue 8): runs from the GUI, cancel, event-loop latency,
+# The calibration docks: runs from the GUI, cancel, event-loop latency,
 # the archive browser over sessions written by the rinscal executable. Offscreen only.
 rinscal_qtest_executable(test_calibration_gui test_calibration_gui.cpp)
 if(RINSCAL_SANITIZE)
@@ -73,14 +73,14 @@ add_dependencies(test_calibration_gui rinscal)
 # beside another test that takes the second core.
 set_tests_properties(test_calibration_gui.offscreen PROPERTIES RUN_SERIAL TRUE)
 
-# The verification dock (issue 18): free navigation of a log on the worker
+# The verification dock: free navigation of a log on the worker
 # thread, plots, figures, verdict, archive entry and report page; cancel.
 rinscal_qtest_nodisplay(test_verification_view test_verification_view.cpp)
 if(RINSCAL_SANITIZE)
   set_tests_properties(test_verification_view.offscreen PROPERTIES TIMEOUT 900)
 endif()
 
-# File > Import log... (issue 17): the dialog driven by its form, the imported
+# File > Import log...: the dialog driven by its form, the imported
 # log calibrated against the native one, profiles, drops. Offscreen only.
 rinscal_qtest_nodisplay(test_import_dialog test_import_dialog.cpp)
 target_include_directories(test_import_dialog PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
@@ -89,7 +89,7 @@ target_include_directories(test_import_dialog PRIVATE ${PROJECT_SOURCE_DIR}/test
 # not fixed pitch (the test sets its own fonts.conf).
 rinscal_qtest(test_fixed_pitch_font test_fixed_pitch_font.cpp)
 
-# The archive browser's unit history and archive field (issue 19), on the db
+# The archive browser's unit history and archive field, on the db
 # tests' PostgreSQL server (the pg_server fixture), with sessions written by
 # tests/db's archive writer. Offscreen only.
 rinscal_qtest_nodisplay(test_unit_history test_unit_history.cpp)
@@ -98,6 +98,6 @@ add_dependencies(test_unit_history rinscal_archive_writer)
 set_tests_properties(test_unit_history.offscreen PROPERTIES FIXTURES_REQUIRED pg_server
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RINSCAL_SCREENSHOT_DIR=${RINSCAL_SCREENSHOT_DIR};RINSCAL_SCREENSHOT_TAG=offscreen;RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}")
 
-# The window in Simplified Chinese (issue 22): every string of the window and
+# The window in Simplified Chinese: every string of the window and
 # its docks, before and after a short calibration run, Chinese. Offscreen only.
 rinscal_qtest_nodisplay(test_chinese test_chinese.cpp)

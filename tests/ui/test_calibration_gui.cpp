@@ -1,9 +1,9 @@
-// The calibration docks of the main window (issue 8), offscreen: a simulated
+// The calibration docks of the main window, offscreen: a simulated
 // run started by clicking Run, its results and archive session; cancel in the
 // reverse pass (latency, aborted session, no thread left); the event loop's
 // largest gap during a run; the archive browser over sessions written by
 // `rinscal --batch`; screenshots of the panel mid-run and of the results;
-// the noise of an opened log (issue 16): the Allan view's fitted terms
+// the noise of an opened log: the Allan view's fitted terms
 // against the simulated noise, the panel's noise and its origin, an edited
 // noise used by the run, a log without static dwells.
 //
@@ -677,7 +677,7 @@ class TestCalibrationGui : public QObject {
     QVERIFY2(tip.endsWith(QStringLiteral("\nEnded: ") + why), qPrintable(tip));
   }
 
-  // Issue 20: the panel's limits chooser. A strict file (gyro bias 1-sigma at
+  // The panel's limits chooser. A strict file (gyro bias 1-sigma at
   // most 1e-9 deg/h) rejects the short run, a loose one without a name (named
   // after its file) accepts it; the verdict, the report and the archive name
   // the chosen limits and keep the file's exact text, and only the accepted

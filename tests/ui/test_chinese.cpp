@@ -1,4 +1,4 @@
-// The window in Simplified Chinese (issue 22), offscreen: every string a user
+// The window in Simplified Chinese, offscreen: every string a user
 // sees on the main window and its docks, before and after a calibration run,
 // is Chinese but for units, symbols, file and parameter names; Qt's own
 // strings too; View > Language keeps the choice. Screenshots of the window

@@ -1,6 +1,6 @@
 // The device dock: its texts (pure functions), and a live session from the
 // main window against rins-emulator on 127.0.0.1, the gimbal view following
-// the encoder angles, judged against limits chosen in the dock (issue 20) and
+// the encoder angles, judged against limits chosen in the dock and
 // archived in the calibration docks' archive; the same session run and
 // cancelled from the calibration panel's "connected device" source, its
 // result in Results. The emulator is killed when the test ends.

@@ -1,4 +1,4 @@
-// File > Import log... (issue 17): the short path of test_calibration_gui
+// File > Import log...: the short path of test_calibration_gui
 // simulated at 100 Hz, written as a native log and in layout (a) of the issue
 // (rates in deg/s and g, time in ms, permuted and negated axes, ';' and a
 // decimal comma, three header lines; tests/support/import_layouts.h). The

@@ -1,4 +1,4 @@
-// Path > Design... end to end (issue 23), offscreen and under Xvfb: the
+// Path > Design... end to end, offscreen and under Xvfb: the
 // dialog's constraints, the search on its worker thread with progress,
 // the result table, "Use path" as one undoable edit that the table, the
 // gimbal view and the observability panel (with its prediction) follow;

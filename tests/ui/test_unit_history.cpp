@@ -1,4 +1,4 @@
-// The archive browser's unit history (issue 19) over 24 sessions written by
+// The archive browser's unit history over 24 sessions written by
 // tests/db's archive writer (estimates drawn around a truth with their sigma,
 // one 40 sigma off in accel.bias.y, two rejected), on the lab's server of
 // CTest's pg_server fixture (RINSCAL_TEST_PG), opened from the window's

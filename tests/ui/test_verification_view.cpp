@@ -1,4 +1,4 @@
-// The verification dock (issue 18), offscreen: the log the window opens, the
+// The verification dock, offscreen: the log the window opens, the
 // parameters of a calibration run from the GUI and of a parameters file, a
 // run on the worker thread, its plots, figures, verdict, archive entry and
 // report page; cancel; inputs missing or unusable, each with its message.

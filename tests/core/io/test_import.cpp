@@ -1,4 +1,4 @@
-// Import of logs in a unit's own layout (issue 17): the rinscal-import/1
+// Import of logs in a unit's own layout: the rinscal-import/1
 // profile parser, text logs through a profile, separate gimbal logs, NovAtel IMR.
 #include <gtest/gtest.h>
 

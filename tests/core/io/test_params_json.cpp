@@ -13,7 +13,7 @@ using nlohmann::json;
 
 namespace {
 
-// Errors of the sizes in DESIGN.md §6 (Table 4 of the paper), random signs and magnitudes.
+// Errors of the sizes in docs/design.md §6 (Table 4 of the paper), random signs and magnitudes.
 ImuErrors random_errors(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto v3 = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };

@@ -21,7 +21,7 @@ Vec3 random_rotvec(std::mt19937_64& rng, double max_angle) {
 }  // namespace
 
 TEST(Rotation, ElementaryRotationsTurnAxesAsDesigned) {
-  // DESIGN.md §3: columns are the rotated axes, Rx(90) takes y to z.
+  // docs/design.md §3: columns are the rotated axes, Rx(90) takes y to z.
   EXPECT_TRUE((rot_x(units::deg(90)) * Vec3::UnitY()).isApprox(Vec3::UnitZ(), kTight));
   EXPECT_TRUE((rot_y(units::deg(90)) * Vec3::UnitZ()).isApprox(Vec3::UnitX(), kTight));
   EXPECT_TRUE((rot_z(units::deg(90)) * Vec3::UnitX()).isApprox(Vec3::UnitY(), kTight));

@@ -123,7 +123,7 @@ TEST(ImuErrors, StateVectorOrderFollowsDesign) {
   e.gyro_misalignment = Vec3(1, 2, 3);             // yx, zx, zy
   e.accel_misalignment << 11, 12, 13, 14, 15, 16;  // xy, xz, yx, yz, zx, zy
   const CalibVector x = e.to_vector();
-  // DESIGN.md §4: 9-14 sgx mg_yx mg_zx sgy mg_zy sgz; 18-26 column-major accel matrix.
+  // docs/design.md §4: 9-14 sgx mg_yx mg_zx sgy mg_zy sgz; 18-26 column-major accel matrix.
   EXPECT_EQ(x[1], 1);
   EXPECT_EQ(x[2], 2);
   EXPECT_EQ(x[4], 3);

@@ -147,7 +147,7 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
       o.previous = ImuErrors::from_vector(prev);
     }
     o.hasAcceptance = true;
-    // The noise the run used and the consistency verdict, when recorded (acceptance_to_json, issue 16).
+    // The noise the run used and the consistency verdict, when recorded (acceptance_to_json).
     const QJsonObject noise = verdicts.value(QStringLiteral("noise")).toObject();
     const QJsonObject consistency = verdicts.value(QStringLiteral("consistency")).toObject();
     if (!noise.isEmpty() && !consistency.isEmpty()) {

@@ -9,7 +9,7 @@
 namespace rinscal::ui {
 
 PlaybackController::PlaybackController(QObject* parent) : QObject(parent) {
-  timer_.setInterval(40);  // 25 Hz redraw (STYLE.md)
+  timer_.setInterval(40);  // 25 Hz redraw (docs/design.md §9.7)
   connect(&timer_, &QTimer::timeout, this, &PlaybackController::tick);
 }
 

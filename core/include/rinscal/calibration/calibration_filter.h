@@ -1,5 +1,5 @@
 #pragma once
-// The 39-state self-calibration Kalman filter (DESIGN.md §4-5, paper Eq. 7-13,
+// The 39-state self-calibration Kalman filter (docs/design.md §4-5, paper Eq. 7-13,
 // 20). Error-state, closed loop: navigation errors are fed back after each
 // measurement update and calibration errors folded into the compensation of
 // the raw increments. docs/filter.md derives F, G and H for our error model.
@@ -18,7 +18,7 @@ inline constexpr int kNumStates = 39;
 using StateVector = Eigen::Matrix<double, kNumStates, 1>;
 using StateMatrix = Eigen::Matrix<double, kNumStates, kNumStates>;
 
-// State offsets (DESIGN.md §4).
+// State offsets (docs/design.md §4).
 namespace idx {
 inline constexpr int ATT = 0, VEL = 3, POS = 6, CALIB = 9;
 inline constexpr int GYRO_MATRIX = 9, GYRO_BIAS = 15, ACCEL_MATRIX = 18, ACCEL_QUAD = 27, INNER_LEVER = 30,
@@ -55,7 +55,7 @@ struct FilterSettings {
   bool hold_calibration = false;
 };
 
-// Defaults sized for DESIGN.md §6 (Table 4-like errors) and paper-grade sensors.
+// Defaults sized for docs/design.md §6 (Table 4-like errors) and paper-grade sensors.
 FilterSettings default_filter_settings();
 
 // What the error model is linearised about over one covariance interval:

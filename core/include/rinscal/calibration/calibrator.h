@@ -1,6 +1,6 @@
 #pragma once
 // The calibration schemes over stored samples (paper Section 4, Figure 2;
-// DESIGN.md §5): backtracking (reverse pass from t_c to the start, then a
+// docs/design.md §5.5): backtracking (reverse pass from t_c to the start, then a
 // forward pass, keeping the filter state; optionally more rounds) and the
 // traditional single forward pass. Driven by pushed samples, reporting
 // through a plain observer, cancellable.

@@ -1,6 +1,6 @@
 #pragma once
-// The white noise the filter assumes, and where it came from (DESIGN.md §5,
-// "Noise from the data"). The process noise sets the reported sigma, and the
+// The white noise the filter assumes, and where it came from (docs/design.md §5.8).
+// The process noise sets the reported sigma, and the
 // verdict rests on that sigma, so it is taken, in this order of precedence,
 // from: the user's settings, what a connected unit declares, what the log's
 // own static dwells show (Allan deviation, rinscal/noise/allan.h), and only
@@ -64,7 +64,7 @@ std::vector<StaticInterval> static_dwells(const SampleStore& s, std::size_t n,
 // terms and the white noise the filter would take from it.
 NoiseIdentification identify_noise(const SampleStore& s, std::size_t n, double static_rate_threshold_rad_s);
 
-// Whether a run's reported sigma agrees with its own data (DESIGN.md §5:
+// Whether a run's reported sigma agrees with its own data (docs/design.md §5.8:
 // never accept on a sigma that the data contradict).
 struct Consistency {
   bool ok = true;

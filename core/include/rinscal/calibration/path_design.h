@@ -1,5 +1,5 @@
 #pragma once
-// The path designer (issue 23): searches the rotation paths a gimbal can
+// The path designer: searches the rotation paths a gimbal can
 // run for the one whose calibration meets the acceptance limits' 1-sigma
 // best, in a given session length or in as short a session as possible.
 // Candidates are scored by the calibrator's own predicted covariance

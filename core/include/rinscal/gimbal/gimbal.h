@@ -1,5 +1,5 @@
 #pragma once
-// Dual-axis gimbal kinematics along a rotation path (DESIGN.md §3):
+// Dual-axis gimbal kinematics along a rotation path (docs/design.md §3):
 // trapezoidal (or triangular) rate profiles per axis, C_b_I(t) = Rx(outer) Rz(inner),
 // and the rate and angular acceleration of I relative to b, in I, analytically.
 

@@ -60,7 +60,7 @@ RotationPath truncated(const RotationPath& path, double end_s);
 // Gimbal angles (outer, inner) in deg after steps [0, count).
 std::pair<double, double> gimbal_angles_after(const RotationPath& path, int count);
 
-// C_b_I = Rx(theta_outer) Rz(theta_inner) (DESIGN.md §3).
+// C_b_I = Rx(theta_outer) Rz(theta_inner) (docs/design.md §3).
 Mat3 dcm_b_I(double outer_rad, double inner_rad);
 Mat3 dcm_b_I_deg(double outer_deg, double inner_deg);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Rotations with frame-named arguments (DESIGN.md §3): C_a_b maps b to a,
+// Rotations with frame-named arguments (docs/design.md §3): C_a_b maps b to a,
 // q_a_b is the same rotation as a unit quaternion, phi_a_b the rotation vector.
 
 #include <Eigen/Core>

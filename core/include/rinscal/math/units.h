@@ -1,5 +1,5 @@
 #pragma once
-// Unit helpers: SI inside core, user units at the edges (DESIGN.md §3).
+// Unit helpers: SI inside core, user units at the edges (docs/design.md §3).
 // to_si: units::deg_per_h(0.01) is 0.01 deg/h in rad/s.
 // from_si: units::to_deg_per_h(w) is w (rad/s) in deg/h.
 

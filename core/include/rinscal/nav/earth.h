@@ -1,5 +1,5 @@
 #pragma once
-// WGS-84 Earth model in the ENU navigation frame n (DESIGN.md §3, §5).
+// WGS-84 Earth model in the ENU navigation frame n (docs/design.md §3, §5).
 
 #include "rinscal/math/rotation.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// IMU samples and the IMU error model of DESIGN.md §4 (truth -> measurement),
+// IMU samples and the IMU error model of docs/design.md §4 (truth -> measurement),
 // with its inverse, the compensation a navigation computer applies.
 
 #include <Eigen/Core>
@@ -22,7 +22,7 @@ struct ImuSample {
   bool has_gimbal() const { return !std::isnan(outer_rad) && !std::isnan(inner_rad); }
 };
 
-// Number of calibration parameters (filter states 9-38, DESIGN.md §4).
+// Number of calibration parameters (filter states 9-38, docs/design.md §4).
 inline constexpr int kNumCalibParams = 30;
 using CalibVector = Eigen::Matrix<double, kNumCalibParams, 1>;
 
@@ -39,11 +39,11 @@ struct ImuErrors {
   Vec3 inner_lever_arm = Vec3::Zero();  // r x, y, z (m)
   Vec3 outer_lever_arm = Vec3::Zero();  // l x, y, z in I (m)
 
-  // Sg + Mg and Sa + Ma (DESIGN.md §4), without the identity.
+  // Sg + Mg and Sa + Ma (docs/design.md §4), without the identity.
   Mat3 gyro_matrix() const;
   Mat3 accel_matrix() const;
 
-  // In filter state order (states 9-38 of DESIGN.md §4).
+  // In filter state order (states 9-38 of docs/design.md §4).
   CalibVector to_vector() const;
   static ImuErrors from_vector(const CalibVector& x);
 
@@ -53,7 +53,7 @@ struct ImuErrors {
 // Names of the 30 parameters in state order, e.g. "gyro.scale.x", "accel.misalignment.yz".
 const std::array<const char*, kNumCalibParams>& calib_param_names();
 
-// Parameter groups, each shown in one user unit (DESIGN.md §3).
+// Parameter groups, each shown in one user unit (docs/design.md §3).
 enum class ParamGroup {
   GyroScale,
   GyroMisalignment,
@@ -73,7 +73,7 @@ struct ParamUnit {
 // For each parameter in state order.
 const std::array<ParamUnit, kNumCalibParams>& calib_param_units();
 
-// Inner-lever-arm (size effect) specific force, DESIGN.md §4:
+// Inner-lever-arm (size effect) specific force, docs/design.md §4:
 // f_inner_j = -(|w|^2 - w_j^2) r_j with w = w_I_iI.
 Vec3 inner_lever_arm_force(const Vec3& w_I_iI, const Vec3& r_m);
 

@@ -1,6 +1,6 @@
 #pragma once
 // Strapdown mechanisation in ENU from angle and velocity increments, forward
-// or reverse in time (DESIGN.md §5; paper Eq. 18-19).
+// or reverse in time (docs/design.md §5.4; paper Eq. 18-19).
 
 #include "rinscal/math/rotation.h"
 #include "rinscal/nav/earth.h"

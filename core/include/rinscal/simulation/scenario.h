@@ -1,7 +1,7 @@
 #pragma once
 // Simulated sessions: the scenario JSON format "rinscal-scenario/1"
 // (docs/formats.md) and the embedded default (resources/scenarios/default.json:
-// Table 2 path, paper-grade sensors, Table 4-sized errors, Beijing; DESIGN.md §6).
+// Table 2 path, paper-grade sensors, Table 4-sized errors, Beijing; docs/design.md §6).
 
 #include <stdexcept>
 #include <string>

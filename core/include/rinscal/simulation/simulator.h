@@ -1,7 +1,7 @@
 #pragma once
 // The RINS simulator: a base fixed on the rotating Earth, the dual-axis gimbal
 // following a rotation path, the IMU centre on the outer lever arm, the error
-// model of DESIGN.md §4 and the sensor noise; output are angle and velocity
+// model of docs/design.md §4 and the sensor noise; output are angle and velocity
 // increments integrated over each sample interval.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Verification of a calibration by free inertial navigation on the static
-// base (DESIGN.md §5, "Verification"): a fine alignment on the log's initial
+// base (docs/design.md §5.11): a fine alignment on the log's initial
 // static dwell, then the strapdown solution with the given compensation and
 // no horizontal velocity or position updates, while the gimbal runs its
 // rotation modulation. The vertical channel is held at the site's height (as

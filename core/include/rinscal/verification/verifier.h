@@ -1,5 +1,5 @@
 #pragma once
-// One verification (DESIGN.md §5, "Verification"): the log navigated twice in
+// One verification (docs/design.md §5.11): the log navigated twice in
 // one pass, with the parameters under test and with the nominal model (no
 // compensation), and the result as "rinscal-verify/1" JSON (docs/formats.md).
 // The batch mode (--verify) and the window's verification view both run it.

@@ -10,7 +10,7 @@
 namespace rinscal::db {
 
 // Columns: t_s, pass, reverse (1 or 0), then x.<state> and sigma.<state> for
-// the 39 states in DESIGN.md §4 order, SI.
+// the 39 states in docs/design.md §4 order, SI.
 History historyTable(const std::vector<HistoryPoint>& points);
 // The inverse; an empty vector when the table does not have those columns.
 std::vector<HistoryPoint> historyPoints(const History& table);

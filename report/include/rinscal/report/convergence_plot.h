@@ -2,7 +2,7 @@
 // Convergence plot of calibration parameters: estimate and 1-sigma band over
 // data time, one curve per parameter and pass, the reverse pass dotted and
 // the forward pass solid (the paper's Figures 6-9). The series are zero-copy
-// views of the calibrator's history (STYLE.md principle 9), so the same
+// views of the calibrator's history (docs/design.md §9.9), so the same
 // widget serves the live GUI (call refresh() as points arrive) and the report.
 
 #include <qwt_plot.h>

@@ -1,7 +1,7 @@
 #pragma once
 // The compensation a navigation computer applies, as a text file
 // "rinscal-compensation 1" (docs/formats.md): the inverse of the error model
-// of DESIGN.md §4 written out as matrices and vectors in SI,
+// of docs/design.md §4 written out as matrices and vectors in SI,
 //   w = (I + Sg + Mg)^-1 (w~ - bg)
 //   f = (I + Sa + Ma)^-1 (f~ - ba - Ka2 .* f.^2 - f_inner(w, r)).
 

@@ -1,5 +1,5 @@
 #pragma once
-// Parameter sets in JSON "rinscal-params/1" (DESIGN.md §7, docs/formats.md):
+// Parameter sets in JSON "rinscal-params/1" (docs/formats.md):
 // SI in ImuErrors, user units in the file (deg/h, ppm, arcsec, ug, ug/g^2, mm).
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// rinscal-imu-csv 1 (DESIGN.md §7, docs/formats.md): the exchange format for IMU data.
+// rinscal-imu-csv 1 (docs/formats.md): the exchange format for IMU data.
 
 #include <cstddef>
 #include <cstdio>

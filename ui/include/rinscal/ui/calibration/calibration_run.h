@@ -1,5 +1,5 @@
 #pragma once
-// A calibration run off the GUI thread (STYLE.md principle 7, after PulseView's
+// A calibration run off the GUI thread (docs/design.md §9.7, after PulseView's
 // session object): CalibrationController starts a worker thread that pushes
 // the samples and runs Calibrator::run() with a std::atomic<bool> stop flag,
 // and never waits for the GUI. What it reports (stage, progress, batches of

@@ -28,7 +28,7 @@ struct GimbalPose {
   std::string letters;  // IMU x, y, z in E N U / W S D, e.g. "UWS"
 };
 
-// DESIGN.md §3: C_b_I = Rx(outer) Rz(inner), C_n_I = C_n_b C_b_I. The outer
+// docs/design.md §3: C_b_I = Rx(outer) Rz(inner), C_n_I = C_n_b C_b_I. The outer
 // lever arm l_I (IMU centre relative to the rotation centre, in I, metres)
 // moves the IMU block off the centre, to scale.
 GimbalPose gimbal_pose(double outer_deg, double inner_deg, const Mat3& C_n_b = Mat3::Identity(),

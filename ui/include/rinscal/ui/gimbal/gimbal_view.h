@@ -1,7 +1,7 @@
 #pragma once
 // The 3-D gimbal view (VTK in a QVTKOpenGLNativeWidget) and its playback bar.
 // Without a usable OpenGL context (QT_QPA_PLATFORM=offscreen) the view shows
-// a placeholder and creates no VTK object (PLATFORM.md).
+// a placeholder and creates no VTK object (docs/design.md §8).
 
 #include <QImage>
 #include <QWidget>

@@ -2,7 +2,7 @@
 // The import dialog's preview: the first samples of the log as the profile
 // reads them, as rates (gyros deg/s, accelerometers m/s^2) and gimbal angles
 // (deg) over time, three Qwt plots. The curves are views of the preview's
-// samples (STYLE.md principle 9), each increment over the interval since the
+// samples (docs/design.md §9.9), each increment over the interval since the
 // previous stamp, as the reader made it from the log's rates.
 
 #include <QWidget>

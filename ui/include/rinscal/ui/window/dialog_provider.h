@@ -1,6 +1,6 @@
 #pragma once
 // Every file dialog and message box of the GUI goes through this one wrapper
-// (STYLE.md, after QGroundControl's test base), so tests can answer them.
+// (docs/design.md §9.10, after QGroundControl's test base), so tests can answer them.
 
 #include <QMessageBox>
 #include <QString>
