@@ -7,12 +7,12 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 # ccache: paths relative to the tree, so clones in other folders share the cache.
 export CCACHE_BASEDIR="$root"
-# These builds carry debug info (-g), for which ccache hashes the working
+# These builds carry line tables (-g1), for which ccache hashes the working
 # folder unless told not to: without this, every fresh clone recompiled them.
 export CCACHE_NOHASHDIR=1
 seconds=${RINSCAL_FUZZ_SECONDS:-60}
 build="$root/build-fuzz"
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRINSCAL_FUZZ=ON \
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DRINSCAL_FUZZ=ON \
   -DRINSCAL_BUILD_GUI=OFF -DBUILD_TESTING=OFF -DRINSCAL_BUILD_BENCH=OFF > "$build-configure.log" \
   || { cat "$build-configure.log"; exit 1; }
 targets=$(cd "$root/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')

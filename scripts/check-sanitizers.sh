@@ -7,14 +7,14 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 # ccache: paths relative to the tree, so clones in other folders share the cache.
 export CCACHE_BASEDIR="$root"
-# These builds carry debug info (-g), for which ccache hashes the working
+# These builds carry line tables (-g1), for which ccache hashes the working
 # folder unless told not to: without this, every fresh clone recompiled them.
 export CCACHE_NOHASHDIR=1
 run_suite() {  # name sanitizers gui ctest-regex targets...
   local name=$1 sanitizers=$2 gui=$3 regex=$4
   shift 4
   local build="$root/build-$name"
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRINSCAL_SANITIZE="$sanitizers" \
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DRINSCAL_SANITIZE="$sanitizers" \
     -DRINSCAL_BUILD_GUI="$gui" -DRINSCAL_BUILD_BENCH=OFF > "$build-configure.log" \
     || { cat "$build-configure.log"; exit 1; }
   cmake --build "$build" --target "$@"

@@ -11,6 +11,7 @@
 
 #include "batch.h"
 #include "options.h"
+#include "rinscal/db/archive.h"
 #include "rinscal/db/provenance.h"
 #include "rinscal/io/document/settings_file.h"
 #include "rinscal/math/units.h"

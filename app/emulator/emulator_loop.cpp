@@ -32,11 +32,14 @@ bool EmulatorLoop::tick() {
     wall_.start();
   }
   if (!clock_running_) return true;
+  // The faults fall on the samples' time, not the wall clock's, which a
+  // loaded machine runs ahead of the unit: a fault at T acts after the
+  // sample of T and before the next.
+  for (const FaultSchedule::Event e : schedule_.advance(unit_.time_s())) act(e);
+  // Samples up to the clock, at most 0.25 emulated s per tick so that
+  // received commands are taken up promptly, and none past the next fault.
   const double t = options_.speed * static_cast<double>(wall_.nsecsElapsed()) * 1e-9;
-  for (const FaultSchedule::Event e : schedule_.advance(t)) act(e);
-  // Samples up to t, at most 0.25 emulated s per tick so that received
-  // commands are taken up promptly.
-  unit_.advance(std::min(t, unit_.time_s() + 0.25));
+  unit_.advance(std::min({t, unit_.time_s() + 0.25, schedule_.next_s()}));
   if (status_wall_.elapsed() >= 500) {
     status_wall_.restart();
     unit_.send_status();
@@ -63,15 +66,19 @@ void EmulatorLoop::act(FaultSchedule::Event event) {
       transport_.end_outage();
       return;
     case Event::PtyClosed:
+      // What the client can have had: the samples written to the pseudo-terminal,
+      // not those still queued for a slow reader, which the hang-up discards.
       transmission_.settle(true);
       pty_->hang_up();
-      std::printf("rins-emulator: pty closed at t = %.3f s%s\n", unit_.time_s(),
-                  options_.hangup->for_s > 0.0 ? "" : " for good");
+      std::printf("rins-emulator: pty closed at t = %.3f s%s (last sample written)\n",
+                  transmission_.last_sent_s(), options_.hangup->for_s > 0.0 ? "" : " for good");
       std::fflush(stdout);
       return;
     case Event::PtyReopened:
       pty_->reopen();
-      std::printf("rins-emulator: pty %s reopened at t = %.3f s\n", pty_->path().c_str(), unit_.time_s());
+      // The next sample produced is the first the new pseudo-terminal carries.
+      std::printf("rins-emulator: pty %s reopened at t = %.3f s (last sample produced)\n",
+                  pty_->path().c_str(), unit_.time_s());
       std::fflush(stdout);
       return;
     case Event::StallStarted:

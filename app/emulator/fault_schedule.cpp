@@ -1,6 +1,8 @@
 #include "fault_schedule.h"
 
+#include <algorithm>
 #include <charconv>
+#include <limits>
 #include <stdexcept>
 
 namespace rinscal::emulator {
@@ -49,6 +51,15 @@ std::vector<FaultSchedule::Event> FaultSchedule::advance(double t_s) {
     }
   }
   return due;
+}
+
+double FaultSchedule::next_s() const {
+  double next = std::numeric_limits<double>::infinity();
+  for (const Fault& f : faults_) {
+    if (f.phase == Fault::Phase::Pending) next = std::min(next, f.window.at_s);
+    if (f.phase == Fault::Phase::Active && f.ends) next = std::min(next, f.window.at_s + f.window.for_s);
+  }
+  return next;
 }
 
 }  // namespace rinscal::emulator

@@ -39,6 +39,9 @@ class FaultSchedule {
   // reaches its time, and ends once, when it reaches its end; a clock that
   // jumps past both gets both.
   std::vector<Event> advance(double t_s);
+  // The time of the next event not yet due, so that the emulator produces no
+  // sample past it before acting; infinity when none is left.
+  double next_s() const;
 
  private:
   struct Fault {

@@ -29,6 +29,7 @@ void Transmission::settle(bool discard_buffered) {
   const std::uint64_t written = handed_ - static_cast<std::uint64_t>(transport_ ? transport_->backlog() : 0);
   for (; !unsent_.empty() && unsent_.front().first <= written; unsent_.pop_front()) {
     ++sent_intact_;
+    last_sent_s_ = unsent_.front().second.t_s;
     if (sent_) sent_->append(unsent_.front().second);
   }
   if (discard_buffered) unsent_.clear();

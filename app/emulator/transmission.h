@@ -39,6 +39,8 @@ class Transmission {
   // The last settle, and --save-sent closed.
   void finish();
   std::uint64_t sent_intact() const { return sent_intact_; }
+  // The time of the last intact sample sent (0 before the first).
+  double last_sent_s() const { return last_sent_s_; }
 
  private:
   void transmit(const EmulatedUnit::Bytes& frame, const ImuSample* sample, bool intact);
@@ -48,6 +50,7 @@ class Transmission {
   bool held_ = false;
   std::vector<std::pair<EmulatedUnit::Bytes, std::optional<ImuSample>>> backlog_;  // while held
   std::uint64_t sent_intact_ = 0;
+  double last_sent_s_ = 0.0;
   std::uint64_t handed_ = 0;  // bytes given to the transport
   // The samples not yet written: the end of each one's frame in handed_, and the sample.
   std::deque<std::pair<std::uint64_t, ImuSample>> unsent_;

@@ -11,9 +11,10 @@
 #include "rinscal/db/archive.h"
 #include "rinscal/db/archive_run.h"
 #include "rinscal/db/provenance.h"
-#include "rinscal/io/log/native_log.h"
 #include "rinscal/io/document/settings_file.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/math/units.h"
+#include "rinscal/nav/sample_gap.h"
 #include "rinscal/version.h"
 
 namespace rinscal::device {
@@ -335,7 +336,7 @@ void DeviceSession::onSample(const link::Sample& m) {
     return;
   }
   const double last = lastT_ < 0.0 ? 0.0 : lastT_;
-  if (raw.t_s - last > 1.5 * dt_) {
+  if (is_gap(raw.t_s - last, dt_)) {
     LogGap g;
     g.after_t_s = last;
     g.length_s = raw.t_s - last;

@@ -1099,10 +1099,6 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
         <translation>已连接设备</translation>
     </message>
     <message>
-        <source>Device links come with a later release</source>
-        <translation>设备连接将在后续版本中提供</translation>
-    </message>
-    <message>
         <source>no log open (File › Open log)</source>
         <translation>未打开日志（文件 › 打开日志）</translation>
     </message>
@@ -1312,6 +1308,14 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
         <source>Noise-free</source>
         <translation>无噪声</translation>
     </message>
+    <message>
+        <source>connect to a unit in the Device dock first (Device › Connect to RINS...)</source>
+        <translation>请先在设备面板中连接产品（设备 › 连接旋转惯导...）</translation>
+    </message>
+    <message>
+        <source>A session on this unit as the Device dock sets it up: its t_c, acceptance limits and recording; online backtracking with the shipped filter settings and the noise the unit declares, else what its static dwells show. The result comes to Results and the archive.</source>
+        <translation>按设备面板的设置在该产品上进行会话：其 t_c、验收限值和记录；以出厂滤波器设置和产品声明的噪声（否则为其静止时段辨识的噪声）进行在线回溯标定。结果显示在“结果”中并存入档案。</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::CalibrationWorkbench</name>
@@ -1402,6 +1406,14 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
     <message>
         <source>Archive: %1</source>
         <translation>档案：%1</translation>
+    </message>
+    <message>
+        <source>Aborted: %1</source>
+        <translation>已中止：%1</translation>
+    </message>
+    <message>
+        <source>No unit is ready in the Device dock: connect to one first.</source>
+        <translation>设备面板中没有就绪的产品：请先连接产品。</translation>
     </message>
 </context>
 <context>
@@ -1929,10 +1941,6 @@ line %1: %2</source>
     <message>
         <source>&amp;Export report...</source>
         <translation>导出报告(&amp;E)...</translation>
-    </message>
-    <message>
-        <source>Reports need a calibration result (a later release)</source>
-        <translation>报告需要标定结果（后续版本）</translation>
     </message>
     <message>
         <source>&amp;Quit</source>

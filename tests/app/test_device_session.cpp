@@ -317,22 +317,30 @@ class TestDeviceSession : public QObject {
     DeviceSessionSettings s = serialSession(emu, QStringLiteral("hangup.rlog"));
     const Run r = runSession(s, 100000);
     const QString out = emu.stop();
-    // The emulator prints the time of its last sample when it closes and when it
-    // reopens (behind its wall clock under load): the samples in between are lost.
+    // The emulator prints the last sample it wrote to the pseudo-terminal
+    // when it closes it and the last it produced when it opens the new one:
+    // the samples in between were never sent. The client also loses what the
+    // closed pty still held (at most kPtyInFlight samples), so its gap, from
+    // the last sample received to the first after, is the time away plus one
+    // interval, and at most kPtyInFlight intervals longer. On the samples'
+    // clock, so whatever the load.
     const auto closed = QRegularExpression(QStringLiteral("pty closed at t = ([0-9.]+) s")).match(out);
     const auto reopened = QRegularExpression(QStringLiteral("reopened at t = ([0-9.]+) s")).match(out);
     QVERIFY2(closed.hasMatch() && reopened.hasMatch(), qPrintable(out));
-    const double awayS = reopened.captured(1).toDouble() - closed.captured(1).toDouble();
+    const double dt = 1.0 / 200.0, closedS = closed.captured(1).toDouble(),
+                 reopenedS = reopened.captured(1).toDouble(), awayS = reopenedS - closedS;
     QCOMPARE(toString(r.progress.state), QStringLiteral("complete"));
     QVERIFY(r.progress.link.connects >= 2);
     QVERIFY(std::any_of(r.messages.begin(), r.messages.end(), [](const QString& m) {
       return m.startsWith(QLatin1String("reconnected; resuming"));
     }));
-    // The gap is the time the pseudo-terminal was away, to the emulator's step
-    // (at most 0.25 s of samples per tick), and at least most of the 20 s.
-    QVERIFY2(awayS > 15.0, qPrintable(out));
-    QVERIFY2(std::abs(r.progress.largestGapS - awayS) <= 0.3,
-             qPrintable(QStringLiteral("gap %1 s, away %2 s").arg(r.progress.largestGapS).arg(awayS)));
+    // Closed after the sample nearest 600 s (or before, what a slow reader
+    // had not taken), reopened after the one nearest 620 s.
+    QVERIFY2(closedS <= 600.0 + dt && std::abs(reopenedS - 620.0) <= dt, qPrintable(out));
+    const QString gap = QStringLiteral("gap %1 s, away %2 s").arg(r.progress.largestGapS).arg(awayS);
+    QVERIFY2(r.progress.largestGapS >= awayS + dt - 1e-6, qPrintable(gap));
+    QVERIFY2(r.progress.largestGapS <= awayS + dt + static_cast<double>(kPtyInFlight) * dt + 1e-6,
+             qPrintable(gap));
     QCOMPARE(r.progress.samples + r.progress.missingSamples, quint64{360000});
     std::size_t n = 0;
     compareLogs(s.logFile, sent, 1800.0, &n, kPtyInFlight);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -98,6 +99,20 @@ TEST(FaultSchedule, AFaultInProgressEndsOnlyAtItsEnd) {
   EXPECT_TRUE(schedule.advance(6.999).empty());
   EXPECT_EQ(schedule.advance(7.0), std::vector<Event>{Event::LinkUp});
   EXPECT_TRUE(schedule.advance(100.0).empty());
+}
+
+// What the emulator caps its samples at: the next start or end not yet due.
+TEST(FaultSchedule, NextIsTheEarliestEventNotYetDue) {
+  FaultSchedule schedule(FaultWindow{900.0, 3.0}, FaultWindow{1200.0, 30.0}, FaultWindow{600.0, 0.0});
+  EXPECT_EQ(schedule.next_s(), 600.0);
+  schedule.advance(600.0);  // closed for good: no end to wait for
+  EXPECT_EQ(schedule.next_s(), 900.0);
+  schedule.advance(900.0);
+  EXPECT_EQ(schedule.next_s(), 903.0);
+  schedule.advance(1200.0);  // the link back and the stall begun
+  EXPECT_EQ(schedule.next_s(), 1230.0);
+  schedule.advance(1230.0);
+  EXPECT_EQ(schedule.next_s(), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -1,4 +1,11 @@
-# One executable; the sources by the core group they test.
+# One executable; the sources by the core group they test. Under
+# ThreadSanitizer only the threaded tests run (scripts/check-sanitizers.sh:
+# online calibration, random cancels, the designer's threaded scoring), and
+# only their files are built.
+if(RINSCAL_SANITIZE STREQUAL "thread")
+  rinscal_gtest(test_core calibration/test_calibrator.cpp calibration/test_faults.cpp
+                calibration/test_path_design.cpp)
+else()
 rinscal_gtest(test_core
   math/test_rotation.cpp
   nav/test_earth_gimbal.cpp
@@ -24,5 +31,6 @@ rinscal_gtest(test_core
   noise/test_allan.cpp
   verification/test_verification.cpp
 )
+endif()
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -262,4 +262,31 @@ std::string acceptance_to_json(const AcceptanceResult& a, const std::string& lim
   return add_noise_report(j.dump(), noise);
 }
 
+StoredAcceptance acceptance_from_json(const std::string& text) {
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw std::runtime_error("not a JSON object");
+  StoredAcceptance stored;
+  stored.limits_name = j.value("limits", std::string());
+  const auto params = j.find("parameters");
+  if (j.value("compared_with_previous", false) && params != j.end() && params->is_array()) {
+    CalibVector previous = CalibVector::Zero();
+    for (int i = 0; i < kNumCalibParams && i < static_cast<int>(params->size()); ++i) {
+      const json& p = (*params)[static_cast<std::size_t>(i)];
+      const auto v = p.find("previous");
+      if (v != p.end() && v->is_number()) previous[i] = v->get<double>() * calib_param_units()[i].si_per_unit;
+    }
+    stored.previous = ImuErrors::from_vector(previous);
+  }
+  const auto consistency = j.find("consistency");
+  const std::optional<NoiseReport> noise = read_noise_report(text);
+  if (noise && consistency != j.end() && consistency->is_object()) {
+    StoredAcceptance::Noise n{*noise, {}};
+    for (const json& p : consistency->value("problems", json::array()))
+      if (p.is_string()) n.consistency.problems.push_back(p.get<std::string>());
+    n.consistency.ok = n.consistency.problems.empty();
+    stored.noise = n;
+  }
+  return stored;
+}
+
 }  // namespace rinscal

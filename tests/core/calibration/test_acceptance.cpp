@@ -157,6 +157,45 @@ TEST(Acceptance, JsonCarriesVerdictsAndChangesInUserUnits) {
   EXPECT_EQ(p["verdict"], "pass");
 }
 
+// The reader gives back what a reopened session needs from the writer's
+// document: the limits' name, the set compared with (to the user-unit
+// decimal's round trip, 1e-12 relative), the noise with its origins and the
+// consistency problems.
+TEST(Acceptance, JsonReadsBackWhatAReopenedSessionNeeds) {
+  ParameterSet r = result_at(0.5);
+  ImuErrors previous;
+  previous.gyro_bias.x() = units::deg_per_h(0.02);
+  previous.accel_scale.y() = units::ppm(-7.5);
+  AcceptanceResult a = evaluate_acceptance(default_limits(), r, previous);
+  a.consistency_problems = {"gyro noise 3x the configured"};
+  NoiseReport noise;
+  noise.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(0.0012);
+  noise.accel_vrw_m_s_sqrt_s = units::ug_per_sqrt_hz(35);
+  noise.gyro_origin = NoiseOrigin::Identified;
+  noise.accel_origin = NoiseOrigin::Settings;
+  const StoredAcceptance s = acceptance_from_json(acceptance_to_json(a, "strict", noise));
+  EXPECT_EQ(s.limits_name, "strict");
+  ASSERT_TRUE(s.previous);
+  const CalibVector want = previous.to_vector(), got = s.previous->to_vector();
+  for (int i = 0; i < kNumCalibParams; ++i) EXPECT_NEAR(got[i], want[i], 1e-12 * std::abs(want[i])) << i;
+  ASSERT_TRUE(s.noise);
+  EXPECT_NEAR(s.noise->report.gyro_arw_rad_sqrt_s, noise.gyro_arw_rad_sqrt_s,
+              1e-12 * noise.gyro_arw_rad_sqrt_s);
+  EXPECT_NEAR(s.noise->report.accel_vrw_m_s_sqrt_s, noise.accel_vrw_m_s_sqrt_s,
+              1e-12 * noise.accel_vrw_m_s_sqrt_s);
+  EXPECT_EQ(s.noise->report.gyro_origin, NoiseOrigin::Identified);
+  EXPECT_EQ(s.noise->report.accel_origin, NoiseOrigin::Settings);
+  EXPECT_FALSE(s.noise->consistency.ok);
+  EXPECT_EQ(s.noise->consistency.problems, a.consistency_problems);
+
+  // Not compared with a previous set, and from before the noise was recorded.
+  const StoredAcceptance old = acceptance_from_json(
+      R"({"format": "rinscal-acceptance/1", "limits": "default", "compared_with_previous": false})");
+  EXPECT_FALSE(old.previous);
+  EXPECT_FALSE(old.noise);
+  EXPECT_THROW(acceptance_from_json("{not json"), std::runtime_error);
+}
+
 TEST(Limits, DriftLimitIsOptionalInNauticalMilesPerHour) {
   EXPECT_FALSE(default_limits().max_drift_m_s);
   const DriftVerdict none = evaluate_drift(default_limits(), 1.0);

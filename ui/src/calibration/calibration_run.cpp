@@ -2,7 +2,6 @@
 #include "rinscal/io/document/settings_file.h"
 
 #include <QFileInfo>
-#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <chrono>
@@ -136,38 +135,18 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
     } catch (const std::exception&) {
       // Stored limits that no longer parse: the defaults, and the stored verdict below.
     }
-    const QJsonObject verdicts = QJsonDocument::fromJson(a.perParameterJson.toUtf8()).object();
-    o.limitsName = verdicts.value(QStringLiteral("limits")).toString();
-    if (verdicts.value(QStringLiteral("compared_with_previous")).toBool()) {
-      CalibVector prev = CalibVector::Zero();
-      const QJsonArray params = verdicts.value(QStringLiteral("parameters")).toArray();
-      for (int i = 0; i < kNumCalibParams && i < params.size(); ++i)
-        prev[i] = params[i].toObject().value(QStringLiteral("previous")).toDouble() *
-                  calib_param_units()[i].si_per_unit;
-      o.previous = ImuErrors::from_vector(prev);
-    }
     o.hasAcceptance = true;
-    // The noise the run used and the consistency verdict, when recorded (acceptance_to_json).
-    const QJsonObject noise = verdicts.value(QStringLiteral("noise")).toObject();
-    const QJsonObject consistency = verdicts.value(QStringLiteral("consistency")).toObject();
-    if (!noise.isEmpty() && !consistency.isEmpty()) {
-      const auto origin = [&noise](const char* key) {
-        const QString name = noise.value(QLatin1String(key)).toString();
-        for (NoiseOrigin o :
-             {NoiseOrigin::Defaults, NoiseOrigin::Identified, NoiseOrigin::Unit, NoiseOrigin::Settings})
-          if (name == QLatin1String(noise_origin_name(o))) return o;
-        return NoiseOrigin::Defaults;
-      };
-      result->noise.gyro_arw_rad_sqrt_s =
-          units::deg_per_sqrt_h(noise.value(QStringLiteral("gyro_arw_deg_sqrt_h")).toDouble());
-      result->noise.accel_vrw_m_s_sqrt_s =
-          units::ug_per_sqrt_hz(noise.value(QStringLiteral("accel_vrw_ug_sqrt_hz")).toDouble());
-      result->noise.gyro_origin = origin("gyro_origin");
-      result->noise.accel_origin = origin("accel_origin");
-      for (const QJsonValue& p : consistency.value(QStringLiteral("problems")).toArray())
-        result->consistency.problems.push_back(p.toString().toStdString());
-      result->consistency.ok = result->consistency.problems.empty();
-      o.noiseKnown = true;
+    try {
+      const StoredAcceptance stored = acceptance_from_json(a.perParameterJson.toStdString());
+      o.limitsName = QString::fromStdString(stored.limits_name);
+      o.previous = stored.previous;
+      if (stored.noise) {
+        result->noise = stored.noise->report;
+        result->consistency = stored.noise->consistency;
+        o.noiseKnown = true;
+      }
+    } catch (const std::exception&) {
+      // A record that no longer parses: judged again without what it recorded.
     }
   }
   // A verdict the data's noise contradicted stays rejected when the session is opened again.

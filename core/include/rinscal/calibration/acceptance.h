@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "rinscal/calibration/calibrator.h"
 #include "rinscal/io/document/params_json.h"
 #include "rinscal/nav/imu.h"
 
 namespace rinscal {
 
 struct CalibrationResult;
-struct NoiseReport;
 
 inline constexpr int kNumParamGroups = 9;
 
@@ -120,5 +120,21 @@ DriftVerdict evaluate_drift(const AcceptanceLimits& limits, double drift_m_s);
 // with the noise the sigma rests on (its "noise" member, add_noise_report).
 std::string acceptance_to_json(const AcceptanceResult& acceptance, const std::string& limits_name,
                                const NoiseReport& noise);
+
+// What a stored rinscal-acceptance/1 (acceptance_to_json) records besides the
+// verdicts, which a reopened session judges again from its estimate.
+struct StoredAcceptance {
+  std::string limits_name;
+  std::optional<ImuErrors> previous;  // the set it was compared with, SI
+  // The noise the sigma rested on and the consistency verdict, in documents
+  // written since both were recorded.
+  struct Noise {
+    NoiseReport report;
+    Consistency consistency;
+  };
+  std::optional<Noise> noise;
+};
+// std::runtime_error for text that is not a JSON object.
+StoredAcceptance acceptance_from_json(const std::string& text);
 
 }  // namespace rinscal

@@ -1,7 +1,7 @@
 #pragma once
 // When samples are missing from an IMU stream: the one rule the log
-// readers, the calibrator, the noise identification and free navigation
-// share.
+// readers, the device session's recording, the calibrator, the noise
+// identification and free navigation share.
 
 namespace rinscal {
 

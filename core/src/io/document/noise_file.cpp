@@ -81,6 +81,26 @@ std::string add_noise_report(const std::string& json_text, const NoiseReport& no
   return j.dump(2) + "\n";
 }
 
+std::optional<NoiseReport> read_noise_report(const std::string& json_text) {
+  const json j = json::parse(json_text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw std::runtime_error("not a JSON object");
+  const auto n = j.find("noise");
+  if (n == j.end() || !n->is_object()) return std::nullopt;
+  const auto origin = [&n](const char* key) {
+    const std::string name = n->value(key, std::string());
+    for (NoiseOrigin o :
+         {NoiseOrigin::Defaults, NoiseOrigin::Identified, NoiseOrigin::Unit, NoiseOrigin::Settings})
+      if (name == noise_origin_name(o)) return o;
+    return NoiseOrigin::Defaults;
+  };
+  NoiseReport r;
+  r.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(n->value("gyro_arw_deg_sqrt_h", 0.0));
+  r.accel_vrw_m_s_sqrt_s = units::ug_per_sqrt_hz(n->value("accel_vrw_ug_sqrt_hz", 0.0));
+  r.gyro_origin = origin("gyro_origin");
+  r.accel_origin = origin("accel_origin");
+  return r;
+}
+
 void write_allan_csv(const AllanCurve& curve, const std::string& filename) {
   std::ofstream out(filename, std::ios::trunc);
   if (!out) throw std::runtime_error(filename + ": cannot write");

@@ -4,6 +4,7 @@
 // deg/h, arcsec; ug/sqrt(Hz), ug), each term with its 1-sigma and whether the
 // data show it.
 
+#include <optional>
 #include <string>
 
 #include "rinscal/calibration/calibrator.h"
@@ -17,6 +18,11 @@ std::string noise_to_json(const NoiseIdentification& id);
 // with a "noise" member added: the noise the filter used per triad, where it
 // came from, and the identification (as noise_to_json) of what the data showed.
 std::string add_noise_report(const std::string& json_text, const NoiseReport& noise);
+// The "noise" member add_noise_report wrote into json_text: the noise per triad
+// and its origin (an unknown origin reads as Defaults); the identification is
+// not read back. Empty when json_text has none; std::runtime_error when
+// json_text is not JSON.
+std::optional<NoiseReport> read_noise_report(const std::string& json_text);
 
 // One row per averaging time: tau_s, the deviation of the six axes
 // (gyro deg/h, accelerometer ug), clusters and independent clusters.
