@@ -34,12 +34,15 @@ bool EmulatorLoop::tick() {
   if (!clock_running_) return true;
   // The faults fall on the samples' time, not the wall clock's, which a
   // loaded machine runs ahead of the unit: a fault at T acts after the
-  // sample of T and before the next.
-  for (const FaultSchedule::Event e : schedule_.advance(unit_.time_s())) act(e);
+  // sample nearest T and before the next. (The half and three quarter
+  // intervals keep that so whatever the rounding of the sample times; a cap
+  // at T itself could stop the unit one rounding short of it for good.)
+  const double dt = 1.0 / unit_.scenario().rate_hz;
+  for (const FaultSchedule::Event e : schedule_.advance(unit_.time_s() + 0.5 * dt)) act(e);
   // Samples up to the clock, at most 0.25 emulated s per tick so that
   // received commands are taken up promptly, and none past the next fault.
   const double t = options_.speed * static_cast<double>(wall_.nsecsElapsed()) * 1e-9;
-  unit_.advance(std::min({t, unit_.time_s() + 0.25, schedule_.next_s()}));
+  unit_.advance(std::min({t, unit_.time_s() + 0.25, schedule_.next_s() + 0.75 * dt}));
   if (status_wall_.elapsed() >= 500) {
     status_wall_.restart();
     unit_.send_status();

@@ -1348,10 +1348,6 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
         <translation>档案</translation>
     </message>
     <message>
-        <source>Noise (Allan deviation)</source>
-        <translation>噪声（Allan 标准差）</translation>
-    </message>
-    <message>
         <source>Verification</source>
         <translation>验证</translation>
     </message>
@@ -1414,6 +1410,10 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
     <message>
         <source>No unit is ready in the Device dock: connect to one first.</source>
         <translation>设备面板中没有就绪的产品：请先连接产品。</translation>
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation>噪声</translation>
     </message>
 </context>
 <context>
@@ -2423,32 +2423,44 @@ line %1: %2</source>
         <translation>本次转动后 IMU x、y、z 轴的指向（E N U / W S D，东北天/西南地）</translation>
     </message>
     <message>
-        <source>Start s</source>
-        <translation>开始 s</translation>
+        <source>Start
+s</source>
+        <translation>开始
+s</translation>
     </message>
     <message>
         <source>Axis</source>
         <translation>轴</translation>
     </message>
     <message>
-        <source>Angle °</source>
-        <translation>角度 °</translation>
+        <source>Angle
+°</source>
+        <translation>角度
+°</translation>
     </message>
     <message>
-        <source>Rate °/s</source>
-        <translation>角速率 °/s</translation>
+        <source>Rate
+°/s</source>
+        <translation>角速率
+°/s</translation>
     </message>
     <message>
-        <source>Accel °/s²</source>
-        <translation>角加速度 °/s²</translation>
+        <source>Accel
+°/s²</source>
+        <translation>角加速度
+°/s²</translation>
     </message>
     <message>
-        <source>Duration s</source>
-        <translation>转动 s</translation>
+        <source>Duration
+s</source>
+        <translation>转动
+s</translation>
     </message>
     <message>
-        <source>Dwell s</source>
-        <translation>停留 s</translation>
+        <source>Dwell
+s</source>
+        <translation>停留
+s</translation>
     </message>
     <message>
         <source>Attitude</source>

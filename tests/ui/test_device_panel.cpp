@@ -251,7 +251,8 @@ class TestDevicePanel : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(source->isEnabled(), 10000);
     QCOMPARE(description->text(), device->identityLabel()->text());
     QVERIFY2(description->text().startsWith(QStringLiteral("SIM-0001 (")), qPrintable(description->text()));
-    QTest::mouseClick(source, Qt::LeftButton);
+    // On its indicator: a radio button as wide as the panel takes clicks on its indicator and label only.
+    QTest::mouseClick(source, Qt::LeftButton, {}, QPoint(8, source->height() / 2));
     QCOMPARE(int(cal->source()), int(db::SessionSource::Device));
     // The settings a device session does not take give way to the note on what it does.
     QVERIFY(note->isVisible());

@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
@@ -12,6 +13,8 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTabBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -96,8 +99,9 @@ class TestMainWindow : public QObject {
     const QList<QDockWidget*> docks = w->calibration()->docks();
     auto* editor = w->findChild<QDockWidget*>(QStringLiteral("pathEditorDock"));
     auto* gimbal = w->findChild<QDockWidget*>(QStringLiteral("gimbalDock"));
-    QCOMPARE(w->tabifiedDockWidgets(editor), QList<QDockWidget*>{docks[0]});
-    QCOMPARE(w->tabifiedDockWidgets(gimbal), docks.mid(1));
+    // docks: calibration, convergence, results, archive, noise, verification.
+    QCOMPARE(w->tabifiedDockWidgets(editor), (QList<QDockWidget*>{docks[0], docks[3], docks[5]}));
+    QCOMPARE(w->tabifiedDockWidgets(gimbal), (QList<QDockWidget*>{docks[1], docks[2], docks[4]}));
     // View: the window's panels, the calibration docks, then the toolbar.
     auto* view = w->findChild<QMenu*>(QStringLiteral("menuView"));
     const QList<QAction*> toggles = view->actions().mid(0, 11);
@@ -346,6 +350,45 @@ class TestMainWindow : public QObject {
     const QString f = screenshotPath(QStringLiteral("main_window"));
     QVERIFY(shot.save(f));
     QVERIFY(QFileInfo(f).size() > 1000);
+  }
+
+  // At the first-start size and on a full-HD screen, with the docks as a
+  // first start sizes them: every tab label as wide as its text needs (not
+  // elided) and every column of the path table whole in view. Screenshots of
+  // both are written.
+  void tabsAndHeadersAreWholeAtTheFirstStartAndFullHdSizes() {
+    for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
+      auto w = makeWindow();
+      w->resize(size);
+      w->show();
+      QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+      QTest::qWait(100);
+      const QString at = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
+      QVERIFY(w->grab().save(screenshotPath(QStringLiteral("main_window_") + at)));
+      int tabs = 0;
+      // The dock areas' tab bars are the window's own children.
+      for (QTabBar* bar : w->findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+        if (!bar->isVisible()) continue;
+        const int space = bar->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, nullptr, bar);
+        for (int i = 0; i < bar->count(); ++i, ++tabs) {
+          const int need = bar->fontMetrics().horizontalAdvance(bar->tabText(i)) + space;
+          QVERIFY2(bar->tabRect(i).width() >= need && bar->rect().contains(bar->tabRect(i)),
+                   qPrintable(QStringLiteral("%1: tab \"%2\" %3 px wide, needs %4")
+                                  .arg(at, bar->tabText(i))
+                                  .arg(bar->tabRect(i).width())
+                                  .arg(need)));
+        }
+      }
+      QCOMPARE(tabs, 10);  // 4 + 4 calibration and window docks, observability and device
+      QHeaderView* header = w->pathEditor()->table()->horizontalHeader();
+      for (int i = 0; i < header->count(); ++i) {
+        const QString name = w->pathModel()->headerData(i, Qt::Horizontal).toString();
+        QVERIFY2(header->sectionSize(i) >= header->sectionSizeHint(i),
+                 qPrintable(QStringLiteral("%1: column %2 narrower than its header").arg(at, name)));
+        QVERIFY2(header->sectionViewportPosition(i) + header->sectionSize(i) <= header->viewport()->width(),
+                 qPrintable(QStringLiteral("%1: column %2 not whole in view").arg(at, name)));
+      }
+    }
   }
 
   void quitActionClosesTheWindow() {

@@ -108,16 +108,22 @@ void CalibrationWorkbench::createDocks() {
   plotsDock_ = newDock(window_, convergence_, tr("Convergence"), "convergenceDock");
   resultsDock_ = newDock(window_, results_, tr("Results"), "resultsDock");
   archiveDock_ = newDock(window_, browser_, tr("Archive"), "archiveDock");
-  noiseDock_ = newDock(window_, allan_, tr("Noise (Allan deviation)"), "noiseDock");
+  noiseDock_ = newDock(window_, allan_, tr("Noise"), "noiseDock");
   verificationDock_ = newDock(window_, verification_, tr("Verification"), "verificationDock");
-  // Beside the panels of the window: the calibration panel with the path
-  // editor, the plots, results and archive with the gimbal view. Tabified
-  // straight away: added side by side first, their minimum heights would add
-  // up and grow the window.
-  window_->tabifyDockWidget(parts_.pathEditorDock, panelDock_);
+  // Four tabs on each side, so that every label fits whole at the first-start
+  // size (1280 wide): what is set up and looked up (the calibration panel,
+  // the archive, verification) with the path editor, what is watched (the
+  // plots, results, the noise) with the gimbal view. Tabified straight away:
+  // added side by side first, their minimum heights would add up and grow
+  // the window.
+  QDockWidget* anchor = parts_.pathEditorDock;
+  for (QDockWidget* d : {panelDock_, archiveDock_, verificationDock_}) {
+    window_->tabifyDockWidget(anchor, d);
+    anchor = d;
+  }
   parts_.pathEditorDock->raise();
-  QDockWidget* anchor = parts_.gimbalDock;
-  for (QDockWidget* d : {plotsDock_, resultsDock_, archiveDock_, noiseDock_, verificationDock_}) {
+  anchor = parts_.gimbalDock;
+  for (QDockWidget* d : {plotsDock_, resultsDock_, noiseDock_}) {
     window_->tabifyDockWidget(anchor, d);
     anchor = d;
   }

@@ -152,22 +152,24 @@ QVariant PathTableModel::headerData(int section, Qt::Orientation orientation, in
     if (role == Qt::DisplayRole) return section + 1;
     return {};
   }
+  // The unit under the name: the columns stay as narrow as their numbers, so
+  // that the whole table fits the editor at the window's first-start size.
   if (role == Qt::DisplayRole) {
     switch (section) {
       case StartColumn:
-        return tr("Start s");
+        return tr("Start\ns");
       case AxisColumn:
         return tr("Axis");
       case AngleColumn:
-        return tr("Angle °");
+        return tr("Angle\n°");
       case RateColumn:
-        return tr("Rate °/s");
+        return tr("Rate\n°/s");
       case AccelColumn:
-        return tr("Accel °/s²");
+        return tr("Accel\n°/s²");
       case DurationColumn:
-        return tr("Duration s");
+        return tr("Duration\ns");
       case DwellColumn:
-        return tr("Dwell s");
+        return tr("Dwell\ns");
       case AttitudeColumn:
         return tr("Attitude");
       default:

@@ -47,7 +47,7 @@ namespace rinscal::ui {
 
 namespace {
 
-constexpr int kLayoutVersion = 1;
+constexpr int kLayoutVersion = 2;
 constexpr int kMaxRecent = 8;
 const char* kRecentKey = "recentFiles";
 const char* kLanguageKey = "language";
