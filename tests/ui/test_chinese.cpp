@@ -205,6 +205,18 @@ class TestChinese : public QObject {
     w->grab().save(test::screenshotPath(QStringLiteral("zh_CN_main_window")));
   }
 
+  // The translated labels fit the first-start size too.
+  void theWindowFitsTheFirstStartSize() {
+    auto w = test::makeTestWindow(file(QStringLiteral("fit.sqlite")), &dialogs_);
+    w->hide();
+    w->resize(1280, 800);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    QTest::qWait(100);
+    QCOMPARE(w->size(), QSize(1280, 800));
+    w->grab().save(test::screenshotPath(QStringLiteral("zh_CN_main_window_1280x800")));
+  }
+
   void aCalibrationRunIsChinese() {
     auto w = test::makeTestWindow(file(QStringLiteral("run.sqlite")), &dialogs_);
     w->pathModel()->resetPath(path_from_json(test::kShortPath));

@@ -101,7 +101,10 @@ class TestMainWindow : public QObject {
     auto* gimbal = w->findChild<QDockWidget*>(QStringLiteral("gimbalDock"));
     // docks: calibration, convergence, results, archive, noise, verification.
     QCOMPARE(w->tabifiedDockWidgets(editor), (QList<QDockWidget*>{docks[0], docks[3], docks[5]}));
-    QCOMPARE(w->tabifiedDockWidgets(gimbal), (QList<QDockWidget*>{docks[1], docks[2], docks[4]}));
+    QCOMPARE(w->tabifiedDockWidgets(gimbal), (QList<QDockWidget*>{docks[1], docks[2]}));
+    auto* observability = w->findChild<QDockWidget*>(QStringLiteral("observabilityDock"));
+    auto* device = w->findChild<QDockWidget*>(QStringLiteral("deviceDock"));
+    QCOMPARE(w->tabifiedDockWidgets(observability), (QList<QDockWidget*>{device, docks[4]}));
     // View: the window's panels, the calibration docks, then the toolbar.
     auto* view = w->findChild<QMenu*>(QStringLiteral("menuView"));
     const QList<QAction*> toggles = view->actions().mid(0, 11);
@@ -363,6 +366,8 @@ class TestMainWindow : public QObject {
       w->show();
       QVERIFY(QTest::qWaitForWindowExposed(w.get()));
       QTest::qWait(100);
+      // The docks' least widths add up to less: the window is the size asked.
+      QCOMPARE(w->size(), size);
       const QString at = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
       QVERIFY(w->grab().save(screenshotPath(QStringLiteral("main_window_") + at)));
       int tabs = 0;
@@ -379,7 +384,8 @@ class TestMainWindow : public QObject {
                                   .arg(need)));
         }
       }
-      QCOMPARE(tabs, 10);  // 4 + 4 calibration and window docks, observability and device
+      // Path, calibration, archive, verification; gimbal, plots, results; observability, device, noise.
+      QCOMPARE(tabs, 10);
       QHeaderView* header = w->pathEditor()->table()->horizontalHeader();
       for (int i = 0; i < header->count(); ++i) {
         const QString name = w->pathModel()->headerData(i, Qt::Horizontal).toString();

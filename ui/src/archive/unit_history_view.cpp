@@ -2,7 +2,7 @@
 
 #include <QComboBox>
 #include <QDateTime>
-#include <QHBoxLayout>
+#include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSplitter>
@@ -33,11 +33,11 @@ UnitHistoryView::UnitHistoryView(QWidget* parent) : QWidget(parent) {
   summary_ = new QLabel(this);
   summary_->setObjectName(QStringLiteral("historySummary"));
   summary_->setWordWrap(true);
-  auto* top = new QHBoxLayout;
-  top->addWidget(new QLabel(tr("Unit", "the RINS unit whose history is shown"), this));
-  top->addWidget(unit_);
-  top->addWidget(new QLabel(tr("Parameter"), this));
-  top->addWidget(parameter_, 1);
+  // One above the other: side by side they would widen the archive dock
+  // past what the window's first-start size gives it.
+  auto* top = new QFormLayout;
+  top->addRow(tr("Unit", "the RINS unit whose history is shown"), unit_);
+  top->addRow(tr("Parameter"), parameter_);
 
   table_ = new QTableWidget(kNumCalibParams, 8, this);
   table_->setObjectName(QStringLiteral("repeatabilityTable"));

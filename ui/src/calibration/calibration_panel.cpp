@@ -305,8 +305,9 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  // The form is as wide as it needs, never cut: the dock cannot get narrower.
-  scroll->setMinimumWidth(content->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+  // The form is never cut: the dock cannot get narrower than its least width.
+  scroll->setMinimumWidth(content->minimumSizeHint().width() +
+                          scroll->verticalScrollBar()->sizeHint().width() + 4);
   scroll->setWidget(content);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 6);

@@ -110,12 +110,12 @@ void CalibrationWorkbench::createDocks() {
   archiveDock_ = newDock(window_, browser_, tr("Archive"), "archiveDock");
   noiseDock_ = newDock(window_, allan_, tr("Noise"), "noiseDock");
   verificationDock_ = newDock(window_, verification_, tr("Verification"), "verificationDock");
-  // Four tabs on each side, so that every label fits whole at the first-start
+  // As many tabs in each area as their labels fit whole at the first-start
   // size (1280 wide): what is set up and looked up (the calibration panel,
-  // the archive, verification) with the path editor, what is watched (the
-  // plots, results, the noise) with the gimbal view. Tabified straight away:
-  // added side by side first, their minimum heights would add up and grow
-  // the window.
+  // the archive, verification) with the path editor, the run watched (the
+  // plots, results) with the gimbal view, the noise with the observability
+  // and the device. Tabified straight away: added side by side first, their
+  // minimum heights would add up and grow the window.
   QDockWidget* anchor = parts_.pathEditorDock;
   for (QDockWidget* d : {panelDock_, archiveDock_, verificationDock_}) {
     window_->tabifyDockWidget(anchor, d);
@@ -123,11 +123,13 @@ void CalibrationWorkbench::createDocks() {
   }
   parts_.pathEditorDock->raise();
   anchor = parts_.gimbalDock;
-  for (QDockWidget* d : {plotsDock_, resultsDock_, noiseDock_}) {
+  for (QDockWidget* d : {plotsDock_, resultsDock_}) {
     window_->tabifyDockWidget(anchor, d);
     anchor = d;
   }
   parts_.gimbalDock->raise();
+  window_->tabifyDockWidget(parts_.observabilityDock, noiseDock_);
+  parts_.observabilityDock->raise();
 
   parts_.startCalibration->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   parts_.startCalibration->setToolTip(

@@ -62,7 +62,9 @@ ConvergenceView::ConvergenceView(DialogProvider* dialogs, QWidget* parent)
   auto* top = new QHBoxLayout;
   status_ = new QLabel(tr("No calibration yet: run one, or open a session from the archive."), this);
   status_->setObjectName(QStringLiteral("convergenceStatus"));
-  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // never widens the dock
+  // Never widens the dock, and wraps to be read whole.
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  status_->setWordWrap(true);
   showError_ = new QCheckBox(tr("Error against truth"), this);
   showError_->setObjectName(QStringLiteral("showErrorCheck"));
   showError_->setToolTip(tr("Simulated sessions: plot estimate minus the simulated truth"));
@@ -78,9 +80,13 @@ ConvergenceView::ConvergenceView(DialogProvider* dialogs, QWidget* parent)
   auto* exportMenu = new QMenu(exportButton);
   exportButton->setMenu(exportMenu);
   top->addWidget(status_, 1);
-  top->addWidget(showError_);
-  top->addWidget(resetZoomButton);
-  top->addWidget(exportButton);
+  top->addWidget(showError_, 0, Qt::AlignTop);
+  // The plot's buttons in a row of their own: beside the status and the
+  // check box they would widen the dock past its first-start share.
+  auto* plotButtons = new QHBoxLayout;
+  plotButtons->addWidget(resetZoomButton);
+  plotButtons->addWidget(exportButton);
+  plotButtons->addStretch(1);
 
   // One tab per figure: a figure's plots need the height, and the dock may be narrow.
   tabs_ = new QTabWidget(this);
@@ -131,6 +137,7 @@ ConvergenceView::ConvergenceView(DialogProvider* dialogs, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
   layout->addLayout(top);
+  layout->addLayout(plotButtons);
   layout->addWidget(tabs_, 1);
 
   redraw_ = new QTimer(this);

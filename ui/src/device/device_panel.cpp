@@ -117,6 +117,8 @@ DevicePanel::DevicePanel(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   verdict_->setObjectName(QStringLiteral("deviceVerdict"));
 
   auto* form = new QFormLayout;
+  // In a narrow dock a label goes above its field rather than widen the dock.
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
   form->addRow(tr("Unit at"), endpoint_);
   form->addRow(tr("Record to"), logFile_);
   form->addRow(tr("t_c"), tc_);

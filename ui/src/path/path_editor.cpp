@@ -136,6 +136,10 @@ PathEditor::PathEditor(PathTableModel* model, QWidget* parent) : QWidget(parent)
                           QAbstractItemView::AnyKeyPressed);
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // The stretched last section never gets narrower than it was when the
+  // stretch was turned on: from the least size, it keeps to its contents
+  // and the table fits the editor at the window's first-start size.
+  table_->horizontalHeader()->setDefaultSectionSize(table_->horizontalHeader()->minimumSectionSize());
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   table_->setWordWrap(false);

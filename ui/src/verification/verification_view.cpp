@@ -46,6 +46,11 @@ VerificationView::VerificationView(DialogProvider* dialogs, VerificationControll
   browse->setObjectName(QStringLiteral("verificationBrowse"));
   params_ = new QComboBox(this);
   params_->setObjectName(QStringLiteral("verificationParameters"));
+  // A session's name can be long: the combo elides it, its tooltip and the
+  // list show it whole, and the dock keeps to the window's first-start size.
+  params_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  params_->setMinimumContentsLength(20);
+  connect(params_, &QComboBox::currentTextChanged, params_, &QComboBox::setToolTip);
   limits_ = new LimitsChooser(dialogs, this);
   limits_->setObjectName(QStringLiteral("verificationLimits"));
   run_ = new QPushButton(tr("Verify"), this);

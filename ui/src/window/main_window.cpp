@@ -47,7 +47,7 @@ namespace rinscal::ui {
 
 namespace {
 
-constexpr int kLayoutVersion = 2;
+constexpr int kLayoutVersion = 3;
 constexpr int kMaxRecent = 8;
 const char* kRecentKey = "recentFiles";
 const char* kLanguageKey = "language";
@@ -97,9 +97,9 @@ MainWindow::MainWindow(QWidget* parent, std::unique_ptr<DialogProvider> dialogs)
   createMenus();
   createStatusBar();
   connectPanels();
-  calibration_ =
-      new CalibrationWorkbench(this, {editorDock_, gimbalDock_, startCalibrationAction_, exportReportAction_,
-                                      sessionMenu_, viewMenu_, toolbar_->toggleViewAction()});
+  calibration_ = new CalibrationWorkbench(
+      this, {editorDock_, gimbalDock_, observabilityDock_, startCalibrationAction_, exportReportAction_,
+             sessionMenu_, viewMenu_, toolbar_->toggleViewAction()});
   defaultState_ = saveState(kLayoutVersion);
   sizeDocksOnShow_ = !restoreLayout();
   rebuildRecentMenu();
@@ -550,7 +550,7 @@ void MainWindow::showEvent(QShowEvent* event) {
   if (!sizeDocksOnShow_) return;
   sizeDocksOnShow_ = false;
   const int w = width();
-  resizeDocks({editorDock_, gimbalDock_, observabilityDock_}, {w * 44 / 100, w * 31 / 100, w * 25 / 100},
+  resizeDocks({editorDock_, gimbalDock_, observabilityDock_}, {w * 46 / 100, w * 30 / 100, w * 24 / 100},
               Qt::Horizontal);
 }
 

@@ -45,12 +45,13 @@ class CalibrationWorkbench : public QObject {
  public:
   // Where the window takes the workbench's docks and actions.
   struct WindowParts {
-    QDockWidget* pathEditorDock;  // the calibration panel is tabbed with it
-    QDockWidget* gimbalDock;      // the plots, results, archive, noise and verification with it
-    QAction* startCalibration;    // Session > Start calibration: run()
-    QAction* exportReport;        // File > Export report...: the report of the results shown
-    QMenu* sessionMenu;           // takes Cancel calibration
-    QMenu* viewMenu;              // takes the docks' toggles, before viewMenuAnchor
+    QDockWidget* pathEditorDock;     // the calibration panel, archive and verification are tabbed with it
+    QDockWidget* gimbalDock;         // the plots and results with it
+    QDockWidget* observabilityDock;  // the noise with it
+    QAction* startCalibration;       // Session > Start calibration: run()
+    QAction* exportReport;           // File > Export report...: the report of the results shown
+    QMenu* sessionMenu;              // takes Cancel calibration
+    QMenu* viewMenu;                 // takes the docks' toggles, before viewMenuAnchor
     QAction* viewMenuAnchor;
   };
 
