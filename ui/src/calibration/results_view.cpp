@@ -3,7 +3,7 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QFileInfo>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
@@ -297,11 +297,13 @@ ResultsView::ResultsView(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   export_->setMenu(exportMenu);
   activate_ = button("makeActiveButton", tr("Make active for this unit"),
                      tr("Write this set as the unit's active parameter set (asks first; audited)"));
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(copy_);
-  buttons->addWidget(export_);
-  buttons->addStretch(1);
-  buttons->addWidget(activate_);
+  // Making the set active in a row of its own: beside copy and export it
+  // would widen the dock past its share of the window's first-start size.
+  auto* buttons = new QGridLayout;
+  buttons->addWidget(copy_, 0, 0);
+  buttons->addWidget(export_, 0, 1);
+  buttons->setColumnStretch(2, 1);
+  buttons->addWidget(activate_, 1, 0, 1, 3, Qt::AlignRight);
 
   auto* v = new QVBoxLayout(this);
   v->setContentsMargins(6, 6, 6, 6);

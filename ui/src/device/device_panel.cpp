@@ -8,6 +8,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include "rinscal/ui/calibration/limits_chooser.h"
@@ -133,12 +135,25 @@ DevicePanel::DevicePanel(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   info->addRow(tr("Session"), sessionState_);
   info->addRow(tr("Calibration"), behind_);
   info->addRow(tr("Verdict"), verdict_);
-  auto* layout = new QVBoxLayout(this);
+  // In a scroll area: in the window's first-start share the wrapped link and
+  // session lines can need more height than the dock has, and are never cut.
+  auto* content = new QWidget(this);
+  auto* layout = new QVBoxLayout(content);
   layout->addLayout(form);
   layout->addLayout(buttons);
   layout->addLayout(info);
   layout->addWidget(error_);
   layout->addStretch();
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(content->minimumSizeHint().width() +
+                          scroll->verticalScrollBar()->sizeHint().width() + 4);
+  scroll->setWidget(content);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(scroll);
 
   connect(connect_, &QPushButton::clicked, this, &DevicePanel::connectDevice);
   connect(start_, &QPushButton::clicked, this, &DevicePanel::startSession);

@@ -550,7 +550,7 @@ void MainWindow::showEvent(QShowEvent* event) {
   if (!sizeDocksOnShow_) return;
   sizeDocksOnShow_ = false;
   const int w = width();
-  resizeDocks({editorDock_, gimbalDock_, observabilityDock_}, {w * 46 / 100, w * 30 / 100, w * 24 / 100},
+  resizeDocks({editorDock_, gimbalDock_, observabilityDock_}, {w * 45 / 100, w * 30 / 100, w * 25 / 100},
               Qt::Horizontal);
 }
 
