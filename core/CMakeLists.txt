@@ -37,6 +37,8 @@ add_library(rinscal_core STATIC
   src/io/noise_file.cpp
   # simulation/: the RINS simulator and scenarios
   src/simulation/simulator.cpp
+  src/simulation/warm_up_drift.cpp
+  src/simulation/gimbal_errors.cpp
   src/simulation/scenario.cpp
   src/simulation/simulated_session.cpp
   # calibration/: the 39-state filter, the schemes, observability, acceptance

@@ -447,3 +447,292 @@ TEST(Simulator, PathGrownLiveEqualsThePathGivenUpFront) {
   late.start_s = 10.0;
   EXPECT_FALSE(b.append_step(late));
 }
+
+namespace {
+
+// Error-free and noise-free on a static ENU base at the default site, the
+// IMU centre on the rotation centre: the output is the kinematics alone.
+Scenario kinematic_scenario(std::vector<RotationStep> steps, double duration_s) {
+  Scenario sc = base_scenario(duration_s);
+  sc.rate_hz = 200.0;
+  sc.path.steps = std::move(steps);
+  sc.path.end_s = duration_s;
+  return sc;
+}
+
+// One outer rotation by 90 deg at 20 deg/s from 1 s: ramps of 1 s, cruise
+// from 2 s (at 10 deg) to 5.5 s.
+RotationStep outer_90_from_1s() { return {1.0, GimbalAxis::Outer, 90.0, 20.0, 20.0}; }
+
+}  // namespace
+
+TEST(Simulator, AccelerometerDelayShiftsTheVelocityIncrementsByDTimesTheChangeOfSpecificForce) {
+  // While the outer axis (east) turns at w, the IMU senses gravity turning:
+  // f_I = Rx(-theta) (0, 0, g) = g (0, sin theta, cos theta). Accelerometers d
+  // late integrate it over [t0 - d, t1 - d]; against the undelayed increment
+  // the difference is exact in closed form, and to first order -d times the
+  // rate of change of f over the interval. The gyros are not delayed.
+  const Scenario clean = kinematic_scenario({outer_90_from_1s()}, 6.0);
+  Scenario late = clean;
+  const double d = units::us(500.0);
+  late.timing.accel_delay_s = d;
+  const std::vector<ImuSample> a = run(clean), b = run(late);
+  const double g = normal_gravity(clean.site.latitude_rad, clean.site.height_m);
+  const double w = units::deg_per_s(20.0), dt = 1.0 / clean.rate_hz;
+  const auto theta = [&](double t) { return units::deg(10.0) + w * (t - 2.0); };
+  // The integral of f_I over an interval of length dt centred where the
+  // angle is c, (2 g / w) sin(w dt / 2) (0, sin c, cos c): the difference of
+  // two, a shift by d, is -(4 g / w) sin(w dt / 2) sin(w d / 2) (0, cos, -sin)
+  // of the angle half-way between, written so that nothing cancels.
+  const auto shifted_minus_true = [&](double centre_s) {
+    const double c = theta(centre_s) - 0.5 * w * d;
+    return Vec3(-4.0 * g / w * std::sin(0.5 * w * dt) * std::sin(0.5 * w * d) * Vec3(0.0, std::cos(c), -std::sin(c)));
+  };
+  int checked = 0;
+  double worst_exact = 0.0, worst_first_order = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].dtheta_rad, b[k].dtheta_rad) << "t = " << a[k].t_s;
+    const double t1 = a[k].t_s, t0 = t1 - dt;
+    if (t0 - d < 2.0 || t1 > 5.5) continue;  // cruise only
+    const Vec3 diff = b[k].dv_m_s - a[k].dv_m_s;
+    const double tm = 0.5 * (t0 + t1);
+    const Vec3 exact = shifted_minus_true(tm);
+    const Vec3 df_dt = g * w * Vec3(0.0, std::cos(theta(tm)), -std::sin(theta(tm)));
+    const Vec3 first_order = -d * df_dt * dt;
+    worst_exact = std::max(worst_exact, (diff - exact).norm() / exact.norm());
+    worst_first_order = std::max(worst_first_order, (diff - first_order).norm() / first_order.norm());
+    ++checked;
+  }
+  std::printf("accelerometer delay: %d increments, relative to the closed form %.2g, to -d df/dt dt %.2g\n",
+              checked, worst_exact, worst_first_order);
+  EXPECT_GT(checked, 600);
+  // The difference is 8.6e-6 m/s per 5 ms sample; the round-off of the two
+  // increments of 0.05 m/s it comes from (1e-17 m/s) is 1e-12 of it. The first-order form leaves d w / 2 = 9e-5
+  // relative (the second-order term) and (w dt)^2 / 24 (the midpoint rate).
+  EXPECT_LT(worst_exact, 1e-9);
+  EXPECT_LT(worst_first_order, 2e-4);
+}
+
+TEST(Simulator, WarmUpDriftMeansOverWindowsFollowTheClosedForm) {
+  // Static and noise-free: the output less that of the same session without
+  // drift is the drift itself, whose mean over [a, b] is
+  //   rate (a + b) / 2 + amplitude (1 - tau (exp(-a / tau) - exp(-b / tau)) / (b - a)).
+  const Scenario steady = static_scenario(50.0, 3600.0);
+  Scenario warming = steady;
+  warming.gyro_warm_up.rate_per_s = units::deg_per_h(1.0) / units::kHour * Vec3(0.02, -0.01, 0.03);
+  warming.gyro_warm_up.amplitude = units::deg_per_h(1.0) * Vec3(0.01, 0.02, -0.005);
+  warming.gyro_warm_up.tau_s = 600.0;
+  warming.accel_warm_up.rate_per_s = units::ug(1.0) / units::kHour * Vec3(40.0, -20.0, 10.0);
+  warming.accel_warm_up.amplitude = units::ug(1.0) * Vec3(20.0, -10.0, 15.0);
+  warming.accel_warm_up.tau_s = 300.0;
+  const std::vector<ImuSample> a = run(steady), b = run(warming);
+  const auto mean = [](const WarmUpDrift& drift, double lo, double hi) {
+    const double tau = drift.tau_s;
+    return Vec3(drift.rate_per_s * (0.5 * (lo + hi)) +
+                drift.amplitude * (1.0 - tau * (std::exp(-lo / tau) - std::exp(-hi / tau)) / (hi - lo)));
+  };
+  const double window_s = 60.0;
+  const auto per_window = static_cast<std::size_t>(std::llround(window_s * steady.rate_hz));
+  double worst = 0.0;
+  for (std::size_t start = 0; start < a.size(); start += per_window) {
+    long double gyro[3] = {0, 0, 0}, accel[3] = {0, 0, 0};
+    for (std::size_t k = start; k < start + per_window; ++k)
+      for (int i = 0; i < 3; ++i) {
+        gyro[i] += b[k].dtheta_rad[i] - a[k].dtheta_rad[i];
+        accel[i] += b[k].dv_m_s[i] - a[k].dv_m_s[i];
+      }
+    const double lo = static_cast<double>(start) / steady.rate_hz, hi = lo + window_s;
+    const Vec3 gyro_expected = mean(warming.gyro_warm_up, lo, hi);
+    const Vec3 accel_expected = mean(warming.accel_warm_up, lo, hi);
+    for (int i = 0; i < 3; ++i) {
+      const double g_err = static_cast<double>(gyro[i]) / window_s - gyro_expected[i];
+      const double a_err = static_cast<double>(accel[i]) / window_s - accel_expected[i];
+      // Of the drift's own size (0.01 deg/h, 10 ug); the increments carry
+      // Earth rate and gravity, 1e3 and 1e5 times larger, so their round-off
+      // is what remains: 1e-9 of the drift.
+      EXPECT_NEAR(g_err, 0.0, 1e-9 * units::deg_per_h(0.01)) << "gyro " << i << " from " << lo << " s";
+      EXPECT_NEAR(a_err, 0.0, 1e-9 * units::ug(10.0)) << "accel " << i << " from " << lo << " s";
+      worst = std::max({worst, std::abs(g_err) / units::deg_per_h(0.01), std::abs(a_err) / units::ug(10.0)});
+    }
+  }
+  std::printf("warm-up drift: window means within %.2g of 0.01 deg/h or 10 ug of the closed form\n", worst);
+}
+
+TEST(Simulator, NonOrthogonalInnerAxisTurnsTheImuByGammaAboutTheOuterFrameY) {
+  // C_b_I = Rx(outer) Ry(gamma) Rz(inner): against the orthogonal gimbal the
+  // IMU is turned by gamma about the outer frame's y axis, Rz(-inner) e_y in I.
+  // Both axes turning at once (inner from 1 s, outer from 1.5 s), so that the
+  // rate's coupling terms are exercised; rate and angular acceleration must
+  // be the derivatives of that attitude (central differences).
+  const GimbalTrajectory g(RotationPath{
+      "both", {{1.0, GimbalAxis::Inner, 270.0, 40.0, 30.0}, {1.5, GimbalAxis::Outer, -180.0, 30.0, 25.0}}, 20.0});
+  GimbalErrors e;
+  e.inner_non_orthogonality_rad = units::arcsec(30.0);
+  const double h = 1e-5;
+  double worst_attitude = 0.0, worst_rate = 0.0, worst_accel = 0.0;
+  for (double t = 0.5; t < 12.0; t += 0.37) {
+    const GimbalMotion nominal = g.at(t), real = gimbal_motion(g, e, t);
+    EXPECT_EQ(real.inner.angle_rad, nominal.inner.angle_rad);
+    EXPECT_EQ(real.outer.angle_rad, nominal.outer.angle_rad);
+    const Vec3 expected = e.inner_non_orthogonality_rad * (rot_z(-nominal.inner.angle_rad) * Vec3::UnitY());
+    const Vec3 turned = rotvec_from_dcm(nominal.C_b_I.transpose() * real.C_b_I);
+    worst_attitude = std::max(worst_attitude, (turned - expected).norm());
+    const GimbalMotion before = gimbal_motion(g, e, t - h), after = gimbal_motion(g, e, t + h);
+    const Vec3 rate = rotvec_from_dcm(before.C_b_I.transpose() * after.C_b_I) / (2.0 * h);
+    const Vec3 accel = (after.w_I_bI - before.w_I_bI) / (2.0 * h);
+    worst_rate = std::max(worst_rate, (rate - real.w_I_bI).norm());
+    worst_accel = std::max(worst_accel, (accel - real.dw_I_bI).norm());
+  }
+  std::printf("non-orthogonal gimbal: attitude %.2g rad from the closed form; rate %.2g rad/s, "
+              "acceleration %.2g rad/s^2 from the differences\n",
+              worst_attitude, worst_rate, worst_accel);
+  // Round-off of the rotation vector of a 1.5e-4 rad rotation.
+  EXPECT_LT(worst_attitude, 1e-13);
+  // The central differences' truncation, h^2 / 6 times the third derivative
+  // (below 1 rad/s^3 here), and their round-off, 1e-16 / h; no time sampled
+  // is within h of a ramp's start or end (a kink in the rate). Forgetting
+  // gamma in the rate or its derivative would leave 1e-5 or more.
+  EXPECT_LT(worst_rate, 1e-10);
+  EXPECT_LT(worst_accel, 1e-9);
+  // Orthogonal: exactly the nominal motion.
+  const GimbalMotion nominal = g.at(2.0), same = gimbal_motion(g, GimbalErrors{}, 2.0);
+  EXPECT_EQ(same.C_b_I, nominal.C_b_I);
+  EXPECT_EQ(same.w_I_bI, nominal.w_I_bI);
+  EXPECT_EQ(same.dw_I_bI, nominal.dw_I_bI);
+}
+
+TEST(Simulator, NonOrthogonalGimbalMovesTheTrueImuAndNotTheLoggedAngles) {
+  // The simulator's truth follows the real gimbal, the log keeps the angles.
+  Scenario nominal = kinematic_scenario({outer_90_from_1s(), {7.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}}, 14.0);
+  Scenario real = nominal;
+  real.gimbal_errors.inner_non_orthogonality_rad = units::arcsec(30.0);
+  const Simulator a(nominal), b(real);
+  for (double t : {0.5, 4.0, 9.0, 13.0}) {
+    const TruthState ta = a.truth_at(t), tb = b.truth_at(t);
+    const Vec3 expected = units::arcsec(30.0) * (rot_z(-ta.gimbal.inner.angle_rad) * Vec3::UnitY());
+    EXPECT_LT((rotvec_from_dcm(ta.C_n_I.transpose() * tb.C_n_I) - expected).norm(), 1e-13) << "t = " << t;
+  }
+  const std::vector<ImuSample> sa = run(nominal), sb = run(real);
+  bool increments_differ = false;
+  for (std::size_t k = 0; k < sa.size(); ++k) {
+    ASSERT_EQ(sa[k].outer_rad, sb[k].outer_rad);
+    ASSERT_EQ(sa[k].inner_rad, sb[k].inner_rad);
+    increments_differ = increments_differ || sa[k].dv_m_s != sb[k].dv_m_s;
+  }
+  EXPECT_TRUE(increments_differ);
+}
+
+TEST(Simulator, EncodersLogScaledAnglesOfTheDelayAgo) {
+  // Logged at t: (1 + s) times the angle of t - delay. At a constant rate w
+  // that is (1 + s) (theta(t) - w delay); at rest after a step, (1 + s) times
+  // the commanded angle. The increments do not change.
+  Scenario nominal = kinematic_scenario({outer_90_from_1s(), {7.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}}, 15.0);
+  Scenario real = nominal;
+  GimbalErrors& e = real.gimbal_errors;
+  e.outer_encoder_scale = units::ppm(50.0);
+  e.inner_encoder_scale = units::ppm(-30.0);
+  e.encoder_delay_s = units::ms(2.0);
+  const std::vector<ImuSample> sa = run(nominal), sb = run(real);
+  const double w = units::deg_per_s(20.0);
+  const double so = 1.0 + e.outer_encoder_scale, si = 1.0 + e.inner_encoder_scale;
+  int cruising = 0;
+  for (std::size_t k = 0; k < sa.size(); ++k) {
+    ASSERT_EQ(sa[k].dtheta_rad, sb[k].dtheta_rad);
+    ASSERT_EQ(sa[k].dv_m_s, sb[k].dv_m_s);
+    const double t = sb[k].t_s;
+    // 1e-14 rad: the round-off of angles up to pi / 2.
+    if (t > 2.0 + e.encoder_delay_s && t < 5.5) {  // outer cruising, inner at 0
+      EXPECT_NEAR(sb[k].outer_rad, so * (units::deg(10.0) + w * (t - 2.0) - w * e.encoder_delay_s), 1e-14);
+      EXPECT_EQ(sb[k].inner_rad, 0.0);
+      ++cruising;
+    }
+    if (t > 8.0 + e.encoder_delay_s && t < 11.5) {  // inner cruising, outer at 90 deg
+      EXPECT_NEAR(sb[k].outer_rad, so * units::deg(90.0), 1e-14);
+      EXPECT_NEAR(sb[k].inner_rad, si * (units::deg(10.0) + w * (t - 8.0) - w * e.encoder_delay_s), 1e-14);
+      ++cruising;
+    }
+  }
+  EXPECT_GT(cruising, 1300);
+  EXPECT_NEAR(sb.back().outer_rad, so * units::deg(90.0), 1e-14);
+  EXPECT_NEAR(sb.back().inner_rad, si * units::deg(90.0), 1e-14);
+}
+
+TEST(Scenario, UnitEffectSectionsAreReadInTheirUnitsAndRefuseBadFields) {
+  nlohmann::json j = nlohmann::json::parse(std::string(embedded_resource("scenarios/default.json")));
+  const nlohmann::json plain = j;
+  j["timing"] = {{"accel_delay_us", -250.0}};
+  j["warm_up"] = {{"gyro", {{"rate_dph_per_h", {0.02, -0.01, 0.03}}}},
+                  {"accel", {{"amplitude_ug", {20.0, -10.0, 15.0}}, {"tau_s", 600.0}}}};
+  j["gimbal"] = {{"inner_non_orthogonality_arcsec", 30.0},
+                 {"encoder_scale_ppm", {{"outer", 50.0}, {"inner", -30.0}}},
+                 {"encoder_delay_ms", 2.0}};
+  const Scenario sc = scenario_from_json(j.dump());
+  EXPECT_EQ(sc.timing.accel_delay_s, -250e-6);
+  // 0.02 deg/h per hour = 0.02 (pi / 180) / 3600^2 rad/s^2; 20 ug = 20e-6 g0.
+  EXPECT_NEAR(sc.gyro_warm_up.rate_per_s.x(), 0.02 * units::kPi / 180.0 / 3600.0 / 3600.0, 1e-25);
+  EXPECT_NEAR(sc.gyro_warm_up.rate_per_s.y(), -0.01 * units::kPi / 180.0 / 3600.0 / 3600.0, 1e-25);
+  EXPECT_EQ(sc.gyro_warm_up.amplitude, Vec3::Zero());
+  EXPECT_EQ(sc.gyro_warm_up.tau_s, 0.0);
+  EXPECT_EQ(sc.accel_warm_up.rate_per_s, Vec3::Zero());
+  EXPECT_NEAR(sc.accel_warm_up.amplitude.z(), 15e-6 * 9.80665, 1e-20);
+  EXPECT_EQ(sc.accel_warm_up.tau_s, 600.0);
+  EXPECT_NEAR(sc.gimbal_errors.inner_non_orthogonality_rad, 30.0 / 3600.0 * units::kPi / 180.0, 1e-20);
+  EXPECT_EQ(sc.gimbal_errors.outer_encoder_scale, 50e-6);
+  EXPECT_EQ(sc.gimbal_errors.inner_encoder_scale, -30e-6);
+  EXPECT_EQ(sc.gimbal_errors.encoder_delay_s, 2e-3);
+
+  // Absent is off; every field at 0 simulates bit for bit as absent.
+  const Scenario off = scenario_from_json(plain.dump());
+  EXPECT_EQ(off.timing.accel_delay_s, 0.0);
+  EXPECT_EQ(off.gimbal_errors.inner_non_orthogonality_rad, 0.0);
+  EXPECT_EQ(off.accel_warm_up.tau_s, 0.0);
+  nlohmann::json zero = plain;
+  zero["timing"] = {{"accel_delay_us", 0}};
+  zero["warm_up"] = {{"gyro", {{"rate_dph_per_h", {0, 0, 0}}, {"amplitude_dph", {0, 0, 0}}, {"tau_s", 100}}},
+                     {"accel", {{"rate_ug_per_h", {0, 0, 0}}}}};
+  zero["gimbal"] = {{"inner_non_orthogonality_arcsec", 0},
+                    {"encoder_scale_ppm", {{"outer", 0}, {"inner", 0}}},
+                    {"encoder_delay_ms", 0}};
+  Scenario a = off, b = scenario_from_json(zero.dump());
+  for (Scenario* s : {&a, &b}) {
+    s->rate_hz = 200.0;
+    s->duration_s = 400.0;  // static start, the first two rotations of Table 2
+  }
+  EXPECT_EQ(checksum(a), checksum(b));
+
+  auto error_of = [&](const char* section, const nlohmann::json& value) {
+    nlohmann::json bad = plain;
+    bad[section] = value;
+    try {
+      scenario_from_json(bad.dump());
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of("timing", 5), "scenario.timing: expected an object");
+  EXPECT_EQ(error_of("timing", {{"accel_delay_us", "500"}}), "timing.accel_delay_us: expected a finite number");
+  EXPECT_EQ(error_of("timing", {{"accel_delay_us", 2e6}}), "timing.accel_delay_us: must lie within +-1 s");
+  EXPECT_EQ(error_of("timing", {{"accel_delay_ms", 0.5}}),
+            "timing.accel_delay_ms: unknown field (expected accel_delay_us)");
+  EXPECT_EQ(error_of("warm_up", {{"gyros", nlohmann::json::object()}}),
+            "warm_up.gyros: unknown field (expected gyro, accel)");
+  EXPECT_EQ(error_of("warm_up", {{"gyro", {{"rate_dph_per_h", {0.02, 0.01}}}}}),
+            "warm_up.gyro.rate_dph_per_h: expected an array of 3 finite numbers (x, y, z)");
+  EXPECT_EQ(error_of("warm_up", {{"accel", {{"amplitude_ug", {1, 2, "3"}}}}}),
+            "warm_up.accel.amplitude_ug: expected an array of 3 finite numbers (x, y, z)");
+  EXPECT_EQ(error_of("warm_up", {{"accel", {{"amplitude_ug", {1, 2, 3}}}}}),
+            "warm_up.accel: missing field \"tau_s\" (the time constant of amplitude_ug)");
+  EXPECT_EQ(error_of("warm_up", {{"gyro", {{"tau_s", -5}}}}), "warm_up.gyro.tau_s: must be positive");
+  EXPECT_EQ(error_of("warm_up", {{"accel", {{"rate_dph_per_h", {1, 2, 3}}}}}),
+            "warm_up.accel.rate_dph_per_h: unknown field (expected rate_ug_per_h, amplitude_ug, tau_s)");
+  EXPECT_EQ(error_of("gimbal", {{"inner_non_orthogonality_arcsec", 324000}}),
+            "gimbal.inner_non_orthogonality_arcsec: must be less than 90 deg (324000 arcsec) in size");
+  EXPECT_EQ(error_of("gimbal", {{"encoder_scale_ppm", {{"outer", -1e6}}}}),
+            "gimbal.encoder_scale_ppm.outer: must be above -1000000 (an encoder turns with its axis)");
+  EXPECT_EQ(error_of("gimbal", {{"encoder_scale_ppm", {{"azimuth", 5}}}}),
+            "gimbal.encoder_scale_ppm.azimuth: unknown field (expected outer, inner)");
+  EXPECT_EQ(error_of("gimbal", {{"encoder_scale_ppm", {50, 50}}}),
+            "gimbal.encoder_scale_ppm: expected an object");
+  EXPECT_EQ(error_of("gimbal", {{"encoder_delay_ms", -1500}}), "gimbal.encoder_delay_ms: must lie within +-1 s");
+}

@@ -1,6 +1,8 @@
 #include "rinscal/simulation/scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -35,11 +37,103 @@ const json& object(const json& obj, const char* key, const std::string& where) {
 }
 
 // Fields added after the first files: absent means the model those files had.
+double optional_number(const json& obj, const char* key, const std::string& where) {
+  return obj.contains(key) ? number(obj, key, where) : 0.0;
+}
+
 double optional_non_negative(const json& obj, const char* key, const std::string& where) {
-  if (!obj.contains(key)) return 0.0;
-  const double x = number(obj, key, where);
+  const double x = optional_number(obj, key, where);
   if (x < 0.0) throw ScenarioError(where + "." + key + ": must not be negative");
   return x;
+}
+
+// A delay of the sensors' own clocks, in s: finite and within a second, far
+// beyond any real one (and keeping every time the simulator evaluates finite).
+double optional_delay_s(const json& obj, const char* key, const std::string& where, double (*to_s)(double)) {
+  const double delay_s = to_s(optional_number(obj, key, where));
+  if (std::abs(delay_s) > 1.0) throw ScenarioError(where + "." + key + ": must lie within +-1 s");
+  return delay_s;
+}
+
+Vec3 optional_vector3(const json& obj, const char* key, const std::string& where) {
+  if (!obj.contains(key)) return Vec3::Zero();
+  const json& v = obj[key];
+  Vec3 x;
+  bool ok = v.is_array() && v.size() == 3;
+  for (std::size_t i = 0; ok && i < 3; ++i) {
+    ok = v[i].is_number() && std::isfinite(v[i].get<double>());
+    if (ok) x[static_cast<int>(i)] = v[i].get<double>();
+  }
+  if (!ok) throw ScenarioError(where + "." + key + ": expected an array of 3 finite numbers (x, y, z)");
+  return x;
+}
+
+// The sections for the effects beyond the error model refuse fields they do
+// not know: a misspelt one would leave its effect off unnoticed.
+const json& section(const json& obj, const char* key, const std::string& where,
+                    std::initializer_list<const char*> known) {
+  const json& v = object(obj, key, where);
+  const std::string name = where == "scenario" ? std::string(key) : where + "." + key;
+  for (const auto& item : v.items()) {
+    if (std::find_if(known.begin(), known.end(), [&](const char* k) { return item.key() == k; }) != known.end())
+      continue;
+    std::string list;
+    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+    throw ScenarioError(name + "." + item.key() + ": unknown field (expected " + list + ")");
+  }
+  return v;
+}
+
+SensorTiming sensor_timing(const json& j) {
+  SensorTiming t;
+  if (!j.contains("timing")) return t;
+  const json& timing = section(j, "timing", "scenario", {"accel_delay_us"});
+  t.accel_delay_s = optional_delay_s(timing, "accel_delay_us", "timing", units::us);
+  return t;
+}
+
+// One sensor triad's drift, "warm_up.gyro" in deg/h or "warm_up.accel" in ug:
+// rate_<unit>_per_h, amplitude_<unit>, tau_s.
+WarmUpDrift warm_up_drift(const json& warm_up, const char* triad, const char* rate_key,
+                          const char* amplitude_key, double si_per_unit) {
+  WarmUpDrift d;
+  if (!warm_up.contains(triad)) return d;
+  const std::string where = std::string("warm_up.") + triad;
+  const json& o = section(warm_up, triad, "warm_up", {rate_key, amplitude_key, "tau_s"});
+  d.rate_per_s = optional_vector3(o, rate_key, where) * (si_per_unit / units::kHour);
+  d.amplitude = optional_vector3(o, amplitude_key, where) * si_per_unit;
+  if (o.contains("tau_s")) {
+    d.tau_s = number(o, "tau_s", where);
+    if (!(d.tau_s > 0.0)) throw ScenarioError(where + ".tau_s: must be positive");
+  } else if (!d.amplitude.isZero()) {
+    throw ScenarioError(where + ": missing field \"tau_s\" (the time constant of " + amplitude_key + ")");
+  }
+  return d;
+}
+
+GimbalErrors gimbal_errors(const json& j) {
+  GimbalErrors e;
+  if (!j.contains("gimbal")) return e;
+  const json& g = section(j, "gimbal", "scenario",
+                          {"inner_non_orthogonality_arcsec", "encoder_scale_ppm", "encoder_delay_ms"});
+  const double gamma = optional_number(g, "inner_non_orthogonality_arcsec", "gimbal");
+  if (!(std::abs(gamma) < 324000.0))
+    throw ScenarioError("gimbal.inner_non_orthogonality_arcsec: must be less than 90 deg (324000 arcsec) in size");
+  e.inner_non_orthogonality_rad = units::arcsec(gamma);
+  if (g.contains("encoder_scale_ppm")) {
+    const json& scale = section(g, "encoder_scale_ppm", "gimbal", {"outer", "inner"});
+    const auto axis_scale = [&](const char* axis) {
+      const double ppm = optional_number(scale, axis, "gimbal.encoder_scale_ppm");
+      if (!(ppm > -1e6))
+        throw ScenarioError(std::string("gimbal.encoder_scale_ppm.") + axis +
+                            ": must be above -1000000 (an encoder turns with its axis)");
+      return units::ppm(ppm);
+    };
+    e.outer_encoder_scale = axis_scale("outer");
+    e.inner_encoder_scale = axis_scale("inner");
+  }
+  e.encoder_delay_s = optional_delay_s(g, "encoder_delay_ms", "gimbal", units::ms);
+  return e;
 }
 
 BiasModel bias_model(const json& obj, const char* key, const std::string& where) {
@@ -108,6 +202,13 @@ Scenario scenario_from_json(const std::string& text) {
     throw ScenarioError("sensors.gyro_bias_tau_s: must be positive");
   if (g.accel_bias_instability_m_s2 > 0.0 && !(g.accel_bias_tau_s > 0.0))
     throw ScenarioError("sensors.accel_bias_tau_s: must be positive");
+  sc.timing = sensor_timing(j);
+  if (j.contains("warm_up")) {
+    const json& warm_up = section(j, "warm_up", "scenario", {"gyro", "accel"});
+    sc.gyro_warm_up = warm_up_drift(warm_up, "gyro", "rate_dph_per_h", "amplitude_dph", units::deg_per_h(1.0));
+    sc.accel_warm_up = warm_up_drift(warm_up, "accel", "rate_ug_per_h", "amplitude_ug", units::ug(1.0));
+  }
+  sc.gimbal_errors = gimbal_errors(j);
   if (j.contains("seeds")) {
     const json& seeds = object(j, "seeds", "scenario");
     auto seed = [&](const char* key) {

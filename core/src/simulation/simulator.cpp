@@ -65,7 +65,7 @@ Simulator::Simulator(Scenario scenario)
 
 TruthState Simulator::truth_at(double t) const {
   TruthState s;
-  s.gimbal = gimbal_.at(t);
+  s.gimbal = gimbal_motion(gimbal_, sc_.gimbal_errors, t);
   const Vec3& w = s.gimbal.w_I_bI;
   const Vec3& dw = s.gimbal.dw_I_bI;
   const Vec3& l = sc_.truth.outer_lever_arm;
@@ -95,9 +95,8 @@ TruthState Simulator::truth_at(double t) const {
   return s;
 }
 
-void Simulator::integrate(double t0, double t1, Vec3& dtheta, Vec3& dv) const {
-  dtheta.setZero();
-  dv.setZero();
+template <typename AtNode>
+void Simulator::quadrature(double t0, double t1, AtNode&& at_node) const {
   const auto& bp = gimbal_.breakpoints();
   auto it = std::upper_bound(bp.begin(), bp.end(), t0);
   double a = t0;
@@ -107,12 +106,29 @@ void Simulator::integrate(double t0, double t1, Vec3& dtheta, Vec3& dv) const {
   while (a < t1) {
     const double b = (it != bp.end() && *it < t1) ? *it++ : t1;
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    for (double x : {mid - 2.0 * kNode * half, mid + 2.0 * kNode * half}) {
-      const TruthState s = truth_at(x);
-      dtheta += half * measured_rate(sc_.truth, s.w_I_iI);
-      dv += half * measured_force(sc_.truth, s.f_I, s.w_I_iI);
-    }
+    for (double x : {mid - 2.0 * kNode * half, mid + 2.0 * kNode * half}) at_node(half, truth_at(x));
     a = b;
+  }
+}
+
+void Simulator::integrate(double t0, double t1, Vec3& dtheta, Vec3& dv) const {
+  dtheta.setZero();
+  dv.setZero();
+  const auto rate = [&](double weight, const TruthState& s) {
+    dtheta += weight * measured_rate(sc_.truth, s.w_I_iI);
+  };
+  const auto force = [&](double weight, const TruthState& s) {
+    dv += weight * measured_force(sc_.truth, s.f_I, s.w_I_iI);
+  };
+  const double delay = sc_.timing.accel_delay_s;
+  if (delay == 0.0) {  // the accelerometers in step with the gyros: one set of nodes serves both
+    quadrature(t0, t1, [&](double weight, const TruthState& s) {
+      rate(weight, s);
+      force(weight, s);
+    });
+  } else {
+    quadrature(t0, t1, rate);
+    quadrature(t0 - delay, t1 - delay, force);
   }
 }
 
@@ -136,6 +152,8 @@ bool Simulator::next(ImuSample& out) {
   const SensorGrade& g = sc_.sensors;
   dtheta += gyro_drift_.next() * dt;
   dv += accel_drift_.next() * dt;
+  dtheta += sc_.gyro_warm_up.integral(t0, t1);
+  dv += sc_.accel_warm_up.integral(t0, t1);
   if (g.gyro_arw_rad_sqrt_s > 0.0) dtheta += g.gyro_arw_rad_sqrt_s * std::sqrt(dt) * gyro_white_.draw3();
   if (g.accel_vrw_m_s_sqrt_s > 0.0) dv += g.accel_vrw_m_s_sqrt_s * std::sqrt(dt) * accel_white_.draw3();
 
@@ -149,12 +167,12 @@ bool Simulator::next(ImuSample& out) {
   quantise(dtheta, gyro_residual_, g.gyro_quantum_rad);
   quantise(dv, accel_residual_, g.accel_quantum_m_s);
 
-  const GimbalMotion m = gimbal_.at(t1);
+  const EncoderAngles logged = encoder_angles(gimbal_, sc_.gimbal_errors, t1);
   out.t_s = t1;
   out.dtheta_rad = dtheta;
   out.dv_m_s = dv;
-  out.outer_rad = m.outer.angle_rad;
-  out.inner_rad = m.inner.angle_rad;
+  out.outer_rad = logged.outer_rad;
+  out.inner_rad = logged.inner_rad;
   return true;
 }
 

@@ -2,7 +2,10 @@
 // The RINS simulator: a base fixed on the rotating Earth, the dual-axis gimbal
 // following a rotation path, the IMU centre on the outer lever arm, the error
 // model of DESIGN.md §4 and the sensor noise; output are angle and velocity
-// increments integrated over each sample interval.
+// increments integrated over each sample interval. Optionally it adds what
+// real units show beyond that error model: accelerometers sampling out of
+// step with the gyros, biases drifting while the unit warms up, and the
+// gimbal's own errors (gimbal_errors.h).
 
 #include <cstdint>
 #include <random>
@@ -12,6 +15,8 @@
 #include "rinscal/gimbal/gimbal.h"
 #include "rinscal/nav/earth.h"
 #include "rinscal/nav/imu.h"
+#include "rinscal/simulation/gimbal_errors.h"
+#include "rinscal/simulation/warm_up_drift.h"
 
 namespace rinscal {
 
@@ -69,6 +74,13 @@ struct NoiseSeeds {
   std::uint64_t accel_rrw = accel_white ^ kRandomWalkSeedBit;
 };
 
+// When the accelerometers sample against the gyros: the velocity increment
+// of the sample that ends at t is the true one over the interval ending at
+// t - accel_delay_s (negative: the accelerometers are early).
+struct SensorTiming {
+  double accel_delay_s = 0.0;
+};
+
 struct Scenario {
   Site site;
   double heading_rad = 0.0, pitch_rad = 0.0, roll_rad = 0.0;  // base attitude in n
@@ -76,6 +88,9 @@ struct Scenario {
   double rate_hz = 1000.0;
   double duration_s = 1800.0;
   SensorGrade sensors;
+  SensorTiming timing;
+  WarmUpDrift gyro_warm_up, accel_warm_up;
+  GimbalErrors gimbal_errors;
   ImuErrors truth;
   NoiseSeeds seeds;
   std::string unit_serial = "SIM-0001";
@@ -101,14 +116,18 @@ class Simulator {
   bool next(ImuSample& out);
   TruthState truth_at(double t_s) const;
   const Scenario& scenario() const { return sc_; }
-  // Error-model output (noise-free, bias at its t=0 value) integrated over
-  // [t0, t1] by Gauss-Legendre quadrature split at the path's breakpoints.
+  // Error-model output (noise-free, bias at its t=0 value) integrated by
+  // Gauss-Legendre quadrature split at the path's breakpoints: the angle
+  // increment over [t0, t1], the velocity increment over the same interval
+  // shifted by the accelerometer delay.
   void integrate(double t0_s, double t1_s, Vec3& dtheta, Vec3& dv) const;
 
   // A gimbal driven live (the emulator): the path grows as commands arrive.
   // The step must start at or after time_s(), the end of the last sample
   // produced, so that no sample already out changes; otherwise nothing
-  // changes and the result is false.
+  // changes and the result is false. (Early accelerometers or encoders, a
+  // negative delay, see that far ahead: the samples within it before a step
+  // appended at time_s() saw the gimbal still at rest.)
   bool append_step(const RotationStep& step);
   double time_s() const { return static_cast<double>(index_) * (1.0 / sc_.rate_hz); }
   const GimbalTrajectory& gimbal() const { return gimbal_; }
@@ -120,6 +139,9 @@ class Simulator {
   Vec3 r_e_centre_;
   Mat3 C_n0_e_;
   std::size_t count_ = 0, index_ = 0;
+  // at_node(weight, truth_at(x)) at each node x of the quadrature over [t0, t1].
+  template <typename AtNode>
+  void quadrature(double t0_s, double t1_s, AtNode&& at_node) const;
   // A generator and a distribution per noise source: the distribution caches
   // a second variate, so sharing one would couple the sources.
   struct NoiseSource {
