@@ -1,9 +1,9 @@
-// The calibration docks of the main window (issue 8), offscreen: a simulated
+// The calibration docks of the main window, offscreen: a simulated
 // run started by clicking Run, its results and archive session; cancel in the
 // reverse pass (latency, aborted session, no thread left); the event loop's
 // largest gap during a run; the archive browser over sessions written by
 // `rinscal --batch`; screenshots of the panel mid-run and of the results;
-// the noise of an opened log (issue 16): the Allan view's fitted terms
+// the noise of an opened log: the Allan view's fitted terms
 // against the simulated noise, the panel's noise and its origin, an edited
 // noise used by the run, a log without static dwells.
 //
@@ -13,6 +13,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_plot_intervalcurve.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
@@ -46,8 +47,8 @@
 #include "rinscal/db/archive.h"
 #include "rinscal/db/calibration_history.h"
 #include "rinscal/gimbal/path.h"
-#include "rinscal/io/native_log.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/params_json.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/allan_plot.h"
 #include "rinscal/report/convergence_plot.h"
@@ -159,12 +160,15 @@ class TestCalibrationGui : public QObject {
               wb->panel()->grab().save(screenshotPath(QStringLiteral("calibration_panel_midrun")));
               wb->convergence()->grab().save(screenshotPath(QStringLiteral("convergence_midrun")));
             });
+    auto* fileReport = w->findChild<QAction*>(QStringLiteral("actionExportReport"));
+    QVERIFY(!fileReport->isEnabled());  // no result yet
     QTest::mouseClick(wb->panel()->runButton(), Qt::LeftButton);
     QVERIFY(wb->controller()->isRunning());
     QVERIFY(!wb->panel()->runButton()->isEnabled());
     QVERIFY(wb->panel()->cancelButton()->isEnabled());
     QVERIFY(waitFinished(done));
     QVERIFY(grabbed);
+    QVERIFY(fileReport->isEnabled());
     const auto outcome = done.first().first().value<CalibrationOutcome>();
     QCOMPARE(int(outcome.state), int(db::SessionState::Complete));
     QVERIFY(outcome.result->ok);
@@ -218,6 +222,10 @@ class TestCalibrationGui : public QObject {
     dialogs_->queueFileName(file(QStringLiteral("report.pdf")));
     QVERIFY(wb->results()->exportReport());
     QVERIFY(QFileInfo(file(QStringLiteral("report.pdf"))).size() > 10000);
+    // File > Export report... writes the same report.
+    dialogs_->queueFileName(file(QStringLiteral("file-menu-report.pdf")));
+    fileReport->trigger();
+    QVERIFY(QFileInfo(file(QStringLiteral("file-menu-report.pdf"))).size() > 10000);
     dialogs_->queueFileName(file(QStringLiteral("plot.svg")));
     QCOMPARE(wb->convergence()->exportPlot(0, file(QStringLiteral("plot.svg"))), QString());
     QVERIFY(QFileInfo(file(QStringLiteral("plot.svg"))).size() > 0);
@@ -669,7 +677,7 @@ class TestCalibrationGui : public QObject {
     QVERIFY2(tip.endsWith(QStringLiteral("\nEnded: ") + why), qPrintable(tip));
   }
 
-  // Issue 20: the panel's limits chooser. A strict file (gyro bias 1-sigma at
+  // The panel's limits chooser. A strict file (gyro bias 1-sigma at
   // most 1e-9 deg/h) rejects the short run, a loose one without a name (named
   // after its file) accepts it; the verdict, the report and the archive name
   // the chosen limits and keep the file's exact text, and only the accepted

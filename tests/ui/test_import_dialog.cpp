@@ -1,4 +1,4 @@
-// File > Import log... (issue 17): the short path of test_calibration_gui
+// File > Import log...: the short path of test_calibration_gui
 // simulated at 100 Hz, written as a native log and in layout (a) of the issue
 // (rates in deg/s and g, time in ms, permuted and negated axes, ';' and a
 // decimal comma, three header lines; tests/support/import_layouts.h). The
@@ -39,10 +39,10 @@
 #include "gui_test_support.h"
 #include "import_layouts.h"
 #include "rinscal/gimbal/path.h"
-#include "rinscal/io/gimbal_log.h"
-#include "rinscal/io/import_profile.h"
-#include "rinscal/io/imr.h"
-#include "rinscal/io/native_log.h"
+#include "rinscal/io/log/gimbal_log.h"
+#include "rinscal/io/log/import_profile.h"
+#include "rinscal/io/log/imr.h"
+#include "rinscal/io/log/native_log.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"

@@ -1,5 +1,5 @@
 #include "rinscal/ui/calibration/calibration_run.h"
-#include "rinscal/io/settings_file.h"
+#include "rinscal/io/document/settings_file.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -7,11 +7,13 @@
 #include <QJsonObject>
 #include <chrono>
 
+#include "rinscal/db/archive_run.h"
 #include "rinscal/db/calibration_history.h"
-#include "rinscal/db/session_support.h"
+#include "rinscal/db/provenance.h"
+#include "rinscal/db/sha256.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/simulated_session.h"
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 namespace {
@@ -45,8 +47,8 @@ class CalibrationController::Observer : public CalibrationObserver {
   CalibrationProgress last_;
 };
 
-report::ReportData reportData(const CalibrationOutcome& o) {
-  report::ReportData rd;
+report::CalibrationReportData reportData(const CalibrationOutcome& o) {
+  report::CalibrationReportData rd;
   rd.unitSerial = o.unitSerial;
   rd.operatorName = o.operatorName;
   rd.notes = o.notes;
@@ -145,7 +147,7 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
       o.previous = ImuErrors::from_vector(prev);
     }
     o.hasAcceptance = true;
-    // The noise the run used and the consistency verdict, when recorded (acceptance_to_json, issue 16).
+    // The noise the run used and the consistency verdict, when recorded (acceptance_to_json).
     const QJsonObject noise = verdicts.value(QStringLiteral("noise")).toObject();
     const QJsonObject consistency = verdicts.value(QStringLiteral("consistency")).toObject();
     if (!noise.isEmpty() && !consistency.isEmpty()) {
@@ -227,9 +229,12 @@ void CalibrationController::drainMailbox() {
   if (m.progress) {
     const CalibrationProgress& p = *m.progress;
     const double elapsed = clock_.elapsed() / 1000.0;
-    const double eta = p.fraction > 0.02 ? elapsed * (1.0 - p.fraction) / p.fraction : -1.0;
-    Q_EMIT progressChanged(p, elapsed, eta);
+    Q_EMIT progressChanged(p, elapsed, remainingS(p.fraction, elapsed));
   }
+}
+
+double remainingS(double fraction, double elapsedS) {
+  return fraction > 0.02 ? elapsedS * (1.0 - fraction) / fraction : -1.0;
 }
 
 CalibrationController::CalibrationController(QObject* parent)

@@ -3,7 +3,6 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -13,11 +12,13 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "rinscal/io/compensation_file.h"
-#include "rinscal/io/params_json.h"
+#include "rinscal/io/document/compensation_file.h"
+#include "rinscal/io/document/params_json.h"
 #include "rinscal/math/units.h"
+#include "rinscal/report/calibration_report.h"
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/report/noise_text.h"
-#include "rinscal/report/report.h"
+#include "rinscal/ui/common/fixed_pitch_font.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
 namespace rinscal::ui {
@@ -152,7 +153,7 @@ QVariant ResultsTableModel::data(const QModelIndex& index, int role) const {
       QFont f;
       if (index.column() == Verdict) f.setBold(true);
       if (index.column() >= Estimate && index.column() != Limit && index.column() != Verdict)
-        f = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+        f = fixedPitchFont();
       return f;
     }
     case Qt::ToolTipRole:
@@ -444,7 +445,7 @@ bool ResultsView::exportReport() {
   const QString f =
       askFile(tr("Export acceptance report"), tr("PDF documents (*.pdf)"), QStringLiteral(".pdf"));
   if (f.isEmpty()) return false;
-  const QString err = report::writeReportPdf(reportData(*model_->outcome()), f);
+  const QString err = report::writeCalibrationPdf(reportData(*model_->outcome()), f);
   if (!err.isEmpty()) {
     dialogs_->error(this, tr("Cannot write the report"), err);
     return false;

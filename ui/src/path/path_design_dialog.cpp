@@ -18,9 +18,9 @@
 #include <array>
 #include <cmath>
 
-#include "rinscal/report/report.h"
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
-#include "rinscal/ui/calibration/worker_thread.h"
+#include "rinscal/ui/common/worker_thread.h"
 
 namespace rinscal::ui {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // The calibration schemes over stored samples (paper Section 4, Figure 2;
-// DESIGN.md §5): backtracking (reverse pass from t_c to the start, then a
+// docs/design.md §5.5): backtracking (reverse pass from t_c to the start, then a
 // forward pass, keeping the filter state; optionally more rounds) and the
 // traditional single forward pass. Driven by pushed samples, reporting
 // through a plain observer, cancellable.
@@ -13,7 +13,7 @@
 
 #include "rinscal/calibration/calibration_filter.h"
 #include "rinscal/calibration/noise_identification.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/store/sample_store.h"
 
 namespace rinscal {
 
@@ -170,6 +170,8 @@ class Calibrator {
                         const std::atomic<bool>* stop = nullptr) const;
 
  private:
+  class Run;  // one run() through its phases
+
   Site site_;
   CalibrationSettings settings_;
   SampleStore samples_;

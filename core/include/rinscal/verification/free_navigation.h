@@ -1,6 +1,6 @@
 #pragma once
 // Verification of a calibration by free inertial navigation on the static
-// base (DESIGN.md §5, "Verification"): a fine alignment on the log's initial
+// base (docs/design.md §5.11): a fine alignment on the log's initial
 // static dwell, then the strapdown solution with the given compensation and
 // no horizontal velocity or position updates, while the gimbal runs its
 // rotation modulation. The vertical channel is held at the site's height (as
@@ -21,8 +21,8 @@
 
 #include "rinscal/calibration/calibration_filter.h"
 #include "rinscal/calibration/calibrator.h"
-#include "rinscal/io/imu_log.h"
-#include "rinscal/io/sample_store.h"
+#include "rinscal/io/log/imu_log.h"
+#include "rinscal/io/store/sample_store.h"
 
 namespace rinscal {
 

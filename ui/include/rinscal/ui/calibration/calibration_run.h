@@ -1,5 +1,5 @@
 #pragma once
-// A calibration run off the GUI thread (STYLE.md principle 7, after PulseView's
+// A calibration run off the GUI thread (docs/design.md §9.7, after PulseView's
 // session object): CalibrationController starts a worker thread that pushes
 // the samples and runs Calibrator::run() with a std::atomic<bool> stop flag,
 // and never waits for the GUI. What it reports (stage, progress, batches of
@@ -28,8 +28,8 @@
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/db/archive.h"
 #include "rinscal/gimbal/path.h"
-#include "rinscal/io/imu_log.h"
-#include "rinscal/report/report.h"
+#include "rinscal/io/log/imu_log.h"
+#include "rinscal/report/calibration_report.h"
 #include "rinscal/simulation/simulator.h"
 
 namespace rinscal::ui {
@@ -70,8 +70,8 @@ struct CalibrationOutcome {
   QString limitsName, limitsJson;
 };
 
-// The report of an outcome (its result must be set and outlive the report::ReportData).
-report::ReportData reportData(const CalibrationOutcome& outcome);
+// The report of an outcome (its result must be set and outlive the report::CalibrationReportData).
+report::CalibrationReportData reportData(const CalibrationOutcome& outcome);
 
 // A session from the archive, with its stored history (no recomputation): the
 // estimate set, the truth when stored, the acceptance evaluated again with the
@@ -79,6 +79,10 @@ report::ReportData reportData(const CalibrationOutcome& outcome);
 // `error` set when the session has no estimate.
 std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive, qint64 sessionId,
                                                      QString* error = nullptr);
+
+// The time a job that is `fraction` done after `elapsedS` still needs at that
+// pace (s); -1 while too early to say.
+double remainingS(double fraction, double elapsedS);
 
 class CalibrationController : public QObject {
   Q_OBJECT

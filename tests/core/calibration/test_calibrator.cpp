@@ -1,0 +1,457 @@
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+
+#include "calibration_targets.h"
+#include "filter_step.h"
+#include "rinscal/calibration/calibrator.h"
+#include "rinscal/math/units.h"
+#include "rinscal/simulation/scenario.h"
+
+using namespace rinscal;
+
+namespace {
+
+// The CTest version of the default session: 200 Hz IMU, 50 Hz covariance updates
+// (the 1000 Hz, 100 Hz run is the bench's).
+Scenario short_scenario() {
+  Scenario sc = default_scenario();
+  sc.rate_hz = 200.0;
+  return sc;
+}
+
+std::vector<ImuSample> simulate(const Scenario& sc) {
+  Simulator sim(sc);
+  std::vector<ImuSample> samples(sim.sample_count());
+  for (auto& s : samples) sim.next(s);
+  return samples;
+}
+
+// The tests that check how data faults are handled, not the accuracy of the
+// default 3 rounds, run one round (reverse then forward): it already beats
+// the traditional single pass that reaches within 3x of the targets.
+CalibrationSettings settings(Scheme scheme = Scheme::Backtracking,
+                             int rounds = CalibrationSettings{}.rounds) {
+  CalibrationSettings cs;
+  cs.scheme = scheme;
+  cs.rounds = rounds;
+  cs.filter.filter_rate_hz = 50.0;
+  return cs;
+}
+
+CalibrationResult calibrate(const Scenario& sc, const CalibrationSettings& cs) {
+  Calibrator cal(sc.site, cs);
+  for (const ImuSample& s : simulate(sc)) cal.push(s);
+  return cal.run();
+}
+
+// check_targets() (tests/support/calibration_targets.h), its noise-limited
+// parameters printed.
+void check(const CalibrationResult& r, const ImuErrors& truth, double target_factor) {
+  ASSERT_TRUE(r.ok) << r.error;
+  const test::TargetCheck c = test::check_targets(r, truth, target_factor);
+  for (const std::string& line : c.noise_limited) std::printf("%s\n", line.c_str());
+  for (const std::string& failure : c.failures) ADD_FAILURE() << failure;
+}
+
+}  // namespace
+
+TEST(Calibrator, BacktrackingMeetsTheTargetsOnTheDefaultSession) {
+  const Scenario sc = short_scenario();
+  const CalibrationResult r = calibrate(sc, settings());
+  check(r, sc.truth, 1.0);
+  // The default 3 rounds: reverse, forward, three times.
+  ASSERT_EQ(r.passes.size(), 6u);
+  for (std::size_t p = 0; p < r.passes.size(); ++p) {
+    EXPECT_EQ(r.passes[p].direction, p % 2 == 0 ? TimeDirection::Reverse : TimeDirection::Forward);
+    EXPECT_EQ(r.passes[p].round, static_cast<int>(p / 2 + 1));
+  }
+  // The result is the last pass's estimate.
+  EXPECT_EQ(r.passes.back().estimate.to_vector(), r.estimate.to_vector());
+  // 1800 s at 10 Hz per pass.
+  EXPECT_EQ(r.passes[0].measurements, 18000);
+  // History: one point per second per pass, reverse first with falling time.
+  ASSERT_GE(r.history.size(), 3600u);
+  EXPECT_EQ(r.history.front().direction, TimeDirection::Reverse);
+  EXPECT_GT(r.history.front().t_s, r.history[10].t_s);
+  EXPECT_EQ(r.history.back().direction, TimeDirection::Forward);
+}
+
+TEST(Calibrator, ReversePassAloneFindsTheGyroBiasesWithTheirSign) {
+  // The reverse pass feeds the negated gyro output; if the bias column of F
+  // had the wrong sign the estimates would converge to minus the truth
+  // (0.02-0.04 deg/h away, ten sigma and more).
+  const Scenario sc = short_scenario();
+  const CalibrationResult r = calibrate(sc, settings(Scheme::Backtracking, 1));
+  ASSERT_TRUE(r.ok);
+  const HistoryPoint* last_reverse = nullptr;
+  for (const HistoryPoint& h : r.history)
+    if (h.direction == TimeDirection::Reverse) last_reverse = &h;
+  ASSERT_NE(last_reverse, nullptr);
+  for (int a = 0; a < 3; ++a) {
+    const double est = last_reverse->estimate[idx::GYRO_BIAS + a];
+    const double sig = last_reverse->sigma[idx::GYRO_BIAS + a];
+    EXPECT_NEAR(est, sc.truth.gyro_bias[a], 4.0 * sig) << "axis " << a;
+    EXPECT_GT(est * sc.truth.gyro_bias[a], 0.0) << "axis " << a;
+  }
+}
+
+TEST(Calibrator, TraditionalSinglePassRunsTheSameFilterForward) {
+  const Scenario sc = short_scenario();
+  const CalibrationResult r = calibrate(sc, settings(Scheme::Traditional));
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_EQ(r.passes[0].direction, TimeDirection::Forward);
+  // The single pass reaches within 3x of the targets (its linearisation
+  // error is what the backtracking removes).
+  check(r, sc.truth, 3.0);
+}
+
+TEST(Calibrator, GeneralisesToAnotherPathLatitudeAndHeading) {
+  // Table 2 run backwards (each step negated, in reverse order) at 15 deg/s,
+  // at 60 deg S with a base heading of 35 deg and a small tilt.
+  Scenario sc = short_scenario();
+  RotationPath p;
+  p.name = "Table 2 reversed, 15 deg/s";
+  const RotationPath t2 = table2_path();
+  for (int i = 17; i >= 0; --i) {
+    RotationStep s = t2.steps[i];
+    s.start_s = 180.0 + 90.0 * (17 - i);
+    s.angle_deg = -s.angle_deg;
+    s.rate_deg_s = 15.0;
+    p.steps.push_back(s);
+  }
+  p.end_s = 1800.0;
+  ASSERT_TRUE(validate(p, default_gimbal_limits(), 1800.0).empty());
+  EXPECT_EQ(attitude_letters_per_step(p).back(), "ENU");
+  sc.path = p;
+  sc.site = {units::deg(-60.0), units::deg(-70.0), 400.0};
+  sc.heading_rad = units::deg(35.0);
+  sc.pitch_rad = units::deg(0.8);
+  sc.roll_rad = units::deg(-0.5);
+  check(calibrate(sc, settings()), sc.truth, 3.0);
+}
+
+TEST(Calibrator, StopFlagCancelsWithWhatWasComputed) {
+  Scenario sc = short_scenario();
+  sc.duration_s = 400.0;
+  sc.path.steps.resize(2);
+  sc.path.end_s = 400.0;
+  CalibrationSettings cs;
+  Calibrator cal(sc.site, cs);
+  Simulator sim(sc);
+  ImuSample s;
+  while (sim.next(s)) cal.push(s);
+  struct Stopper : CalibrationObserver {
+    std::atomic<bool> stop{false};
+    void on_progress(const CalibrationProgress& p) override {
+      if (p.phase == Phase::Reverse && p.round == 1 && p.fraction > 0.25 / p.rounds) stop = true;
+    }
+  } obs;
+  const CalibrationResult r = cal.run(&obs, &obs.stop);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.passes.empty());
+  EXPECT_FALSE(r.history.empty());
+  // No pass completed: the sigma is the covariance where the run stopped.
+  EXPECT_EQ(r.sigma.to_vector(), r.filter_sigma.to_vector());
+  EXPECT_TRUE(r.estimate.to_vector().allFinite());
+}
+
+TEST(Calibrator, AStoppedAndACompletedRunAreFilledInAlike) {
+  // One round of a 400 s session with one absurd sample, run to its end and
+  // stopped in the middle of its forward pass. Both results hold the filter
+  // where it ended, the rejected sample, and the sigma after the first
+  // complete pass, the reverse one: the same in both, bit for bit.
+  Scenario sc = short_scenario();
+  sc.duration_s = 400.0;
+  sc.path.steps.resize(2);
+  sc.path.end_s = 400.0;
+  std::vector<ImuSample> all = simulate(sc);
+  all[20000].dtheta_rad.x() = 1e6 * 0.005;
+  Calibrator cal(sc.site, settings(Scheme::Backtracking, 1));
+  for (const ImuSample& s : all) cal.push(s);
+  struct Stopper : CalibrationObserver {
+    std::atomic<bool> stop{false};
+    void on_progress(const CalibrationProgress& p) override {
+      if (p.phase == Phase::Forward && p.fraction > 0.75) stop = true;
+    }
+  } obs;
+  const CalibrationResult complete = cal.run();
+  const CalibrationResult stopped = cal.run(&obs, &obs.stop);
+  ASSERT_TRUE(complete.ok) << complete.error;
+  EXPECT_FALSE(complete.cancelled);
+  ASSERT_TRUE(stopped.cancelled) << stopped.error;
+  EXPECT_FALSE(stopped.ok);
+  EXPECT_TRUE(stopped.error.empty());
+  ASSERT_EQ(complete.passes.size(), 2u);
+  ASSERT_EQ(stopped.passes.size(), 1u);
+  EXPECT_EQ(stopped.passes[0].estimate.to_vector(), complete.passes[0].estimate.to_vector());
+  EXPECT_EQ(stopped.sigma.to_vector(), complete.sigma.to_vector());
+  // Where the stopped run ended: part of the way through the forward pass.
+  EXPECT_NE(stopped.estimate.to_vector(), complete.estimate.to_vector());
+  EXPECT_NE(stopped.filter_sigma.to_vector(), stopped.sigma.to_vector());
+  EXPECT_TRUE(stopped.estimate.to_vector().allFinite());
+  EXPECT_TRUE(stopped.filter_sigma.to_vector().allFinite());
+  EXPECT_NEAR(stopped.final_nav.position.latitude_rad, sc.site.latitude_rad, 1e-5);
+  EXPECT_LT(stopped.history.size(), complete.history.size());
+  ASSERT_EQ(complete.warnings.size(), 1u);
+  EXPECT_EQ(complete.warnings[0].rfind("sample rejected at t = 100.005000 s: angular rate", 0), 0u)
+      << complete.warnings[0];
+  EXPECT_EQ(stopped.warnings, complete.warnings);
+}
+
+TEST(Calibrator, StoppedWhileWaitingForOnlineDataCancelsWithNothingComputed) {
+  CalibrationSettings cs = settings();
+  cs.online = true;
+  cs.t_c_s = 1000.0;
+  const Scenario sc = short_scenario();
+  Calibrator cal(sc.site, cs);
+  Simulator sim(sc);
+  ImuSample s;
+  for (int i = 0; i < 1000 && sim.next(s); ++i) cal.push(s);
+  const std::atomic<bool> stop{true};
+  const CalibrationResult r = cal.run(nullptr, &stop);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.error.empty());
+  EXPECT_TRUE(r.passes.empty());
+  EXPECT_TRUE(r.history.empty());
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.estimate.to_vector(), CalibVector::Zero());
+}
+
+TEST(Calibrator, TooFewSamplesAreRefused) {
+  const Scenario sc = short_scenario();
+  Calibrator cal(sc.site, settings());
+  Simulator sim(sc);
+  ImuSample s;
+  for (std::size_t i = 0; i + 1 < Calibrator::kMinSamples && sim.next(s); ++i) cal.push(s);
+  const CalibrationResult r = cal.run();
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.cancelled);
+  EXPECT_EQ(r.error, "too few samples to calibrate (99)");
+  EXPECT_TRUE(r.history.empty());
+}
+
+TEST(Calibrator, DataWithoutADwellToAlignOnAreRefused) {
+  // Backtracking aligns on the dwell at the end of the data, the traditional
+  // scheme on the one at the start: data that end, or start, in the middle of
+  // the second turn (270-280 s) have none.
+  Scenario sc = short_scenario();
+  sc.duration_s = 300.0;
+  sc.path.steps.resize(2);
+  sc.path.end_s = 300.0;
+  Calibrator ends_turning(sc.site, settings(Scheme::Backtracking, 1));
+  Calibrator starts_turning(sc.site, settings(Scheme::Traditional));
+  for (const ImuSample& s : simulate(sc)) (s.t_s <= 275.0 ? ends_turning : starts_turning).push(s);
+  const CalibrationResult e = ends_turning.run(), b = starts_turning.run();
+  EXPECT_FALSE(e.ok);
+  EXPECT_EQ(e.error,
+            "no static dwell at the end of the data to align on (needed: at least 10 samples without gimbal "
+            "motion)");
+  EXPECT_TRUE(e.history.empty());
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.error,
+            "no static dwell at the start of the data to align on (needed: at least 10 samples without "
+            "gimbal motion)");
+}
+
+TEST(Calibrator, GapsAreCrossedNotIntegratedOver) {
+  // 0.5 s missing in a dwell and 2 s in the middle of the 180 deg turn of
+  // step 2 (270-280 s): the encoders give the rotation over the gap.
+  const Scenario sc = short_scenario();
+  const std::vector<ImuSample> all = simulate(sc);
+  const CalibrationSettings cs = settings(Scheme::Backtracking, 1);
+  Calibrator gappy(sc.site, cs);
+  for (const ImuSample& s : all)
+    if (!(s.t_s > 100.0 && s.t_s <= 100.5) && !(s.t_s > 274.0 && s.t_s <= 276.0)) gappy.push(s);
+  ASSERT_EQ(gappy.samples().size(), all.size() - 500);
+  const CalibrationResult r = gappy.run();
+  EXPECT_TRUE(r.warnings.empty());
+  check(r, sc.truth, 3.0);
+
+  // Without encoder angles a dwell gap is crossed assuming rest, and said so.
+  Calibrator blind(sc.site, cs);
+  for (ImuSample s : all) {
+    s.outer_rad = s.inner_rad = std::numeric_limits<double>::quiet_NaN();
+    if (!(s.t_s > 100.0 && s.t_s <= 100.5)) blind.push(s);
+  }
+  const CalibrationResult rb = blind.run();
+  ASSERT_EQ(rb.warnings.size(), 1u);
+  EXPECT_NE(rb.warnings[0].find("crossed without encoder angles"), std::string::npos) << rb.warnings[0];
+  check(rb, sc.truth, 3.0);
+}
+
+TEST(Calibrator, DroppedSamplesAreInterpolated) {
+  // One sample in 200 lost (the device link's 0.5 % drop rate): each hole is
+  // filled from its neighbours. With pulse-quantised output the lost
+  // remainders are a real loss (a random walk of about 1e-6 rad per hole, more
+  // than the ARW here), which the filter's covariance takes in: the result
+  // stays within the loose limits and within 3 of its own sigmas of the truth
+  // (check()).
+  const Scenario sc = short_scenario();
+  const std::vector<ImuSample> all = simulate(sc);
+  const CalibrationSettings cs = settings(Scheme::Backtracking, 1);
+  Calibrator dropped(sc.site, cs);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (i % 200 != 137) dropped.push(all[i]);
+  const CalibrationResult r = dropped.run();
+  EXPECT_TRUE(r.warnings.empty());
+  check(r, sc.truth, 3.0);
+}
+
+using StepFixture = rinscal::testing::FilterStep;
+
+TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
+  // Ten time updates of a gimbal turning 0.35 rad/s, with process noise, as
+  // ten dense steps and as one composed CovarianceInterval, then one
+  // measurement update: the same arithmetic with the exact zeros skipped and
+  // reassociated, so equal to round-off: 1e-12 of each entry's scale for the
+  // time updates; 1e-9 for the multiplied-out Joseph form, whose terms cancel
+  // to the posterior (the prior entries are 1e3 times larger).
+  StepFixture f;
+  StateMatrix Pd = f.P, Ps = f.P;
+  const double T = 0.01, qa = 1e-14, qv = 1e-8;
+  CovarianceInterval interval;
+  for (int k = 0; k < 10; ++k) {
+    LinearisationPoint lp = f.lp;
+    lp.C_n_I = f.lp.C_n_I * dcm_from_rotvec(f.lp.w_I * T * k);
+    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
+    propagate_covariance(Pd, error_dynamics(lp), T, true);
+    Pd.diagonal().segment<3>(idx::ATT).array() += qa;
+    Pd.diagonal().segment<3>(idx::VEL).array() += qv;
+    interval.add_step(error_dynamics_blocks(lp), T, qa, qv);
+  }
+  interval.apply(Ps);
+  EXPECT_TRUE(interval.empty());
+  EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-12);
+  // One step through propagate_covariance: the same as its dense form.
+  StateMatrix P1d = f.P, P1s = f.P;
+  propagate_covariance(P1d, f.F, T, true);
+  propagate_covariance(P1s, f.F, T, false);
+  EXPECT_LT(StepFixture::difference(P1d, P1s), 1e-12);
+  GainMatrix Kd, Ks;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Sd, Ss;
+  ASSERT_TRUE(update_covariance(Pd, f.H, f.r, true, Kd, Sd));
+  ASSERT_TRUE(update_covariance(Ps, f.H, f.r, false, Ks, Ss));
+  EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-9);
+  EXPECT_LT((Kd - Ks).norm() / Kd.norm(), 1e-12);
+}
+
+TEST(Calibrator, FastTimeUpdatesMatchTheDenseReferenceOverARun) {
+  // A closed-loop round (reverse, forward) of 600 s, the fast time updates
+  // (two-speed mechanisation, composed covariance steps) against the dense
+  // reference (each sample mechanised alone, dense 39x39 steps). The
+  // covariance arithmetic alone agrees to round-off (the test above; over a
+  // whole run 8e-9 sigma). What differs is the mechanisation's truncation
+  // between 1 and 4 samples per navigation update, third order in the
+  // rotation over a step (Navigation.ErrorFreeTable2SessionStaysOnTruth):
+  // 6e-4 sigma at most, measured. The bound, 1e-2 sigma, is far below what
+  // matters (a calibration's error is about one sigma) and catches a real
+  // difference of method, such as the second-order rotation term (0.1
+  // sigma without it).
+  Scenario sc = short_scenario();
+  sc.duration_s = 600.0;
+  sc.path.steps.resize(6);
+  sc.path.end_s = 600.0;
+  Simulator sim(sc);
+  std::vector<ImuSample> samples(sim.sample_count());
+  for (auto& s : samples) sim.next(s);
+  CalibrationResult r[2];
+  for (int dense = 0; dense < 2; ++dense) {
+    CalibrationSettings cs = settings(Scheme::Backtracking, 1);
+    cs.filter.dense_reference = dense == 1;
+    Calibrator cal(sc.site, cs);
+    for (const auto& s : samples) cal.push(s);
+    r[dense] = cal.run();
+    ASSERT_TRUE(r[dense].ok) << r[dense].error;
+  }
+  const CalibVector a = r[0].estimate.to_vector(), b = r[1].estimate.to_vector();
+  const CalibVector sa = r[0].sigma.to_vector(), sb = r[1].sigma.to_vector();
+  double worst_rel = 0.0, worst_sigma = 0.0;
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    worst_rel = std::max(worst_rel, std::abs(a[i] - b[i]) / std::max(std::abs(b[i]), sb[i]));
+    worst_sigma = std::max(worst_sigma, std::abs(a[i] - b[i]) / sb[i]);
+    EXPECT_LE(std::abs(a[i] - b[i]), 1e-2 * sb[i]) << calib_param_names()[i];
+    EXPECT_LE(std::abs(sa[i] - sb[i]), 1e-2 * sb[i]) << calib_param_names()[i];
+  }
+  std::printf("fast vs dense: %.2g relative, %.2g sigma at most\n", worst_rel, worst_sigma);
+}
+
+TEST(Calibrator, OnlineBacktrackingCatchesUpWithLiveData) {
+  // Section 4 online: samples arrive from another thread while the calibrator
+  // works; the reverse pass starts when the data reach t_c = 1000 s and the
+  // forward pass then follows the live stream to its end.
+  const Scenario sc = short_scenario();
+  Simulator sim(sc);
+  std::vector<ImuSample> all(sim.sample_count());
+  for (auto& s : all) sim.next(s);
+  CalibrationSettings cs;
+  cs.filter.filter_rate_hz = 50.0;
+  cs.online = true;
+  cs.t_c_s = 1000.0;
+  Calibrator cal(sc.site, cs);
+  struct Watch : CalibrationObserver {
+    double most_behind = 0.0;
+    void on_progress(const CalibrationProgress& p) override {
+      if (p.phase == Phase::Forward) most_behind = std::max(most_behind, p.behind_s);
+    }
+  } watch;
+  std::thread producer([&] {
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      cal.push(all[i]);
+      // After t_c, 1000 samples (5 s of data) per millisecond: faster than
+      // real time, slow enough that the forward pass waits for data.
+      if (all[i].t_s > 1000.0 && i % 1000 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    cal.finish();
+  });
+  const CalibrationResult r = cal.run(&watch);
+  producer.join();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.passes.size(), 6u);
+  // Reverse over the 1000 s there were at t_c, then every pass over all 1800 s.
+  EXPECT_EQ(r.passes[0].measurements, 10000);
+  for (std::size_t p = 1; p < r.passes.size(); ++p)
+    EXPECT_EQ(r.passes[p].measurements, 18000) << "pass " << p;
+  EXPECT_GT(watch.most_behind, 1.0);
+  check(r, sc.truth, 3.0);
+}
+
+TEST(Calibrator, AbsurdSamplesAreExcludedAndReported) {
+  // A spike of 1e6 rad/s and a NaN mid-log: both kept out, named with their
+  // time, crossed as gaps; the parameters stay finite and within the loose limits.
+  const Scenario sc = short_scenario();
+  const std::vector<ImuSample> all = simulate(sc);
+  const CalibrationSettings cs = settings(Scheme::Backtracking, 1);
+  Calibrator cal(sc.site, cs);
+  for (ImuSample s : all) {
+    if (std::abs(s.t_s - 500.0) < 1e-9) s.dtheta_rad.x() = 1e6 * 0.005;
+    if (std::abs(s.t_s - 900.0) < 1e-9) s.dv_m_s.z() = std::numeric_limits<double>::quiet_NaN();
+    cal.push(s);
+  }
+  const CalibrationResult r = cal.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_EQ(r.warnings[0].rfind("sample rejected at t = 500.000000 s: angular rate 1000000", 0), 0u)
+      << r.warnings[0];
+  EXPECT_EQ(r.warnings[1], "sample rejected at t = 900.000000 s: non-finite value");
+  EXPECT_TRUE(r.estimate.to_vector().allFinite());
+  check(r, sc.truth, 3.0);
+
+  // Mostly garbage: rejected with a message, not calibrated.
+  Calibrator bad(sc.site, cs);
+  for (std::size_t i = 0; i < 20000; ++i) {
+    ImuSample s = all[i];
+    if (i % 50 == 0) s.dtheta_rad.setConstant(std::numeric_limits<double>::infinity());
+    bad.push(s);
+  }
+  const CalibrationResult rb = bad.run();
+  EXPECT_FALSE(rb.ok);
+  EXPECT_EQ(rb.error.rfind(
+                "the data are not usable: 400 of 20000 samples are invalid, the first at t = 0.005000 s", 0),
+            0u)
+      << rb.error;
+}
