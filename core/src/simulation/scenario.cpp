@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -75,7 +75,8 @@ const json& section(const json& obj, const char* key, const std::string& where,
   const json& v = object(obj, key, where);
   const std::string name = where == "scenario" ? std::string(key) : where + "." + key;
   for (const auto& item : v.items()) {
-    if (std::find_if(known.begin(), known.end(), [&](const char* k) { return item.key() == k; }) != known.end())
+    if (std::find_if(known.begin(), known.end(), [&](const char* k) { return item.key() == k; }) !=
+        known.end())
       continue;
     std::string list;
     for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
@@ -118,7 +119,8 @@ GimbalErrors gimbal_errors(const json& j) {
                           {"inner_non_orthogonality_arcsec", "encoder_scale_ppm", "encoder_delay_ms"});
   const double gamma = optional_number(g, "inner_non_orthogonality_arcsec", "gimbal");
   if (!(std::abs(gamma) < 324000.0))
-    throw ScenarioError("gimbal.inner_non_orthogonality_arcsec: must be less than 90 deg (324000 arcsec) in size");
+    throw ScenarioError(
+        "gimbal.inner_non_orthogonality_arcsec: must be less than 90 deg (324000 arcsec) in size");
   e.inner_non_orthogonality_rad = units::arcsec(gamma);
   if (g.contains("encoder_scale_ppm")) {
     const json& scale = section(g, "encoder_scale_ppm", "gimbal", {"outer", "inner"});
@@ -205,7 +207,8 @@ Scenario scenario_from_json(const std::string& text) {
   sc.timing = sensor_timing(j);
   if (j.contains("warm_up")) {
     const json& warm_up = section(j, "warm_up", "scenario", {"gyro", "accel"});
-    sc.gyro_warm_up = warm_up_drift(warm_up, "gyro", "rate_dph_per_h", "amplitude_dph", units::deg_per_h(1.0));
+    sc.gyro_warm_up =
+        warm_up_drift(warm_up, "gyro", "rate_dph_per_h", "amplitude_dph", units::deg_per_h(1.0));
     sc.accel_warm_up = warm_up_drift(warm_up, "accel", "rate_ug_per_h", "amplitude_ug", units::ug(1.0));
   }
   sc.gimbal_errors = gimbal_errors(j);

@@ -486,7 +486,8 @@ TEST(Simulator, AccelerometerDelayShiftsTheVelocityIncrementsByDTimesTheChangeOf
   // of the angle half-way between, written so that nothing cancels.
   const auto shifted_minus_true = [&](double centre_s) {
     const double c = theta(centre_s) - 0.5 * w * d;
-    return Vec3(-4.0 * g / w * std::sin(0.5 * w * dt) * std::sin(0.5 * w * d) * Vec3(0.0, std::cos(c), -std::sin(c)));
+    return Vec3(-4.0 * g / w * std::sin(0.5 * w * dt) * std::sin(0.5 * w * d) *
+                Vec3(0.0, std::cos(c), -std::sin(c)));
   };
   int checked = 0;
   double worst_exact = 0.0, worst_first_order = 0.0;
@@ -507,8 +508,8 @@ TEST(Simulator, AccelerometerDelayShiftsTheVelocityIncrementsByDTimesTheChangeOf
               checked, worst_exact, worst_first_order);
   EXPECT_GT(checked, 600);
   // The difference is 8.6e-6 m/s per 5 ms sample; the round-off of the two
-  // increments of 0.05 m/s it comes from (1e-17 m/s) is 1e-12 of it. The first-order form leaves d w / 2 = 9e-5
-  // relative (the second-order term) and (w dt)^2 / 24 (the midpoint rate).
+  // increments of 0.05 m/s it comes from (1e-17 m/s) is 1e-12 of it. The first-order form leaves d w / 2 =
+  // 9e-5 relative (the second-order term) and (w dt)^2 / 24 (the midpoint rate).
   EXPECT_LT(worst_exact, 1e-9);
   EXPECT_LT(worst_first_order, 2e-4);
 }
@@ -565,7 +566,9 @@ TEST(Simulator, NonOrthogonalInnerAxisTurnsTheImuByGammaAboutTheOuterFrameY) {
   // rate's coupling terms are exercised; rate and angular acceleration must
   // be the derivatives of that attitude (central differences).
   const GimbalTrajectory g(RotationPath{
-      "both", {{1.0, GimbalAxis::Inner, 270.0, 40.0, 30.0}, {1.5, GimbalAxis::Outer, -180.0, 30.0, 25.0}}, 20.0});
+      "both",
+      {{1.0, GimbalAxis::Inner, 270.0, 40.0, 30.0}, {1.5, GimbalAxis::Outer, -180.0, 30.0, 25.0}},
+      20.0});
   GimbalErrors e;
   e.inner_non_orthogonality_rad = units::arcsec(30.0);
   const double h = 1e-5;
@@ -583,9 +586,10 @@ TEST(Simulator, NonOrthogonalInnerAxisTurnsTheImuByGammaAboutTheOuterFrameY) {
     worst_rate = std::max(worst_rate, (rate - real.w_I_bI).norm());
     worst_accel = std::max(worst_accel, (accel - real.dw_I_bI).norm());
   }
-  std::printf("non-orthogonal gimbal: attitude %.2g rad from the closed form; rate %.2g rad/s, "
-              "acceleration %.2g rad/s^2 from the differences\n",
-              worst_attitude, worst_rate, worst_accel);
+  std::printf(
+      "non-orthogonal gimbal: attitude %.2g rad from the closed form; rate %.2g rad/s, "
+      "acceleration %.2g rad/s^2 from the differences\n",
+      worst_attitude, worst_rate, worst_accel);
   // Round-off of the rotation vector of a 1.5e-4 rad rotation.
   EXPECT_LT(worst_attitude, 1e-13);
   // The central differences' truncation, h^2 / 6 times the third derivative
@@ -603,7 +607,8 @@ TEST(Simulator, NonOrthogonalInnerAxisTurnsTheImuByGammaAboutTheOuterFrameY) {
 
 TEST(Simulator, NonOrthogonalGimbalMovesTheTrueImuAndNotTheLoggedAngles) {
   // The simulator's truth follows the real gimbal, the log keeps the angles.
-  Scenario nominal = kinematic_scenario({outer_90_from_1s(), {7.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}}, 14.0);
+  Scenario nominal =
+      kinematic_scenario({outer_90_from_1s(), {7.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}}, 14.0);
   Scenario real = nominal;
   real.gimbal_errors.inner_non_orthogonality_rad = units::arcsec(30.0);
   const Simulator a(nominal), b(real);
@@ -626,7 +631,8 @@ TEST(Simulator, EncodersLogScaledAnglesOfTheDelayAgo) {
   // Logged at t: (1 + s) times the angle of t - delay. At a constant rate w
   // that is (1 + s) (theta(t) - w delay); at rest after a step, (1 + s) times
   // the commanded angle. The increments do not change.
-  Scenario nominal = kinematic_scenario({outer_90_from_1s(), {7.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}}, 15.0);
+  Scenario nominal =
+      kinematic_scenario({outer_90_from_1s(), {7.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}}, 15.0);
   Scenario real = nominal;
   GimbalErrors& e = real.gimbal_errors;
   e.outer_encoder_scale = units::ppm(50.0);
@@ -667,19 +673,20 @@ TEST(Scenario, UnitEffectSectionsAreReadInTheirUnitsAndRefuseBadFields) {
                  {"encoder_scale_ppm", {{"outer", 50.0}, {"inner", -30.0}}},
                  {"encoder_delay_ms", 2.0}};
   const Scenario sc = scenario_from_json(j.dump());
-  EXPECT_EQ(sc.timing.accel_delay_s, -250e-6);
+  EXPECT_DOUBLE_EQ(sc.timing.accel_delay_s, -250e-6);
   // 0.02 deg/h per hour = 0.02 (pi / 180) / 3600^2 rad/s^2; 20 ug = 20e-6 g0.
-  EXPECT_NEAR(sc.gyro_warm_up.rate_per_s.x(), 0.02 * units::kPi / 180.0 / 3600.0 / 3600.0, 1e-25);
-  EXPECT_NEAR(sc.gyro_warm_up.rate_per_s.y(), -0.01 * units::kPi / 180.0 / 3600.0 / 3600.0, 1e-25);
+  // The conversions round in another order than these products: within 4 ulp.
+  EXPECT_DOUBLE_EQ(sc.gyro_warm_up.rate_per_s.x(), 0.02 * units::kPi / 180.0 / 3600.0 / 3600.0);
+  EXPECT_DOUBLE_EQ(sc.gyro_warm_up.rate_per_s.y(), -0.01 * units::kPi / 180.0 / 3600.0 / 3600.0);
   EXPECT_EQ(sc.gyro_warm_up.amplitude, Vec3::Zero());
   EXPECT_EQ(sc.gyro_warm_up.tau_s, 0.0);
   EXPECT_EQ(sc.accel_warm_up.rate_per_s, Vec3::Zero());
-  EXPECT_NEAR(sc.accel_warm_up.amplitude.z(), 15e-6 * 9.80665, 1e-20);
+  EXPECT_DOUBLE_EQ(sc.accel_warm_up.amplitude.z(), 15e-6 * 9.80665);
   EXPECT_EQ(sc.accel_warm_up.tau_s, 600.0);
-  EXPECT_NEAR(sc.gimbal_errors.inner_non_orthogonality_rad, 30.0 / 3600.0 * units::kPi / 180.0, 1e-20);
-  EXPECT_EQ(sc.gimbal_errors.outer_encoder_scale, 50e-6);
-  EXPECT_EQ(sc.gimbal_errors.inner_encoder_scale, -30e-6);
-  EXPECT_EQ(sc.gimbal_errors.encoder_delay_s, 2e-3);
+  EXPECT_DOUBLE_EQ(sc.gimbal_errors.inner_non_orthogonality_rad, 30.0 / 3600.0 * units::kPi / 180.0);
+  EXPECT_DOUBLE_EQ(sc.gimbal_errors.outer_encoder_scale, 50e-6);
+  EXPECT_DOUBLE_EQ(sc.gimbal_errors.inner_encoder_scale, -30e-6);
+  EXPECT_DOUBLE_EQ(sc.gimbal_errors.encoder_delay_s, 2e-3);
 
   // Absent is off; every field at 0 simulates bit for bit as absent.
   const Scenario off = scenario_from_json(plain.dump());
@@ -711,7 +718,8 @@ TEST(Scenario, UnitEffectSectionsAreReadInTheirUnitsAndRefuseBadFields) {
     return std::string("no error");
   };
   EXPECT_EQ(error_of("timing", 5), "scenario.timing: expected an object");
-  EXPECT_EQ(error_of("timing", {{"accel_delay_us", "500"}}), "timing.accel_delay_us: expected a finite number");
+  EXPECT_EQ(error_of("timing", {{"accel_delay_us", "500"}}),
+            "timing.accel_delay_us: expected a finite number");
   EXPECT_EQ(error_of("timing", {{"accel_delay_us", 2e6}}), "timing.accel_delay_us: must lie within +-1 s");
   EXPECT_EQ(error_of("timing", {{"accel_delay_ms", 0.5}}),
             "timing.accel_delay_ms: unknown field (expected accel_delay_us)");
@@ -734,5 +742,6 @@ TEST(Scenario, UnitEffectSectionsAreReadInTheirUnitsAndRefuseBadFields) {
             "gimbal.encoder_scale_ppm.azimuth: unknown field (expected outer, inner)");
   EXPECT_EQ(error_of("gimbal", {{"encoder_scale_ppm", {50, 50}}}),
             "gimbal.encoder_scale_ppm: expected an object");
-  EXPECT_EQ(error_of("gimbal", {{"encoder_delay_ms", -1500}}), "gimbal.encoder_delay_ms: must lie within +-1 s");
+  EXPECT_EQ(error_of("gimbal", {{"encoder_delay_ms", -1500}}),
+            "gimbal.encoder_delay_ms: must lie within +-1 s");
 }
