@@ -42,6 +42,17 @@
 // after each round is shown), per group RMS(error / predicted sigma) after
 // each round and RMS(error / reported sigma) after the default 3.
 //
+// rinscal-bench model [--seeds N] [--rate HZ] [--case NAME]: real units'
+// effects beyond the error model (simulation/simulator.h: SensorTiming,
+// WarmUpDrift, GimbalErrors) on the default session, each case over N seeds
+// (default 10) at 200 Hz by default, calibrated with the default settings:
+// RMS(error/sigma) per parameter group and overall, the largest |error/sigma|,
+// the accept rate of the default limits and how many of those accepted have
+// an error beyond 3 sigma, the NIS per row. The biases are judged against the
+// truth at the end of the session. --case runs one case: clean, delay-0.1ms,
+// delay-0.5ms, delay-1ms, drift-linear, drift-exp, non-orthogonal,
+// encoder-scale, encoder-delay.
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
@@ -83,6 +94,7 @@ int usage() {
                " [--meas-position-sigma M]\n"
                "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
                "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
+               "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME]\n"
                "       rinscal-bench verify\n");
   return 2;
 }
@@ -569,6 +581,102 @@ int accuracy(int seeds, double rate_hz) {
   return 0;
 }
 
+// One case of the model study: what the scenario adds to the default session.
+struct ModelCase {
+  const char* name;
+  void (*apply)(Scenario&);
+};
+
+// The warm-up of docs/accuracy.md: the gyro biases move by 0.01 deg/h and
+// the accelerometer biases by 20 ug over the 30 minutes, either at a
+// constant rate or settling with tau = 600 s (95 % of the way at the end).
+const ModelCase kModelCases[] = {
+    {"clean", [](Scenario&) {}},
+    {"delay-0.1ms", [](Scenario& sc) { sc.timing.accel_delay_s = units::us(100.0); }},
+    {"delay-0.5ms", [](Scenario& sc) { sc.timing.accel_delay_s = units::us(500.0); }},
+    {"delay-1ms", [](Scenario& sc) { sc.timing.accel_delay_s = units::us(1000.0); }},
+    {"drift-linear",
+     [](Scenario& sc) {
+       sc.gyro_warm_up.rate_per_s = Vec3::Constant(units::deg_per_h(0.01) / sc.duration_s);
+       sc.accel_warm_up.rate_per_s = Vec3::Constant(units::ug(20.0) / sc.duration_s);
+     }},
+    {"drift-exp",
+     [](Scenario& sc) {
+       const double tau = 600.0, reached = 1.0 - std::exp(-sc.duration_s / tau);
+       sc.gyro_warm_up.amplitude = Vec3::Constant(units::deg_per_h(0.01) / reached);
+       sc.accel_warm_up.amplitude = Vec3::Constant(units::ug(20.0) / reached);
+       sc.gyro_warm_up.tau_s = sc.accel_warm_up.tau_s = tau;
+     }},
+    {"non-orthogonal",
+     [](Scenario& sc) { sc.gimbal_errors.inner_non_orthogonality_rad = units::arcsec(30.0); }},
+    {"encoder-scale",
+     [](Scenario& sc) {
+       sc.gimbal_errors.outer_encoder_scale = sc.gimbal_errors.inner_encoder_scale = units::ppm(50.0);
+     }},
+    {"encoder-delay", [](Scenario& sc) { sc.gimbal_errors.encoder_delay_s = units::ms(2.0); }},
+};
+
+// The truth the unit navigates with after the session: the biases moved by
+// the warm-up (the mean over the last sample of the drift's integral).
+ImuErrors end_of_session_truth(const Scenario& sc) {
+  ImuErrors t = sc.truth;
+  const double end = sc.duration_s, dt = 1.0 / sc.rate_hz;
+  t.gyro_bias += sc.gyro_warm_up.integral(end - dt, end) / dt;
+  t.accel_bias += sc.accel_warm_up.integral(end - dt, end) / dt;
+  return t;
+}
+
+int model_study(int seeds, double rate_hz, const std::string& only) {
+  constexpr int kGroups = 9;
+  const AcceptanceLimits limits = default_limits();
+  int count[kGroups] = {};
+  for (int i = 0; i < kNumCalibParams; ++i) ++count[static_cast<int>(calib_param_units()[i].group)];
+  std::printf("model study: default session at %.0f Hz, %d seed(s) per case, default settings\n", rate_hz,
+              seeds);
+  std::printf("%-15s", "case");
+  for (int g = 0; g < kGroups; ++g) std::printf(" %6.6s", group_name(static_cast<ParamGroup>(g)));
+  std::printf(" %7s %7s %8s %9s %8s\n", "overall", "max|z|", "accepted", "acc>3sig", "NIS/row");
+  bool found = false;
+  for (const ModelCase& c : kModelCases) {
+    if (!only.empty() && only != c.name) continue;
+    found = true;
+    double sq[kGroups] = {}, sq_all = 0.0, zmax = 0.0, nis = 0.0;
+    int accepted = 0, contradicted = 0;
+    for (int seed = 0; seed < seeds; ++seed) {
+      Scenario sc = seeded(default_scenario(), 300 + seed, rate_hz);
+      c.apply(sc);
+      const CalibVector truth = end_of_session_truth(sc).to_vector();
+      Simulator sim(sc);
+      std::vector<ImuSample> samples(sim.sample_count());
+      for (auto& smp : samples) sim.next(smp);
+      Calibrator cal(sc.site, CalibrationSettings{});
+      for (const ImuSample& smp : samples) cal.push(smp);
+      const CalibrationResult r = cal.run();
+      if (!r.ok) {
+        std::fprintf(stderr, "%s\n", r.error.c_str());
+        return 3;
+      }
+      const CalibVector z = (r.estimate.to_vector() - truth).cwiseQuotient(r.sigma.to_vector());
+      for (int i = 0; i < kNumCalibParams; ++i)
+        sq[static_cast<int>(calib_param_units()[i].group)] += z[i] * z[i];
+      sq_all += z.squaredNorm();
+      const double zm = z.cwiseAbs().maxCoeff();
+      zmax = std::max(zmax, zm);
+      const bool ok = judge_calibration(limits, r, std::nullopt).passed;
+      accepted += ok;
+      contradicted += ok && zm > 3.0;
+      for (const PassSummary& p : r.passes) nis += p.mean_nis / kMeasurementRows / r.passes.size();
+      std::fprintf(stderr, "%s seed %d done\n", c.name, seed);
+    }
+    std::printf("%-15s", c.name);
+    for (int g = 0; g < kGroups; ++g) std::printf(" %6.2f", std::sqrt(sq[g] / (count[g] * seeds)));
+    std::printf(" %7.2f %7.1f %5d/%-2d %9d %8.3f\n", std::sqrt(sq_all / (kNumCalibParams * seeds)), zmax,
+                accepted, seeds, contradicted, nis / seeds);
+    std::fflush(stdout);
+  }
+  return found ? 0 : usage();
+}
+
 int design_study(int seeds, double rate_hz, int max_rounds) {
   const Scenario base = default_scenario();
   const AcceptanceLimits limits = default_limits();
@@ -760,12 +868,14 @@ int main(int argc, char** argv) {
   if (command == "perf") return argc == 2 ? perf() : usage();
   if (command == "verify") return argc == 2 ? verify() : usage();
   if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds" &&
-      command != "design")
+      command != "design" && command != "model")
     return usage();
-  int seeds = command == "design" ? 10 : 1, rounds = command == "rounds"   ? 4
-                                                     : command == "design" ? 5
-                                                                           : CalibrationSettings{}.rounds;
-  double rate = 1000.0, meas_v = 0.0, meas_p = 0.0;
+  int seeds = command == "design" || command == "model" ? 10 : 1, rounds = command == "rounds" ? 4
+                                                                           : command == "design"
+                                                                               ? 5
+                                                                               : CalibrationSettings{}.rounds;
+  double rate = command == "model" ? 200.0 : 1000.0, meas_v = 0.0, meas_p = 0.0;
+  std::string only_case;
   bool with_truth = false;
   for (int i = 2; i < argc; ++i)
     if (std::strcmp(argv[i], "--with-truth") == 0 && command == "noise") {
@@ -785,10 +895,13 @@ int main(int argc, char** argv) {
       meas_v = std::atof(argv[i + 1]);
     else if (std::strcmp(argv[i], "--meas-position-sigma") == 0 && command == "noise")
       meas_p = std::atof(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--case") == 0 && command == "model")
+      only_case = argv[i + 1];
     else
       return usage();
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
+  if (command == "model") return model_study(seeds, rate, only_case);
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
   if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
