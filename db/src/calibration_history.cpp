@@ -9,6 +9,7 @@ QStringList columnNames() {
   QStringList states;
   for (const char* n : nav) states << QString::fromLatin1(n);
   for (const char* n : calib_param_names()) states << QString::fromLatin1(n);
+  states << QStringLiteral("timing.accel_delay");
   QStringList cols{QStringLiteral("t_s"), QStringLiteral("pass"), QStringLiteral("reverse")};
   for (const QString& s : states) cols << QStringLiteral("x.") + s;
   for (const QString& s : states) cols << QStringLiteral("sigma.") + s;

@@ -23,6 +23,7 @@ FilterSettings default_filter_settings() {
   p.accel_quadratic.setConstant(units::ug_per_g2(30));
   p.inner_lever_arm.setConstant(units::mm(10));
   p.outer_lever_arm.setConstant(units::mm(100));
+  p.accel_delay_s = units::ms(1.0);
   return s;
 }
 
@@ -86,6 +87,10 @@ ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p) {
   F.accel.middleCols<3>(quad) = C * f_I.cwiseProduct(f_I).asDiagonal();
   F.accel.middleCols<3>(inner) = -C * (Vec3::Constant(w2.sum()) - w2).asDiagonal();
   F.accel.middleCols<3>(bias) = C;
+  // Accelerometer delay x = d - d_est: the compensated force is
+  // f(t - x) = f - x df/dt, and a force fixed in n turns in I as
+  // df/dt = f x w (imu.h); reversed, the mechanisation is fed -w.
+  F.delay = -sign * C * f_I.cross(w_I);
   return F;
 }
 
@@ -95,12 +100,13 @@ StateMatrix error_dynamics(const LinearisationPoint& p) {
   F.topLeftCorner<idx::CALIB, idx::CALIB>() = b.nav;
   F.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX) = b.gyro;
   F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX) = b.accel;
+  F.block<3, 1>(idx::VEL, idx::ACCEL_DELAY) = b.delay;
   return F;
 }
 
 ErrorDynamics error_dynamics_blocks(const StateMatrix& F) {
   return {F.topLeftCorner<idx::CALIB, idx::CALIB>(), F.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX),
-          F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX)};
+          F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX), F.block<3, 1>(idx::VEL, idx::ACCEL_DELAY)};
 }
 
 CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l) {
@@ -143,15 +149,18 @@ void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att
   s.A.topLeftCorner<idx::CALIB, idx::CALIB>() = f.nav * T;
   s.gyro = f.gyro * T;
   s.accel = f.accel * T;
+  s.delay = f.delay * T;
   s.q_att = q_att;
   s.q_vel = q_vel;
 }
 
 void CovarianceInterval::apply(StateMatrix& P) {
   if (steps_.empty()) return;
-  constexpr int n = idx::CALIB, c = kNumCalibParams, m = kGyroStates + kAccelStates, np = kPadded;
-  static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m,
-                "the coupled calibration states come first, the outer lever arm last");
+  constexpr int n = idx::CALIB, c = kNumStates - n, m = kGyroStates + kAccelStates, np = kPadded,
+                d = idx::ACCEL_DELAY;
+  static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m &&
+                    d == kNumStates - 1,
+                "the coupled calibration states come first, then the outer lever arm, the delay last");
   // Step k: Phi_k = [phi G B; 0 I] with phi = I + A + A^2 / 2 and G = I + A / 2,
   // the two terms of (F T)^2 / 2. Backwards from the last step, with Psi the
   // product of the phi after step k: Phi = Psi_0, Gamma = sum Psi_k+1 G_k B_k,
@@ -159,24 +168,28 @@ void CovarianceInterval::apply(StateMatrix& P) {
   // padding row stays zero in Y, W, Gamma and Q.
   Padded psi = Padded::Identity();
   Eigen::Matrix<double, np, m> gamma = Eigen::Matrix<double, np, m>::Zero();
+  Eigen::Matrix<double, np, 1> gamma_d = Eigen::Matrix<double, np, 1>::Zero();  // the delay's column
   Padded Q = Padded::Zero();
   for (auto s = steps_.rbegin(); s != steps_.rend(); ++s) {
     const Padded Y = psi.lazyProduct(s->A);
     const Eigen::Matrix<double, np, 6> W = psi.leftCols<6>() + 0.5 * Y.leftCols<6>();
     gamma.leftCols<kGyroStates>().noalias() += W.leftCols<3>().lazyProduct(s->gyro);
     gamma.rightCols<kAccelStates>().noalias() += W.rightCols<3>().lazyProduct(s->accel);
+    gamma_d.noalias() += W.rightCols<3>() * s->delay;
     Q.noalias() += s->q_att * psi.leftCols<3>().lazyProduct(psi.leftCols<3>().transpose());
     Q.noalias() += s->q_vel * psi.middleCols<3>(3).lazyProduct(psi.middleCols<3>(3).transpose());
     psi += Y + 0.5 * Y.lazyProduct(s->A);
   }
   steps_.clear();
   // [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q leaves P_cc alone. With the
-  // navigation and the coupled states first, X = [Phi Gamma] P_(n+m),all:
-  //   P_nc' = X_c,   P_nn' = X_(n+m) [Phi Gamma]^T + Q.
+  // navigation and the coupled states first and the delay d last,
+  // X = [Phi Gamma] P_(n+m),all + Gamma_d P_d,all:
+  //   P_nc' = X_c,   P_nn' = X_(n+m) [Phi Gamma]^T + X_d Gamma_d^T + Q.
   Eigen::Matrix<double, np, n + m> T;
   T << psi.leftCols<n>(), gamma;
-  const Eigen::Matrix<double, np, kNumStates> X = T.lazyProduct(P.topRows<n + m>());
-  const Padded Pnn = X.leftCols<n + m>().lazyProduct(T.transpose()) + Q;
+  Eigen::Matrix<double, np, kNumStates> X = T.lazyProduct(P.topRows<n + m>());
+  X.noalias() += gamma_d * P.row(d);
+  const Padded Pnn = X.leftCols<n + m>().lazyProduct(T.transpose()) + X.col(d) * gamma_d.transpose() + Q;
   P.topLeftCorner<n, n>() = Pnn.topLeftCorner<n, n>();
   P.topRightCorner<n, c>() = X.topRightCorner<n, c>();
   P.bottomLeftCorner<c, n>() = X.topRightCorner<n, c>().transpose();
@@ -252,6 +265,8 @@ CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site&
   P_.diagonal().segment<3>(idx::POS) << std::pow(sp / rm, 2), std::pow(sp / (rn * std::cos(L)), 2), sp * sp;
   if (!settings.hold_calibration)
     P_.diagonal().segment<kNumCalibParams>(idx::CALIB) = settings.prior_sigma.to_vector().cwiseAbs2();
+  if (delay_estimated())
+    P_(idx::ACCEL_DELAY, idx::ACCEL_DELAY) = std::pow(settings.prior_sigma.accel_delay_s, 2);
 }
 
 void CalibrationFilter::set_direction(TimeDirection d) {
@@ -398,13 +413,17 @@ void CalibrationFilter::feed_back(const StateVector& x) {
   last_correction_ = x;
   if (settings_.hold_calibration) return;
   // Calibration states are true minus estimate: add them to the estimate.
+  const double delay = estimate_.accel_delay_s + x[idx::ACCEL_DELAY];
   estimate_ = ImuErrors::from_vector(estimate_.to_vector() + x.segment<kNumCalibParams>(idx::CALIB));
+  estimate_.accel_delay_s = delay;
   compensation_ = Compensation(estimate_);
 }
 
 bool CalibrationFilter::covariance_ok() {
-  // Held calibration states have zero variance by design.
-  const auto d = P_.diagonal().head(settings_.hold_calibration ? idx::CALIB : kNumStates);
+  // Held calibration states (and a delay left out) have zero variance by design.
+  const auto d = P_.diagonal().head(settings_.hold_calibration ? idx::CALIB
+                                    : delay_estimated()        ? kNumStates
+                                                               : idx::ACCEL_DELAY);
   if (!d.allFinite()) {
     error_ = "covariance is not finite";
     return false;

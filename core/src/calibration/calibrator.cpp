@@ -36,7 +36,10 @@ bool window_moving(const SampleStore& s, std::size_t a, std::size_t b, double th
 
 StateVector sigma_of(const StateMatrix& P) { return P.diagonal().cwiseMax(0.0).cwiseSqrt(); }
 ImuErrors calibration_sigma_of(const StateMatrix& P) {
-  return ImuErrors::from_vector(sigma_of(P).tail<kNumCalibParams>());
+  const StateVector s = sigma_of(P);
+  ImuErrors e = ImuErrors::from_vector(s.segment<kNumCalibParams>(idx::CALIB));
+  e.accel_delay_s = s[idx::ACCEL_DELAY];
+  return e;
 }
 
 // Start of the static dwell that ends at sample n ([begin, n)), from the
@@ -369,7 +372,8 @@ void Calibrator::Run::record_history(double t, int pass) {
   h.pass = pass;
   h.direction = filter.direction();
   h.estimate.head<idx::CALIB>() = filter.last_correction().head<idx::CALIB>();
-  h.estimate.tail<kNumCalibParams>() = filter.estimate().to_vector();
+  h.estimate.segment<kNumCalibParams>(idx::CALIB) = filter.estimate().to_vector();
+  h.estimate[idx::ACCEL_DELAY] = filter.estimate().accel_delay_s;
   h.sigma = sigma_of(filter.covariance());
   result_.history.push_back(h);
   if (observer_) observer_->on_history(h);

@@ -46,7 +46,12 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   prior.segment<3>(idx::VEL).setConstant(fs.initial_velocity_sigma_m_s);
   prior.segment<3>(idx::POS) << fs.initial_position_sigma_m / rm,
       fs.initial_position_sigma_m / (rn * std::cos(L)), fs.initial_position_sigma_m;
-  prior.tail<kNumCalibParams>() = fs.prior_sigma.to_vector().cwiseAbs();
+  prior.segment<kNumCalibParams>(idx::CALIB) = fs.prior_sigma.to_vector().cwiseAbs();
+  // The delay is studied even where the filter leaves it out: whether the
+  // path could tell it is what decides to estimate it.
+  prior[idx::ACCEL_DELAY] = fs.prior_sigma.accel_delay_s > 0.0
+                                ? fs.prior_sigma.accel_delay_s
+                                : default_filter_settings().prior_sigma.accel_delay_s;
   const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, site);
   const StateMatrix S = prior.asDiagonal();
 
@@ -204,7 +209,10 @@ ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
     measure(last, 1.0);
     u += span;
   }
-  return ImuErrors::from_vector(P.diagonal().tail<kNumCalibParams>().cwiseMax(0.0).cwiseSqrt());
+  const StateVector sigma = P.diagonal().cwiseMax(0.0).cwiseSqrt();
+  ImuErrors e = ImuErrors::from_vector(sigma.segment<kNumCalibParams>(idx::CALIB));
+  e.accel_delay_s = sigma[idx::ACCEL_DELAY];
+  return e;
 }
 
 }  // namespace rinscal

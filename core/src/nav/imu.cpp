@@ -112,7 +112,7 @@ void Compensation::apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt
     const Vec3 f = dv * per_s;
     dv = accel_inverse * (linear - errors.accel_quadratic.cwiseProduct(f.cwiseProduct(f)) * dt);
   }
-  dv_out = dv;
+  dv_out = dv + errors.accel_delay_s * per_s * dv.cross(dtheta_out);
 }
 
 }  // namespace rinscal

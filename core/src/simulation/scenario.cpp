@@ -233,6 +233,10 @@ Scenario scenario_from_json(const std::string& text) {
   } catch (const ParamsError& e) {
     throw ScenarioError(std::string("truth: ") + e.what());
   }
+  // One place for the simulated delay: the simulator shifts the
+  // accelerometers' integration interval by timing.accel_delay_us.
+  if (sc.truth.accel_delay_s != 0.0)
+    throw ScenarioError("truth.timing: give the accelerometer delay as the scenario's timing.accel_delay_us");
   return sc;
 }
 

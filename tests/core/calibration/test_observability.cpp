@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <set>
 
@@ -15,7 +16,9 @@ const Site kBeijing{units::deg(39.7), units::deg(116.3), 50.0};
 std::string state_name(int k) {
   static const char* nav[9] = {"att.E", "att.N",   "att.U",   "vel.E", "vel.N",
                                "vel.U", "pos.lat", "pos.lon", "pos.h"};
-  return k < idx::CALIB ? nav[k] : calib_param_names()[k - idx::CALIB];
+  return k < idx::CALIB          ? nav[k]
+         : k == idx::ACCEL_DELAY ? "timing.accel_delay"
+                                 : calib_param_names()[k - idx::CALIB];
 }
 
 void print(const ObservabilityResult& r) {
@@ -42,6 +45,35 @@ TEST(Observability, Table2ExcitesEveryCalibrationParameter) {
   // Every calibration sigma falls to a fifth of its prior or less (largest:
   // the gyro biases, about 0.07).
   for (int k = idx::CALIB; k < kNumStates; ++k) EXPECT_LT(r.sigma_ratio[k], 0.2) << state_name(k);
+}
+
+TEST(Observability, AccelerometerDelayIsObservableOnTable2AndNotWithoutRotations) {
+  // The delay shows only through df/dt = f x w (docs/filter.md): Table 2's
+  // rotations at 20 deg/s turn gravity by 0.35 rad/s, so 1 ms of delay is a
+  // specific-force error of 3.4 mm/s^2 (350 ug) while they last. Without
+  // rotations w is the Earth rate alone and the delay is a 0.07 ug error,
+  // far under the noise: nothing is learnt.
+  const ObservabilityResult t2 = analyse_observability(table2_path(), kBeijing);
+  const double prior = default_filter_settings().prior_sigma.accel_delay_s;
+  const double sigma_us = units::to_us(t2.sigma_ratio[idx::ACCEL_DELAY] * prior);
+  const double predicted_us = units::to_us(t2.predicted_sigma.accel_delay_s);
+  std::printf(
+      "accelerometer delay on Table 2: noise-only sigma %.1f us, predicted for a calibration %.1f us, "
+      "degree %.3g\n",
+      sigma_us, predicted_us, t2.degree[idx::ACCEL_DELAY]);
+  EXPECT_LT(sigma_us, 20.0);
+  EXPECT_LT(predicted_us, 20.0);
+  EXPECT_GT(t2.degree[idx::ACCEL_DELAY], 100.0);
+  for (const auto& dir : t2.unobservable)
+    for (const auto& [k, c] : dir) EXPECT_NE(k, idx::ACCEL_DELAY);
+
+  const RotationPath still{"still", {}, 1800.0};
+  const ObservabilityResult s = analyse_observability(still, kBeijing);
+  std::printf("without rotations: sigma ratio %.4f, degree %.3g\n", s.sigma_ratio[idx::ACCEL_DELAY],
+              s.degree[idx::ACCEL_DELAY]);
+  EXPECT_GT(s.sigma_ratio[idx::ACCEL_DELAY], 0.99);
+  EXPECT_LT(s.degree[idx::ACCEL_DELAY], 1.0);
+  EXPECT_TRUE(std::find(s.not_excited.begin(), s.not_excited.end(), idx::ACCEL_DELAY) != s.not_excited.end());
 }
 
 namespace {

@@ -58,6 +58,35 @@ TEST(CompensationFile, ReadBackCompensationRecoversTheTruth) {
   EXPECT_NEAR(c.errors.accel_scale[0], e.accel_scale[0], 1e-15);
 }
 
+TEST(CompensationFile, AccelerometerDelayIsWrittenWhenNotZeroAndAppliedAfterReading) {
+  ImuErrors e = table4_like();
+  const std::string without = compensation_to_text(e);
+  EXPECT_EQ(without.find("\naccel_delay_s ="), std::string::npos);  // files as before
+  EXPECT_EQ(compensation_from_text(without, "old.comp").errors.accel_delay_s, 0.0);
+  e.accel_delay_s = 512e-6;
+  const std::string text = compensation_to_text(e);
+  EXPECT_NE(text.find("\naccel_delay_s = 0.000512\n"), std::string::npos);
+  const Compensation c = compensation_from_text(text, "nav.comp"), direct(e);
+  EXPECT_EQ(c.errors.accel_delay_s, e.accel_delay_s);
+  // A rotation at 0.35 rad/s about x with 1 g along z: the delay adds
+  // d (f x w) dt = 512e-6 * 9.8 * 0.35 * 1e-3 m/s along y, read back as written.
+  const double dt = 1e-3;
+  const Vec3 w(0.35, 0, 0), f(0, 0, 9.8);
+  Vec3 th_file, dv_file, th_direct, dv_direct;
+  c.apply(measured_rate(e, w) * dt, measured_force(e, f, w) * dt, dt, th_file, dv_file);
+  direct.apply(measured_rate(e, w) * dt, measured_force(e, f, w) * dt, dt, th_direct, dv_direct);
+  EXPECT_LE((dv_file - dv_direct).norm(), 1e-15 * dv_direct.norm());
+  EXPECT_NEAR(dv_file.y() - f.y() * dt, 512e-6 * 9.8 * 0.35 * dt, 1e-12 * 9.8 * dt);
+  const std::string bad = text.substr(0, text.find("\naccel_delay_s =") + 1) + "accel_delay_s = 1 2\n";
+  try {
+    compensation_from_text(bad, "nav.comp");
+    ADD_FAILURE() << "two numbers for the delay accepted";
+  } catch (const CompensationError& err) {
+    EXPECT_NE(std::string(err.what()).find("accel_delay_s: expected 1 numbers, found 2"), std::string::npos)
+        << err.what();
+  }
+}
+
 TEST(CompensationFile, FileStartsWithTheFormulaAndUsesSi) {
   const std::string text = compensation_to_text(table4_like());
   EXPECT_EQ(text.rfind("# rinscal-compensation 1\n", 0), 0u);

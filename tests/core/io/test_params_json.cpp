@@ -173,3 +173,37 @@ TEST(ParamsJson, SaveAndLoadNameTheFile) {
     EXPECT_EQ(std::string(e.what()), (dir / "bad.json").string() + ": gyro.scale_ppm: missing");
   }
 }
+
+TEST(ParamsJson, TimingIsOptionalAndAbsentMeansNoDelayNotEstimated) {
+  // kText is a file from before the accelerometer delay: it reads as 0 with
+  // sigma 0, and such a set writes no "timing", so old files keep their text.
+  const ParameterSet old = params_from_json(kText);
+  EXPECT_EQ(old.value.accel_delay_s, 0.0);
+  EXPECT_EQ(old.sigma->accel_delay_s, 0.0);
+  EXPECT_EQ(json::parse(params_to_json(old)), json::parse(kText));
+
+  json j = json::parse(kText);
+  j["timing"] = {{"accel_delay_us", 512.5}};
+  j["sigma"]["timing"] = {{"accel_delay_us", 7.25}};
+  const ParameterSet p = params_from_json(j.dump());
+  EXPECT_DOUBLE_EQ(p.value.accel_delay_s, 512.5e-6);
+  EXPECT_DOUBLE_EQ(p.sigma->accel_delay_s, 7.25e-6);
+  EXPECT_EQ(json::parse(params_to_json(p)), j);
+  // A delay without its sigma: the sigma is written as 0 (not estimated).
+  ParameterSet no_sigma = p;
+  no_sigma.sigma->accel_delay_s = 0.0;
+  EXPECT_EQ(json::parse(params_to_json(no_sigma))["sigma"]["timing"]["accel_delay_us"], 0.0);
+
+  EXPECT_EQ(error_of(edited("/timing", 5)), "timing: expected an object");
+  json bad = j;
+  bad["timing"] = {{"accel_delay_ms", 0.5}};
+  EXPECT_EQ(error_of(bad.dump()), "timing.accel_delay_ms: unknown field");
+  bad["timing"] = {{"accel_delay_us", "500"}};
+  EXPECT_EQ(error_of(bad.dump()), "timing.accel_delay_us: expected a number");
+  bad = j;
+  bad["sigma"]["timing"]["accel_delay_us"] = -1;
+  EXPECT_EQ(error_of(bad.dump()), "sigma.timing.accel_delay_us: a sigma cannot be negative");
+  bad = j;
+  bad["timing"] = json::object();
+  EXPECT_EQ(error_of(bad.dump()), "timing.accel_delay_us: missing");
+}

@@ -22,9 +22,11 @@ const char* kFull = R"({
     "accel": {"bias_ug": [900, 1100, 1300], "scale_ppm": [70, 75, 85],
               "misalignment_arcsec": {"xy": 610, "xz": 620, "yx": 630, "yz": 640, "zx": 650, "zy": 660},
               "quadratic_ug_per_g2": [25, 35, 45], "inner_lever_arm_mm": [8, 9, 12]},
+    "timing": {"accel_delay_us": 800},
     "outer_lever_arm_mm": [90, 120, 150]},
   "measurement": {"rate_hz": 20, "velocity_sigma_m_s": 0.002, "position_sigma_m": 0.03},
   "covariance_rate_hz": 50,
+  "model": {"accel_delay": "off"},
   "scheme": "traditional",
   "rounds": 3
 })";
@@ -40,6 +42,7 @@ void expect_same_file_fields(const CalibrationSettings& a, const CalibrationSett
   EXPECT_EQ(f.meas_velocity_sigma_m_s, g.meas_velocity_sigma_m_s);
   EXPECT_EQ(f.meas_position_sigma_m, g.meas_position_sigma_m);
   EXPECT_EQ(f.filter_rate_hz, g.filter_rate_hz);
+  EXPECT_EQ(f.estimate_accel_delay, g.estimate_accel_delay);
   EXPECT_EQ(a.scheme, b.scheme);
   EXPECT_EQ(a.rounds, b.rounds);
 }
@@ -68,6 +71,8 @@ TEST(SettingsFile, ReadsEveryFieldInItsUserUnit) {
   EXPECT_NEAR(f.prior_sigma.gyro_bias.z(), 0.05 * pi / 180.0 / 3600.0, 1e-15 * f.prior_sigma.gyro_bias.z());
   EXPECT_NEAR(f.prior_sigma.accel_misalignment[5], 660 * pi / 648000.0, 1e-15 * 660 * pi / 648000.0);
   EXPECT_NEAR(f.prior_sigma.outer_lever_arm.y(), 0.12, 1e-15);
+  EXPECT_NEAR(f.prior_sigma.accel_delay_s, 800e-6, 1e-15 * 800e-6);
+  EXPECT_FALSE(f.estimate_accel_delay);
   EXPECT_EQ(f.measurement_rate_hz, 20.0);
   EXPECT_EQ(f.meas_velocity_sigma_m_s, 0.002);
   EXPECT_EQ(f.meas_position_sigma_m, 0.03);
@@ -137,8 +142,7 @@ TEST(SettingsFile, EachBadInputNamesItsField) {
       {"[1]", "cal.json: expected a JSON object"},
       {f + R"("noize": {}})",
        "cal.json: noize: unknown field (expected format, noise, prior_sigma, measurement, "
-       "covariance_rate_hz, "
-       "scheme or rounds)"},
+       "covariance_rate_hz, model, scheme or rounds)"},
       {f + R"("noise": {"gyro_arw": 1}})",
        "cal.json: noise.gyro_arw: unknown field (expected gyro_arw_deg_sqrt_h, accel_vrw_ug_sqrt_hz, "
        "gyro_quantum_arcsec or accel_quantum_m_s)"},
@@ -174,6 +178,14 @@ TEST(SettingsFile, EachBadInputNamesItsField) {
        "cal.json: measurement.rate: unknown field (expected rate_hz, velocity_sigma_m_s or "
        "position_sigma_m)"},
       {f + R"("covariance_rate_hz": 0})", "cal.json: covariance_rate_hz: expected a number > 0 (Hz)"},
+      {f + R"("model": {"accel_delay": "on"}})",
+       "cal.json: model.accel_delay: expected \"estimate\" or \"off\""},
+      {f + R"("model": {"accel_delay": true}})",
+       "cal.json: model.accel_delay: expected \"estimate\" or \"off\""},
+      {f + R"("model": {"delay": "off"}})", "cal.json: model.delay: unknown field (expected accel_delay)"},
+      {f + R"("model": "off"})", "cal.json: model: expected an object"},
+      {f + R"("prior_sigma": {"timing": {"accel_delay_us": -1}}})",
+       "cal.json: prior_sigma.timing.accel_delay_us: a sigma cannot be negative"},
       {f + R"("scheme": "forward"})", "cal.json: scheme: expected \"backtracking\" or \"traditional\""},
       {f + R"("rounds": 0})", "cal.json: rounds: expected an integer >= 1"},
       {f + R"("rounds": 1.5})", "cal.json: rounds: expected an integer >= 1"},

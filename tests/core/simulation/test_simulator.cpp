@@ -514,6 +514,42 @@ TEST(Simulator, AccelerometerDelayShiftsTheVelocityIncrementsByDTimesTheChangeOf
   EXPECT_LT(worst_first_order, 2e-4);
 }
 
+TEST(Simulator, CompensatingTheAccelerometerDelayRestoresTheIncrementsToSecondOrder) {
+  // Compensation (nav/imu.h) adds d (dv x dtheta) / dt: the first-order
+  // shift of a force fixed in n. On the cruise of the delay test above the
+  // delay moves each increment by 8.6e-6 m/s; what the compensation leaves is
+  // second order, d w / 2 = 9e-5 of it and the derivative taken d early (the
+  // same size), so 5e-4 of the shift bounds it. The gyro increments are left
+  // alone; in the dwells the compensation adds d (f x w_ie) dt, the Earth
+  // rate's part it keeps (imu.h): at most d g |w_ie| dt = 1.8e-9 m/s.
+  const Scenario clean = kinematic_scenario({outer_90_from_1s()}, 6.0);
+  Scenario late = clean;
+  late.timing.accel_delay_s = units::us(500.0);
+  const std::vector<ImuSample> a = run(clean), b = run(late);
+  ImuErrors delay;
+  delay.accel_delay_s = late.timing.accel_delay_s;
+  const Compensation undo(delay), none{ImuErrors{}};
+  const double dt = 1.0 / clean.rate_hz;
+  double worst_cruise = 0.0, worst_dwell = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    Vec3 th_a, dv_a, th_b, dv_b;
+    none.apply(a[k].dtheta_rad, a[k].dv_m_s, dt, th_a, dv_a);
+    undo.apply(b[k].dtheta_rad, b[k].dv_m_s, dt, th_b, dv_b);
+    ASSERT_EQ(th_a, th_b);
+    const double t1 = a[k].t_s, t0 = t1 - dt;
+    const double shift = (b[k].dv_m_s - a[k].dv_m_s).norm();
+    if (t0 - late.timing.accel_delay_s >= 2.0 && t1 <= 5.5)
+      worst_cruise = std::max(worst_cruise, (dv_b - dv_a).norm() / shift);
+    else if (t1 < 1.0 - late.timing.accel_delay_s)
+      worst_dwell = std::max(worst_dwell, (dv_b - dv_a).norm());
+  }
+  std::printf("delay compensated: cruise residual %.2g of the shift, dwell residual %.2g m/s\n", worst_cruise,
+              worst_dwell);
+  EXPECT_LT(worst_cruise, 5e-4);
+  const double g = normal_gravity(clean.site.latitude_rad, clean.site.height_m);
+  EXPECT_LT(worst_dwell, late.timing.accel_delay_s * g * wgs84::kOmegaIe * dt);
+}
+
 TEST(Simulator, WarmUpDriftMeansOverWindowsFollowTheClosedForm) {
   // Static and noise-free: the output less that of the same session without
   // drift is the drift itself, whose mean over [a, b] is
@@ -744,4 +780,13 @@ TEST(Scenario, UnitEffectSectionsAreReadInTheirUnitsAndRefuseBadFields) {
             "gimbal.encoder_scale_ppm: expected an object");
   EXPECT_EQ(error_of("gimbal", {{"encoder_delay_ms", -1500}}),
             "gimbal.encoder_delay_ms: must lie within +-1 s");
+  nlohmann::json delayed_truth = plain;
+  delayed_truth["truth"]["timing"] = {{"accel_delay_us", 500}};
+  try {
+    scenario_from_json(delayed_truth.dump());
+    ADD_FAILURE() << "a delay in the truth was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "truth.timing: give the accelerometer delay as the scenario's timing.accel_delay_us");
+  }
 }

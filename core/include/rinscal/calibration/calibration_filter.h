@@ -1,7 +1,7 @@
 #pragma once
-// The 39-state self-calibration Kalman filter (docs/design.md §4-5, paper Eq. 7-13,
-// 20). Error-state, closed loop: navigation errors are fed back after each
-// measurement update and calibration errors folded into the compensation of
+// The self-calibration Kalman filter (docs/design.md §4-5, paper Eq. 7-13,
+// 20): the paper's 39 states and the accelerometer delay as state 39. Error-state, closed loop: navigation
+// errors are fed back after each measurement update and calibration errors folded into the compensation of
 // the raw increments. docs/filter.md derives F, G and H for our error model.
 
 #include <Eigen/Cholesky>
@@ -14,15 +14,15 @@
 
 namespace rinscal {
 
-inline constexpr int kNumStates = 39;
+inline constexpr int kNumStates = 40;
 using StateVector = Eigen::Matrix<double, kNumStates, 1>;
 using StateMatrix = Eigen::Matrix<double, kNumStates, kNumStates>;
 
-// State offsets (docs/design.md §4).
+// State offsets (docs/design.md §4; ACCEL_DELAY: docs/filter.md).
 namespace idx {
 inline constexpr int ATT = 0, VEL = 3, POS = 6, CALIB = 9;
 inline constexpr int GYRO_MATRIX = 9, GYRO_BIAS = 15, ACCEL_MATRIX = 18, ACCEL_QUAD = 27, INNER_LEVER = 30,
-                     ACCEL_BIAS = 33, OUTER_LEVER = 36;
+                     ACCEL_BIAS = 33, OUTER_LEVER = 36, ACCEL_DELAY = 39;
 }  // namespace idx
 
 struct FilterSettings {
@@ -39,6 +39,9 @@ struct FilterSettings {
   double accel_quantum_m_s = 0.0;
   // A-priori 1-sigma of the calibration parameters and the initial navigation errors.
   ImuErrors prior_sigma;
+  // Settings "model.accel_delay": false (or a zero prior) leaves state 39 out,
+  // held at the estimate's value with zero covariance: the paper's 39 states.
+  bool estimate_accel_delay = true;
   double initial_velocity_sigma_m_s = 0.01;
   double initial_position_sigma_m = 0.1;
   // Time updates: false runs the mechanisation in two speeds (strapdown.h;
@@ -73,13 +76,15 @@ struct LinearisationPoint {
 
 // F of the continuous error dynamics (docs/filter.md; paper Eq. 9, 20).
 // The calibration states are constant, so F = [Fnn Fnc; 0 0], and Fnc has
-// two non-zero blocks: attitude rows x the 9 gyro states, velocity rows x
-// the 18 accelerometer states (the outer lever arm enters only H).
+// three non-zero blocks: attitude rows x the 9 gyro states, velocity rows x
+// the 18 accelerometer states and x the accelerometer delay (the outer
+// lever arm enters only H).
 inline constexpr int kGyroStates = 9, kAccelStates = 18;
 struct ErrorDynamics {
   Eigen::Matrix<double, idx::CALIB, idx::CALIB> nav;
   Eigen::Matrix<double, 3, kGyroStates> gyro;
   Eigen::Matrix<double, 3, kAccelStates> accel;
+  Vec3 delay;
 };
 ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p);
 // The same as the full matrix, and its blocks back from it.
@@ -121,6 +126,7 @@ class CovarianceInterval {
     Padded A;                                    // Fnn T, padded
     Eigen::Matrix<double, 3, kGyroStates> gyro;  // the blocks of B = Fnc T
     Eigen::Matrix<double, 3, kAccelStates> accel;
+    Vec3 delay;
     double q_att, q_vel;
   };
   std::vector<Step> steps_;
@@ -221,6 +227,10 @@ class CalibrationFilter {
   bool measurement_update();
   void feed_back(const StateVector& x);
   bool covariance_ok();
+  bool delay_estimated() const {
+    return settings_.estimate_accel_delay && !settings_.hold_calibration &&
+           settings_.prior_sigma.accel_delay_s > 0.0;
+  }
 };
 
 }  // namespace rinscal

@@ -40,6 +40,7 @@ constexpr double to_mm(double m) { return m * 1e3; }
 // Times: ms and us to s.
 constexpr double ms(double x) { return x * 1e-3; }
 constexpr double us(double x) { return x * 1e-6; }
+constexpr double to_us(double s) { return s * 1e6; }
 // The international nautical mile, and the navigation drift in nmi/h.
 inline constexpr double kNauticalMile = 1852.0;  // m
 constexpr double to_nmi(double m) { return m / kNauticalMile; }

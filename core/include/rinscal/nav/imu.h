@@ -38,6 +38,10 @@ struct ImuErrors {
   Vec3 accel_quadratic = Vec3::Zero();  // Ka2 x, y, z (1/(m/s^2): Ka2 f^2 is m/s^2)
   Vec3 inner_lever_arm = Vec3::Zero();  // r x, y, z (m)
   Vec3 outer_lever_arm = Vec3::Zero();  // l x, y, z in I (m)
+  // The accelerometers sample this late against the gyros (s; negative:
+  // early): filter state 39, after the paper's 39 (docs/filter.md). Not in
+  // the CalibVector of the 30 parameters of docs/design.md §4.
+  double accel_delay_s = 0.0;
 
   // Sg + Mg and Sa + Ma (docs/design.md §4), without the identity.
   Mat3 gyro_matrix() const;
@@ -47,7 +51,9 @@ struct ImuErrors {
   CalibVector to_vector() const;
   static ImuErrors from_vector(const CalibVector& x);
 
-  bool operator==(const ImuErrors& o) const { return to_vector() == o.to_vector(); }
+  bool operator==(const ImuErrors& o) const {
+    return to_vector() == o.to_vector() && accel_delay_s == o.accel_delay_s;
+  }
 };
 
 // Names of the 30 parameters in state order, e.g. "gyro.scale.x", "accel.misalignment.yz".
@@ -84,7 +90,10 @@ Vec3 measured_force(const ImuErrors& e, const Vec3& f_I, const Vec3& w_I_iI);
 // Inverse of the error model applied to increments over dt_s: what the
 // navigation computer does with a parameter set. Exact for the linear terms;
 // the quadratic and size-effect terms use the interval means, which is
-// within 1e-12 relative at 1000 Hz and 20 deg/s.
+// within 1e-12 relative at 1000 Hz and 20 deg/s. The accelerometer delay d
+// is undone to first order from the sample itself: a specific force fixed
+// in n turns in I as df/dt = f x w, so f(t) = f(t - d) + d (f x w), with the
+// Earth rate's part of w left in (d |w_ie| g, 0.07 ug at 1 ms).
 struct Compensation {
   Compensation() = default;
   explicit Compensation(const ImuErrors& e);

@@ -26,17 +26,24 @@ constexpr const char* kPreamble =
     "# same for dv with the accelerometer terms times dt, using w = dtheta / dt, f = dv / dt.\n"
     "# gyro_inverse = (I + Sg + Mg)^-1 and accel_inverse = (I + Sa + Ma)^-1, row by row.\n"
     "# outer_lever_arm_m: the IMU centre relative to the gimbal rotation centre, in I;\n"
-    "# p_centre = p_IMU - C_n_I * outer_lever_arm_m.\n";
+    "# p_centre = p_IMU - C_n_I * outer_lever_arm_m.\n"
+    "# accel_delay_s (optional, absent: 0): the accelerometers sample d late against the gyros;\n"
+    "# after the corrections above, f += d * (f x w) (dv += d * (dv x dtheta) / dt).\n";
 
 struct Field {
   const char* key;
   int count;
 };
-constexpr Field kFields[] = {
-    {"gyro_inverse", 9},     {"gyro_bias_rad_s", 3},          {"accel_inverse", 9},
-    {"accel_bias_m_s2", 3},  {"accel_quadratic_s2_per_m", 3}, {"inner_lever_arm_m", 3},
-    {"outer_lever_arm_m", 3}};
+constexpr Field kFields[] = {{"gyro_inverse", 9},
+                             {"gyro_bias_rad_s", 3},
+                             {"accel_inverse", 9},
+                             {"accel_bias_m_s2", 3},
+                             {"accel_quadratic_s2_per_m", 3},
+                             {"inner_lever_arm_m", 3},
+                             {"outer_lever_arm_m", 3},
+                             {"accel_delay_s", 1}};
 constexpr int kNumFields = sizeof kFields / sizeof kFields[0];
+constexpr int kDelayField = kNumFields - 1;  // added after the first files: optional
 
 std::string line_of(const char* key, const double* v, int n) {
   std::string s = std::string(key) + " =";
@@ -68,6 +75,8 @@ std::string compensation_to_text(const ImuErrors& e) {
   for (int i = 0; i < kNumCalibParams; ++i)
     if (!std::isfinite(x[i]))
       throw CompensationError(std::string(calib_param_names()[i]) + ": cannot write a non-finite value");
+  if (!std::isfinite(e.accel_delay_s))
+    throw CompensationError("accel_delay_s: cannot write a non-finite value");
   const Compensation c(e);
   std::string s = std::string(kMagicLine) + "\n" + kPreamble;
   s += mat_line("gyro_inverse", c.gyro_inverse);
@@ -77,6 +86,7 @@ std::string compensation_to_text(const ImuErrors& e) {
   s += line_of("accel_quadratic_s2_per_m", e.accel_quadratic.data(), 3);
   s += line_of("inner_lever_arm_m", e.inner_lever_arm.data(), 3);
   s += line_of("outer_lever_arm_m", e.outer_lever_arm.data(), 3);
+  if (e.accel_delay_s != 0.0) s += line_of("accel_delay_s", &e.accel_delay_s, 1);
   return s;
 }
 
@@ -128,7 +138,7 @@ Compensation compensation_from_text(const std::string& text, const std::string& 
            std::to_string(v.size()));
   }
   if (line_no == 0) throw CompensationError(source + ": empty, expected \"" + kMagicLine + "\"");
-  for (int f = 0; f < kNumFields; ++f)
+  for (int f = 0; f < kDelayField; ++f)
     if (values[f].empty()) throw CompensationError(source + ": missing " + kFields[f].key);
 
   Compensation c;
@@ -140,6 +150,7 @@ Compensation compensation_from_text(const std::string& text, const std::string& 
   e.accel_quadratic = Vec3(values[4].data());
   e.inner_lever_arm = Vec3(values[5].data());
   e.outer_lever_arm = Vec3(values[6].data());
+  if (!values[kDelayField].empty()) e.accel_delay_s = values[kDelayField][0];
   // Scale factors and misalignments for display only: apply() uses the matrices.
   const Mat3 g = c.gyro_inverse.inverse() - Mat3::Identity();
   e.gyro_scale = g.diagonal();

@@ -28,6 +28,7 @@ constexpr Unit kArcsec{units::to_arcsec, units::arcsec};
 constexpr Unit kUg{units::to_ug, units::ug};
 constexpr Unit kUgPerG2{units::to_ug_per_g2, units::ug_per_g2};
 constexpr Unit kMm{units::to_mm, units::mm};
+constexpr Unit kUs{units::to_us, units::us};
 
 constexpr const char* kGyroMis[3] = {"yx", "zx", "zy"};  // ImuErrors::gyro_misalignment order
 constexpr const char* kAccelMis[6] = {"xy", "xz", "yx", "yz", "zx", "zy"};
@@ -61,6 +62,14 @@ json errors_json(const ImuErrors& e) {
           {"outer_lever_arm_mm", vec_json(e.outer_lever_arm, kMm)}};
 }
 
+// The accelerometer delay, added after the first files: written where the
+// value or its sigma is not zero, and a file without it reads as 0, not
+// estimated.
+bool has_timing(const ParameterSet& set) {
+  return set.value.accel_delay_s != 0.0 || (set.sigma && set.sigma->accel_delay_s != 0.0);
+}
+json timing_json(const ImuErrors& e) { return {{"accel_delay_us", user_number(e.accel_delay_s, kUs)}}; }
+
 // Reads one ImuErrors-shaped object; `prefix` ("" or "sigma.") names fields in errors.
 class ErrorsReader {
  public:
@@ -68,6 +77,11 @@ class ErrorsReader {
 
   ImuErrors read(const json& j) const {
     ImuErrors e;
+    if (j.contains("timing")) {
+      const json& t = object(j, "timing", "");
+      only(t, "timing", {"accel_delay_us"});
+      e.accel_delay_s = number(t, "timing.", "accel_delay_us", kUs);
+    }
     const json& g = object(j, "gyro", "");
     only(g, "gyro", {"bias_dph", "scale_ppm", "misalignment_arcsec"});
     e.gyro_bias = vec(g, "gyro.bias_dph", "bias_dph", kDph);
@@ -145,6 +159,8 @@ void check_finite(const ImuErrors& e, const char* prefix) {
   for (int i = 0; i < kNumCalibParams; ++i)
     if (!std::isfinite(x[i]))
       throw ParamsError(std::string(prefix) + calib_param_names()[i] + ": cannot write a non-finite value");
+  if (!std::isfinite(e.accel_delay_s))
+    throw ParamsError(std::string(prefix) + "timing.accel_delay_us: cannot write a non-finite value");
 }
 
 }  // namespace
@@ -154,7 +170,11 @@ std::string params_to_json(const ParameterSet& set) {
   if (set.sigma) check_finite(*set.sigma, "sigma.");
   json j = {{"format", kFormat}};
   j.update(errors_json(set.value));
-  if (set.sigma) j["sigma"] = errors_json(*set.sigma);
+  if (has_timing(set)) j["timing"] = timing_json(set.value);
+  if (set.sigma) {
+    j["sigma"] = errors_json(*set.sigma);
+    if (has_timing(set)) j["sigma"]["timing"] = timing_json(*set.sigma);
+  }
   return j.dump(2) + "\n";
 }
 
@@ -178,7 +198,8 @@ ParameterSet params_from_json(const std::string& text) {
   if (sigma != j.end()) {
     if (!sigma->is_object()) throw ParamsError("sigma: expected an object");
     for (const auto& item : sigma->items())
-      if (item.key() != "gyro" && item.key() != "accel" && item.key() != "outer_lever_arm_mm")
+      if (item.key() != "gyro" && item.key() != "accel" && item.key() != "outer_lever_arm_mm" &&
+          item.key() != "timing")
         throw ParamsError("sigma." + item.key() + ": unknown field");
     set.sigma = ErrorsReader("sigma.", true).read(*sigma);
   }

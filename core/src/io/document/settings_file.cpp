@@ -119,6 +119,16 @@ ImuErrors read_prior_sigma(const json& patch, const ImuErrors& base) {
   }
 }
 
+// "model": which effects beyond the paper's 39 states the filter estimates.
+void read_model(const json& v, FilterSettings& f) {
+  if (!v.is_object()) fail("model", "expected an object");
+  for (const auto& [key, value] : v.items()) {
+    if (key != "accel_delay") fail("model." + key, "unknown field (expected accel_delay)");
+    if (value != "estimate" && value != "off") fail("model." + key, "expected \"estimate\" or \"off\"");
+    f.estimate_accel_delay = value == "estimate";
+  }
+}
+
 Scheme read_scheme(const json& v) {
   if (v == "backtracking") return Scheme::Backtracking;
   if (v == "traditional") return Scheme::Traditional;
@@ -197,14 +207,17 @@ LoadedSettings parse(const std::string& text, CalibrationSettings base) {
       read_section(value, key, kMeasurement, out);
     else if (key == kCovarianceRate.key)
       read_number(value, key, kCovarianceRate, out);
+    else if (key == "model")
+      read_model(value, out.settings.filter);
     else if (key == "scheme")
       out.settings.scheme = read_scheme(value);
     else if (key == "rounds")
       out.settings.rounds = read_rounds(value);
     else
       fail(key,
-           "unknown field (expected format, noise, prior_sigma, measurement, covariance_rate_hz, scheme or "
-           "rounds)");
+           "unknown field (expected format, noise, prior_sigma, measurement, covariance_rate_hz, model, "
+           "scheme "
+           "or rounds)");
   }
   return out;
 }
@@ -260,6 +273,7 @@ std::string settings_file_json(const CalibrationSettings& settings) {
   j["prior_sigma"] = prior;
   j["measurement"] = section_json(f, "measurement", kMeasurement);
   j[kCovarianceRate.key] = user_number(f, kCovarianceRate, kCovarianceRate.key);
+  j["model"] = {{"accel_delay", f.estimate_accel_delay ? "estimate" : "off"}};
   j["scheme"] = settings.scheme == Scheme::Backtracking ? "backtracking" : "traditional";
   j["rounds"] = settings.rounds;
   return j.dump(2) + "\n";

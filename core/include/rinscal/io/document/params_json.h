@@ -29,7 +29,9 @@ class ParamsError : public std::runtime_error {
 // numbers of text and from_json(to_json(p)) gives p (both exact except for
 // the rare double no decimal maps to, which comes back 1 ulp off).
 std::string params_to_json(const ParameterSet& set);
-// Requires "format": "rinscal-params/1", every field, arrays of 3 numbers,
+// "timing" (the accelerometer delay, in the value and in "sigma") is
+// optional: absent, the delay is 0 and not estimated. Otherwise
+// requires "format": "rinscal-params/1", every field, arrays of 3 numbers,
 // non-negative sigmas; numbers that overflow a double (1e999) are invalid JSON. Unknown fields inside "gyro",
 // "accel" and "sigma" are refused (a typo would otherwise read as a missing value); unknown top-level fields
 // (comments, provenance) are ignored.
