@@ -46,12 +46,14 @@
 // effects beyond the error model (simulation/simulator.h: SensorTiming,
 // WarmUpDrift, GimbalErrors) on the default session, each case over N seeds
 // (default 10) at 200 Hz by default, calibrated with the default settings,
-// once with the accelerometer delay estimated (state 39) and once without
-// (settings "model": {"accel_delay": "off"}): RMS(error/sigma) per parameter
+// once with the model's additions on (the accelerometer delay as state 39,
+// the biases as random walks) and once with both off (settings "model":
+// {"accel_delay": "off", "bias_drift": "off"}): RMS(error/sigma) per parameter
 // group and overall (the 30 parameters), the largest |error/sigma|, the
 // accept rate of the default limits and how many of those accepted have an
 // error beyond 3 sigma, the NIS per row, and the delay's RMS error, its mean
-// sigma and RMS(error/sigma). The biases are judged against the
+// sigma and RMS(error/sigma); below each row the RMS error per group in its
+// user unit (group_name). The biases are judged against the
 // truth at the end of the session. --case runs one case: clean, delay-0.1ms,
 // delay-0.5ms, delay-1ms, drift-linear, drift-exp, non-orthogonal,
 // encoder-scale, encoder-delay.
@@ -636,17 +638,17 @@ int model_study(int seeds, double rate_hz, const std::string& only) {
   for (int i = 0; i < kNumCalibParams; ++i) ++count[static_cast<int>(calib_param_units()[i].group)];
   std::printf("model study: default session at %.0f Hz, %d seed(s) per case, default settings\n", rate_hz,
               seeds);
-  std::printf("%-15s %-4s", "case", "t39");
+  std::printf("%-15s %-4s", "case", "new");
   for (int g = 0; g < kGroups; ++g) std::printf(" %6.6s", group_name(static_cast<ParamGroup>(g)));
   std::printf(" %7s %7s %8s %9s %8s %9s %9s %7s\n", "overall", "max|z|", "accepted", "acc>3sig", "NIS/row",
               "delay us", "sigma us", "z delay");
   bool found = false;
   for (const ModelCase& c : kModelCases)
-    for (const bool estimate_delay : {true, false}) {
+    for (const bool model_on : {true, false}) {
       if (!only.empty() && only != c.name) continue;
       found = true;
-      double sq[kGroups] = {}, sq_all = 0.0, zmax = 0.0, nis = 0.0, delay_sq = 0.0, delay_sigma = 0.0,
-             delay_z_sq = 0.0;
+      double sq[kGroups] = {}, sq_err[kGroups] = {}, sq_all = 0.0, zmax = 0.0, nis = 0.0, delay_sq = 0.0,
+             delay_sigma = 0.0, delay_z_sq = 0.0;
       int accepted = 0, contradicted = 0;
       for (int seed = 0; seed < seeds; ++seed) {
         Scenario sc = seeded(default_scenario(), 300 + seed, rate_hz);
@@ -656,7 +658,7 @@ int model_study(int seeds, double rate_hz, const std::string& only) {
         std::vector<ImuSample> samples(sim.sample_count());
         for (auto& smp : samples) sim.next(smp);
         CalibrationSettings cs;
-        cs.filter.estimate_accel_delay = estimate_delay;
+        cs.filter.estimate_accel_delay = cs.filter.estimate_bias_drift = model_on;
         Calibrator cal(sc.site, cs);
         for (const ImuSample& smp : samples) cal.push(smp);
         const CalibrationResult r = cal.run();
@@ -667,10 +669,14 @@ int model_study(int seeds, double rate_hz, const std::string& only) {
         const double delay_error = r.estimate.accel_delay_s - sc.timing.accel_delay_s;
         delay_sq += delay_error * delay_error;
         delay_sigma += r.sigma.accel_delay_s;
-        if (estimate_delay) delay_z_sq += std::pow(delay_error / r.sigma.accel_delay_s, 2);
+        if (model_on) delay_z_sq += std::pow(delay_error / r.sigma.accel_delay_s, 2);
         const CalibVector z = (r.estimate.to_vector() - truth).cwiseQuotient(r.sigma.to_vector());
-        for (int i = 0; i < kNumCalibParams; ++i)
-          sq[static_cast<int>(calib_param_units()[i].group)] += z[i] * z[i];
+        const CalibVector e = r.estimate.to_vector() - truth;
+        for (int i = 0; i < kNumCalibParams; ++i) {
+          const ParamUnit& u = calib_param_units()[i];
+          sq[static_cast<int>(u.group)] += z[i] * z[i];
+          sq_err[static_cast<int>(u.group)] += std::pow(e[i] / u.si_per_unit, 2);
+        }
         sq_all += z.squaredNorm();
         const double zm = z.cwiseAbs().maxCoeff();
         zmax = std::max(zmax, zm);
@@ -680,12 +686,15 @@ int model_study(int seeds, double rate_hz, const std::string& only) {
         for (const PassSummary& p : r.passes) nis += p.mean_nis / kMeasurementRows / r.passes.size();
         std::fprintf(stderr, "%s seed %d done\n", c.name, seed);
       }
-      std::printf("%-15s %-4s", c.name, estimate_delay ? "on" : "off");
+      std::printf("%-15s %-4s", c.name, model_on ? "on" : "off");
       for (int g = 0; g < kGroups; ++g) std::printf(" %6.2f", std::sqrt(sq[g] / (count[g] * seeds)));
       std::printf(" %7.2f %7.1f %5d/%-2d %9d %8.3f %9.1f %9.1f %7.2f\n",
                   std::sqrt(sq_all / (kNumCalibParams * seeds)), zmax, accepted, seeds, contradicted,
                   nis / seeds, units::to_us(std::sqrt(delay_sq / seeds)), units::to_us(delay_sigma / seeds),
                   std::sqrt(delay_z_sq / seeds));
+      std::printf("%-20s", "  RMS error");
+      for (int g = 0; g < kGroups; ++g) std::printf(" %6.3g", std::sqrt(sq_err[g] / (count[g] * seeds)));
+      std::printf("\n");
       std::fflush(stdout);
     }
   return found ? 0 : usage();

@@ -24,6 +24,11 @@ FilterSettings default_filter_settings() {
   p.inner_lever_arm.setConstant(units::mm(10));
   p.outer_lever_arm.setConstant(units::mm(100));
   p.accel_delay_s = units::ms(1.0);
+  // A bias that wanders by 0.01 deg/h and 20 ug (1 sigma) over 30 minutes,
+  // the warm-up of docs/accuracy.md ("Model"): 0.014 deg/h/sqrt(h) and
+  // 28 ug/sqrt(h), per sqrt(h) = 60 sqrt(s) as the settings file writes them.
+  s.gyro_bias_drift_rad_s_sqrt_s = units::deg_per_h(0.014) / 60.0;
+  s.accel_bias_drift_m_s2_sqrt_s = units::ug(28.0) / 60.0;
   return s;
 }
 
@@ -156,6 +161,11 @@ void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att
 
 void CovarianceInterval::apply(StateMatrix& P) {
   if (steps_.empty()) return;
+  const auto add_bias_drift = [&] {
+    P.diagonal().segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias_;
+    P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias_;
+    q_gyro_bias_ = q_accel_bias_ = 0.0;
+  };
   constexpr int n = idx::CALIB, c = kNumStates - n, m = kGyroStates + kAccelStates, np = kPadded,
                 d = idx::ACCEL_DELAY;
   static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m &&
@@ -193,6 +203,7 @@ void CovarianceInterval::apply(StateMatrix& P) {
   P.topLeftCorner<n, n>() = Pnn.topLeftCorner<n, n>();
   P.topRightCorner<n, c>() = X.topRightCorner<n, c>();
   P.bottomLeftCorner<c, n>() = X.topRightCorner<n, c>().transpose();
+  add_bias_drift();
 }
 
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense) {
@@ -334,6 +345,12 @@ void CalibrationFilter::bridge_gap(const Vec3& dtheta_I, double gap_s, double at
   const double qv = settings_.accel_vrw_m_s_sqrt_s * settings_.accel_vrw_m_s_sqrt_s * gap_s;
   P_.diagonal().segment<3>(idx::ATT).array() += qa + attitude_sigma * attitude_sigma;
   P_.diagonal().segment<3>(idx::VEL).array() += qv + velocity_sigma * velocity_sigma;
+  if (bias_drift()) {
+    P_.diagonal().segment<3>(idx::GYRO_BIAS).array() +=
+        std::pow(settings_.gyro_bias_drift_rad_s_sqrt_s, 2) * gap_s;
+    P_.diagonal().segment<3>(idx::ACCEL_BIAS).array() +=
+        std::pow(settings_.accel_bias_drift_m_s2_sqrt_s, 2) * gap_s;
+  }
   const double sp2 = position_sigma * position_sigma;
   P_.diagonal().segment<3>(idx::POS) += Vec3(sp2 / (rm * rm), sp2 / std::pow(rn * std::cos(L), 2), sp2);
 }
@@ -353,13 +370,18 @@ void CalibrationFilter::time_update() {
   // C is orthonormal, so both stay isotropic.
   const double qa = settings_.gyro_arw_rad_sqrt_s * settings_.gyro_arw_rad_sqrt_s * T;
   const double qv = settings_.accel_vrw_m_s_sqrt_s * settings_.accel_vrw_m_s_sqrt_s * T;
+  const double qbg = bias_drift() ? std::pow(settings_.gyro_bias_drift_rad_s_sqrt_s, 2) * T : 0.0;
+  const double qba = bias_drift() ? std::pow(settings_.accel_bias_drift_m_s2_sqrt_s, 2) * T : 0.0;
   if (!settings_.dense_reference) {
     pending_.add_step(error_dynamics_blocks(lp), T, qa, qv);
+    pending_.add_bias_drift(qbg, qba);
     return;
   }
   propagate_covariance(P_, error_dynamics(lp), T, true);
   P_.diagonal().segment<3>(idx::ATT).array() += qa;
   P_.diagonal().segment<3>(idx::VEL).array() += qv;
+  P_.diagonal().segment<3>(idx::GYRO_BIAS).array() += qbg;
+  P_.diagonal().segment<3>(idx::ACCEL_BIAS).array() += qba;
 }
 
 void CalibrationFilter::apply_time_updates() { pending_.apply(P_); }

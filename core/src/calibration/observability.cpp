@@ -158,14 +158,19 @@ ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
   // As the filter does: the time updates up to a measurement composed and
   // applied together (CovarianceInterval), or dense steps for the reference.
   CovarianceInterval interval;
+  const double qbg = fs.estimate_bias_drift ? std::pow(fs.gyro_bias_drift_rad_s_sqrt_s, 2) : 0.0;
+  const double qba = fs.estimate_bias_drift ? std::pow(fs.accel_bias_drift_m_s2_sqrt_s, 2) : 0.0;
   const auto time_update = [&](const LinearisationPoint& p, double T) {
     if (!fs.dense_reference) {
       interval.add_step(error_dynamics_blocks(p), T, qa * T, qv * T);
+      interval.add_bias_drift(qbg * T, qba * T);
       return;
     }
     propagate_covariance(P, error_dynamics(p), T, true);
     P.diagonal().segment<3>(idx::ATT).array() += qa * T;
     P.diagonal().segment<3>(idx::VEL).array() += qv * T;
+    P.diagonal().segment<3>(idx::GYRO_BIAS).array() += qbg * T;
+    P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += qba * T;
   };
   GainMatrix K;
   Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;

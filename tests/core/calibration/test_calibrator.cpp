@@ -455,3 +455,64 @@ TEST(Calibrator, AbsurdSamplesAreExcludedAndReported) {
             0u)
       << rb.error;
 }
+
+TEST(Calibrator, AccelerometerDelayIsEstimatedAndTheMisalignmentsStayAtTheCleanLevel) {
+  // 0.5 ms of delay on the default session: state 39 finds it within 3 of
+  // its sigma (6.7 us predicted on Table 2), and every parameter's error
+  // stays within 3 sigma as on a clean log. Without the state the delay
+  // pushes the misalignments out (rinscal-bench model: 2.8 and 3.2 RMS
+  // error/sigma over 10 seeds); here the largest error is checked to exceed
+  // 3 sigma, so the test also shows the effect is there.
+  Scenario sc = short_scenario();
+  sc.timing.accel_delay_s = units::us(500.0);
+  const CalibrationResult on = calibrate(sc, settings());
+  ASSERT_TRUE(on.ok) << on.error;
+  const double delay_z = (on.estimate.accel_delay_s - sc.timing.accel_delay_s) / on.sigma.accel_delay_s;
+  const CalibVector z_on =
+      (on.estimate.to_vector() - sc.truth.to_vector()).cwiseQuotient(on.sigma.to_vector());
+  CalibrationSettings off_settings = settings();
+  off_settings.filter.estimate_accel_delay = false;
+  const CalibrationResult off = calibrate(sc, off_settings);
+  ASSERT_TRUE(off.ok) << off.error;
+  const CalibVector z_off =
+      (off.estimate.to_vector() - sc.truth.to_vector()).cwiseQuotient(off.sigma.to_vector());
+  std::printf(
+      "delay %.1f us, sigma %.1f us (%.2f sigma); largest |error/sigma| %.2f with the state, %.2f without\n",
+      units::to_us(on.estimate.accel_delay_s), units::to_us(on.sigma.accel_delay_s), delay_z,
+      z_on.cwiseAbs().maxCoeff(), z_off.cwiseAbs().maxCoeff());
+  EXPECT_LT(std::abs(delay_z), 3.0);
+  EXPECT_LT(on.sigma.accel_delay_s, units::us(20.0));
+  EXPECT_LT(z_on.cwiseAbs().maxCoeff(), 3.0);
+  EXPECT_GT(z_off.cwiseAbs().maxCoeff(), 3.0);
+  EXPECT_EQ(off.sigma.accel_delay_s, 0.0);
+  EXPECT_EQ(off.estimate.accel_delay_s, 0.0);
+}
+
+TEST(Calibrator, BiasDriftEstimatedGivesTheEndOfSessionBiases) {
+  // The linear warm-up of docs/accuracy.md: 0.01 deg/h and 20 ug over the
+  // 30 minutes. With the biases as random walks (the default strength is
+  // this warm-up's size) the reported biases are those at the end, within
+  // 3 sigma; held constant, the accelerometer biases land between the start
+  // and the end and miss the end by more (rinscal-bench model: 12 RMS
+  // error/sigma over 10 seeds).
+  Scenario sc = short_scenario();
+  sc.gyro_warm_up.rate_per_s = Vec3::Constant(units::deg_per_h(0.01) / sc.duration_s);
+  sc.accel_warm_up.rate_per_s = Vec3::Constant(units::ug(20.0) / sc.duration_s);
+  ImuErrors end = sc.truth;
+  end.gyro_bias += sc.gyro_warm_up.rate_per_s * sc.duration_s;
+  end.accel_bias += sc.accel_warm_up.rate_per_s * sc.duration_s;
+  CalibrationSettings drift = settings();
+  drift.filter.estimate_bias_drift = true;
+  const CalibrationResult on = calibrate(sc, drift);
+  const CalibrationResult off = calibrate(sc, settings());
+  ASSERT_TRUE(on.ok && off.ok);
+  const Vec3 z_on = (on.estimate.accel_bias - end.accel_bias).cwiseQuotient(on.sigma.accel_bias);
+  const Vec3 z_off = (off.estimate.accel_bias - end.accel_bias).cwiseQuotient(off.sigma.accel_bias);
+  const CalibVector all_on = (on.estimate.to_vector() - end.to_vector()).cwiseQuotient(on.sigma.to_vector());
+  std::printf(
+      "accel bias error/sigma against the end: drift estimated %.2f %.2f %.2f, constant %.2f %.2f %.2f; "
+      "largest of all with drift %.2f\n",
+      z_on.x(), z_on.y(), z_on.z(), z_off.x(), z_off.y(), z_off.z(), all_on.cwiseAbs().maxCoeff());
+  EXPECT_LT(all_on.cwiseAbs().maxCoeff(), 3.0);
+  EXPECT_GT(z_off.cwiseAbs().maxCoeff(), 3.0);
+}

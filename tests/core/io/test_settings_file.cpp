@@ -15,7 +15,7 @@ namespace {
 const char* kFull = R"({
   "format": "rinscal-settings/1",
   "noise": {"gyro_arw_deg_sqrt_h": 0.0007, "accel_vrw_ug_sqrt_hz": 35, "gyro_quantum_arcsec": 0.1,
-            "accel_quantum_m_s": 2e-5},
+            "accel_quantum_m_s": 2e-5, "gyro_bias_drift_dph_sqrt_h": 0.02, "accel_bias_drift_ug_sqrt_h": 30},
   "prior_sigma": {
     "gyro": {"bias_dph": [0.03, 0.04, 0.05], "scale_ppm": [80, 90, 110],
              "misalignment_arcsec": {"yx": 300, "zx": 400, "zy": 500}},
@@ -26,7 +26,7 @@ const char* kFull = R"({
     "outer_lever_arm_mm": [90, 120, 150]},
   "measurement": {"rate_hz": 20, "velocity_sigma_m_s": 0.002, "position_sigma_m": 0.03},
   "covariance_rate_hz": 50,
-  "model": {"accel_delay": "off"},
+  "model": {"accel_delay": "off", "bias_drift": "estimate"},
   "scheme": "traditional",
   "rounds": 3
 })";
@@ -43,6 +43,9 @@ void expect_same_file_fields(const CalibrationSettings& a, const CalibrationSett
   EXPECT_EQ(f.meas_position_sigma_m, g.meas_position_sigma_m);
   EXPECT_EQ(f.filter_rate_hz, g.filter_rate_hz);
   EXPECT_EQ(f.estimate_accel_delay, g.estimate_accel_delay);
+  EXPECT_EQ(f.estimate_bias_drift, g.estimate_bias_drift);
+  EXPECT_EQ(f.gyro_bias_drift_rad_s_sqrt_s, g.gyro_bias_drift_rad_s_sqrt_s);
+  EXPECT_EQ(f.accel_bias_drift_m_s2_sqrt_s, g.accel_bias_drift_m_s2_sqrt_s);
   EXPECT_EQ(a.scheme, b.scheme);
   EXPECT_EQ(a.rounds, b.rounds);
 }
@@ -73,6 +76,11 @@ TEST(SettingsFile, ReadsEveryFieldInItsUserUnit) {
   EXPECT_NEAR(f.prior_sigma.outer_lever_arm.y(), 0.12, 1e-15);
   EXPECT_NEAR(f.prior_sigma.accel_delay_s, 800e-6, 1e-15 * 800e-6);
   EXPECT_FALSE(f.estimate_accel_delay);
+  EXPECT_TRUE(f.estimate_bias_drift);
+  // deg/h/sqrt(h): (pi / 180 / 3600) rad/s per sqrt(3600 s); ug/sqrt(h): 9.80665e-6 m/s^2 per 60 sqrt(s).
+  EXPECT_NEAR(f.gyro_bias_drift_rad_s_sqrt_s, 0.02 * pi / 180.0 / 3600.0 / 60.0,
+              1e-15 * f.gyro_bias_drift_rad_s_sqrt_s);
+  EXPECT_NEAR(f.accel_bias_drift_m_s2_sqrt_s, 30 * 9.80665e-6 / 60.0, 1e-15 * f.accel_bias_drift_m_s2_sqrt_s);
   EXPECT_EQ(f.measurement_rate_hz, 20.0);
   EXPECT_EQ(f.meas_velocity_sigma_m_s, 0.002);
   EXPECT_EQ(f.meas_position_sigma_m, 0.03);
@@ -145,7 +153,11 @@ TEST(SettingsFile, EachBadInputNamesItsField) {
        "covariance_rate_hz, model, scheme or rounds)"},
       {f + R"("noise": {"gyro_arw": 1}})",
        "cal.json: noise.gyro_arw: unknown field (expected gyro_arw_deg_sqrt_h, accel_vrw_ug_sqrt_hz, "
-       "gyro_quantum_arcsec or accel_quantum_m_s)"},
+       "gyro_quantum_arcsec, accel_quantum_m_s, gyro_bias_drift_dph_sqrt_h or accel_bias_drift_ug_sqrt_h)"},
+      {f + R"("noise": {"accel_bias_drift_ug_sqrt_h": -1}})",
+       "cal.json: noise.accel_bias_drift_ug_sqrt_h: expected a number >= 0 (ug/sqrt(h))"},
+      {f + R"("model": {"bias_drift": "yes"}})",
+       "cal.json: model.bias_drift: expected \"estimate\" or \"off\""},
       {f + R"("noise": {"gyro_arw_deg_sqrt_h": -0.001}})",
        "cal.json: noise.gyro_arw_deg_sqrt_h: expected a number >= 0 (deg/sqrt(h))"},
       {f + R"("noise": {"accel_vrw_ug_sqrt_hz": "20"}})",
@@ -182,7 +194,8 @@ TEST(SettingsFile, EachBadInputNamesItsField) {
        "cal.json: model.accel_delay: expected \"estimate\" or \"off\""},
       {f + R"("model": {"accel_delay": true}})",
        "cal.json: model.accel_delay: expected \"estimate\" or \"off\""},
-      {f + R"("model": {"delay": "off"}})", "cal.json: model.delay: unknown field (expected accel_delay)"},
+      {f + R"("model": {"delay": "off"}})",
+       "cal.json: model.delay: unknown field (expected accel_delay or bias_drift)"},
       {f + R"("model": "off"})", "cal.json: model: expected an object"},
       {f + R"("prior_sigma": {"timing": {"accel_delay_us": -1}}})",
        "cal.json: prior_sigma.timing.accel_delay_us: a sigma cannot be negative"},

@@ -42,6 +42,13 @@ struct FilterSettings {
   // Settings "model.accel_delay": false (or a zero prior) leaves state 39 out,
   // held at the estimate's value with zero covariance: the paper's 39 states.
   bool estimate_accel_delay = true;
+  // Settings "model.bias_drift": the gyro and accelerometer biases as random
+  // walks of these strengths (noise.gyro_bias_drift_dph_sqrt_h,
+  // noise.accel_bias_drift_ug_sqrt_h); off, they are constant over the
+  // session. The reported biases are then those at the end of the session.
+  bool estimate_bias_drift = false;
+  double gyro_bias_drift_rad_s_sqrt_s = 0.0;
+  double accel_bias_drift_m_s2_sqrt_s = 0.0;
   double initial_velocity_sigma_m_s = 0.01;
   double initial_position_sigma_m = 0.1;
   // Time updates: false runs the mechanisation in two speeds (strapdown.h;
@@ -112,6 +119,14 @@ CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l_
 class CovarianceInterval {
  public:
   void add_step(const ErrorDynamics& f, double T, double q_att, double q_vel);
+  // Random-walk variance of each gyro and accelerometer bias over the steps
+  // added: put on P's bias diagonal after the transition, the interval's
+  // coupling of it into the navigation states left out (a drift over a
+  // measurement interval moves the navigation error by a fraction of 1e-4 of it).
+  void add_bias_drift(double q_gyro_bias, double q_accel_bias) {
+    q_gyro_bias_ += q_gyro_bias;
+    q_accel_bias_ += q_accel_bias;
+  }
   // Applies the steps added since the last call; none: P unchanged.
   void apply(StateMatrix& P);
   bool empty() const { return steps_.empty(); }
@@ -130,6 +145,7 @@ class CovarianceInterval {
     double q_att, q_vel;
   };
   std::vector<Step> steps_;
+  double q_gyro_bias_ = 0.0, q_accel_bias_ = 0.0;
 };
 
 // One step over T (no process noise): `dense` selects the plain 39x39
@@ -227,6 +243,7 @@ class CalibrationFilter {
   bool measurement_update();
   void feed_back(const StateVector& x);
   bool covariance_ok();
+  bool bias_drift() const { return settings_.estimate_bias_drift && !settings_.hold_calibration; }
   bool delay_estimated() const {
     return settings_.estimate_accel_delay && !settings_.hold_calibration &&
            settings_.prior_sigma.accel_delay_s > 0.0;

@@ -33,6 +33,13 @@ constexpr Unit kArcsec{"arcsec", units::to_arcsec, units::arcsec};
 constexpr Unit kMps{"m/s", same, same};
 constexpr Unit kM{"m", same, same};
 constexpr Unit kHz{"Hz", same, same};
+// Bias random walks: deg/h and ug per sqrt(h), sqrt(3600 s) = 60 sqrt(s).
+constexpr double dph_sqrt_h(double x) { return units::deg_per_h(x) / 60.0; }
+constexpr double to_dph_sqrt_h(double si) { return units::to_deg_per_h(si) * 60.0; }
+constexpr double ug_sqrt_h(double x) { return units::ug(x) / 60.0; }
+constexpr double to_ug_sqrt_h(double si) { return units::to_ug(si) * 60.0; }
+constexpr Unit kDphSqrtH{"deg/h/sqrt(h)", to_dph_sqrt_h, dph_sqrt_h};
+constexpr Unit kUgSqrtH{"ug/sqrt(h)", to_ug_sqrt_h, ug_sqrt_h};
 
 // A number of the format: where it lives in FilterSettings, its unit, and
 // whether 0 is allowed (noise: none; rates and measurement sigmas must be
@@ -54,6 +61,8 @@ constexpr Field kNoise[] = {
      &LoadedSettings::sets_gyro_quantum},
     {"accel_quantum_m_s", &FilterSettings::accel_quantum_m_s, kMps, false,
      &LoadedSettings::sets_accel_quantum},
+    {"gyro_bias_drift_dph_sqrt_h", &FilterSettings::gyro_bias_drift_rad_s_sqrt_s, kDphSqrtH, false},
+    {"accel_bias_drift_ug_sqrt_h", &FilterSettings::accel_bias_drift_m_s2_sqrt_s, kUgSqrtH, false},
 };
 constexpr Field kMeasurement[] = {
     {"rate_hz", &FilterSettings::measurement_rate_hz, kHz, true},
@@ -123,9 +132,10 @@ ImuErrors read_prior_sigma(const json& patch, const ImuErrors& base) {
 void read_model(const json& v, FilterSettings& f) {
   if (!v.is_object()) fail("model", "expected an object");
   for (const auto& [key, value] : v.items()) {
-    if (key != "accel_delay") fail("model." + key, "unknown field (expected accel_delay)");
+    if (key != "accel_delay" && key != "bias_drift")
+      fail("model." + key, "unknown field (expected accel_delay or bias_drift)");
     if (value != "estimate" && value != "off") fail("model." + key, "expected \"estimate\" or \"off\"");
-    f.estimate_accel_delay = value == "estimate";
+    (key == "accel_delay" ? f.estimate_accel_delay : f.estimate_bias_drift) = value == "estimate";
   }
 }
 
@@ -273,7 +283,8 @@ std::string settings_file_json(const CalibrationSettings& settings) {
   j["prior_sigma"] = prior;
   j["measurement"] = section_json(f, "measurement", kMeasurement);
   j[kCovarianceRate.key] = user_number(f, kCovarianceRate, kCovarianceRate.key);
-  j["model"] = {{"accel_delay", f.estimate_accel_delay ? "estimate" : "off"}};
+  j["model"] = {{"accel_delay", f.estimate_accel_delay ? "estimate" : "off"},
+                {"bias_drift", f.estimate_bias_drift ? "estimate" : "off"}};
   j["scheme"] = settings.scheme == Scheme::Backtracking ? "backtracking" : "traditional";
   j["rounds"] = settings.rounds;
   return j.dump(2) + "\n";
