@@ -42,13 +42,14 @@
 // after each round is shown), per group RMS(error / predicted sigma) after
 // each round and RMS(error / reported sigma) after the default 3.
 //
-// rinscal-bench model [--seeds N] [--rate HZ] [--case NAME]: real units'
+// rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model NAME]: real units'
 // effects beyond the error model (simulation/simulator.h: SensorTiming,
 // WarmUpDrift, GimbalErrors) on the default session, each case over N seeds
-// (default 10) at 200 Hz by default, calibrated with the default settings,
-// once with the model's additions on (the accelerometer delay as state 39,
-// the biases as random walks) and once with both off (settings "model":
-// {"accel_delay": "off", "bias_drift": "off"}): RMS(error/sigma) per parameter
+// (default 10) at 200 Hz by default, calibrated three ways: "defaults" (the
+// accelerometer delay as state 39, the biases constant), "both" (the biases
+// as random walks too) and "off" (settings "model": {"accel_delay": "off",
+// "bias_drift": "off"}, the paper's 39 states); --model NAME runs one of
+// them. Reported: RMS(error/sigma) per parameter
 // group and overall (the 30 parameters), the largest |error/sigma|, the
 // accept rate of the default limits and how many of those accepted have an
 // error beyond 3 sigma, the NIS per row, and the delay's RMS error, its mean
@@ -92,15 +93,16 @@ using namespace rinscal;
 namespace {
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n"
-               "       rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N] [--with-truth] "
-               "[--meas-velocity-sigma M_S]"
-               " [--meas-position-sigma M]\n"
-               "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
-               "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
-               "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME]\n"
-               "       rinscal-bench verify\n");
+  std::fprintf(
+      stderr,
+      "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n"
+      "       rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N] [--with-truth] "
+      "[--meas-velocity-sigma M_S]"
+      " [--meas-position-sigma M]\n"
+      "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
+      "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
+      "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model defaults|both|off]\n"
+      "       rinscal-bench verify\n");
   return 2;
 }
 
@@ -631,21 +633,28 @@ ImuErrors end_of_session_truth(const Scenario& sc) {
   return t;
 }
 
-int model_study(int seeds, double rate_hz, const std::string& only) {
+struct ModelVariant {
+  const char* name;
+  bool accel_delay, bias_drift;
+};
+constexpr ModelVariant kModelVariants[] = {
+    {"defaults", true, false}, {"both", true, true}, {"off", false, false}};
+
+int model_study(int seeds, double rate_hz, const std::string& only, const std::string& only_variant) {
   constexpr int kGroups = 9;
   const AcceptanceLimits limits = default_limits();
   int count[kGroups] = {};
   for (int i = 0; i < kNumCalibParams; ++i) ++count[static_cast<int>(calib_param_units()[i].group)];
   std::printf("model study: default session at %.0f Hz, %d seed(s) per case, default settings\n", rate_hz,
               seeds);
-  std::printf("%-15s %-4s", "case", "new");
+  std::printf("%-15s %-8s", "case", "model");
   for (int g = 0; g < kGroups; ++g) std::printf(" %6.6s", group_name(static_cast<ParamGroup>(g)));
   std::printf(" %7s %7s %8s %9s %8s %9s %9s %7s\n", "overall", "max|z|", "accepted", "acc>3sig", "NIS/row",
               "delay us", "sigma us", "z delay");
   bool found = false;
   for (const ModelCase& c : kModelCases)
-    for (const bool model_on : {true, false}) {
-      if (!only.empty() && only != c.name) continue;
+    for (const ModelVariant& v : kModelVariants) {
+      if ((!only.empty() && only != c.name) || (!only_variant.empty() && only_variant != v.name)) continue;
       found = true;
       double sq[kGroups] = {}, sq_err[kGroups] = {}, sq_all = 0.0, zmax = 0.0, nis = 0.0, delay_sq = 0.0,
              delay_sigma = 0.0, delay_z_sq = 0.0;
@@ -658,7 +667,8 @@ int model_study(int seeds, double rate_hz, const std::string& only) {
         std::vector<ImuSample> samples(sim.sample_count());
         for (auto& smp : samples) sim.next(smp);
         CalibrationSettings cs;
-        cs.filter.estimate_accel_delay = cs.filter.estimate_bias_drift = model_on;
+        cs.filter.estimate_accel_delay = v.accel_delay;
+        cs.filter.estimate_bias_drift = v.bias_drift;
         Calibrator cal(sc.site, cs);
         for (const ImuSample& smp : samples) cal.push(smp);
         const CalibrationResult r = cal.run();
@@ -669,7 +679,7 @@ int model_study(int seeds, double rate_hz, const std::string& only) {
         const double delay_error = r.estimate.accel_delay_s - sc.timing.accel_delay_s;
         delay_sq += delay_error * delay_error;
         delay_sigma += r.sigma.accel_delay_s;
-        if (model_on) delay_z_sq += std::pow(delay_error / r.sigma.accel_delay_s, 2);
+        if (v.accel_delay) delay_z_sq += std::pow(delay_error / r.sigma.accel_delay_s, 2);
         const CalibVector z = (r.estimate.to_vector() - truth).cwiseQuotient(r.sigma.to_vector());
         const CalibVector e = r.estimate.to_vector() - truth;
         for (int i = 0; i < kNumCalibParams; ++i) {
@@ -686,13 +696,13 @@ int model_study(int seeds, double rate_hz, const std::string& only) {
         for (const PassSummary& p : r.passes) nis += p.mean_nis / kMeasurementRows / r.passes.size();
         std::fprintf(stderr, "%s seed %d done\n", c.name, seed);
       }
-      std::printf("%-15s %-4s", c.name, model_on ? "on" : "off");
+      std::printf("%-15s %-8s", c.name, v.name);
       for (int g = 0; g < kGroups; ++g) std::printf(" %6.2f", std::sqrt(sq[g] / (count[g] * seeds)));
       std::printf(" %7.2f %7.1f %5d/%-2d %9d %8.3f %9.1f %9.1f %7.2f\n",
                   std::sqrt(sq_all / (kNumCalibParams * seeds)), zmax, accepted, seeds, contradicted,
                   nis / seeds, units::to_us(std::sqrt(delay_sq / seeds)), units::to_us(delay_sigma / seeds),
                   std::sqrt(delay_z_sq / seeds));
-      std::printf("%-20s", "  RMS error");
+      std::printf("%-24s", "  RMS error");
       for (int g = 0; g < kGroups; ++g) std::printf(" %6.3g", std::sqrt(sq_err[g] / (count[g] * seeds)));
       std::printf("\n");
       std::fflush(stdout);
@@ -898,7 +908,7 @@ int main(int argc, char** argv) {
                                                                                ? 5
                                                                                : CalibrationSettings{}.rounds;
   double rate = command == "model" ? 200.0 : 1000.0, meas_v = 0.0, meas_p = 0.0;
-  std::string only_case;
+  std::string only_case, only_variant;
   bool with_truth = false;
   for (int i = 2; i < argc; ++i)
     if (std::strcmp(argv[i], "--with-truth") == 0 && command == "noise") {
@@ -920,11 +930,13 @@ int main(int argc, char** argv) {
       meas_p = std::atof(argv[i + 1]);
     else if (std::strcmp(argv[i], "--case") == 0 && command == "model")
       only_case = argv[i + 1];
+    else if (std::strcmp(argv[i], "--model") == 0 && command == "model")
+      only_variant = argv[i + 1];
     else
       return usage();
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
-  if (command == "model") return model_study(seeds, rate, only_case);
+  if (command == "model") return model_study(seeds, rate, only_case, only_variant);
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
   if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
