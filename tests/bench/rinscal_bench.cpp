@@ -42,22 +42,20 @@
 // after each round is shown), per group RMS(error / predicted sigma) after
 // each round and RMS(error / reported sigma) after the default 3.
 //
-// rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model NAME]: real units'
+// rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model NAME] [--drift-scale S]: real units'
 // effects beyond the error model (simulation/simulator.h: SensorTiming,
 // WarmUpDrift, GimbalErrors) on the default session, each case over N seeds
 // (default 10) at 200 Hz by default, calibrated three ways: "defaults" (the
 // accelerometer delay as state 39, the biases constant), "both" (the biases
 // as random walks too) and "off" (settings "model": {"accel_delay": "off",
 // "bias_drift": "off"}, the paper's 39 states); --model NAME runs one of
-// them. Reported: RMS(error/sigma) per parameter
-// group and overall (the 30 parameters), the largest |error/sigma|, the
-// accept rate of the default limits and how many of those accepted have an
-// error beyond 3 sigma, the NIS per row, and the delay's RMS error, its mean
-// sigma and RMS(error/sigma); below each row the RMS error per group in its
-// user unit (group_name). The biases are judged against the
-// truth at the end of the session. --case runs one case: clean, delay-0.1ms,
-// delay-0.5ms, delay-1ms, drift-linear, drift-exp, non-orthogonal,
-// encoder-scale, encoder-delay.
+// them; --drift-scale S multiplies the bias drift's default strengths. Reported: RMS(error/sigma) per
+// parameter group and overall (the 30 parameters), the largest |error/sigma|, the accept rate of the default
+// limits and how many of those accepted have an error beyond 3 sigma, the NIS per row, and the delay's RMS
+// error, its mean sigma and RMS(error/sigma); below each row the RMS error per group in its user unit
+// (group_name). The biases are judged against the truth at the end of the session. --case runs one case:
+// clean, delay-0.1ms, delay-0.5ms, delay-1ms, drift-linear, drift-exp, non-orthogonal, encoder-scale,
+// encoder-delay.
 //
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
@@ -93,16 +91,16 @@ using namespace rinscal;
 namespace {
 
 int usage() {
-  std::fprintf(
-      stderr,
-      "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n"
-      "       rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N] [--with-truth] "
-      "[--meas-velocity-sigma M_S]"
-      " [--meas-position-sigma M]\n"
-      "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
-      "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
-      "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model defaults|both|off]\n"
-      "       rinscal-bench verify\n");
+  std::fprintf(stderr,
+               "usage: rinscal-bench accuracy|traditional-time [--seeds N] [--rate HZ] | perf\n"
+               "       rinscal-bench noise [--seeds N] [--rate HZ] [--rounds N] [--with-truth] "
+               "[--meas-velocity-sigma M_S]"
+               " [--meas-position-sigma M]\n"
+               "       rinscal-bench rounds [--seeds N] [--rate HZ] [--rounds MAX]\n"
+               "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
+               "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model defaults|both|off] "
+               "[--drift-scale S]\n"
+               "       rinscal-bench verify\n");
   return 2;
 }
 
@@ -640,7 +638,8 @@ struct ModelVariant {
 constexpr ModelVariant kModelVariants[] = {
     {"defaults", true, false}, {"both", true, true}, {"off", false, false}};
 
-int model_study(int seeds, double rate_hz, const std::string& only, const std::string& only_variant) {
+int model_study(int seeds, double rate_hz, const std::string& only, const std::string& only_variant,
+                double drift_scale) {
   constexpr int kGroups = 9;
   const AcceptanceLimits limits = default_limits();
   int count[kGroups] = {};
@@ -669,6 +668,8 @@ int model_study(int seeds, double rate_hz, const std::string& only, const std::s
         CalibrationSettings cs;
         cs.filter.estimate_accel_delay = v.accel_delay;
         cs.filter.estimate_bias_drift = v.bias_drift;
+        cs.filter.gyro_bias_drift_rad_s_sqrt_s *= drift_scale;
+        cs.filter.accel_bias_drift_m_s2_sqrt_s *= drift_scale;
         Calibrator cal(sc.site, cs);
         for (const ImuSample& smp : samples) cal.push(smp);
         const CalibrationResult r = cal.run();
@@ -909,6 +910,7 @@ int main(int argc, char** argv) {
                                                                                : CalibrationSettings{}.rounds;
   double rate = command == "model" ? 200.0 : 1000.0, meas_v = 0.0, meas_p = 0.0;
   std::string only_case, only_variant;
+  double drift_scale = 1.0;
   bool with_truth = false;
   for (int i = 2; i < argc; ++i)
     if (std::strcmp(argv[i], "--with-truth") == 0 && command == "noise") {
@@ -932,11 +934,13 @@ int main(int argc, char** argv) {
       only_case = argv[i + 1];
     else if (std::strcmp(argv[i], "--model") == 0 && command == "model")
       only_variant = argv[i + 1];
+    else if (std::strcmp(argv[i], "--drift-scale") == 0 && command == "model")
+      drift_scale = std::atof(argv[i + 1]);
     else
       return usage();
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
-  if (command == "model") return model_study(seeds, rate, only_case, only_variant);
+  if (command == "model") return model_study(seeds, rate, only_case, only_variant, drift_scale);
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
   if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
