@@ -161,11 +161,6 @@ void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att
 
 void CovarianceInterval::apply(StateMatrix& P) {
   if (steps_.empty()) return;
-  const auto add_bias_drift = [&] {
-    P.diagonal().segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias_;
-    P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias_;
-    q_gyro_bias_ = q_accel_bias_ = 0.0;
-  };
   constexpr int n = idx::CALIB, c = kNumStates - n, m = kGyroStates + kAccelStates, np = kPadded,
                 d = idx::ACCEL_DELAY;
   static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m &&
@@ -203,7 +198,9 @@ void CovarianceInterval::apply(StateMatrix& P) {
   P.topLeftCorner<n, n>() = Pnn.topLeftCorner<n, n>();
   P.topRightCorner<n, c>() = X.topRightCorner<n, c>();
   P.bottomLeftCorner<c, n>() = X.topRightCorner<n, c>().transpose();
-  add_bias_drift();
+  P.diagonal().segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias_;
+  P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias_;
+  q_gyro_bias_ = q_accel_bias_ = 0.0;
 }
 
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense) {

@@ -1,7 +1,8 @@
 #pragma once
 // The self-calibration Kalman filter (docs/design.md §4-5, paper Eq. 7-13,
-// 20): the paper's 39 states and the accelerometer delay as state 39. Error-state, closed loop: navigation
-// errors are fed back after each measurement update and calibration errors folded into the compensation of
+// 20): the paper's 39 states and the accelerometer delay as state 39.
+// Error-state, closed loop: navigation errors are fed back after each
+// measurement update and calibration errors folded into the compensation of
 // the raw increments. docs/filter.md derives F, G and H for our error model.
 
 #include <Eigen/Cholesky>
@@ -120,9 +121,9 @@ class CovarianceInterval {
  public:
   void add_step(const ErrorDynamics& f, double T, double q_att, double q_vel);
   // Random-walk variance of each gyro and accelerometer bias over the steps
-  // added: put on P's bias diagonal after the transition, the interval's
-  // coupling of it into the navigation states left out (a drift over a
-  // measurement interval moves the navigation error by a fraction of 1e-4 of it).
+  // added: put on P's bias diagonal after the transition. What the walk
+  // within the interval does to the navigation states is left out: it is
+  // second order in the interval's length (docs/filter.md, "Bias drift").
   void add_bias_drift(double q_gyro_bias, double q_accel_bias) {
     q_gyro_bias_ += q_gyro_bias;
     q_accel_bias_ += q_accel_bias;
