@@ -1,6 +1,7 @@
 #pragma once
-// The 39-state self-calibration Kalman filter (docs/design.md §4-5, paper Eq. 7-13,
-// 20). Error-state, closed loop: navigation errors are fed back after each
+// The self-calibration Kalman filter (docs/design.md §4-5, paper Eq. 7-13,
+// 20): the paper's 39 states and the accelerometer delay as state 39.
+// Error-state, closed loop: navigation errors are fed back after each
 // measurement update and calibration errors folded into the compensation of
 // the raw increments. docs/filter.md derives F, G and H for our error model.
 
@@ -14,15 +15,15 @@
 
 namespace rinscal {
 
-inline constexpr int kNumStates = 39;
+inline constexpr int kNumStates = 40;
 using StateVector = Eigen::Matrix<double, kNumStates, 1>;
 using StateMatrix = Eigen::Matrix<double, kNumStates, kNumStates>;
 
-// State offsets (docs/design.md §4).
+// State offsets (docs/design.md §4; ACCEL_DELAY: docs/filter.md).
 namespace idx {
 inline constexpr int ATT = 0, VEL = 3, POS = 6, CALIB = 9;
 inline constexpr int GYRO_MATRIX = 9, GYRO_BIAS = 15, ACCEL_MATRIX = 18, ACCEL_QUAD = 27, INNER_LEVER = 30,
-                     ACCEL_BIAS = 33, OUTER_LEVER = 36;
+                     ACCEL_BIAS = 33, OUTER_LEVER = 36, ACCEL_DELAY = 39;
 }  // namespace idx
 
 struct FilterSettings {
@@ -39,6 +40,16 @@ struct FilterSettings {
   double accel_quantum_m_s = 0.0;
   // A-priori 1-sigma of the calibration parameters and the initial navigation errors.
   ImuErrors prior_sigma;
+  // Settings "model.accel_delay": false (or a zero prior) leaves state 39 out,
+  // held at the estimate's value with zero covariance: the paper's 39 states.
+  bool estimate_accel_delay = true;
+  // Settings "model.bias_drift": the gyro and accelerometer biases as random
+  // walks of these strengths (noise.gyro_bias_drift_dph_sqrt_h,
+  // noise.accel_bias_drift_ug_sqrt_h); off, they are constant over the
+  // session. The reported biases are then those at the end of the session.
+  bool estimate_bias_drift = false;
+  double gyro_bias_drift_rad_s_sqrt_s = 0.0;
+  double accel_bias_drift_m_s2_sqrt_s = 0.0;
   double initial_velocity_sigma_m_s = 0.01;
   double initial_position_sigma_m = 0.1;
   // Time updates: false runs the mechanisation in two speeds (strapdown.h;
@@ -73,13 +84,15 @@ struct LinearisationPoint {
 
 // F of the continuous error dynamics (docs/filter.md; paper Eq. 9, 20).
 // The calibration states are constant, so F = [Fnn Fnc; 0 0], and Fnc has
-// two non-zero blocks: attitude rows x the 9 gyro states, velocity rows x
-// the 18 accelerometer states (the outer lever arm enters only H).
+// three non-zero blocks: attitude rows x the 9 gyro states, velocity rows x
+// the 18 accelerometer states and x the accelerometer delay (the outer
+// lever arm enters only H).
 inline constexpr int kGyroStates = 9, kAccelStates = 18;
 struct ErrorDynamics {
   Eigen::Matrix<double, idx::CALIB, idx::CALIB> nav;
   Eigen::Matrix<double, 3, kGyroStates> gyro;
   Eigen::Matrix<double, 3, kAccelStates> accel;
+  Vec3 delay;
 };
 ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p);
 // The same as the full matrix, and its blocks back from it.
@@ -107,6 +120,14 @@ CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l_
 class CovarianceInterval {
  public:
   void add_step(const ErrorDynamics& f, double T, double q_att, double q_vel);
+  // Random-walk variance of each gyro and accelerometer bias over the steps
+  // added: put on P's bias diagonal after the transition. What the walk
+  // within the interval does to the navigation states is left out: it is
+  // second order in the interval's length (docs/filter.md, "Bias drift").
+  void add_bias_drift(double q_gyro_bias, double q_accel_bias) {
+    q_gyro_bias_ += q_gyro_bias;
+    q_accel_bias_ += q_accel_bias;
+  }
   // Applies the steps added since the last call; none: P unchanged.
   void apply(StateMatrix& P);
   bool empty() const { return steps_.empty(); }
@@ -121,9 +142,11 @@ class CovarianceInterval {
     Padded A;                                    // Fnn T, padded
     Eigen::Matrix<double, 3, kGyroStates> gyro;  // the blocks of B = Fnc T
     Eigen::Matrix<double, 3, kAccelStates> accel;
+    Vec3 delay;
     double q_att, q_vel;
   };
   std::vector<Step> steps_;
+  double q_gyro_bias_ = 0.0, q_accel_bias_ = 0.0;
 };
 
 // One step over T (no process noise): `dense` selects the plain 39x39
@@ -221,6 +244,11 @@ class CalibrationFilter {
   bool measurement_update();
   void feed_back(const StateVector& x);
   bool covariance_ok();
+  bool bias_drift() const { return settings_.estimate_bias_drift && !settings_.hold_calibration; }
+  bool delay_estimated() const {
+    return settings_.estimate_accel_delay && !settings_.hold_calibration &&
+           settings_.prior_sigma.accel_delay_s > 0.0;
+  }
 };
 
 }  // namespace rinscal
