@@ -33,18 +33,32 @@ History historyTable(const std::vector<HistoryPoint>& points) {
 }
 
 std::vector<HistoryPoint> historyPoints(const History& table) {
+  // By name, so that a history stored before the delay state (39 states,
+  // without timing.accel_delay) still reads: that state at 0, not estimated.
+  const QStringList want = columnNames();
+  std::vector<int> at(static_cast<std::size_t>(want.size()));
+  for (int c = 0; c < want.size(); ++c) {
+    at[static_cast<std::size_t>(c)] = static_cast<int>(table.columns.indexOf(want[c]));
+    if (at[static_cast<std::size_t>(c)] < 0 && !want[c].endsWith(QLatin1String(".timing.accel_delay")))
+      return {};
+  }
   std::vector<HistoryPoint> out;
-  if (table.columns != columnNames()) return out;
   const std::size_t width = static_cast<std::size_t>(table.columns.size());
   out.reserve(static_cast<std::size_t>(table.rows()));
   for (int r = 0; r < table.rows(); ++r) {
     const double* row = table.values.data() + static_cast<std::size_t>(r) * width;
+    const auto value = [&](int c) {
+      const int i = at[static_cast<std::size_t>(c)];
+      return i < 0 ? 0.0 : row[i];
+    };
     HistoryPoint p;
-    p.t_s = row[0];
-    p.pass = static_cast<int>(row[1]);
-    p.direction = row[2] != 0.0 ? TimeDirection::Reverse : TimeDirection::Forward;
-    p.estimate = Eigen::Map<const StateVector>(row + 3);
-    p.sigma = Eigen::Map<const StateVector>(row + 3 + kNumStates);
+    p.t_s = value(0);
+    p.pass = static_cast<int>(value(1));
+    p.direction = value(2) != 0.0 ? TimeDirection::Reverse : TimeDirection::Forward;
+    for (int k = 0; k < kNumStates; ++k) {
+      p.estimate[k] = value(3 + k);
+      p.sigma[k] = value(3 + kNumStates + k);
+    }
     out.push_back(p);
   }
   return out;

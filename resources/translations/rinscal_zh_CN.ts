@@ -652,10 +652,6 @@ Warning: </source>
         <translation>IMU 标定验收报告，产品 </translation>
     </message>
     <message>
-        <source>Dual-axis RINS self-calibration, 39-state Kalman filter (Li et al., Sensors 2022, 22, 5036)</source>
-        <translation>双轴旋转惯导系统自标定，39 维状态卡尔曼滤波器（Li 等，Sensors 2022, 22, 5036）</translation>
-    </message>
-    <message>
         <source>Figures</source>
         <translation>指标</translation>
     </message>
@@ -884,6 +880,10 @@ Warning: </source>
     <message>
         <source>outlier</source>
         <translation>异常值</translation>
+    </message>
+    <message>
+        <source>Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors 2022, 22, 5036) and the accelerometer delay</source>
+        <translation>双轴旋转惯导系统自标定，40 维状态卡尔曼滤波器：Li 等（Sensors 2022, 22, 5036）的 39 维状态与加速度计时间延迟</translation>
     </message>
 </context>
 <context>

@@ -48,3 +48,39 @@ TEST(CalibrationHistory, ForeignTableGivesNoPoints) {
   other.values = {1.0, 2.0};
   EXPECT_TRUE(db::historyPoints(other).empty());
 }
+
+// An archive written before the delay state holds 39-state histories: they
+// read by column name, every value in its place and the delay at 0.
+TEST(CalibrationHistory, AHistoryOfThe39StatesReadsWithTheDelayAtZero) {
+  std::vector<HistoryPoint> points(2);
+  for (int i = 0; i < 2; ++i) {
+    points[i].t_s = 10.0 * i;
+    points[i].estimate = StateVector::LinSpaced(kNumStates, 1.0 + i, 2.0 + i);
+    points[i].sigma = StateVector::Constant(0.5 + i);
+  }
+  const db::History full = db::historyTable(points);
+  db::History old;
+  const int width = static_cast<int>(full.columns.size());
+  std::vector<int> kept;
+  for (int c = 0; c < width; ++c)
+    if (!full.columns[c].endsWith(QLatin1String("timing.accel_delay"))) kept.push_back(c);
+  ASSERT_EQ(static_cast<int>(kept.size()), width - 2);
+  for (int c : kept) old.columns << full.columns[c];
+  for (int r = 0; r < full.rows(); ++r)
+    for (int c : kept) old.values.push_back(full.values[static_cast<std::size_t>(r * width + c)]);
+
+  const std::vector<HistoryPoint> back = db::historyPoints(old);
+  ASSERT_EQ(back.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(back[i].t_s, points[i].t_s);
+    for (int k = 0; k < kNumStates - 1; ++k) {
+      EXPECT_EQ(back[i].estimate[k], points[i].estimate[k]) << k;
+      EXPECT_EQ(back[i].sigma[k], points[i].sigma[k]) << k;
+    }
+    EXPECT_EQ(back[i].estimate[kNumStates - 1], 0.0);
+    EXPECT_EQ(back[i].sigma[kNumStates - 1], 0.0);
+  }
+  // A 39-state history missing another state is not one of ours.
+  old.columns.removeAt(5);
+  EXPECT_TRUE(db::historyPoints(old).empty());
+}

@@ -365,7 +365,7 @@ QString writeCalibrationPdf(const CalibrationReportData& r, const QString& filen
     d.y += 9.5;
     d.text(kLeft, d.y, kContentW, 5.0,
            Report::tr(
-               "Dual-axis RINS self-calibration, 39-state Kalman filter (Li et al., Sensors 2022, 22, 5036)"),
+               "Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors 2022, 22, 5036) and the accelerometer delay"),
            PageDocument::font(8.5), kGrey);
     d.y += 8.0;
     verdictBanner(d, r);

@@ -23,7 +23,7 @@ QString paramName(int state) {
 
 const char* kExplain =
     "Observability = -log10(sigma ratio), sigma ratio = posterior / prior 1-sigma of the parameter after\n"
-    "this path (covariance study of the 39-state filter with noise only, paper §3.3).\n"
+    "this path (covariance study of the 40-state filter with noise only, paper §3.3).\n"
     "0: the path tells nothing about it, 1: its uncertainty shrinks ten times, 2: a hundred times, 3+: a\n"
     "thousand times or more. Red: not excited (sigma ratio above 0.5); amber: less than tenfold.";
 

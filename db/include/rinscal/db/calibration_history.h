@@ -12,8 +12,9 @@ namespace rinscal::db {
 // Columns: t_s, pass, reverse (1 or 0), then x.<state> and sigma.<state> for
 // the 40 states in docs/design.md §4.2 order (the last, timing.accel_delay, s), SI.
 History historyTable(const std::vector<HistoryPoint>& points);
-// The inverse; an empty vector when the table does not have those columns
-// (a history stored before the delay state had 39: it reads as none).
+// The inverse, by column name; empty when the table lacks one of those
+// columns, but for timing.accel_delay: a history stored before the delay
+// state (39 states) reads with the delay at 0, not estimated.
 std::vector<HistoryPoint> historyPoints(const History& table);
 
 }  // namespace rinscal::db
