@@ -1,9 +1,11 @@
 # The workstation window, one folder per feature (docs/design.md §2).
 add_library(rinscal_ui STATIC
-  # common/: what several features share: work off the GUI thread, the font of aligned columns
+  # common/: what several features share: work off the GUI thread, the font of aligned columns, a dock's form
   include/rinscal/ui/common/worker_thread.h
   include/rinscal/ui/common/fixed_pitch_font.h
   src/common/fixed_pitch_font.cpp
+  include/rinscal/ui/common/form_scroll_area.h
+  src/common/form_scroll_area.cpp
   # window/: the main window, its menus and docks, dialogs, library versions
   include/rinscal/ui/window/main_window.h
   include/rinscal/ui/window/dialog_provider.h

@@ -102,12 +102,13 @@ compare() { # name exported.csv rel_bound gyro_abs accel_abs angle_abs_deg
                  name, NR, mt, mr, mg, ma, mang
           if (NR != 1800000 || mt > 1e-9 || mr > rel || mg > ga || ma > aa || mang > ang) { print name ": beyond its resolution"; exit 1 } }'
 }
-# Per-parameter |estimate - native| / native sigma, the largest of the 30.
+# Per-parameter |estimate - native| / native sigma, the largest of the 31
+# estimates (the 30 parameters and the accelerometer delay).
 max_sigma_difference() {
   jq -n --slurpfile a native.json --slurpfile b "$1" '
     [ ($a[0] | del(.format, .sigma, .noise) | paths(numbers)) as $p
       | ((($a[0] | getpath($p)) - ($b[0] | getpath($p))) / ($a[0].sigma | getpath($p)))
-      | if . < 0 then -. else . end ] | if length == 30 then max else error("\(length) parameters") end'
+      | if . < 0 then -. else . end ] | if length == 31 then max else error("\(length) parameters") end'
 }
 
 # (a): %.12g rates and angles (5e-12 relative); the ms stamps are whole and
@@ -132,7 +133,7 @@ for l in "${layouts[@]}"; do
   rc=0; "$rinscal" --batch "${args[@]}" --rounds 1 --json "$l-result.json" --quiet > /dev/null || rc=$?
   [ "$rc" -eq "$native_rc" ] || fail "$l: calibration exit $rc, the native log's $native_rc"
   d=$(max_sigma_difference "$l-result.json")
-  echo "$l: largest |estimate - native| / sigma over the 30 parameters: $d"
+  echo "$l: largest |estimate - native| / sigma over the 31 estimates: $d"
   awk -v d="$d" 'BEGIN { exit !(d < 0.01) }' || fail "$l: estimates differ from the native log's by $d sigma"
 done
 # The comparison itself can fail: one estimate moved by a twentieth of its sigma.

@@ -12,8 +12,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStyle>
@@ -27,6 +25,7 @@
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
+#include "rinscal/ui/common/form_scroll_area.h"
 
 namespace rinscal::ui {
 namespace {
@@ -301,17 +300,9 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   v->addWidget(limitsBox);
   v->addStretch(1);
   runSettingsBoxes_ = {settingsBox, noiseBox, priorBox, sessionBox, limitsBox};
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  // The form is never cut: the dock cannot get narrower than its least width.
-  scroll->setMinimumWidth(content->minimumSizeHint().width() +
-                          scroll->verticalScrollBar()->sizeHint().width() + 4);
-  scroll->setWidget(content);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 6);
-  outer->addWidget(scroll, 1);
+  outer->addWidget(formScrollArea(content, this), 1);
   auto* runBox = new QVBoxLayout;
   runBox->setContentsMargins(8, 0, 8, 0);
   runBox->addLayout(buttons);

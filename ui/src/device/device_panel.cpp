@@ -8,11 +8,10 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include "rinscal/ui/calibration/limits_chooser.h"
+#include "rinscal/ui/common/form_scroll_area.h"
 
 namespace rinscal::ui {
 
@@ -144,16 +143,9 @@ DevicePanel::DevicePanel(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   layout->addLayout(info);
   layout->addWidget(error_);
   layout->addStretch();
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(content->minimumSizeHint().width() +
-                          scroll->verticalScrollBar()->sizeHint().width() + 4);
-  scroll->setWidget(content);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  outer->addWidget(formScrollArea(content, this));
 
   connect(connect_, &QPushButton::clicked, this, &DevicePanel::connectDevice);
   connect(start_, &QPushButton::clicked, this, &DevicePanel::startSession);
