@@ -364,8 +364,8 @@ QString writeCalibrationPdf(const CalibrationReportData& r, const QString& filen
            PageDocument::font(18, true));
     d.y += 9.5;
     d.text(kLeft, d.y, kContentW, 5.0,
-           Report::tr(
-               "Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors 2022, 22, 5036) and the accelerometer delay"),
+           Report::tr("Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors "
+                      "2022, 22, 5036) and the accelerometer delay"),
            PageDocument::font(8.5), kGrey);
     d.y += 8.0;
     verdictBanner(d, r);
