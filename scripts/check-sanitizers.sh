@@ -10,27 +10,37 @@ export CCACHE_BASEDIR="$root"
 # These builds carry line tables (-g1), for which ccache hashes the working
 # folder unless told not to: without this, every fresh clone recompiled them.
 export CCACHE_NOHASHDIR=1
-run_suite() {  # name sanitizers gui ctest-regex targets...
-  local name=$1 sanitizers=$2 gui=$3 regex=$4
-  shift 4
+run_suite() {  # name sanitizers gui optimisation ctest-regex ctest-exclude targets...
+  local name=$1 sanitizers=$2 gui=$3 opt=$4 regex=$5 exclude=$6
+  shift 6
   local build="$root/build-$name"
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DRINSCAL_SANITIZE="$sanitizers" \
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$opt -DNDEBUG" -DRINSCAL_SANITIZE="$sanitizers" \
     -DRINSCAL_BUILD_GUI="$gui" -DRINSCAL_BUILD_BENCH=OFF > "$build-configure.log" \
     || { cat "$build-configure.log"; exit 1; }
   cmake --build "$build" --target "$@"
-  (cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -R "$regex")
+  (cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -R "$regex" -E "$exclude")
 }
 fuzz_targets=$(cd "$root/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# Every core and db test and fuzz corpus but one: the accelerometer delay's
+# two full calibrations run the filter code every calibrator test here runs
+# (the delay state is on by default), a minute of the stage.
 # shellcheck disable=SC2086
-run_suite asan "address;undefined" OFF "." test_core test_db rinscal_crash_child rinscal_archive_writer $fuzz_targets
+run_suite asan "address;undefined" OFF -O2 "." "^Calibrator\\.AccelerometerDelayIsEstimated" \
+  test_core test_db rinscal_crash_child rinscal_archive_writer $fuzz_targets
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp
 # The threaded tests: core's online calibration and random cancels, the path
 # designer's scoring on both cores (its determinism and cancel tests; the
 # brute-force and shortest searches run the same scoring longer, 8 minutes
 # under TSan), the GUI calibration run and cancel, the GUI verification, and
-# device recording (headless and from the dock).
-run_suite tsan "thread" ON "Online|Cancel|^PathDesign\\.IsDeterministic|^test_calibration_gui|^test_verification_view|^device\\.|^test_device_panel" \
-  test_core test_calibration_gui test_verification_view test_device_session test_device_panel rinscal rins-emulator
+# device recording (headless and from the dock). The GUI tests offscreen
+# only: their threads are the same under Xvfb, which renders the 3-D view
+# (the README stage runs both). -O1: TSan's instrumentation, not the
+# optimiser, sets these tests' pace, and the GUI stack compiles a quarter
+# faster.
+run_suite tsan "thread" ON -O1 \
+  "Online|Cancel|^PathDesign\\.IsDeterministic|^test_calibration_gui\\.offscreen|^test_verification_view\\.offscreen|^device\\.|^test_device_panel\\.offscreen" \
+  "^$" test_core test_calibration_gui test_verification_view test_device_session test_device_panel rinscal rins-emulator
