@@ -360,14 +360,10 @@ QString writeCalibrationPdf(const CalibrationReportData& r, const QString& filen
         {Report::tr("IMU calibration acceptance report"), r.unitSerial, r.softwareVersion, r.createdUtc},
         pages);
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
-    d.text(kLeft, d.y, kContentW, 9.0, Report::tr("IMU calibration acceptance report"),
-           PageDocument::font(18, true));
-    d.y += 9.5;
-    d.text(kLeft, d.y, kContentW, 5.0,
-           Report::tr("Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors "
-                      "2022, 22, 5036) and the accelerometer delay"),
-           PageDocument::font(8.5), kGrey);
-    d.y += 8.0;
+    d.title(
+        Report::tr("IMU calibration acceptance report"),
+        Report::tr("Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors "
+                   "2022, 22, 5036) and the accelerometer delay"));
     verdictBanner(d, r);
     sessionBlock(d, r);
     std::size_t done = std::min(pathRows, kFirstPageRows);

@@ -77,6 +77,14 @@ void PageDocument::plot(QwtPlot& plot, double x, double y, double w, double h) {
   renderer.render(&plot, &painter_, rect(x, y, w, h));
 }
 
+void PageDocument::title(const QString& title, const QString& subtitle) {
+  text(kLeft, y, kContentW, 9.0, title, font(18, true));
+  y += 9.5;
+  if (subtitle.isEmpty()) return;
+  text(kLeft, y, kContentW, 5.0, subtitle, font(8.5), kGrey);
+  y += 8.0;
+}
+
 void PageDocument::heading(const QString& s) {
   y += 3.0;
   text(kLeft, y, kContentW, 6.0, s, font(11.5, true));

@@ -69,6 +69,9 @@ class PageDocument {
   // pixels (96 dpi here) and scales the painter to the page.
   void plot(QwtPlot& plot, double x, double y, double w, double h);
 
+  // The report's title at the top of its first page and, when given, a grey
+  // line under it saying what was done; advances y.
+  void title(const QString& title, const QString& subtitle = QString());
   // A section heading with a rule under it; advances y.
   void heading(const QString& s);
   // A verdict banner: colour AND the word, a line of detail under it, and a

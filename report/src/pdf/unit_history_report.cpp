@@ -22,8 +22,7 @@ QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filen
     PageDocument d(writer, {Report::tr("unit history"), r.unitSerial, r.softwareVersion, r.createdUtc},
                    pages);
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
-    d.text(kLeft, d.y, kContentW, 9.0, Report::tr("Unit history"), PageDocument::font(18, true));
-    d.y += 9.5;
+    d.title(Report::tr("Unit history"));
     int accepted = 0;
     for (const UnitSession& u : h.sessions) accepted += u.accepted;
     const auto day = [](double t) {

@@ -74,14 +74,9 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
                     r.createdUtc},
                    1);
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
-    d.text(kLeft, d.y, kContentW, 9.0, Report::tr("Verification by free inertial navigation"),
-           PageDocument::font(18, true));
-    d.y += 9.5;
-    d.text(kLeft, d.y, kContentW, 5.0,
-           Report::tr("Fine alignment on the initial static dwell, then free inertial navigation with "
-                      "rotation modulation"),
-           PageDocument::font(8.5), kGrey);
-    d.y += 8.0;
+    d.title(Report::tr("Verification by free inertial navigation"),
+            Report::tr("Fine alignment on the initial static dwell, then free inertial navigation with "
+                       "rotation modulation"));
     const double drift = units::to_nmi_per_h(r.compensated->summary.drift_m_s);
     d.banner(r.verdict.passed,
              r.verdict.limit_m_s
