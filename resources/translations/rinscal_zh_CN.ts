@@ -882,8 +882,8 @@ Warning: </source>
         <translation>异常值</translation>
     </message>
     <message>
-        <source>Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors 2022, 22, 5036) and the accelerometer delay</source>
-        <translation>双轴旋转惯导系统自标定，40 维状态卡尔曼滤波器：Li 等（Sensors 2022, 22, 5036）的 39 维状态与加速度计时间延迟</translation>
+        <source>Dual-axis RINS self-calibration, Li et al. (Sensors 2022, 22, 5036), 40 states with the accelerometer delay</source>
+        <translation>双轴旋转惯导系统自标定，Li 等（Sensors 2022, 22, 5036），含加速度计时间延迟的 40 维状态</translation>
     </message>
 </context>
 <context>

@@ -360,10 +360,9 @@ QString writeCalibrationPdf(const CalibrationReportData& r, const QString& filen
         {Report::tr("IMU calibration acceptance report"), r.unitSerial, r.softwareVersion, r.createdUtc},
         pages);
     if (!d.ok()) return QStringLiteral("%1: cannot write").arg(filename);
-    d.title(
-        Report::tr("IMU calibration acceptance report"),
-        Report::tr("Dual-axis RINS self-calibration, 40-state Kalman filter: the 39 of Li et al. (Sensors "
-                   "2022, 22, 5036) and the accelerometer delay"));
+    d.title(Report::tr("IMU calibration acceptance report"),
+            Report::tr("Dual-axis RINS self-calibration, Li et al. (Sensors 2022, 22, 5036), 40 states with "
+                       "the accelerometer delay"));
     verdictBanner(d, r);
     sessionBlock(d, r);
     std::size_t done = std::min(pathRows, kFirstPageRows);
