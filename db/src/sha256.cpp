@@ -6,6 +6,8 @@
 namespace rinscal::db {
 
 QString sha256Of(const QString& filename) {
+  // No file (a simulated session's log): QFile would warn on every archive write.
+  if (filename.isEmpty()) return {};
   QFile f(filename);
   if (!f.open(QIODevice::ReadOnly)) return {};
   QCryptographicHash hash(QCryptographicHash::Sha256);

@@ -72,8 +72,14 @@ TEST(Sha256, AFileOfManyBlocksHashesAsItsBytes) {
 TEST(Sha256, AFileThatCannotBeReadHasNone) {
   QTemporaryDir dir;
   EXPECT_EQ(sha256Of(dir.filePath(QStringLiteral("missing"))), QString());
-  EXPECT_EQ(sha256Of(QString()), QString());
   EXPECT_EQ(sha256Of(dir.path()), QString());  // a folder
+  // No name, as for a simulated session: nothing, and no Qt warning on stderr.
+  static int warnings = 0;
+  const QtMessageHandler previous = qInstallMessageHandler(
+      [](QtMsgType type, const QMessageLogContext&, const QString&) { warnings += type == QtWarningMsg; });
+  EXPECT_EQ(sha256Of(QString()), QString());
+  qInstallMessageHandler(previous);
+  EXPECT_EQ(warnings, 0);
 }
 
 TEST(Provenance, TheLoginNameIsUserElseUnknown) {
