@@ -53,6 +53,7 @@ add_library(rinscal_core STATIC
   src/calibration/acceptance.cpp
   src/calibration/unit_history.cpp
   src/calibration/noise_identification.cpp
+  src/calibration/model_check.cpp
   # verification/: free inertial navigation with a given calibration
   src/verification/free_navigation.cpp
   src/verification/verifier.cpp

@@ -25,11 +25,12 @@ fuzz_targets=$(cd "$root/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# Every core and db test and fuzz corpus but one: the accelerometer delay's
-# two full calibrations run the filter code every calibrator test here runs
-# (the delay state is on by default), a minute of the stage.
+# Every core and db test and fuzz corpus but two: the accelerometer delay's
+# and the bias drift's full calibrations (each with its model check) run the
+# filter code every calibrator test here runs (the delay state and the check
+# are on by default), two minutes of the stage.
 # shellcheck disable=SC2086
-run_suite asan "address;undefined" OFF -O2 "." "^Calibrator\\.AccelerometerDelayIsEstimated" \
+run_suite asan "address;undefined" OFF -O2 "." "^Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData)" \
   test_core test_db rinscal_crash_child rinscal_archive_writer $fuzz_targets
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp
 # The threaded tests: core's online calibration and random cancels, the path

@@ -57,14 +57,17 @@ void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& tru
 }
 
 void print_acceptance(const AcceptanceResult& a, const std::string& limits_name) {
+  if (!a.model_check_failed()) std::printf("model check: %s\n", model_check_summary(a.model_check).c_str());
   if (a.passed) {
     std::printf("acceptance: ACCEPTED against %s\n", limits_name.c_str());
     return;
   }
-  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed%s\n", limits_name.c_str(),
+  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed%s%s\n", limits_name.c_str(),
               a.failed_count(),
-              a.consistency_problems.empty() ? ":" : ", and the sigma is not consistent with the data:");
+              a.consistency_problems.empty() ? "" : ", the sigma is not consistent with the data",
+              a.model_check_failed() ? ", the data show an effect the error model leaves out:" : ":");
   for (const std::string& p : a.consistency_problems) std::printf("  consistency: %s\n", p.c_str());
+  if (a.model_check_failed()) std::printf("  model check: %s\n", a.model_check.reason.c_str());
   for (int i = 0; i < kNumCalibParams; ++i)
     if (!a.parameters[i].passed)
       std::printf("  %-24s FAIL: %s\n", calib_param_names()[i], a.parameters[i].reason.c_str());

@@ -106,6 +106,12 @@ add_test(NAME app.noise_identification
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_noise.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/noise)
 set_tests_properties(app.noise_identification PROPERTIES TIMEOUT 300)
 
+# The model check: a delayed-accelerometer log with the defaults and with the
+# delay off (rejected in the output, the acceptance JSON and the report).
+add_test(NAME app.model_check
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_model_check.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/model_check)
+set_tests_properties(app.model_check PROPERTIES TIMEOUT 300)
+
 # Import: the default session in three foreign layouts (rates with
 # permuted axes and a decimal comma; pulses with a counter; NovAtel IMR with a
 # 100 Hz gimbal log) reads back to the native samples and calibrates to the

@@ -631,15 +631,19 @@ ImuErrors end_of_session_truth(const Scenario& sc) {
   return t;
 }
 
+// The bias drift: left to the data (the default), estimated at the default
+// strengths times --drift-scale, or off.
+enum class Drift { FromData, Estimated, Off };
 struct ModelVariant {
   const char* name;
-  bool accel_delay, bias_drift;
+  bool accel_delay;
+  Drift bias_drift;
 };
 constexpr ModelVariant kModelVariants[] = {
-    {"defaults", true, false}, {"both", true, true}, {"off", false, false}};
+    {"defaults", true, Drift::FromData}, {"both", true, Drift::Estimated}, {"off", false, Drift::Off}};
 
 int model_study(int seeds, double rate_hz, const std::string& only, const std::string& only_variant,
-                double drift_scale) {
+                double drift_scale, double meas_v, double meas_p) {
   constexpr int kGroups = 9;
   const AcceptanceLimits limits = default_limits();
   int count[kGroups] = {};
@@ -648,8 +652,8 @@ int model_study(int seeds, double rate_hz, const std::string& only, const std::s
               seeds);
   std::printf("%-15s %-8s", "case", "model");
   for (int g = 0; g < kGroups; ++g) std::printf(" %6.6s", group_name(static_cast<ParamGroup>(g)));
-  std::printf(" %7s %7s %8s %9s %8s %9s %9s %7s\n", "overall", "max|z|", "accepted", "acc>3sig", "NIS/row",
-              "delay us", "sigma us", "z delay");
+  std::printf(" %7s %7s %8s %9s %8s %9s %9s %7s %8s %7s %7s\n", "overall", "max|z|", "accepted", "acc>3sig",
+              "NIS/row", "delay us", "sigma us", "z delay", "check", "rms zd", "rms zb");
   bool found = false;
   for (const ModelCase& c : kModelCases)
     for (const ModelVariant& v : kModelVariants) {
@@ -657,7 +661,8 @@ int model_study(int seeds, double rate_hz, const std::string& only, const std::s
       found = true;
       double sq[kGroups] = {}, sq_err[kGroups] = {}, sq_all = 0.0, zmax = 0.0, nis = 0.0, delay_sq = 0.0,
              delay_sigma = 0.0, delay_z_sq = 0.0;
-      int accepted = 0, contradicted = 0;
+      int accepted = 0, contradicted = 0, check_failed = 0;
+      double check_delay_sq = 0.0, check_drift_sq = 0.0;
       for (int seed = 0; seed < seeds; ++seed) {
         Scenario sc = seeded(default_scenario(), 300 + seed, rate_hz);
         c.apply(sc);
@@ -667,9 +672,13 @@ int model_study(int seeds, double rate_hz, const std::string& only, const std::s
         for (auto& smp : samples) sim.next(smp);
         CalibrationSettings cs;
         cs.filter.estimate_accel_delay = v.accel_delay;
-        cs.filter.estimate_bias_drift = v.bias_drift;
-        cs.filter.gyro_bias_drift_rad_s_sqrt_s *= drift_scale;
-        cs.filter.accel_bias_drift_m_s2_sqrt_s *= drift_scale;
+        cs.filter.estimate_bias_drift = v.bias_drift != Drift::Off;
+        if (v.bias_drift == Drift::Estimated) {
+          cs.filter.gyro_bias_drift_rad_s_sqrt_s = drift_scale * default_gyro_bias_drift_rad_s_sqrt_s();
+          cs.filter.accel_bias_drift_m_s2_sqrt_s = drift_scale * default_accel_bias_drift_m_s2_sqrt_s();
+        }
+        if (meas_v > 0.0) cs.filter.meas_velocity_sigma_m_s = meas_v;
+        if (meas_p > 0.0) cs.filter.meas_position_sigma_m = meas_p;
         Calibrator cal(sc.site, cs);
         for (const ImuSample& smp : samples) cal.push(smp);
         const CalibrationResult r = cal.run();
@@ -693,16 +702,24 @@ int model_study(int seeds, double rate_hz, const std::string& only, const std::s
         zmax = std::max(zmax, zm);
         const bool ok = judge_calibration(limits, r, std::nullopt).passed;
         accepted += ok;
+        check_failed += !r.model_check.passed;
+        check_delay_sq += r.model_check.delay_z * r.model_check.delay_z;
+        check_drift_sq += r.model_check.drift_chi2 / 6.0;
+        if (!r.model_check.passed) std::fprintf(stderr, "  %s\n", r.model_check.reason.c_str());
+        std::fprintf(stderr, "  drift z:");
+        for (double z : r.model_check.drift_z) std::fprintf(stderr, " %6.2f", z);
+        std::fprintf(stderr, "  chi2 %.1f\n", r.model_check.drift_chi2);
         contradicted += ok && zm > 3.0;
         for (const PassSummary& p : r.passes) nis += p.mean_nis / kMeasurementRows / r.passes.size();
         std::fprintf(stderr, "%s seed %d done\n", c.name, seed);
       }
       std::printf("%-15s %-8s", c.name, v.name);
       for (int g = 0; g < kGroups; ++g) std::printf(" %6.2f", std::sqrt(sq[g] / (count[g] * seeds)));
-      std::printf(" %7.2f %7.1f %5d/%-2d %9d %8.3f %9.1f %9.1f %7.2f\n",
+      std::printf(" %7.2f %7.1f %5d/%-2d %9d %8.3f %9.1f %9.1f %7.2f %5d/%-2d %7.2f %7.2f\n",
                   std::sqrt(sq_all / (kNumCalibParams * seeds)), zmax, accepted, seeds, contradicted,
                   nis / seeds, units::to_us(std::sqrt(delay_sq / seeds)), units::to_us(delay_sigma / seeds),
-                  std::sqrt(delay_z_sq / seeds));
+                  std::sqrt(delay_z_sq / seeds), check_failed, seeds, std::sqrt(check_delay_sq / seeds),
+                  std::sqrt(check_drift_sq / seeds));
       std::printf("%-24s", "  RMS error");
       for (int g = 0; g < kGroups; ++g) std::printf(" %6.3g", std::sqrt(sq_err[g] / (count[g] * seeds)));
       std::printf("\n");
@@ -926,9 +943,9 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--rounds") == 0 &&
              (command == "noise" || command == "rounds" || command == "design"))
       rounds = std::atoi(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--meas-velocity-sigma") == 0 && command == "noise")
+    else if (std::strcmp(argv[i], "--meas-velocity-sigma") == 0 && (command == "noise" || command == "model"))
       meas_v = std::atof(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--meas-position-sigma") == 0 && command == "noise")
+    else if (std::strcmp(argv[i], "--meas-position-sigma") == 0 && (command == "noise" || command == "model"))
       meas_p = std::atof(argv[i + 1]);
     else if (std::strcmp(argv[i], "--case") == 0 && command == "model")
       only_case = argv[i + 1];
@@ -940,7 +957,8 @@ int main(int argc, char** argv) {
       return usage();
   }
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
-  if (command == "model") return model_study(seeds, rate, only_case, only_variant, drift_scale);
+  if (command == "model")
+    return model_study(seeds, rate, only_case, only_variant, drift_scale, meas_v, meas_p);
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
   if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);

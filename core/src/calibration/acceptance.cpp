@@ -226,11 +226,57 @@ DriftVerdict evaluate_drift(const AcceptanceLimits& limits, double drift_m_s) {
   return v;
 }
 
+namespace {
+
+json model_check_json(const ModelCheck& c) {
+  json j = {
+      {"made", c.made},
+      {"passed", c.passed},
+      {"reason", c.reason},
+  };
+  if (c.delay_tested)
+    j["accel_delay"] = {{"delay_us", units::to_us(c.delay_s)}, {"z", c.delay_z}, {"bound_z", kMaxDelayZ}};
+  if (c.drift_tested) {
+    json z = json::array();
+    for (double v : c.drift_z) z.push_back(v);
+    j["bias_drift"] = {
+        {"z", z}, {"chi2", c.drift_chi2}, {"bound_chi2", kMaxDriftChi2}, {"found", c.drift_found}};
+  }
+  return j;
+}
+
+ModelCheck model_check_from_json(const json& j) {
+  ModelCheck c;
+  c.made = j.value("made", false);
+  c.passed = j.value("passed", true);
+  c.reason = j.value("reason", std::string());
+  const auto delay = j.find("accel_delay");
+  if (delay != j.end() && delay->is_object()) {
+    c.delay_tested = true;
+    c.delay_s = units::us(delay->value("delay_us", 0.0));
+    c.delay_z = delay->value("z", 0.0);
+  }
+  const auto drift = j.find("bias_drift");
+  if (drift != j.end() && drift->is_object()) {
+    c.drift_tested = true;
+    c.drift_chi2 = drift->value("chi2", 0.0);
+    c.drift_found = drift->value("found", false);
+    const auto z = drift->find("z");
+    if (z != drift->end() && z->is_array())
+      for (std::size_t k = 0; k < c.drift_z.size() && k < z->size(); ++k)
+        if ((*z)[k].is_number()) c.drift_z[k] = (*z)[k].get<double>();
+  }
+  return c;
+}
+
+}  // namespace
+
 AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
                                    const std::optional<ImuErrors>& previous) {
   AcceptanceResult a = evaluate_acceptance(limits, {result.estimate, result.sigma}, previous);
   a.consistency_problems = result.consistency.problems;
-  if (!a.consistency_problems.empty()) a.passed = false;
+  a.model_check = result.model_check;
+  if (!a.consistency_problems.empty() || a.model_check_failed()) a.passed = false;
   return a;
 }
 
@@ -258,7 +304,8 @@ std::string acceptance_to_json(const AcceptanceResult& a, const std::string& lim
       {"failed", a.failed_count()},
       {"compared_with_previous", a.has_previous},
       {"parameters", params},
-      {"consistency", {{"ok", a.consistency_problems.empty()}, {"problems", a.consistency_problems}}}};
+      {"consistency", {{"ok", a.consistency_problems.empty()}, {"problems", a.consistency_problems}}},
+      {"model_check", model_check_json(a.model_check)}};
   return add_noise_report(j.dump(), noise);
 }
 
@@ -286,6 +333,8 @@ StoredAcceptance acceptance_from_json(const std::string& text) {
     n.consistency.ok = n.consistency.problems.empty();
     stored.noise = n;
   }
+  const auto check = j.find("model_check");
+  if (check != j.end() && check->is_object()) stored.model_check = model_check_from_json(*check);
   return stored;
 }
 

@@ -7,6 +7,14 @@
 
 namespace rinscal {
 
+double default_gyro_bias_drift_rad_s_sqrt_s() {
+  // A bias that wanders by 0.01 deg/h and 20 ug (1 sigma) over 30 minutes,
+  // the warm-up of docs/accuracy.md ("Model"): 0.014 deg/h/sqrt(h) and
+  // 28 ug/sqrt(h), per sqrt(h) = 60 sqrt(s) as the settings file writes them.
+  return units::deg_per_h(0.014) / 60.0;
+}
+double default_accel_bias_drift_m_s2_sqrt_s() { return units::ug(28.0) / 60.0; }
+
 FilterSettings default_filter_settings() {
   FilterSettings s;
   s.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(0.0005);
@@ -24,11 +32,6 @@ FilterSettings default_filter_settings() {
   p.inner_lever_arm.setConstant(units::mm(10));
   p.outer_lever_arm.setConstant(units::mm(100));
   p.accel_delay_s = units::ms(1.0);
-  // A bias that wanders by 0.01 deg/h and 20 ug (1 sigma) over 30 minutes,
-  // the warm-up of docs/accuracy.md ("Model"): 0.014 deg/h/sqrt(h) and
-  // 28 ug/sqrt(h), per sqrt(h) = 60 sqrt(s) as the settings file writes them.
-  s.gyro_bias_drift_rad_s_sqrt_s = units::deg_per_h(0.014) / 60.0;
-  s.accel_bias_drift_m_s2_sqrt_s = units::ug(28.0) / 60.0;
   return s;
 }
 

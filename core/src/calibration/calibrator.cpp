@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -160,7 +161,8 @@ NoiseReport resolve_noise(const CalibrationSettings& settings, NoiseIdentificati
 // the next.
 class Calibrator::Run {
  public:
-  Run(const Calibrator& calibrator, CalibrationObserver* observer, const std::atomic<bool>* stop);
+  Run(const Calibrator& calibrator, const CalibrationSettings& settings, CalibrationObserver* observer,
+      const std::atomic<bool>* stop);
 
   // Waits for the online data, checks them, resolves the noise and aligns;
   // false when the run ends here (take_result(): cancelled, or the error).
@@ -209,10 +211,10 @@ class Calibrator::Run {
   std::optional<CalibrationFilter> filter_;
 };
 
-Calibrator::Run::Run(const Calibrator& calibrator, CalibrationObserver* observer,
-                     const std::atomic<bool>* stop)
+Calibrator::Run::Run(const Calibrator& calibrator, const CalibrationSettings& settings,
+                     CalibrationObserver* observer, const std::atomic<bool>* stop)
     : calibrator_(calibrator),
-      settings_(calibrator.settings_),
+      settings_(settings),
       s_(calibrator.samples_),
       observer_(observer),
       stop_(stop),
@@ -438,12 +440,55 @@ CalibrationResult Calibrator::Run::finish(End end) {
   return take_result();
 }
 
-CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atomic<bool>* stop) const {
-  Run job(*this, observer, stop);
+CalibrationResult Calibrator::run_with(const CalibrationSettings& settings, CalibrationObserver* observer,
+                                       const std::atomic<bool>* stop) const {
+  Run job(*this, settings, observer, stop);
   if (!job.prepare()) return job.take_result();
   Run::End end = Run::End::Complete;
   for (int pass = 0; pass < job.passes() && end == Run::End::Complete; ++pass) end = job.pass(pass);
   return job.finish(end);
+}
+
+// The run, and the model check's calibration of the same data beside it
+// (model_check.h): offline on the second core while the run works, online
+// once the data are all in. A drift left to the data and found there is
+// calibrated again with the biases drifting at the default strengths.
+CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atomic<bool>* stop) const {
+  const FilterSettings& fs = settings_.filter;
+  CalibrationSettings extended = settings_;
+  extended.filter = extended_model(fs);
+  extended.online = false;
+  const bool check = settings_.check_model && (!fs.estimate_accel_delay || !fs.drifts());
+  const auto run_extended = [this, &extended, stop] { return run_with(extended, nullptr, stop); };
+  std::future<CalibrationResult> checked;
+  if (check && !settings_.online) checked = std::async(std::launch::async, run_extended);
+  CalibrationResult result = run_with(settings_, observer, stop);
+  if (!check || (!result.ok && !checked.valid())) return result;
+  const CalibrationResult x = checked.valid() ? checked.get() : run_extended();
+  if (!result.ok) return result;
+  if (!x.ok) {
+    result.warnings.push_back("the model check could not be made: " +
+                              (x.error.empty() ? std::string("stopped") : x.error));
+    return result;
+  }
+  result.model_check = check_model(fs, result.estimate, result.sigma, x.estimate, x.sigma);
+  ModelCheck& c = result.model_check;
+  if (!fs.drift_from_data() || !c.drift_failed() || (c.delay_tested && std::abs(c.delay_z) > kMaxDelayZ))
+    return result;
+  CalibrationSettings drifting = settings_;
+  drifting.online = false;
+  drifting.filter.gyro_bias_drift_rad_s_sqrt_s = default_gyro_bias_drift_rad_s_sqrt_s();
+  drifting.filter.accel_bias_drift_m_s2_sqrt_s = default_accel_bias_drift_m_s2_sqrt_s();
+  CalibrationResult d = run_with(drifting, nullptr, stop);
+  if (!d.ok) return result;  // the constant-bias run, rejected by its check
+  d.model_check = c;
+  d.model_check.passed = true;
+  d.model_check.drift_found = true;
+  d.warnings.push_back(c.reason +
+                       ": the biases are estimated as random walks of the default strengths "
+                       "and reported as they are at the end of the session");
+  d.model_check.reason.clear();
+  return d;
 }
 
 }  // namespace rinscal

@@ -158,8 +158,8 @@ ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
   // As the filter does: the time updates up to a measurement composed and
   // applied together (CovarianceInterval), or dense steps for the reference.
   CovarianceInterval interval;
-  const double qbg = fs.estimate_bias_drift ? std::pow(fs.gyro_bias_drift_rad_s_sqrt_s, 2) : 0.0;
-  const double qba = fs.estimate_bias_drift ? std::pow(fs.accel_bias_drift_m_s2_sqrt_s, 2) : 0.0;
+  const double qbg = fs.drifts() ? std::pow(fs.gyro_bias_drift_rad_s_sqrt_s, 2) : 0.0;
+  const double qba = fs.drifts() ? std::pow(fs.accel_bias_drift_m_s2_sqrt_s, 2) : 0.0;
   const auto time_update = [&](const LinearisationPoint& p, double T) {
     if (!fs.dense_reference) {
       interval.add_step(error_dynamics_blocks(p), T, qa * T, qv * T);

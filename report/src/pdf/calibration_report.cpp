@@ -192,6 +192,10 @@ void noiseBlock(PageDocument& d, const CalibrationReportData& r) {
               : Report::tr("Consistency: FAILED, the calibration is not accepted on its sigma:");
   for (const std::string& p : r.acceptance.consistency_problems)
     text += QStringLiteral("\n\u2022 ") + QString::fromStdString(p);
+  if (r.acceptance.model_check.made)
+    text += QStringLiteral("\n") +
+            Report::tr("Model check (the data against the error model): %1")
+                .arg(QString::fromStdString(model_check_summary(r.acceptance.model_check)));
   d.y += d.text(kLeft, d.y, kContentW, 30.0, text, PageDocument::font(7.8), kInk,
                 Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += 2.0;

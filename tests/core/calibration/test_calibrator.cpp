@@ -5,6 +5,7 @@
 
 #include "calibration_targets.h"
 #include "filter_step.h"
+#include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/scenario.h"
@@ -486,33 +487,57 @@ TEST(Calibrator, AccelerometerDelayIsEstimatedAndTheMisalignmentsStayAtTheCleanL
   EXPECT_GT(z_off.cwiseAbs().maxCoeff(), 3.0);
   EXPECT_EQ(off.sigma.accel_delay_s, 0.0);
   EXPECT_EQ(off.estimate.accel_delay_s, 0.0);
+  // The model check: the delay's model passes; the one without it finds the
+  // delay in the data beyond kMaxDelayZ, and the verdict is a rejection.
+  std::printf("model check without the state: %s\n", off.model_check.reason.c_str());
+  EXPECT_TRUE(on.model_check.made && on.model_check.passed) << on.model_check.reason;
+  EXPECT_TRUE(off.model_check.delay_tested);
+  EXPECT_GT(off.model_check.delay_z, kMaxDelayZ);
+  EXPECT_NEAR(off.model_check.delay_s, sc.timing.accel_delay_s, units::us(30.0));
+  EXPECT_FALSE(off.model_check.passed);
+  EXPECT_FALSE(judge_calibration(default_limits(), off, std::nullopt).passed);
+  EXPECT_TRUE(judge_calibration(default_limits(), on, std::nullopt).passed);
 }
 
-TEST(Calibrator, BiasDriftEstimatedGivesTheEndOfSessionBiases) {
+TEST(Calibrator, BiasDriftFoundInTheDataGivesTheEndOfSessionBiases) {
   // The linear warm-up of docs/accuracy.md: 0.01 deg/h and 20 ug over the
-  // 30 minutes. With the biases as random walks (the default strength is
-  // this warm-up's size) the reported biases are those at the end, within
-  // 3 sigma; held constant, the accelerometer biases land between the start
+  // 30 minutes. With the defaults the model check finds it (its chi^2 over
+  // the six biases beyond kMaxDriftChi2), the biases are then estimated as
+  // random walks and the reported ones are those at the end, within 3 sigma.
+  // Held constant ("off"), the accelerometer biases land between the start
   // and the end and miss the end by more (rinscal-bench model: 12 RMS
-  // error/sigma over 10 seeds).
+  // error/sigma over 10 seeds): the check rejects that run. On a clean log
+  // the check passes and leaves the constant-bias result.
   Scenario sc = short_scenario();
   sc.gyro_warm_up.rate_per_s = Vec3::Constant(units::deg_per_h(0.01) / sc.duration_s);
   sc.accel_warm_up.rate_per_s = Vec3::Constant(units::ug(20.0) / sc.duration_s);
   ImuErrors end = sc.truth;
   end.gyro_bias += sc.gyro_warm_up.rate_per_s * sc.duration_s;
   end.accel_bias += sc.accel_warm_up.rate_per_s * sc.duration_s;
-  CalibrationSettings drift = settings();
-  drift.filter.estimate_bias_drift = true;
-  const CalibrationResult on = calibrate(sc, drift);
-  const CalibrationResult off = calibrate(sc, settings());
-  ASSERT_TRUE(on.ok && off.ok);
-  const Vec3 z_on = (on.estimate.accel_bias - end.accel_bias).cwiseQuotient(on.sigma.accel_bias);
+  CalibrationSettings constant = settings();
+  constant.filter.estimate_bias_drift = false;
+  const CalibrationResult found = calibrate(sc, settings());
+  const CalibrationResult off = calibrate(sc, constant);
+  const CalibrationResult clean = calibrate(short_scenario(), settings());
+  ASSERT_TRUE(found.ok && off.ok && clean.ok);
+  const Vec3 z_found = (found.estimate.accel_bias - end.accel_bias).cwiseQuotient(found.sigma.accel_bias);
   const Vec3 z_off = (off.estimate.accel_bias - end.accel_bias).cwiseQuotient(off.sigma.accel_bias);
-  const CalibVector all_on = (on.estimate.to_vector() - end.to_vector()).cwiseQuotient(on.sigma.to_vector());
+  const CalibVector all =
+      (found.estimate.to_vector() - end.to_vector()).cwiseQuotient(found.sigma.to_vector());
   std::printf(
-      "accel bias error/sigma against the end: drift estimated %.2f %.2f %.2f, constant %.2f %.2f %.2f; "
-      "largest of all with drift %.2f\n",
-      z_on.x(), z_on.y(), z_on.z(), z_off.x(), z_off.y(), z_off.z(), all_on.cwiseAbs().maxCoeff());
-  EXPECT_LT(all_on.cwiseAbs().maxCoeff(), 3.0);
+      "accel bias error/sigma against the end: drift found %.2f %.2f %.2f, constant %.2f %.2f %.2f; "
+      "largest of all with drift %.2f; chi2 %.1f drifting, %.1f clean (bound %.1f)\n",
+      z_found.x(), z_found.y(), z_found.z(), z_off.x(), z_off.y(), z_off.z(), all.cwiseAbs().maxCoeff(),
+      found.model_check.drift_chi2, clean.model_check.drift_chi2, kMaxDriftChi2);
+  EXPECT_TRUE(found.model_check.drift_found);
+  EXPECT_TRUE(found.model_check.passed);
+  EXPECT_LT(all.cwiseAbs().maxCoeff(), 3.0);
   EXPECT_GT(z_off.cwiseAbs().maxCoeff(), 3.0);
+  EXPECT_FALSE(off.model_check.passed);
+  EXPECT_GT(off.model_check.drift_chi2, kMaxDriftChi2);
+  EXPECT_NE(off.model_check.reason.find("the biases drift"), std::string::npos) << off.model_check.reason;
+  EXPECT_FALSE(judge_calibration(default_limits(), off, std::nullopt).passed);
+  EXPECT_TRUE(clean.model_check.made && clean.model_check.passed);
+  EXPECT_FALSE(clean.model_check.drift_found);
+  EXPECT_LT(clean.model_check.drift_chi2, kMaxDriftChi2);
 }

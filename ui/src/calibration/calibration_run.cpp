@@ -145,6 +145,7 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
         result->consistency = stored.noise->consistency;
         o.noiseKnown = true;
       }
+      if (stored.model_check) result->model_check = *stored.model_check;
     } catch (const std::exception&) {
       // A record that no longer parses: judged again without what it recorded.
     }

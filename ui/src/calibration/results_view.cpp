@@ -342,6 +342,16 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
                .arg(o.limitsName)
                .arg(kNumCalibParams);
     style = QStringLiteral("color: #1b6e2e; background: #e3f2e6; border: 1px solid #7fbf8f;");
+  } else if (a.model_check_failed()) {
+    text = a.failed_count() == 0
+               ? tr("REJECTED against %1 \u2014 the data show an effect the error model leaves out")
+                     .arg(o.limitsName)
+               : tr("REJECTED against %1 \u2014 %2 of %3 parameters outside the limits, and the data show an "
+                    "effect the error model leaves out")
+                     .arg(o.limitsName)
+                     .arg(a.failed_count())
+                     .arg(kNumCalibParams);
+    style = QStringLiteral("color: #a31616; background: #fbe4e4; border: 1px solid #d08080;");
   } else if (!a.consistency_problems.empty()) {
     text = a.failed_count() == 0
                ? tr("REJECTED against %1 \u2014 the sigma is not consistent with the data").arg(o.limitsName)
@@ -368,6 +378,12 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
   h << (o.previous ? tr("compared with the active set of session %1").arg(o.previousSession.value_or(0))
                    : tr("no active set to compare with"));
   header_->setText(h.join(QStringLiteral(" \u00b7 ")));
+  // The data against the error model (model_check.h), for a run that made the check.
+  const QString modelCheck =
+      a.model_check.made
+          ? QStringLiteral("\n") +
+                tr("Model check: %1").arg(QString::fromStdString(model_check_summary(a.model_check)))
+          : QString();
   if (o.noiseKnown && o.result) {
     const NoiseReport& n = o.result->noise;
     QString noise = tr("Noise: ARW %1 deg/\u221ah (%2), VRW %3 ug/\u221aHz (%4).")
@@ -383,11 +399,13 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
     else
       noise += tr(" Consistency: FAILED, not accepted on its sigma:");
     for (const std::string& p : problems) noise += QStringLiteral("\n\u2022 ") + QString::fromStdString(p);
-    noise_->setText(noise);
-    noise_->setStyleSheet(problems.empty() ? QString() : QStringLiteral("color: #a31616;"));
+    noise_->setText(noise + modelCheck);
+    noise_->setStyleSheet(problems.empty() && !a.model_check_failed() ? QString()
+                                                                      : QStringLiteral("color: #a31616;"));
   } else {
-    noise_->setText(tr("Noise: not recorded with this session."));
-    noise_->setStyleSheet(QStringLiteral("color: #666;"));
+    noise_->setText(tr("Noise: not recorded with this session.") + modelCheck);
+    noise_->setStyleSheet(a.model_check_failed() ? QStringLiteral("color: #a31616;")
+                                                 : QStringLiteral("color: #666;"));
   }
   noise_->show();
   table_->resizeColumnsToContents();

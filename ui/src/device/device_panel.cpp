@@ -73,6 +73,7 @@ QString verdictText(const AcceptanceResult& a, const QString& limitsName, bool a
                .arg(a.failed_count())
                .arg(kNumCalibParams);
   if (!a.consistency_problems.empty()) why << QStringLiteral("the sigma not consistent with the data");
+  if (a.model_check_failed()) why << QStringLiteral("an effect the error model leaves out");
   if (!why.isEmpty()) t += QStringLiteral(" (%1)").arg(why.join(QStringLiteral(", ")));
   if (madeActive)
     t += QStringLiteral("; now the active parameter set of %1").arg(unitSerial);

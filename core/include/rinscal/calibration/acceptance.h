@@ -90,6 +90,9 @@ struct AcceptanceResult {
   bool has_previous = false;
   // Why the sigma cannot be trusted (require_consistency); any entry fails the verdict.
   std::vector<std::string> consistency_problems;
+  // The data against the error model (model_check.h); made and failed fails the verdict.
+  ModelCheck model_check;
+  bool model_check_failed() const { return model_check.made && !model_check.passed; }
   std::array<ParamVerdict, kNumCalibParams> parameters;  // state order
   int failed_count() const;
 };
@@ -103,7 +106,8 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
 // The verdict on a calibration, the same in the batch, the GUI and device
 // sessions: evaluate_acceptance of its estimate and sigma, failed as well when
 // its own data contradict its sigma (result.consistency, whose problems the
-// verdict then lists).
+// verdict then lists) or when the data show an effect its model leaves out
+// (result.model_check).
 AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
                                    const std::optional<ImuErrors>& previous);
 
@@ -133,6 +137,8 @@ struct StoredAcceptance {
     Consistency consistency;
   };
   std::optional<Noise> noise;
+  // The model check, in documents written since it was made.
+  std::optional<ModelCheck> model_check;
 };
 // std::runtime_error for text that is not a JSON object.
 StoredAcceptance acceptance_from_json(const std::string& text);

@@ -46,10 +46,20 @@ struct FilterSettings {
   // Settings "model.bias_drift": the gyro and accelerometer biases as random
   // walks of these strengths (noise.gyro_bias_drift_dph_sqrt_h,
   // noise.accel_bias_drift_ug_sqrt_h); off, they are constant over the
-  // session. The reported biases are then those at the end of the session.
-  bool estimate_bias_drift = false;
+  // session. Both strengths 0 (the default): the data decide, through the
+  // model check (Calibrator::run). The reported biases are those at the end
+  // of the session.
+  bool estimate_bias_drift = true;
   double gyro_bias_drift_rad_s_sqrt_s = 0.0;
   double accel_bias_drift_m_s2_sqrt_s = 0.0;
+  // Whether the biases drift in this filter: estimated, of a strength.
+  bool drifts() const {
+    return estimate_bias_drift && (gyro_bias_drift_rad_s_sqrt_s > 0.0 || accel_bias_drift_m_s2_sqrt_s > 0.0);
+  }
+  // Estimated, the strength left to the data.
+  bool drift_from_data() const {
+    return estimate_bias_drift && gyro_bias_drift_rad_s_sqrt_s == 0.0 && accel_bias_drift_m_s2_sqrt_s == 0.0;
+  }
   double initial_velocity_sigma_m_s = 0.01;
   double initial_position_sigma_m = 0.1;
   // Time updates: false runs the mechanisation in two speeds (strapdown.h;
@@ -65,6 +75,11 @@ struct FilterSettings {
   // filter is the plain 9-state navigation error filter.
   bool hold_calibration = false;
 };
+
+// The documented drift strengths where the data show a drift and the
+// settings give none (docs/filter.md, "Bias drift").
+double default_gyro_bias_drift_rad_s_sqrt_s();
+double default_accel_bias_drift_m_s2_sqrt_s();
 
 // Defaults sized for docs/design.md §6 (Table 4-like errors) and paper-grade sensors.
 FilterSettings default_filter_settings();
@@ -244,7 +259,7 @@ class CalibrationFilter {
   bool measurement_update();
   void feed_back(const StateVector& x);
   bool covariance_ok();
-  bool bias_drift() const { return settings_.estimate_bias_drift && !settings_.hold_calibration; }
+  bool bias_drift() const { return settings_.drifts() && !settings_.hold_calibration; }
   bool delay_estimated() const {
     return settings_.estimate_accel_delay && !settings_.hold_calibration &&
            settings_.prior_sigma.accel_delay_s > 0.0;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rinscal/calibration/calibration_filter.h"
+#include "rinscal/calibration/model_check.h"
 #include "rinscal/calibration/noise_identification.h"
 #include "rinscal/io/store/sample_store.h"
 
@@ -43,6 +44,10 @@ struct CalibrationSettings {
   // white noise identified from the data's static dwells (noise_identification.h).
   NoiseOrigin noise_origin = NoiseOrigin::Defaults;
   bool identify_noise = true;
+  // The model check (model_check.h): a second calibration of the data with
+  // the delay and the drift the filter settings leave out. Off only where a
+  // test needs the run alone.
+  bool check_model = true;
 };
 
 // The noise a run's filter used, where it came from, and what the data showed.
@@ -114,6 +119,7 @@ struct CalibrationResult {
   std::vector<std::string> warnings;  // e.g. gaps crossed on an assumption
   NoiseReport noise;
   Consistency consistency;  // the sigma against the data (noise_identification.h)
+  ModelCheck model_check;   // the data against the error model (model_check.h)
 };
 
 // End of the static dwell that starts samples [0, n), from the data itself
@@ -171,6 +177,8 @@ class Calibrator {
 
  private:
   class Run;  // one run() through its phases
+  CalibrationResult run_with(const CalibrationSettings& settings, CalibrationObserver* observer,
+                             const std::atomic<bool>* stop) const;
 
   Site site_;
   CalibrationSettings settings_;
