@@ -1,5 +1,6 @@
 #include "rinscal/report/noise_text.h"
 
+#include <QStringList>
 #include <cmath>
 
 #include "report_text.h"
@@ -89,6 +90,38 @@ QString noiseOriginText(NoiseOrigin origin) {
       return Report::tr("from the settings");
   }
   return {};
+}
+
+QString modelCheckText(const ModelCheck& c) {
+  if (!c.made) return Report::tr("not made: the model estimates the accelerometer delay and the bias drift");
+  const QString delay = c.delay_tested ? QString::number(units::to_us(c.delay_s), 'f', 1) : QString();
+  const QString delayZ = QString::number(std::abs(c.delay_z), 'f', 1);
+  if (!c.passed && c.delay_tested && std::abs(c.delay_z) > kMaxDelayZ)
+    return Report::tr(
+               "FAILED: the data show an accelerometer delay of %1 us (%2 sigma, bound %3) that the model "
+               "leaves out (model.accel_delay \"off\")")
+        .arg(delay, delayZ)
+        .arg(kMaxDelayZ);
+  const QString chi2 = QString::number(c.drift_chi2, 'f', 1), bound = QString::number(kMaxDriftChi2, 'f', 1);
+  if (!c.passed && c.drift_worst >= 0) {
+    const int i = bias_parameter(c.drift_worst);
+    const ParamUnit& u = calib_param_units()[i];
+    return Report::
+        tr("FAILED: the biases drift during the session: chi2 %1 over the six biases (bound %2); %3 at the "
+           "end differs from the constant-bias estimate by %4 %5 (%6 sigma)")
+            .arg(chi2, bound, QString::fromLatin1(calib_param_names()[i]),
+                 QString::number(c.drift_difference[c.drift_worst] / u.si_per_unit, 'g', 3),
+                 QString::fromLatin1(u.unit), QString::number(std::abs(c.drift_z[c.drift_worst]), 'f', 1));
+  }
+  QStringList parts;
+  if (c.drift_tested)
+    parts << (c.drift_found
+                  ? Report::tr("bias drift chi2 %1 (bound %2), found: the biases estimated as random walks")
+                  : Report::tr("bias drift chi2 %1 (bound %2)"))
+                 .arg(chi2, bound);
+  if (c.delay_tested)
+    parts << Report::tr("accelerometer delay %1 us, %2 sigma (bound %3)").arg(delay, delayZ).arg(kMaxDelayZ);
+  return Report::tr("passed: %1").arg(parts.join(QStringLiteral("; ")));
 }
 
 }  // namespace rinscal::report

@@ -885,6 +885,54 @@ Warning: </source>
         <source>Dual-axis RINS self-calibration, Li et al. (Sensors 2022, 22, 5036), 40 states with the accelerometer delay</source>
         <translation>双轴旋转惯导系统自标定，Li 等（Sensors 2022, 22, 5036），含加速度计时间延迟的 40 维状态</translation>
     </message>
+    <message>
+        <source>the data show an effect the error model leaves out (model check, Sensor noise page).</source>
+        <translation>数据显示误差模型未包含的效应（模型检验，见“传感器噪声”页）。</translation>
+    </message>
+    <message>
+        <source>the sigma is not consistent with the data (Sensor noise page).</source>
+        <translation>σ 与数据不一致（见“传感器噪声”页）。</translation>
+    </message>
+    <message>
+        <source>Not accepted: %1</source>
+        <translation>验收不合格：%1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 parameters outside the limits, and %3</source>
+        <translation>%2 个参数中有 %1 个超出限值，且%3</translation>
+    </message>
+    <message>
+        <source>Model check (the data against the error model): %1</source>
+        <translation>模型检验（数据与误差模型的对照）：%1</translation>
+    </message>
+    <message>
+        <source>not made: the model estimates the accelerometer delay and the bias drift</source>
+        <translation>未进行：模型已估计加速度计时间延迟与零偏漂移</translation>
+    </message>
+    <message>
+        <source>FAILED: the data show an accelerometer delay of %1 us (%2 sigma, bound %3) that the model leaves out (model.accel_delay &quot;off&quot;)</source>
+        <translation>不通过：数据显示加速度计时间延迟 %1 us（%2σ，限值 %3），而模型未包含该项（model.accel_delay &quot;off&quot;）</translation>
+    </message>
+    <message>
+        <source>FAILED: the biases drift during the session: chi2 %1 over the six biases (bound %2); %3 at the end differs from the constant-bias estimate by %4 %5 (%6 sigma)</source>
+        <translation>不通过：零偏在标定过程中漂移：六个零偏的 chi2 为 %1（限值 %2）；%3 在结束时与常值零偏估计相差 %4 %5（%6σ）</translation>
+    </message>
+    <message>
+        <source>bias drift chi2 %1 (bound %2), found: the biases estimated as random walks</source>
+        <translation>零偏漂移 chi2 %1（限值 %2），已发现：零偏按随机游走估计</translation>
+    </message>
+    <message>
+        <source>bias drift chi2 %1 (bound %2)</source>
+        <translation>零偏漂移 chi2 %1（限值 %2）</translation>
+    </message>
+    <message>
+        <source>accelerometer delay %1 us, %2 sigma (bound %3)</source>
+        <translation>加速度计时间延迟 %1 us，%2σ（限值 %3）</translation>
+    </message>
+    <message>
+        <source>passed: %1</source>
+        <translation>通过：%1</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>
@@ -1315,6 +1363,58 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
     <message>
         <source>A session on this unit as the Device dock sets it up: its t_c, acceptance limits and recording; online backtracking with the shipped filter settings and the noise the unit declares, else what its static dwells show. The result comes to Results and the archive.</source>
         <translation>按设备面板的设置在该产品上进行会话：其 t_c、验收限值和记录；以出厂滤波器设置和产品声明的噪声（否则为其静止时段辨识的噪声）进行在线回溯标定。结果显示在“结果”中并存入档案。</translation>
+    </message>
+    <message>
+        <source>Estimated (the 40th state)</source>
+        <translation>估计（第 40 维状态）</translation>
+    </message>
+    <message>
+        <source>Off (the paper&apos;s 39 states)</source>
+        <translation>关闭（论文的 39 维状态）</translation>
+    </message>
+    <message>
+        <source>The accelerometers sampled late against the gyros: estimated as the filter&apos;s 40th state, or left out, where the model check rejects a run whose data show a delay.</source>
+        <translation>加速度计相对陀螺的采样延迟：作为滤波器的第 40 维状态估计；若关闭，数据显示存在延迟时模型检验判定该次标定不合格。</translation>
+    </message>
+    <message>
+        <source>From the data (model check)</source>
+        <translation>由数据决定（模型检验）</translation>
+    </message>
+    <message>
+        <source>Random walk of the strengths below</source>
+        <translation>按下列强度的随机游走</translation>
+    </message>
+    <message>
+        <source>Off (constant biases)</source>
+        <translation>关闭（零偏为常值）</translation>
+    </message>
+    <message>
+        <source>From the data: constant biases unless the model check finds them drifting, then random walks of the default strengths. The biases reported are those at the end of the session.</source>
+        <translation>由数据决定：零偏取常值，除非模型检验发现零偏漂移，此时按默认强度的随机游走估计。报告的零偏为标定结束时的值。</translation>
+    </message>
+    <message>
+        <source> deg/h/√h</source>
+        <translation> deg/h/√h</translation>
+    </message>
+    <message>
+        <source> ug/√h</source>
+        <translation> ug/√h</translation>
+    </message>
+    <message>
+        <source>Accelerometer delay</source>
+        <translation>加速度计时间延迟</translation>
+    </message>
+    <message>
+        <source>Bias drift</source>
+        <translation>零偏漂移</translation>
+    </message>
+    <message>
+        <source>Gyro bias drift</source>
+        <translation>陀螺零偏漂移</translation>
+    </message>
+    <message>
+        <source>Accel. bias drift</source>
+        <translation>加速度计零偏漂移</translation>
     </message>
 </context>
 <context>
@@ -2847,6 +2947,18 @@ The navigation computer&apos;s compensation should then be updated; the change i
     <message>
         <source>Session %1 has no estimate.</source>
         <translation>第 %1 次会话没有估计值。</translation>
+    </message>
+    <message>
+        <source>REJECTED against %1 — the data show an effect the error model leaves out</source>
+        <translation>按 %1 验收不合格 — 数据显示误差模型未包含的效应</translation>
+    </message>
+    <message>
+        <source>REJECTED against %1 — %2 of %3 parameters outside the limits, and the data show an effect the error model leaves out</source>
+        <translation>按 %1 验收不合格 — %3 个参数中有 %2 个超出限值，且数据显示误差模型未包含的效应</translation>
+    </message>
+    <message>
+        <source>Model check: %1</source>
+        <translation>模型检验：%1</translation>
     </message>
 </context>
 <context>

@@ -464,6 +464,46 @@ class TestCalibrationGui : public QObject {
     QCOMPARE(sessions[0].logSha256.size(), 64);
   }
 
+  void aDelayTheModelLeavesOutRejectsTheRunInTheWindow() {
+    // A log whose accelerometers sample 1 ms after the gyros, calibrated with
+    // the delay "off" in the panel: the model check finds the delay, the
+    // verdict is a rejection and the results say which check, with its
+    // figure and bound.
+    Scenario sc = default_scenario();
+    sc.path = path_from_json(kShortPath);
+    sc.duration_s = sc.path.end_s;
+    sc.rate_hz = 100.0;
+    sc.timing.accel_delay_s = units::ms(1.0);
+    const QString logFile = file(QStringLiteral("delayed.rlog"));
+    write_native_log(simulate_log(sc), QFile::encodeName(logFile).toStdString());
+    auto w = makeWindow(file(QStringLiteral("delay.sqlite")));
+    CalibrationWorkbench* wb = w->calibration();
+    QSignalSpy loaded(w->logLoader(), &LogLoader::loaded);
+    w->openLogFile(logFile);
+    QVERIFY(loaded.wait(30000));
+    wb->panel()->findChild<QComboBox*>(QStringLiteral("accelDelay"))->setCurrentIndex(1);
+    // The a-priori sigmas the panel edits are the 30 parameters'; the delay keeps its own.
+    QCOMPARE(wb->panel()->runSettings().filter.prior_sigma.accel_delay_s,
+             default_filter_settings().prior_sigma.accel_delay_s);
+    QSignalSpy done(wb->controller(), &CalibrationController::finished);
+    QTest::mouseClick(wb->panel()->runButton(), Qt::LeftButton);
+    QVERIFY(waitFinished(done));
+    const auto outcome = done.first().first().value<CalibrationOutcome>();
+    QCOMPARE(int(outcome.state), int(db::SessionState::Complete));
+    QVERIFY2(outcome.acceptance.model_check_failed(),
+             model_check_summary(outcome.acceptance.model_check).c_str());
+    QVERIFY(outcome.acceptance.model_check.delay_z > kMaxDelayZ);
+    const QString verdict = wb->results()->findChild<QLabel*>(QStringLiteral("verdictLabel"))->text();
+    QVERIFY2(verdict.contains(QStringLiteral("REJECTED")) &&
+                 verdict.contains(QStringLiteral("the data show an effect the error model leaves out")),
+             qPrintable(verdict));
+    const QString check = wb->results()->findChild<QLabel*>(QStringLiteral("resultsNoise"))->text();
+    QVERIFY2(check.contains(QStringLiteral("Model check: FAILED: the data show an accelerometer delay of")) &&
+                 check.contains(QStringLiteral("bound 4")),
+             qPrintable(check));
+    wb->results()->grab().save(screenshotPath(QStringLiteral("results_model_check")));
+  }
+
   void openedLogShowsItsNoiseAndTheRunUsesThePanels() {
     // The default unit's white noise (ARW 0.0005 deg/sqrt(h), VRW 20 ug/sqrt(Hz)) on the
     // short path at 100 Hz, without the pulse quantization: at 100 Hz undithered 0.2-arcsec
@@ -792,6 +832,44 @@ class TestCalibrationGui : public QObject {
     QCOMPARE(LimitsChooser::recentLimitsFiles(), QStringList{recent[0]});
     LimitsChooser fresh(dialogs_);
     QCOMPARE(fresh.combo()->count(), 3);
+  }
+
+  // The model beyond the paper's 39 states: the delay and the drift as the
+  // settings file spells them, the strengths only where the drift is a
+  // random walk of given strengths, and back through setSettings.
+  void panelEditsTheModel() {
+    QueuedDialogProvider dialogs;
+    CalibrationPanel panel(&dialogs);
+    auto* delay = panel.findChild<QComboBox*>(QStringLiteral("accelDelay"));
+    auto* drift = panel.findChild<QComboBox*>(QStringLiteral("biasDrift"));
+    auto* gyro = panel.findChild<QDoubleSpinBox*>(QStringLiteral("gyroBiasDrift"));
+    auto* accel = panel.findChild<QDoubleSpinBox*>(QStringLiteral("accelBiasDrift"));
+    QVERIFY(delay && drift && gyro && accel);
+    FilterSettings f = panel.settings().filter;
+    QVERIFY(f.estimate_accel_delay && f.drift_from_data());
+    QVERIFY(!gyro->isEnabled());
+    QCOMPARE(accel->value(), 28.0);  // the default strength, shown
+    delay->setCurrentIndex(1);
+    drift->setCurrentIndex(1);
+    QVERIFY(gyro->isEnabled() && accel->isEnabled());
+    gyro->setValue(0.02);
+    accel->setValue(40.0);
+    f = panel.settings().filter;
+    QVERIFY(!f.estimate_accel_delay && f.drifts());
+    QVERIFY(std::abs(f.gyro_bias_drift_rad_s_sqrt_s - units::deg_per_h(0.02) / 60.0) < 1e-18);
+    QVERIFY(std::abs(f.accel_bias_drift_m_s2_sqrt_s - units::ug(40.0) / 60.0) < 1e-15);
+    CalibrationPanel other(&dialogs);
+    other.setSettings(panel.settings());
+    QCOMPARE(other.findChild<QComboBox*>(QStringLiteral("biasDrift"))->currentIndex(), 1);
+    QCOMPARE(other.findChild<QDoubleSpinBox*>(QStringLiteral("accelBiasDrift"))->value(), 40.0);
+    panel.resize(420, 900);
+    panel.findChild<QWidget*>(QStringLiteral("calibrationSettingsBox"))
+        ->grab()
+        .save(screenshotPath(QStringLiteral("calibration_panel_model")));
+    drift->setCurrentIndex(2);
+    f = panel.settings().filter;
+    QVERIFY(!f.estimate_bias_drift && !f.drifts() && !f.drift_from_data());
+    QVERIFY(!gyro->isEnabled());
   }
 
   void panelDefaultsAndProgressText() {

@@ -19,11 +19,27 @@ namespace {
 void verdictBanner(PageDocument& d, const CalibrationReportData& r) {
   const bool ok = r.acceptance.passed;
   const int failed = r.acceptance.failed_count();
-  const QString detail =
-      ok ? Report::tr("All %1 parameters within the acceptance limits.").arg(kNumCalibParams)
-         : Report::tr("%1 of %2 parameters outside the acceptance limits (rows marked FAIL).")
-               .arg(failed)
-               .arg(kNumCalibParams);
+  // A rejection on the data rather than the limits says where its reason is.
+  QString onData;
+  if (r.acceptance.model_check_failed())
+    onData =
+        Report::tr("the data show an effect the error model leaves out (model check, Sensor noise page).");
+  else if (!r.acceptance.consistency_problems.empty())
+    onData = Report::tr("the sigma is not consistent with the data (Sensor noise page).");
+  QString detail;
+  if (ok)
+    detail = Report::tr("All %1 parameters within the acceptance limits.").arg(kNumCalibParams);
+  else if (onData.isEmpty())
+    detail = Report::tr("%1 of %2 parameters outside the acceptance limits (rows marked FAIL).")
+                 .arg(failed)
+                 .arg(kNumCalibParams);
+  else if (failed == 0)
+    detail = Report::tr("Not accepted: %1").arg(onData);
+  else
+    detail = Report::tr("%1 of %2 parameters outside the limits, and %3")
+                 .arg(failed)
+                 .arg(kNumCalibParams)
+                 .arg(onData);
   d.banner(ok, detail,
            Report::tr("Limits: ") + r.limitsName +
                (r.acceptance.has_previous ? Report::tr("\nChange against the active set of session %1")
@@ -193,9 +209,8 @@ void noiseBlock(PageDocument& d, const CalibrationReportData& r) {
   for (const std::string& p : r.acceptance.consistency_problems)
     text += QStringLiteral("\n\u2022 ") + QString::fromStdString(p);
   if (r.acceptance.model_check.made)
-    text += QStringLiteral("\n") +
-            Report::tr("Model check (the data against the error model): %1")
-                .arg(QString::fromStdString(model_check_summary(r.acceptance.model_check)));
+    text += QStringLiteral("\n") + Report::tr("Model check (the data against the error model): %1")
+                                       .arg(modelCheckText(r.acceptance.model_check));
   d.y += d.text(kLeft, d.y, kContentW, 30.0, text, PageDocument::font(7.8), kInk,
                 Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += 2.0;

@@ -30,6 +30,9 @@
 namespace rinscal::ui {
 namespace {
 
+// The bias drift's three settings (FilterSettings::drift_from_data, drifts).
+enum class Drift { FromData, Estimated, Off };
+
 // The a-priori sigma groups in the order of the paper's Table 4.
 constexpr std::array<ParamGroup, kNumParamGroups> kPriorOrder = {
     ParamGroup::GyroBias,       ParamGroup::GyroScale,  ParamGroup::GyroMisalignment,
@@ -48,7 +51,9 @@ void setGroupSigma(ImuErrors& e, ParamGroup g, double si) {
   CalibVector v = e.to_vector();
   for (int i = 0; i < kNumCalibParams; ++i)
     if (calib_param_units()[i].group == g) v[i] = si;
+  const double delay = e.accel_delay_s;  // not one of the 30 (imu.h)
   e = ImuErrors::from_vector(v);
+  e.accel_delay_s = delay;
 }
 
 QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, int decimals,
@@ -180,6 +185,7 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
 
   // Settings.
   auto* settingsBox = new QGroupBox(tr("Calibration"), this);
+  settingsBox->setObjectName(QStringLiteral("calibrationSettingsBox"));
   scheme_ = new QComboBox(settingsBox);
   scheme_->setObjectName(QStringLiteral("scheme"));
   scheme_->addItem(tr("Backtracking"), static_cast<int>(Scheme::Backtracking));
@@ -191,10 +197,32 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   rounds_->setObjectName(QStringLiteral("rounds"));
   rounds_->setRange(1, 5);
   measurementRate_ = spin(settingsBox, "measurementRate", 0.5, 100.0, 1, tr(" Hz"));
+  accelDelay_ = new QComboBox(settingsBox);
+  accelDelay_->setObjectName(QStringLiteral("accelDelay"));
+  accelDelay_->addItem(tr("Estimated (the 40th state)"), true);
+  accelDelay_->addItem(tr("Off (the paper's 39 states)"), false);
+  accelDelay_->setToolTip(
+      tr("The accelerometers sampled late against the gyros: estimated as the filter's 40th state, or "
+         "left out, where the model check rejects a run whose data show a delay."));
+  biasDrift_ = new QComboBox(settingsBox);
+  biasDrift_->setObjectName(QStringLiteral("biasDrift"));
+  biasDrift_->addItem(tr("From the data (model check)"), static_cast<int>(Drift::FromData));
+  biasDrift_->addItem(tr("Random walk of the strengths below"), static_cast<int>(Drift::Estimated));
+  biasDrift_->addItem(tr("Off (constant biases)"), static_cast<int>(Drift::Off));
+  biasDrift_->setToolTip(
+      tr("From the data: constant biases unless the model check finds them drifting, then random walks "
+         "of the default strengths. The biases reported are those at the end of the session."));
+  gyroBiasDrift_ = spin(settingsBox, "gyroBiasDrift", 0.0, 10.0, 4, tr(" deg/h/\u221ah"));
+  gyroBiasDrift_->setSingleStep(0.001);
+  accelBiasDrift_ = spin(settingsBox, "accelBiasDrift", 0.0, 1e4, 1, tr(" ug/\u221ah"));
   auto* settingsForm = new QFormLayout(settingsBox);
   settingsForm->addRow(tr("Scheme"), scheme_);
   settingsForm->addRow(tr("Rounds"), rounds_);
   settingsForm->addRow(tr("Measurement rate"), measurementRate_);
+  settingsForm->addRow(tr("Accelerometer delay"), accelDelay_);
+  settingsForm->addRow(tr("Bias drift"), biasDrift_);
+  settingsForm->addRow(tr("Gyro bias drift"), gyroBiasDrift_);
+  settingsForm->addRow(tr("Accel. bias drift"), accelBiasDrift_);
 
   auto* noiseBox = new QGroupBox(tr("Sensor noise (the filter's white noise)"), this);
   noiseBox->setObjectName(QStringLiteral("noiseBox"));
@@ -318,6 +346,7 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   connect(resetDefaults, &QPushButton::clicked, this, &CalibrationPanel::resetFilterDefaults);
   connect(sourceGroup_, &QButtonGroup::idToggled, this, [this](int, bool) { updateEnabled(); });
   connect(scheme_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] { updateEnabled(); });
+  connect(biasDrift_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] { updateEnabled(); });
   connect(grade_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] { updateNoise(); });
   for (QDoubleSpinBox* noise : {arw_, vrw_})
     connect(noise, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this] {
@@ -377,6 +406,12 @@ CalibrationSettings CalibrationPanel::settings() const {
   s.scheme = static_cast<Scheme>(scheme_->currentData().toInt());
   s.rounds = rounds_->value();
   s.filter.measurement_rate_hz = measurementRate_->value();
+  s.filter.estimate_accel_delay = accelDelay_->currentData().toBool();
+  const auto drift = static_cast<Drift>(biasDrift_->currentData().toInt());
+  s.filter.estimate_bias_drift = drift != Drift::Off;
+  const bool strengths = drift == Drift::Estimated;
+  s.filter.gyro_bias_drift_rad_s_sqrt_s = strengths ? units::deg_per_h(gyroBiasDrift_->value()) / 60.0 : 0.0;
+  s.filter.accel_bias_drift_m_s2_sqrt_s = strengths ? units::ug(accelBiasDrift_->value()) / 60.0 : 0.0;
   for (ParamGroup g : kPriorOrder)
     setGroupSigma(s.filter.prior_sigma, g,
                   priors_[static_cast<std::size_t>(g)]->value() * param_group_unit(g).si_per_unit);
@@ -445,6 +480,17 @@ void CalibrationPanel::setSettings(const CalibrationSettings& s) {
   scheme_->setCurrentIndex(scheme_->findData(static_cast<int>(s.scheme)));
   rounds_->setValue(s.rounds);
   measurementRate_->setValue(s.filter.measurement_rate_hz);
+  accelDelay_->setCurrentIndex(accelDelay_->findData(s.filter.estimate_accel_delay));
+  const FilterSettings& f = s.filter;
+  const Drift drift = f.drift_from_data() ? Drift::FromData : f.drifts() ? Drift::Estimated : Drift::Off;
+  biasDrift_->setCurrentIndex(biasDrift_->findData(static_cast<int>(drift)));
+  // Shown as the strengths a random walk would take: the settings' own, else the defaults.
+  gyroBiasDrift_->setValue(
+      units::to_deg_per_h(60.0 * (drift == Drift::Estimated ? f.gyro_bias_drift_rad_s_sqrt_s
+                                                            : default_gyro_bias_drift_rad_s_sqrt_s())));
+  accelBiasDrift_->setValue(
+      units::to_ug(60.0 * (drift == Drift::Estimated ? f.accel_bias_drift_m_s2_sqrt_s
+                                                     : default_accel_bias_drift_m_s2_sqrt_s())));
   for (ParamGroup g : kPriorOrder)
     priors_[static_cast<std::size_t>(g)]->setValue(groupSigma(s.filter.prior_sigma, g) /
                                                    param_group_unit(g).si_per_unit);
@@ -531,9 +577,12 @@ void CalibrationPanel::updateEnabled() {
   // A device session takes none of them: shown, they would say otherwise.
   for (QWidget* box : runSettingsBoxes_) box->setVisible(!device);
   deviceNote_->setVisible(device);
-  for (QWidget* w :
-       std::initializer_list<QWidget*>{scheme_, measurementRate_, unit_, operator_, notes_, limits_})
+  for (QWidget* w : std::initializer_list<QWidget*>{scheme_, measurementRate_, accelDelay_, biasDrift_, unit_,
+                                                    operator_, notes_, limits_})
     w->setEnabled(!running_);
+  const bool strengths = biasDrift_->currentData().toInt() == static_cast<int>(Drift::Estimated);
+  for (QWidget* w : std::initializer_list<QWidget*>{gyroBiasDrift_, accelBiasDrift_})
+    w->setEnabled(!running_ && strengths);
   for (QDoubleSpinBox* s : priors_) s->setEnabled(!running_);
   for (QWidget* w : std::initializer_list<QWidget*>{arw_, vrw_}) w->setEnabled(!running_);
   noiseAutomatic_->setEnabled(!running_ && noiseEdited_);

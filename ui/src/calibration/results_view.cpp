@@ -381,8 +381,7 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
   // The data against the error model (model_check.h), for a run that made the check.
   const QString modelCheck =
       a.model_check.made
-          ? QStringLiteral("\n") +
-                tr("Model check: %1").arg(QString::fromStdString(model_check_summary(a.model_check)))
+          ? QStringLiteral("\n") + tr("Model check: %1").arg(report::modelCheckText(a.model_check))
           : QString();
   if (o.noiseKnown && o.result) {
     const NoiseReport& n = o.result->noise;

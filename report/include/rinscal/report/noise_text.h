@@ -30,5 +30,9 @@ const NoiseTerm& noiseTerm(const NoiseTerms& terms, NoiseTermKind kind);
 QString noiseTermText(const NoiseTerms& terms, NoiseTermKind kind, int triad, bool withUnit);
 // "the default", "identified from the data", "declared by the unit", "from the settings".
 QString noiseOriginText(NoiseOrigin origin);
+// The model check in the reader's language (model_check_summary of core is
+// the batch's and the JSON's): "passed: ...", "FAILED: ..." or "not made: ...",
+// with its figures and bounds.
+QString modelCheckText(const ModelCheck& c);
 
 }  // namespace rinscal::report

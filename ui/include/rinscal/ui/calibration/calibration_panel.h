@@ -124,6 +124,11 @@ class CalibrationPanel : public QWidget {
   QComboBox* scheme_ = nullptr;
   QSpinBox* rounds_ = nullptr;
   QDoubleSpinBox* measurementRate_ = nullptr;
+  // The model beyond the paper's 39 states (settings "model").
+  QComboBox* accelDelay_ = nullptr;
+  QComboBox* biasDrift_ = nullptr;            // from the data, estimated, off
+  QDoubleSpinBox* gyroBiasDrift_ = nullptr;   // deg/h/sqrt(h)
+  QDoubleSpinBox* accelBiasDrift_ = nullptr;  // ug/sqrt(h)
   std::array<QDoubleSpinBox*, kNumParamGroups> priors_{};
   QDoubleSpinBox* arw_ = nullptr;  // deg/sqrt(h)
   QDoubleSpinBox* vrw_ = nullptr;  // ug/sqrt(Hz)
