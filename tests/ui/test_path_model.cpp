@@ -8,6 +8,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "gui_test_support.h"
 #include "rinscal/gimbal/gimbal.h"
 #include "rinscal/math/units.h"
 #include "rinscal/nav/imu.h"
@@ -250,7 +251,8 @@ class TestPathModel : public QObject {
     r.not_excited = {idx::CALIB + 1};
     r.coupled = {{idx::CALIB + 4, idx::CALIB + 5}};
     const ObservabilitySummary s = summarise_observability(r);
-    QCOMPARE(s.bars.size(), kNumCalibParams);
+    QCOMPARE(s.bars.size(), kNumCalibParams + 1);  // and the accelerometer delay, last
+    QCOMPARE(s.bars.last().name, QStringLiteral("timing.accel_delay"));
     const QString n1 = QString::fromLatin1(calib_param_names()[1]);
     QCOMPARE(s.bars[1].name, n1);
     QVERIFY(!s.bars[1].excited);
@@ -266,6 +268,24 @@ class TestPathModel : public QObject {
     ObservabilityResult all;
     all.sigma_ratio = StateVector::Constant(0.01);
     QCOMPARE(summarise_observability(all).notExcitedText, QStringLiteral("every parameter is excited"));
+  }
+
+  void observabilitySaysTheDelayNeedsRotations() {
+    // The accelerometer delay shows only while the gimbal turns (docs/filter.md):
+    // a path without rotations leaves it unexcited and the panel names it; the
+    // short path's seven rotations excite it.
+    const Site site = default_scenario().site;
+    const ObservabilitySummary still =
+        summarise_observability(analyse_observability({"still", {}, 600.0}, site));
+    QVERIFY2(still.notExcited.contains(QStringLiteral("timing.accel_delay")),
+             qPrintable(still.notExcitedText));
+    QVERIFY(still.notExcitedText.contains(QStringLiteral("timing.accel_delay")));
+    QVERIFY(!still.bars.last().excited);
+    const ObservabilitySummary turning =
+        summarise_observability(analyse_observability(path_from_json(test::kShortPath), site));
+    QVERIFY2(!turning.notExcited.contains(QStringLiteral("timing.accel_delay")),
+             qPrintable(turning.notExcitedText));
+    QVERIFY(turning.bars.last().value > 1.0);  // its sigma at least ten times under its prior
   }
 
   void observabilityRunnerDropsStaleResults() {

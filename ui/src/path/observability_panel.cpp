@@ -17,7 +17,9 @@ namespace rinscal::ui {
 
 namespace {
 
+// The 30 parameters' names, and the settings' name of the delay (state 39).
 QString paramName(int state) {
+  if (state == idx::ACCEL_DELAY) return QStringLiteral("timing.accel_delay");
   return QString::fromLatin1(calib_param_names()[static_cast<std::size_t>(state - idx::CALIB)]);
 }
 
@@ -31,8 +33,7 @@ const char* kExplain =
 
 ObservabilitySummary summarise_observability(const ObservabilityResult& result) {
   ObservabilitySummary s;
-  for (int k = 0; k < kNumCalibParams; ++k) {
-    const int state = idx::CALIB + k;
+  for (int state = idx::CALIB; state < kNumStates; ++state) {
     const double ratio = result.sigma_ratio[state];
     const bool excited =
         std::find(result.not_excited.begin(), result.not_excited.end(), state) == result.not_excited.end();
