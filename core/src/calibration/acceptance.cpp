@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <type_traits>
 
 #include "../io/decimal.h"
 #include "rinscal/calibration/calibrator.h"
@@ -245,22 +246,37 @@ json model_check_json(const ModelCheck& c) {
   return j;
 }
 
+// A stored document's member, or `otherwise` where it is missing or of
+// another type (an archive's record is read as far as it goes).
+template <class T>
+T member(const json& j, const char* key, T otherwise) {
+  const auto it = j.find(key);
+  if (it == j.end()) return otherwise;
+  if constexpr (std::is_same_v<T, bool>)
+    return it->is_boolean() ? it->get<bool>() : otherwise;
+  else if constexpr (std::is_same_v<T, double>)
+    return it->is_number() ? it->get<double>() : otherwise;
+  else
+    return it->is_string() ? it->get<std::string>() : otherwise;
+}
+
+// A check that was recorded is taken as failed unless it says it passed.
 ModelCheck model_check_from_json(const json& j) {
   ModelCheck c;
-  c.made = j.value("made", false);
-  c.passed = j.value("passed", true);
-  c.reason = j.value("reason", std::string());
+  c.made = member(j, "made", true);
+  c.passed = member(j, "passed", false);
+  c.reason = member(j, "reason", std::string());
   const auto delay = j.find("accel_delay");
   if (delay != j.end() && delay->is_object()) {
     c.delay_tested = true;
-    c.delay_s = units::us(delay->value("delay_us", 0.0));
-    c.delay_z = delay->value("z", 0.0);
+    c.delay_s = units::us(member(*delay, "delay_us", 0.0));
+    c.delay_z = member(*delay, "z", 0.0);
   }
   const auto drift = j.find("bias_drift");
   if (drift != j.end() && drift->is_object()) {
     c.drift_tested = true;
-    c.drift_chi2 = drift->value("chi2", 0.0);
-    c.drift_found = drift->value("found", false);
+    c.drift_chi2 = member(*drift, "chi2", 0.0);
+    c.drift_found = member(*drift, "found", false);
     const auto z = drift->find("z");
     if (z != drift->end() && z->is_array())
       for (std::size_t k = 0; k < c.drift_z.size() && k < z->size(); ++k)
@@ -313,9 +329,9 @@ StoredAcceptance acceptance_from_json(const std::string& text) {
   const json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw std::runtime_error("not a JSON object");
   StoredAcceptance stored;
-  stored.limits_name = j.value("limits", std::string());
+  stored.limits_name = member(j, "limits", std::string());
   const auto params = j.find("parameters");
-  if (j.value("compared_with_previous", false) && params != j.end() && params->is_array()) {
+  if (member(j, "compared_with_previous", false) && params != j.end() && params->is_array()) {
     CalibVector previous = CalibVector::Zero();
     for (int i = 0; i < kNumCalibParams && i < static_cast<int>(params->size()); ++i) {
       const json& p = (*params)[static_cast<std::size_t>(i)];
@@ -328,8 +344,10 @@ StoredAcceptance acceptance_from_json(const std::string& text) {
   const std::optional<NoiseReport> noise = read_noise_report(text);
   if (noise && consistency != j.end() && consistency->is_object()) {
     StoredAcceptance::Noise n{*noise, {}};
-    for (const json& p : consistency->value("problems", json::array()))
-      if (p.is_string()) n.consistency.problems.push_back(p.get<std::string>());
+    const auto problems = consistency->find("problems");
+    if (problems != consistency->end() && problems->is_array())
+      for (const json& p : *problems)
+        if (p.is_string()) n.consistency.problems.push_back(p.get<std::string>());
     n.consistency.ok = n.consistency.problems.empty();
     stored.noise = n;
   }
