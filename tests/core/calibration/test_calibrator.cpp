@@ -38,6 +38,15 @@ CalibrationSettings settings(Scheme scheme = Scheme::Backtracking,
   cs.scheme = scheme;
   cs.rounds = rounds;
   cs.filter.filter_rate_hz = 50.0;
+  // The run alone: the model check doubles a calibration's work and has its
+  // own tests here (checked()).
+  cs.check_model = false;
+  return cs;
+}
+
+CalibrationSettings checked() {
+  CalibrationSettings cs = settings();
+  cs.check_model = true;
   return cs;
 }
 
@@ -466,12 +475,12 @@ TEST(Calibrator, AccelerometerDelayIsEstimatedAndTheMisalignmentsStayAtTheCleanL
   // 3 sigma, so the test also shows the effect is there.
   Scenario sc = short_scenario();
   sc.timing.accel_delay_s = units::us(500.0);
-  const CalibrationResult on = calibrate(sc, settings());
+  const CalibrationResult on = calibrate(sc, checked());
   ASSERT_TRUE(on.ok) << on.error;
   const double delay_z = (on.estimate.accel_delay_s - sc.timing.accel_delay_s) / on.sigma.accel_delay_s;
   const CalibVector z_on =
       (on.estimate.to_vector() - sc.truth.to_vector()).cwiseQuotient(on.sigma.to_vector());
-  CalibrationSettings off_settings = settings();
+  CalibrationSettings off_settings = checked();
   off_settings.filter.estimate_accel_delay = false;
   const CalibrationResult off = calibrate(sc, off_settings);
   ASSERT_TRUE(off.ok) << off.error;
@@ -514,11 +523,11 @@ TEST(Calibrator, BiasDriftFoundInTheDataGivesTheEndOfSessionBiases) {
   ImuErrors end = sc.truth;
   end.gyro_bias += sc.gyro_warm_up.rate_per_s * sc.duration_s;
   end.accel_bias += sc.accel_warm_up.rate_per_s * sc.duration_s;
-  CalibrationSettings constant = settings();
+  CalibrationSettings constant = checked();
   constant.filter.estimate_bias_drift = false;
-  const CalibrationResult found = calibrate(sc, settings());
+  const CalibrationResult found = calibrate(sc, checked());
   const CalibrationResult off = calibrate(sc, constant);
-  const CalibrationResult clean = calibrate(short_scenario(), settings());
+  const CalibrationResult clean = calibrate(short_scenario(), checked());
   ASSERT_TRUE(found.ok && off.ok && clean.ok);
   const Vec3 z_found = (found.estimate.accel_bias - end.accel_bias).cwiseQuotient(found.sigma.accel_bias);
   const Vec3 z_off = (off.estimate.accel_bias - end.accel_bias).cwiseQuotient(off.sigma.accel_bias);
