@@ -10,10 +10,10 @@ namespace rinscal {
 double default_gyro_bias_drift_rad_s_sqrt_s() {
   // A bias that wanders by 0.01 deg/h and 20 ug (1 sigma) over 30 minutes,
   // the warm-up of docs/accuracy.md ("Model"): 0.014 deg/h/sqrt(h) and
-  // 28 ug/sqrt(h), per sqrt(h) = 60 sqrt(s) as the settings file writes them.
-  return units::deg_per_h(0.014) / 60.0;
+  // 28 ug/sqrt(h), as the settings file writes them.
+  return units::deg_per_h_per_sqrt_h(0.014);
 }
-double default_accel_bias_drift_m_s2_sqrt_s() { return units::ug(28.0) / 60.0; }
+double default_accel_bias_drift_m_s2_sqrt_s() { return units::ug_per_sqrt_h(28.0); }
 
 FilterSettings default_filter_settings() {
   FilterSettings s;

@@ -410,8 +410,9 @@ CalibrationSettings CalibrationPanel::settings() const {
   const auto drift = static_cast<Drift>(biasDrift_->currentData().toInt());
   s.filter.estimate_bias_drift = drift != Drift::Off;
   const bool strengths = drift == Drift::Estimated;
-  s.filter.gyro_bias_drift_rad_s_sqrt_s = strengths ? units::deg_per_h(gyroBiasDrift_->value()) / 60.0 : 0.0;
-  s.filter.accel_bias_drift_m_s2_sqrt_s = strengths ? units::ug(accelBiasDrift_->value()) / 60.0 : 0.0;
+  s.filter.gyro_bias_drift_rad_s_sqrt_s =
+      strengths ? units::deg_per_h_per_sqrt_h(gyroBiasDrift_->value()) : 0.0;
+  s.filter.accel_bias_drift_m_s2_sqrt_s = strengths ? units::ug_per_sqrt_h(accelBiasDrift_->value()) : 0.0;
   for (ParamGroup g : kPriorOrder)
     setGroupSigma(s.filter.prior_sigma, g,
                   priors_[static_cast<std::size_t>(g)]->value() * param_group_unit(g).si_per_unit);
@@ -485,12 +486,10 @@ void CalibrationPanel::setSettings(const CalibrationSettings& s) {
   const Drift drift = f.drift_from_data() ? Drift::FromData : f.drifts() ? Drift::Estimated : Drift::Off;
   biasDrift_->setCurrentIndex(biasDrift_->findData(static_cast<int>(drift)));
   // Shown as the strengths a random walk would take: the settings' own, else the defaults.
-  gyroBiasDrift_->setValue(
-      units::to_deg_per_h(60.0 * (drift == Drift::Estimated ? f.gyro_bias_drift_rad_s_sqrt_s
-                                                            : default_gyro_bias_drift_rad_s_sqrt_s())));
-  accelBiasDrift_->setValue(
-      units::to_ug(60.0 * (drift == Drift::Estimated ? f.accel_bias_drift_m_s2_sqrt_s
-                                                     : default_accel_bias_drift_m_s2_sqrt_s())));
+  gyroBiasDrift_->setValue(units::to_deg_per_h_per_sqrt_h(
+      drift == Drift::Estimated ? f.gyro_bias_drift_rad_s_sqrt_s : default_gyro_bias_drift_rad_s_sqrt_s()));
+  accelBiasDrift_->setValue(units::to_ug_per_sqrt_h(
+      drift == Drift::Estimated ? f.accel_bias_drift_m_s2_sqrt_s : default_accel_bias_drift_m_s2_sqrt_s()));
   for (ParamGroup g : kPriorOrder)
     priors_[static_cast<std::size_t>(g)]->setValue(groupSigma(s.filter.prior_sigma, g) /
                                                    param_group_unit(g).si_per_unit);

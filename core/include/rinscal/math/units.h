@@ -27,6 +27,12 @@ inline double deg_per_sqrt_h(double x) { return x * kDeg / std::sqrt(kHour); }
 inline double to_deg_per_sqrt_h(double rad_per_sqrt_s) { return rad_per_sqrt_s * std::sqrt(kHour) / kDeg; }
 constexpr double ug(double x) { return x * 1e-6 * kG0; }
 constexpr double to_ug(double m_per_s2) { return m_per_s2 / (1e-6 * kG0); }
+// Bias random walks: deg/h and ug per sqrt(h) to rad/s and m/s^2 per sqrt(s),
+// sqrt(3600 s) = 60 sqrt(s).
+constexpr double deg_per_h_per_sqrt_h(double x) { return deg_per_h(x) / 60.0; }
+constexpr double to_deg_per_h_per_sqrt_h(double si) { return to_deg_per_h(si) * 60.0; }
+constexpr double ug_per_sqrt_h(double x) { return ug(x) / 60.0; }
+constexpr double to_ug_per_sqrt_h(double si) { return to_ug(si) * 60.0; }
 // Velocity random walk: ug/sqrt(Hz) to m/s^2/sqrt(Hz) = m/s/sqrt(s).
 constexpr double ug_per_sqrt_hz(double x) { return ug(x); }
 constexpr double to_ug_per_sqrt_hz(double m_per_s2_per_sqrt_hz) { return to_ug(m_per_s2_per_sqrt_hz); }

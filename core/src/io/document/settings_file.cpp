@@ -33,13 +33,8 @@ constexpr Unit kArcsec{"arcsec", units::to_arcsec, units::arcsec};
 constexpr Unit kMps{"m/s", same, same};
 constexpr Unit kM{"m", same, same};
 constexpr Unit kHz{"Hz", same, same};
-// Bias random walks: deg/h and ug per sqrt(h), sqrt(3600 s) = 60 sqrt(s).
-constexpr double dph_sqrt_h(double x) { return units::deg_per_h(x) / 60.0; }
-constexpr double to_dph_sqrt_h(double si) { return units::to_deg_per_h(si) * 60.0; }
-constexpr double ug_sqrt_h(double x) { return units::ug(x) / 60.0; }
-constexpr double to_ug_sqrt_h(double si) { return units::to_ug(si) * 60.0; }
-constexpr Unit kDphSqrtH{"deg/h/sqrt(h)", to_dph_sqrt_h, dph_sqrt_h};
-constexpr Unit kUgSqrtH{"ug/sqrt(h)", to_ug_sqrt_h, ug_sqrt_h};
+constexpr Unit kDphSqrtH{"deg/h/sqrt(h)", units::to_deg_per_h_per_sqrt_h, units::deg_per_h_per_sqrt_h};
+constexpr Unit kUgSqrtH{"ug/sqrt(h)", units::to_ug_per_sqrt_h, units::ug_per_sqrt_h};
 
 // A number of the format: where it lives in FilterSettings, its unit, and
 // whether 0 is allowed (noise: none; rates and measurement sigmas must be
