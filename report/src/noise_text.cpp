@@ -96,7 +96,7 @@ QString modelCheckText(const ModelCheck& c) {
   if (!c.made) return Report::tr("not made: the model estimates the accelerometer delay and the bias drift");
   const QString delay = c.delay_tested ? QString::number(units::to_us(c.delay_s), 'f', 1) : QString();
   const QString delayZ = QString::number(std::abs(c.delay_z), 'f', 1);
-  if (!c.passed && c.delay_tested && std::abs(c.delay_z) > kMaxDelayZ)
+  if (!c.passed && c.delay_failed())
     return Report::tr(
                "FAILED: the data show an accelerometer delay of %1 us (%2 sigma, bound %3) that the model "
                "leaves out (model.accel_delay \"off\")")

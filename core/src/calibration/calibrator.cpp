@@ -473,8 +473,7 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   }
   result.model_check = check_model(fs, result.estimate, result.sigma, x.estimate, x.sigma);
   ModelCheck& c = result.model_check;
-  if (!fs.drift_from_data() || !c.drift_failed() || (c.delay_tested && std::abs(c.delay_z) > kMaxDelayZ))
-    return result;
+  if (!fs.drift_from_data() || !c.drift_failed() || c.delay_failed()) return result;
   CalibrationSettings drifting = settings_;
   drifting.online = false;
   drifting.filter.gyro_bias_drift_rad_s_sqrt_s = default_gyro_bias_drift_rad_s_sqrt_s();

@@ -45,7 +45,7 @@ ModelCheck check_model(const FilterSettings& fs, const ImuErrors& estimate, cons
       if (c.drift_worst < 0 || std::abs(c.drift_z[k]) > std::abs(c.drift_z[c.drift_worst])) c.drift_worst = k;
     }
   }
-  if (c.delay_tested && std::abs(c.delay_z) > kMaxDelayZ) {
+  if (c.delay_failed()) {
     c.passed = false;
     char text[200];
     std::snprintf(text, sizeof text,

@@ -13,6 +13,7 @@
 // A unit that matches the run's model reads about N(0, 1) on each figure.
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "rinscal/calibration/calibration_filter.h"
@@ -44,6 +45,7 @@ struct ModelCheck {
   // The drift left to the data was found: the result is the calibration
   // with the biases drifting at the default strengths (Calibrator::run).
   bool drift_found = false;
+  bool delay_failed() const { return delay_tested && std::abs(delay_z) > kMaxDelayZ; }
   bool drift_failed() const { return drift_tested && drift_chi2 > kMaxDriftChi2; }
 };
 
