@@ -69,11 +69,24 @@ inline ImuLog random_log(std::size_t n, bool gimbal, unsigned seed = 1) {
   return log;
 }
 
+// Gives every sample a temperature (degC) of full double precision: a
+// warm-up from -40 to +70 degC with noise, so that the decimals of a text
+// format cannot be short.
+inline void add_temperature(ImuLog& log, unsigned seed = 2) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  log.header.has_temperature = true;
+  const double n = static_cast<double>(log.samples.size());
+  for (std::size_t i = 0; i < log.samples.size(); ++i)
+    log.samples[i].temperature_c = -40.0 + 110.0 * static_cast<double>(i) / n + noise(rng);
+}
+
 inline void expect_same_samples(const std::vector<ImuSample>& a, const std::vector<ImuSample>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     bool same = same_bits(a[i].t_s, b[i].t_s) && same_bits(a[i].outer_rad, b[i].outer_rad) &&
-                same_bits(a[i].inner_rad, b[i].inner_rad);
+                same_bits(a[i].inner_rad, b[i].inner_rad) &&
+                same_bits(a[i].temperature_c, b[i].temperature_c);
     for (int k = 0; k < 3; ++k)
       same = same && same_bits(a[i].dtheta_rad[k], b[i].dtheta_rad[k]) &&
              same_bits(a[i].dv_m_s[k], b[i].dv_m_s[k]);

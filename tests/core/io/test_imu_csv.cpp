@@ -40,6 +40,8 @@ TEST(ImuCsv, ExportThenImportGivesTheSameDoubles) {
   EXPECT_EQ(back.header.unit_serial, "RINS-0042");
   EXPECT_EQ(back.header.metadata, log.header.metadata);
   EXPECT_TRUE(back.header.has_gimbal);
+  EXPECT_FALSE(back.header.has_temperature);  // a log without the column reads as before
+  EXPECT_TRUE(std::isnan(back.samples.front().temperature_c));
   EXPECT_TRUE(back.gaps.empty());
   EXPECT_TRUE(back.warnings.empty());
   // Latitude, longitude and gimbal angles are degrees in the file: deg -> rad
@@ -65,6 +67,47 @@ TEST(ImuCsv, ExportThenImportGivesTheSameDoubles) {
   EXPECT_TRUE(test::same_bits(again.header.site.longitude_rad, back.header.site.longitude_rad));
   write_imu_csv(again, (dir / "c.csv").string());
   EXPECT_EQ(read_file(dir / "c.csv"), read_file(dir / "b.csv"));
+}
+
+TEST(ImuCsv, TemperatureColumnRoundTripsBitForBit) {
+  const auto dir = test_dir();
+  for (const bool gimbal : {false, true}) {
+    ImuLog log = test::random_log(2000, gimbal);
+    test::add_temperature(log);
+    const std::string path = (dir / "t.csv").string();
+    write_imu_csv(log, path);
+    const std::string text = read_file(path);
+    EXPECT_NE(text.find(gimbal ? "dv_z,outer_deg,inner_deg,temperature_c\n" : "dv_z,temperature_c\n"),
+              std::string::npos)
+        << gimbal;
+    const ImuLog back = read_imu_csv(path);
+    EXPECT_TRUE(back.header.has_temperature);
+    EXPECT_EQ(back.header.has_gimbal, gimbal);
+    ASSERT_EQ(back.samples.size(), 2000u);
+    for (std::size_t i = 0; i < log.samples.size(); ++i)
+      ASSERT_TRUE(test::same_bits(back.samples[i].temperature_c, log.samples[i].temperature_c)) << i;
+    EXPECT_EQ(back.samples.front().temperature_c, log.samples.front().temperature_c);  // -40 + noise
+    EXPECT_NEAR(back.samples.back().temperature_c, 70.0, 0.1);
+    write_imu_csv(back, (dir / "u.csv").string());
+    test::expect_same_samples(read_imu_csv((dir / "u.csv").string()).samples, back.samples);
+  }
+}
+
+TEST(ImuCsv, WriterRefusesAnAbsentTemperatureTheHeaderDeclares) {
+  const auto dir = test_dir();
+  ImuLog log = test::random_log(3, false);
+  test::add_temperature(log);
+  log.samples[1].temperature_c = std::nan("");
+  const std::string path = (dir / "t.csv").string();
+  try {
+    write_imu_csv(log, path);
+    FAIL() << "written";
+  } catch (const LogError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ": sample at t = 0.002 has temperature nan degC, outside -100..200 degC "
+                  "(the header declares a temperature column)");
+  }
 }
 
 TEST(ImuCsv, ReaderStreamsAtMostTheBlockSizeAsked) {
@@ -200,6 +243,7 @@ TEST_P(ImuCsvMalformed, NamesFileLineAndField) {
 }
 
 const std::string kCols = "t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z\n";
+const std::string kTempCols = "t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z,temperature_c\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Errors, ImuCsvMalformed,
@@ -239,13 +283,35 @@ INSTANTIATE_TEST_SUITE_P(
                   "4: quantity must be increment or rate, not \"pulses\""},
         Malformed{"HeaderColumnName", kHead + std::string("t,dtheta_x,dtheta_y,dtheta_q,dv_x,dv_y,dv_z\n"),
                   "4: bad header row: column 4 is \"dtheta_q\", expected \"dtheta_z\""},
-        Malformed{"HeaderColumnCount",
+        Malformed{"HeaderColumnCount", kHead + std::string("t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y\n"),
+                  "4: bad header row: 6 columns, expected "
+                  "t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z[,outer_deg,inner_deg][,temperature_c]"},
+        Malformed{"HeaderOuterWithoutInner",
                   kHead + std::string("t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z,outer_deg\n"),
-                  "4: bad header row: 8 columns, expected "
-                  "t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z[,outer_deg,inner_deg]"},
-        Malformed{
-            "NoHeaderRow", std::string(kHead),
-            "3: no header row (expected t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z[,outer_deg,inner_deg])"},
+                  "4: bad header row: column 8 is \"outer_deg\", expected \"temperature_c\""},
+        Malformed{"HeaderTemperatureBeforeGimbal",
+                  kHead + std::string("t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z,temperature_c,outer_deg,"
+                                      "inner_deg\n"),
+                  "4: bad header row: column 8 is \"temperature_c\", expected \"outer_deg\""},
+        Malformed{"TemperatureNotANumber",
+                  kHead + kTempCols + "0.001,1,2,3,4,5,6,21.5\n0.002,1,2,3,4,5,6,warm\n",
+                  "6: column temperature_c: \"warm\" is not a number"},
+        Malformed{"TemperatureEmpty", kHead + kTempCols + "0.001,1,2,3,4,5,6,\n",
+                  "5: column temperature_c: \"\" is not a number"},
+        Malformed{"TemperatureNaN", kHead + kTempCols + "0.001,1,2,3,4,5,6,nan\n",
+                  "5: column temperature_c: \"nan\" is not finite"},
+        Malformed{"TemperatureAbsurdlyHot",
+                  kHead + kTempCols + "0.001,1,2,3,4,5,6,200\n0.002,1,2,3,4,5,6,200.5\n",
+                  "6: column temperature_c: \"200.5\" degC is outside -100..200 degC (a sensor fault?)"},
+        Malformed{"TemperatureBelowRange", kHead + kTempCols + "0.001,1,2,3,4,5,6,-273.15\n",
+                  "5: column temperature_c: \"-273.15\" degC is outside -100..200 degC (a sensor fault?)"},
+        Malformed{"TemperatureMissingInARow",
+                  kHead + std::string("t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z,outer_deg,inner_deg,"
+                                      "temperature_c\n0.001,1,2,3,4,5,6,7,8\n"),
+                  "5: expected 10 columns, found 9"},
+        Malformed{"NoHeaderRow", std::string(kHead),
+                  "3: no header row (expected "
+                  "t,dtheta_x,dtheta_y,dtheta_z,dv_x,dv_y,dv_z[,outer_deg,inner_deg][,temperature_c])"},
         Malformed{"MetadataAfterHeader", kHead + kCols + "# late=1\n",
                   "5: metadata line after the header row"},
         Malformed{"LineLongerThan1MiB", kHead + kCols + std::string(3u << 20, '1'),

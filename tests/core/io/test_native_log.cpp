@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "rinscal/io/log/imu_csv.h"
 #include "rinscal/io/log/native_log.h"
@@ -68,6 +70,84 @@ TEST(NativeLog, RoundTripIsBitIdentical) {
   EXPECT_EQ(report.samples, 2500u);
   EXPECT_EQ(report.valid_end, report.file_size);
   EXPECT_TRUE(back.warnings.empty());
+}
+
+TEST(NativeLog, TemperatureRoundTripsBitForBitInVersion2) {
+  const auto dir = test_dir();
+  for (const bool gimbal : {false, true}) {
+    ImuLog log = test::random_log(2500, gimbal);
+    test::add_temperature(log);
+    // A sample the unit sent without a reading stays absent, not 0 degC.
+    log.samples[7].temperature_c = std::numeric_limits<double>::quiet_NaN();
+    const std::string path = (dir / "t.rlog").string();
+    write_native_log(log, path, 1000);
+    const std::string bytes = read_file(path);
+    EXPECT_EQ(bytes[8], '\x02');
+    EXPECT_EQ(bytes[9], '\x00');
+    EXPECT_NE(bytes.find(R"("dv_z",)" + std::string(gimbal ? R"("outer_rad","inner_rad",)" : "") +
+                         R"("temperature_c"])"),
+              std::string::npos);
+    // Header, then 3 blocks of 8 or 10 doubles a sample.
+    const std::size_t doubles = gimbal ? 10 : 8;
+    RecoveryReport report;
+    const ImuLog back = read_native_log(path, &report);
+    EXPECT_EQ(report.file_size, report.valid_end);
+    EXPECT_EQ(report.file_size - (3 * 12 + 2500 * doubles * 8),
+              static_cast<std::uint64_t>(bytes.find("RBLK")));
+    EXPECT_TRUE(back.header.has_temperature);
+    EXPECT_EQ(back.header.has_gimbal, gimbal);
+    test::expect_same_samples(back.samples, log.samples);
+    EXPECT_TRUE(std::isnan(back.samples[7].temperature_c));
+    EXPECT_EQ(back.samples[8].temperature_c, log.samples[8].temperature_c);
+  }
+}
+
+namespace {
+
+// A version 1 file: the version 2 bytes of a log without temperature (the
+// layouts are the same), with the version and the header CRC of version 1.
+void make_version_1(const std::string& path) {
+  std::string bytes = read_file(path);
+  ASSERT_EQ(bytes[8], '\x02');
+  std::uint32_t length = 0;
+  for (int i = 0; i < 4; ++i) length |= std::uint32_t{static_cast<unsigned char>(bytes[10 + i])} << (8 * i);
+  const std::string json = bytes.substr(14, length);
+  ASSERT_EQ(json.find("temperature"), std::string::npos);
+  const std::string v1 = file_header(json);
+  ASSERT_EQ(v1.size(), 14 + length + 4);
+  bytes.replace(0, v1.size(), v1);
+  write_file(path, bytes);
+}
+
+}  // namespace
+
+TEST(NativeLog, Version1StillReadsWithoutTemperature) {
+  const auto dir = test_dir();
+  const ImuLog log = test::random_log(2500, true);
+  const std::string path = (dir / "v1.rlog").string();
+  write_native_log(log, path, 1000);
+  make_version_1(path);
+  ASSERT_EQ(read_file(path)[8], '\x01');
+  RecoveryReport report;
+  const ImuLog back = read_native_log(path, &report);
+  EXPECT_TRUE(report.clean());
+  EXPECT_EQ(report.samples, 2500u);
+  EXPECT_FALSE(back.header.has_temperature);
+  EXPECT_TRUE(back.header.has_gimbal);
+  test::expect_same_samples(back.samples, log.samples);
+  EXPECT_TRUE(std::isnan(back.samples[0].temperature_c));
+
+  // A recorder continuing a version 1 log keeps its layout.
+  {
+    NativeLogWriter w = NativeLogWriter::append_to(path, 1000);
+    ImuSample s = log.samples.back();
+    s.t_s += 0.001;
+    w.append(s);
+    w.close();
+  }
+  const ImuLog longer = read_native_log(path);
+  EXPECT_EQ(longer.samples.size(), 2501u);
+  EXPECT_EQ(read_file(path)[8], '\x01');
 }
 
 TEST(NativeLog, PulseLogsConvertToIncrementsWithTheNominalScales) {
@@ -232,10 +312,21 @@ TEST(NativeLog, AbsurdOrForeignHeadersAreRefused) {
   write_file(p, huge);
   EXPECT_EQ(error_of(p), p + ": byte 10: header length 2147483647 bytes is absurd (at most 1048576)");
 
-  std::string v2 = file_header(good + R"("max_block_samples":1000})");
-  v2[8] = '\x02';
-  write_file(p, v2);
-  EXPECT_EQ(error_of(p), p + ": byte 8: unsupported format version 2 (this program reads version 1)");
+  std::string v3 = file_header(good + R"("max_block_samples":1000})");
+  v3[8] = '\x03';
+  write_file(p, v3);
+  EXPECT_EQ(error_of(p), p + ": byte 8: unsupported format version 3 (this program reads versions 1 to 2)");
+
+  // Version 1 had no temperature column.
+  const std::string with_temperature =
+      R"({"rate_hz":1000,"latitude_rad":0.7,"longitude_rad":2,"height_m":50,"unit_serial":"","raw_units":"increments",)"
+      R"("gyro_nominal_scale":[1,1,1],"accel_nominal_scale":[1,1,1],"metadata":[],"max_block_samples":1000,)"
+      R"("columns":["t_s","dtheta_x","dtheta_y","dtheta_z","dv_x","dv_y","dv_z","temperature_c"]})";
+  write_file(p, file_header(with_temperature));
+  EXPECT_EQ(error_of(p),
+            p + ": byte 14: header: unknown column set "
+                R"(["t_s","dtheta_x","dtheta_y","dtheta_z","dv_x","dv_y","dv_z","temperature_c"])"
+                " for version 1");
 
   std::string flipped = file_header(good + R"("max_block_samples":1000})");
   flipped[20] ^= 1;

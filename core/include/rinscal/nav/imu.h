@@ -20,7 +20,16 @@ struct ImuSample {
   double outer_rad = std::numeric_limits<double>::quiet_NaN();
   double inner_rad = std::numeric_limits<double>::quiet_NaN();
   bool has_gimbal() const { return !std::isnan(outer_rad) && !std::isnan(inner_rad); }
+  // IMU temperature at t_s (degC); NaN when the source has none, so that an
+  // absent reading is not taken for 0 degC. The filter does not use it.
+  double temperature_c = std::numeric_limits<double>::quiet_NaN();
+  bool has_temperature() const { return !std::isnan(temperature_c); }
 };
+
+// The temperatures a log may carry (degC): beyond them a reading is a fault,
+// not a chamber (IMUs are specified over -55..+85 degC at most).
+inline constexpr double kMinTemperatureC = -100.0;
+inline constexpr double kMaxTemperatureC = 200.0;
 
 // Number of calibration parameters (filter states 9-38, docs/design.md §4).
 inline constexpr int kNumCalibParams = 30;

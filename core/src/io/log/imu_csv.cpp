@@ -23,6 +23,18 @@ constexpr const char* kMagicLine = "# rinscal-imu-csv 1";
 constexpr std::array<const char*, 9> kColumns = {"t",    "dtheta_x", "dtheta_y",  "dtheta_z", "dv_x",
                                                  "dv_y", "dv_z",     "outer_deg", "inner_deg"};
 constexpr std::size_t kBaseColumns = 7;
+constexpr std::size_t kMaxColumns = kColumns.size() + 1;
+constexpr const char* kTemperatureColumn = "temperature_c";
+
+// The columns of a layout: the base, the gimbal angles, the temperature last.
+struct Layout {
+  bool gimbal = false;
+  bool temperature = false;
+  std::size_t size() const { return (gimbal ? kColumns.size() : kBaseColumns) + (temperature ? 1 : 0); }
+  const char* name(std::size_t i) const {
+    return i < size() - (temperature ? 1 : 0) ? kColumns[i] : kTemperatureColumn;
+  }
+};
 
 using detail::is_space;
 using detail::LineReader;
@@ -86,7 +98,7 @@ void parse_metadata_line(const LineReader& in, std::string_view text, Metadata& 
 }
 
 // Splits a row at commas into at most fields.size() views; returns the column count.
-std::size_t split_row(std::string_view row, std::array<std::string_view, 9>& fields) {
+std::size_t split_row(std::string_view row, std::array<std::string_view, kMaxColumns>& fields) {
   std::size_t n = 0, start = 0;
   for (;;) {
     const std::size_t comma = row.find(',', start);
@@ -101,19 +113,21 @@ std::size_t split_row(std::string_view row, std::array<std::string_view, 9>& fie
 std::string expected_header() {
   std::string s;
   for (std::size_t i = 0; i < kBaseColumns; ++i) s += (i ? "," : "") + std::string(kColumns[i]);
-  return s + "[,outer_deg,inner_deg]";
+  return s + "[,outer_deg,inner_deg][," + kTemperatureColumn + "]";
 }
 
-std::size_t parse_header_row(const LineReader& in, std::string_view row) {
-  std::array<std::string_view, 9> f;
+Layout parse_header_row(const LineReader& in, std::string_view row) {
+  std::array<std::string_view, kMaxColumns> f;
   const std::size_t n = split_row(row, f);
-  if (n != kBaseColumns && n != kColumns.size())
+  if (n < kBaseColumns || n > kMaxColumns)
     in.error(in.line(), "bad header row: " + std::to_string(n) + " columns, expected " + expected_header());
+  // 8 columns is the base and the temperature (the gimbal angles come in pairs).
+  const Layout layout{n >= kColumns.size(), n == kBaseColumns + 1 || n == kMaxColumns};
   for (std::size_t i = 0; i < n; ++i)
-    if (trim(f[i]) != kColumns[i])
+    if (trim(f[i]) != layout.name(i))
       in.error(in.line(), "bad header row: column " + std::to_string(i + 1) + " is " + quoted(trim(f[i])) +
-                              ", expected \"" + kColumns[i] + "\"");
-  return n;
+                              ", expected \"" + layout.name(i) + "\"");
+  return layout;
 }
 
 bool metadata_token_ok(const std::string& s) {
@@ -128,7 +142,7 @@ struct ImuCsvReader::Impl {
   explicit Impl(const std::string& filename) : in(filename, kWhat) {}
   LineReader in;
   LogHeader header;
-  std::size_t columns = 0;
+  Layout layout;
   bool rate_quantity = false;
   double prev_t_s = 0.0;
   std::size_t prev_line = 0;  // 0 before the first row
@@ -150,17 +164,18 @@ ImuCsvReader::ImuCsvReader(const std::string& filename) : impl_(std::make_unique
 
   Metadata md;
   std::vector<std::string> seen;
-  std::size_t& columns = impl_->columns;
+  bool header_row = false;
   while (in.next(line)) {
     line = trim(line);
     if (line.empty()) continue;
     if (line.front() != '#') {
-      columns = parse_header_row(in, line);
+      impl_->layout = parse_header_row(in, line);
+      header_row = true;
       break;
     }
     parse_metadata_line(in, line.substr(1), md, h, seen);
   }
-  if (columns == 0) in.error(in.line(), "no header row (expected " + expected_header() + ")");
+  if (!header_row) in.error(in.line(), "no header row (expected " + expected_header() + ")");
   const std::pair<const std::optional<double>*, const char*> required[] = {
       {&md.rate_hz, "rate_hz"},
       {&md.latitude_deg, "latitude_deg"},
@@ -172,7 +187,8 @@ ImuCsvReader::ImuCsvReader(const std::string& filename) : impl_(std::make_unique
                               "=...\" line before the header row)");
   h.rate_hz = *md.rate_hz;
   h.site = {units::deg(*md.latitude_deg), units::deg(*md.longitude_deg), *md.height_m};
-  h.has_gimbal = columns == kColumns.size();
+  h.has_gimbal = impl_->layout.gimbal;
+  h.has_temperature = impl_->layout.temperature;
   impl_->rate_quantity = md.rate_quantity;
 }
 
@@ -185,17 +201,19 @@ bool ImuCsvReader::next_block(std::vector<ImuSample>& samples, std::size_t max_s
   LineReader& in = m.in;
   const double dt = 1.0 / m.header.rate_hz;
   samples.clear();
-  std::array<std::string_view, 9> f;
-  std::array<double, 9> v{};
+  std::array<std::string_view, kMaxColumns> f;
+  std::array<double, kMaxColumns> v{};
+  const std::size_t columns = m.layout.size();
   std::string_view line;
   while (samples.size() < max_samples && in.next(line)) {
     line = trim(line);
     if (line.empty()) continue;
     if (line.front() == '#') in.error(in.line(), "metadata line after the header row");
     const std::size_t n = split_row(line, f);
-    if (n != m.columns)
-      in.error(in.line(), "expected " + std::to_string(m.columns) + " columns, found " + std::to_string(n));
-    for (std::size_t i = 0; i < n; ++i) v[i] = parse_number(in, f[i], std::string("column ") + kColumns[i]);
+    if (n != columns)
+      in.error(in.line(), "expected " + std::to_string(columns) + " columns, found " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i)
+      v[i] = parse_number(in, f[i], std::string("column ") + m.layout.name(i));
     ImuSample s;
     s.t_s = v[0];
     if (m.prev_line > 0 && !(s.t_s > m.prev_t_s))
@@ -210,6 +228,13 @@ bool ImuCsvReader::next_block(std::vector<ImuSample>& samples, std::size_t max_s
     if (m.header.has_gimbal) {
       s.outer_rad = units::deg(v[7]);
       s.inner_rad = units::deg(v[8]);
+    }
+    if (m.layout.temperature) {
+      s.temperature_c = v[n - 1];
+      if (!(s.temperature_c >= kMinTemperatureC && s.temperature_c <= kMaxTemperatureC))
+        in.error(in.line(), std::string("column ") + kTemperatureColumn + ": " + quoted(trim(f[n - 1])) +
+                                " degC is outside " + detail::shortest(kMinTemperatureC) + ".." +
+                                detail::shortest(kMaxTemperatureC) + " degC (a sensor fault?)");
     }
     samples.push_back(s);
     m.prev_t_s = s.t_s;
@@ -252,8 +277,8 @@ ImuCsvWriter::ImuCsvWriter(const std::string& filename, const LogHeader& header)
             " height_m=" + detail::shortest(header.site.height_m) + "\n";
   if (!header.unit_serial.empty()) buffer_ += "# unit_serial=" + header.unit_serial + "\n";
   for (const auto& [key, value] : header.metadata) buffer_ += "# " + key + "=" + value + "\n";
-  for (std::size_t i = 0; i < (header.has_gimbal ? kColumns.size() : kBaseColumns); ++i)
-    buffer_ += (i ? "," : "") + std::string(kColumns[i]);
+  const Layout layout{header.has_gimbal, header.has_temperature};
+  for (std::size_t i = 0; i < layout.size(); ++i) buffer_ += (i ? "," : "") + std::string(layout.name(i));
   buffer_ += "\n";
 }
 
@@ -264,6 +289,12 @@ void ImuCsvWriter::append(const ImuSample& sample) {
   if (header_.has_gimbal && !sample.has_gimbal())
     throw LogError(filename_ + ": sample at t = " + detail::shortest(sample.t_s) +
                    " has no gimbal angles but the header declares them");
+  if (header_.has_temperature &&
+      !(sample.temperature_c >= kMinTemperatureC && sample.temperature_c <= kMaxTemperatureC))
+    throw LogError(filename_ + ": sample at t = " + detail::shortest(sample.t_s) + " has temperature " +
+                   detail::shortest(sample.temperature_c) + " degC, outside " +
+                   detail::shortest(kMinTemperatureC) + ".." + detail::shortest(kMaxTemperatureC) +
+                   " degC (the header declares a temperature column)");
   const ImuSample s = to_increments(header_, sample);
   char buf[32];
   auto put = [&](double x) {
@@ -277,6 +308,7 @@ void ImuCsvWriter::append(const ImuSample& sample) {
     buffer_ += ',' + detail::user_decimal(s.outer_rad, units::to_deg, units::deg);
     buffer_ += ',' + detail::user_decimal(s.inner_rad, units::to_deg, units::deg);
   }
+  if (header_.has_temperature) buffer_ += ',', put(s.temperature_c);
   buffer_ += '\n';
   detail::write_when_full(file_, buffer_, filename_);
 }

@@ -202,7 +202,8 @@ ImuLog read_all(LogReader& reader, RecoveryReport* recovery) {
   log.header = reader.header();
   if (const RecoveryReport* r = reader.recovery()) {
     // Reserve once from the file size so that the samples are not copied while growing.
-    const std::size_t record = 8 * (log.header.has_gimbal ? 9 : 7);
+    const std::size_t record =
+        8 * (7 + (log.header.has_gimbal ? 2 : 0) + (log.header.has_temperature ? 1 : 0));
     log.samples.reserve(static_cast<std::size_t>(r->file_size / record));
   }
   std::vector<ImuSample> block;

@@ -22,16 +22,13 @@ constexpr char kBlockMagic[4] = {'R', 'B', 'L', 'K'};
 constexpr std::size_t kFixedHeaderBytes = 14;  // magic, version, header length
 constexpr std::size_t kBlockOverhead = 12;     // magic, count, CRC
 
-const std::vector<std::string>& columns(bool has_gimbal) {
-  static const std::vector<std::string> base = {"t_s",  "dtheta_x", "dtheta_y", "dtheta_z",
-                                                "dv_x", "dv_y",     "dv_z"};
-  static const std::vector<std::string> gimbal = [] {
-    std::vector<std::string> c = base;
-    c.push_back("outer_rad");
-    c.push_back("inner_rad");
-    return c;
-  }();
-  return has_gimbal ? gimbal : base;
+// The sample layout of the header's "columns": the base, the gimbal angles,
+// the temperature last (version 2 on).
+std::vector<std::string> columns(bool has_gimbal, bool has_temperature) {
+  std::vector<std::string> c = {"t_s", "dtheta_x", "dtheta_y", "dtheta_z", "dv_x", "dv_y", "dv_z"};
+  if (has_gimbal) c.insert(c.end(), {"outer_rad", "inner_rad"});
+  if (has_temperature) c.push_back("temperature_c");
+  return c;
 }
 
 std::uint32_t crc32_of(const unsigned char* data, std::size_t size) {
@@ -77,7 +74,7 @@ std::vector<unsigned char> encode_header(const LogHeader& h, std::size_t block_s
                   {"raw_units", h.raw_units},
                   {"gyro_nominal_scale", vec_json(h.gyro_nominal_scale)},
                   {"accel_nominal_scale", vec_json(h.accel_nominal_scale)},
-                  {"columns", columns(h.has_gimbal)},
+                  {"columns", columns(h.has_gimbal, h.has_temperature)},
                   {"max_block_samples", block_samples},
                   {"metadata", md}};
   const std::string text = j.dump();
@@ -97,7 +94,7 @@ struct HeaderProblem {
 
 // Decodes the header JSON (json::parse without exceptions: syntax errors and
 // overflowing numbers give a discarded value, reported as "not a JSON object").
-LogHeader decode_header(const std::string& text, std::uint32_t& max_block_samples) {
+LogHeader decode_header(const std::string& text, std::uint16_t version, std::uint32_t& max_block_samples) {
   const json j = json::parse(text, nullptr, false);
   if (!j.is_object()) bad(std::string("header is not a JSON object"));
   auto field = [&](const char* key) -> const json& {
@@ -132,12 +129,15 @@ LogHeader decode_header(const std::string& text, std::uint32_t& max_block_sample
   h.gyro_nominal_scale = vec("gyro_nominal_scale");
   h.accel_nominal_scale = vec("accel_nominal_scale");
   const json& cols = field("columns");
-  if (cols == json(columns(false)))
-    h.has_gimbal = false;
-  else if (cols == json(columns(true)))
-    h.has_gimbal = true;
-  else
-    bad(std::string("header: unknown column set ") + cols.dump());
+  bool known = false;
+  for (const bool gimbal : {false, true})
+    for (const bool temperature : {false, true})
+      if (cols == json(columns(gimbal, temperature)) && (version >= 2 || !temperature)) {
+        h.has_gimbal = gimbal;
+        h.has_temperature = temperature;
+        known = true;
+      }
+  if (!known) bad("header: unknown column set " + cols.dump() + " for version " + std::to_string(version));
   const double max_block = number("max_block_samples");
   if (!(max_block >= 1.0 && max_block <= kMaxBlockSamples) || max_block != std::floor(max_block))
     bad("header: max_block_samples " + field("max_block_samples").dump() + " is absurd (at most " +
@@ -179,8 +179,8 @@ void NativeLogReader::read_header() {
   if (std::memcmp(fixed, kNativeLogMagic, sizeof kNativeLogMagic) != 0)
     fail(0, "not a native RINScal log (no \"RINSLOG\" magic)");
   const std::uint16_t version = get_u16(fixed + 8);
-  if (version != kNativeLogVersion)
-    fail(8, "unsupported format version " + std::to_string(version) + " (this program reads version " +
+  if (version < 1 || version > kNativeLogVersion)
+    fail(8, "unsupported format version " + std::to_string(version) + " (this program reads versions 1 to " +
                 std::to_string(kNativeLogVersion) + ")");
   const std::uint32_t length = get_u32(fixed + 10);
   if (length > kMaxHeaderBytes)
@@ -195,11 +195,11 @@ void NativeLogReader::read_header() {
   try {
     header_ =
         decode_header(std::string(reinterpret_cast<const char*>(buffer_.data()) + kFixedHeaderBytes, length),
-                      max_block_samples_);
+                      version, max_block_samples_);
   } catch (const HeaderProblem& p) {
     fail(kFixedHeaderBytes, p.message);
   }
-  doubles_per_sample_ = columns(header_.has_gimbal).size();
+  doubles_per_sample_ = columns(header_.has_gimbal, header_.has_temperature).size();
   pos_ = report_.valid_end = kFixedHeaderBytes + length + 4;
 }
 
@@ -260,6 +260,8 @@ NativeLogReader::BlockStatus NativeLogReader::try_block(std::uint64_t offset, st
     } else {
       s.outer_rad = s.inner_rad = std::numeric_limits<double>::quiet_NaN();
     }
+    s.temperature_c = header_.has_temperature ? get_f64(p + 8 * (doubles_per_sample_ - 1))
+                                              : std::numeric_limits<double>::quiet_NaN();
     p += 8 * doubles_per_sample_;
   }
   return BlockStatus::Valid;
@@ -453,6 +455,7 @@ void NativeLogWriter::flush() {
       put_f64(bytes_, s.outer_rad);
       put_f64(bytes_, s.inner_rad);
     }
+    if (header_.has_temperature) put_f64(bytes_, s.temperature_c);
   }
   put_u32(bytes_, crc32_of(bytes_.data(), bytes_.size()));
   write_all(bytes_.data(), bytes_.size());

@@ -26,6 +26,7 @@ struct LogHeader {
   Vec3 gyro_nominal_scale = Vec3::Ones();   // rad per pulse (1 for increments)
   Vec3 accel_nominal_scale = Vec3::Ones();  // m/s per pulse (1 for increments)
   bool has_gimbal = false;                  // samples carry gimbal encoder angles
+  bool has_temperature = false;             // samples carry the IMU temperature
   // Free key/value metadata; keys no reader knows are kept, in file order.
   std::vector<std::pair<std::string, std::string>> metadata;
 };

@@ -14,7 +14,8 @@
 namespace rinscal {
 
 inline constexpr char kNativeLogMagic[8] = {'R', 'I', 'N', 'S', 'L', 'O', 'G', '\0'};
-inline constexpr std::uint16_t kNativeLogVersion = 1;
+// Version 2 adds the optional temperature column; version 1 files still read.
+inline constexpr std::uint16_t kNativeLogVersion = 2;
 // Limits a reader enforces before allocating anything: a header or block
 // declaring more is damaged, not big.
 inline constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
