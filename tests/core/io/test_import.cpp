@@ -174,6 +174,13 @@ void expect_same_profile(const ImportProfile& a, const ImportProfile& b) {
     }
     ASSERT_EQ(a.gimbal.has_value(), b.gimbal.has_value());
     if (a.gimbal) expect_same_angles(*a.gimbal, *b.gimbal);
+    ASSERT_EQ(a.temperature.has_value(), b.temperature.has_value());
+    if (a.temperature) {
+      EXPECT_EQ(a.temperature->column, b.temperature->column);
+      EXPECT_EQ(a.temperature->unit, b.temperature->unit);
+      EXPECT_EQ(a.temperature->offset, b.temperature->offset);
+      EXPECT_EQ(a.temperature->c_per_unit, b.temperature->c_per_unit);
+    }
     EXPECT_EQ(a.rate_hz, b.rate_hz);
   }
   EXPECT_TRUE(rinscal::test::same_bits(a.site.latitude_rad, b.site.latitude_rad));
@@ -201,6 +208,7 @@ TEST(ImportProfile, WriterAndParserRoundTrip) {
         "gyro":  {"kind": "increment", "unit": "pulse", "scale": 0.2, "x": "-3", "y": "+2", "z": "+4"},
         "accel": {"kind": "increment", "unit": "pulse", "scale": 1e-5, "x": "+6", "y": "+5", "z": "-7"},
         "gimbal": {"unit": "counts", "counts_per_rev": 16777216, "outer": "+8", "inner": "+9"},
+        "temperature": {"column": 10, "unit": "K"},
         "site": {"latitude_deg": -33.8688, "longitude_deg": 151.2093, "height_m": 12.5}})",
       R"({"format": "rinscal-import/1", "site": {"latitude_deg": 0.1, "longitude_deg": -0.3, "height_m": 0},
         "unit_serial": "RINS-0042",
@@ -218,6 +226,9 @@ TEST(ImportProfile, WriterAndParserRoundTrip) {
   const std::string written = write_import_profile(parse_import_profile(profiles[1], "p.json"));
   EXPECT_NE(written.find("\"latitude_deg\": -33.8688"), std::string::npos) << written;
   EXPECT_NE(written.find("\"scale\": 1e-05"), std::string::npos) << written;
+  EXPECT_NE(written.find("\"temperature\": {\n    \"column\": 10,\n    \"unit\": \"K\"\n  }"),
+            std::string::npos)
+      << written;
 }
 
 // A profile filled in word by word (as the GUI's form does) is checked by
@@ -356,6 +367,20 @@ INSTANTIATE_TEST_SUITE_P(
                     "\"unit\": \"deg\","
                     " \"outer\": \"+3\", \"inner\": \"-2\"},",
                     "gimbal_log.inner: column 2 is already gimbal_log.time"},
+        ProfileCase{"TemperatureUnit", "\"rate_hz\": 1000,",
+                    "\"rate_hz\": 1000, \"temperature\": {\"column\": 3, \"unit\": \"degC\"},",
+                    "temperature.unit: expected C, K or F, not \"degC\""},
+        ProfileCase{"TemperatureWithoutUnit", "\"rate_hz\": 1000,",
+                    "\"rate_hz\": 1000, \"temperature\": {\"column\": 3},", "temperature.unit: missing"},
+        ProfileCase{"TemperatureSignedColumn", "\"rate_hz\": 1000,",
+                    "\"rate_hz\": 1000, \"temperature\": {\"column\": \"+3\", \"unit\": \"C\"},",
+                    "temperature.column: expected a column number from 1 to 10000"},
+        ProfileCase{"TemperatureOnAnAxis", "\"rate_hz\": 1000,",
+                    "\"rate_hz\": 1000, \"temperature\": {\"column\": 5, \"unit\": \"C\"},",
+                    "temperature.column: column 5 is already gyro.x"},
+        ProfileCase{"TemperatureField", "\"rate_hz\": 1000,",
+                    "\"rate_hz\": 1000, \"temperature\": {\"column\": 3, \"unit\": \"C\", \"scale\": 2},",
+                    "temperature.scale: unknown field (expected column or unit)"},
         ProfileCase{"NotJson", "{\"format\"", "{format", "not valid JSON"}),
     [](const auto& info) { return std::string(info.param.name); });
 
@@ -383,6 +408,81 @@ TEST(ImportText, RatesInDegPerSAndGWithPermutedAxesReadBack) {
   // %.17g text: rate * dt and the unit factors cost a few ulps.
   expect_near_samples(got.samples, log.samples, 1e-12, 1e-12);
   EXPECT_TRUE(got.warnings.empty());
+}
+
+// The layout's column 3 holds 21,5 degC in every row.
+TEST(ImportText, TemperatureColumnInCelsiusRoundTripsThroughCsvAndNativeBitForBit) {
+  const auto dir = test_dir();
+  const ImuLog log = test::random_log(500, true, 3);
+  write_file(dir / "a.txt", rate_layout(log));
+  std::string profile = kRateProfile;
+  profile.replace(profile.find("\"rate_hz\""), 0, R"("temperature": {"column": 3, "unit": "C"}, )");
+  const ImuLog got = read_log((dir / "a.txt").string(), import_of(profile));
+  EXPECT_TRUE(got.header.has_temperature);
+  ASSERT_EQ(got.samples.size(), 500u);
+  for (const ImuSample& s : got.samples) ASSERT_EQ(s.temperature_c, 21.5);
+  write_imu_csv(got, (dir / "a.csv").string());
+  write_native_log(got, (dir / "a.rlog").string());
+  for (const char* name : {"a.csv", "a.rlog"}) {
+    const ImuLog back = read_log((dir / name).string());
+    EXPECT_TRUE(back.header.has_temperature) << name;
+    test::expect_same_samples(back.samples, got.samples);
+  }
+  // Without the mapping the column is not read: the log has no temperature.
+  const ImuLog without = read_log((dir / "a.txt").string(), import_of(kRateProfile));
+  EXPECT_FALSE(without.header.has_temperature);
+  EXPECT_TRUE(std::isnan(without.samples[0].temperature_c));
+}
+
+TEST(ImportText, TemperatureInKelvinAndFahrenheit) {
+  const auto dir = test_dir();
+  // 21.5 degC, -40 (where C and F meet), 0 and 100 degC.
+  write_file(dir / "k.txt",
+             "0.01 0 0 0 0 0 1 294.65 70.7\n0.02 0 0 0 0 0 1 233.15 -40\n0.03 0 0 0 0 0 1 273.15 32\n"
+             "0.04 0 0 0 0 0 1 373.15 212\n");
+  const std::string layout = R"({"format": "rinscal-import/1", "delimiter": "whitespace", "rate_hz": 100,
+    "time": {"column": 1, "unit": "s"},
+    "gyro": {"kind": "rate", "unit": "deg/s", "x": "+2", "y": "+3", "z": "+4"},
+    "accel": {"kind": "increment", "unit": "m/s", "x": "+5", "y": "+6", "z": "+7"}, )" +
+                             kSite;
+  const ImuLog k = read_log((dir / "k.txt").string(),
+                            import_of(layout + R"(, "temperature": {"column": 8, "unit": "K"}})"));
+  const ImuLog f = read_log((dir / "k.txt").string(),
+                            import_of(layout + R"(, "temperature": {"column": 9, "unit": "F"}})"));
+  const double want[] = {21.5, -40.0, 0.0, 100.0};
+  ASSERT_EQ(k.samples.size(), 4u);
+  ASSERT_EQ(f.samples.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    // K - 273.15 and (F - 32) * 5/9 in doubles: a few ulps of 373 (5.7e-14 each).
+    EXPECT_NEAR(k.samples[i].temperature_c, want[i], 1e-13) << i;
+    EXPECT_NEAR(f.samples[i].temperature_c, want[i], 1e-13) << i;
+  }
+  // Where the conversion is exact in doubles, the degC are too.
+  EXPECT_EQ(f.samples[3].temperature_c, 100.0);  // 180 * 5/9
+  EXPECT_EQ(k.samples[2].temperature_c, 0.0);
+}
+
+TEST(ImportText, AnAbsurdOrMissingTemperatureNamesFileLineAndColumn) {
+  const auto dir = test_dir();
+  const std::string layout = R"({"format": "rinscal-import/1", "delimiter": "whitespace", "rate_hz": 100,
+    "time": {"column": 1, "unit": "s"},
+    "gyro": {"kind": "rate", "unit": "deg/s", "x": "+2", "y": "+3", "z": "+4"},
+    "accel": {"kind": "increment", "unit": "m/s", "x": "+5", "y": "+6", "z": "+7"},
+    "temperature": {"column": 8, "unit": "K"}, )" +
+                             kSite + "}";
+  const std::string x = (dir / "x.txt").string();
+  const auto read = [&](const std::string& text) {
+    write_file(x, text);
+    return error_of([&] { read_log(x, import_of(layout)); });
+  };
+  EXPECT_EQ(read("0.01 0 0 0 0 0 1 300\n0.02 0 0 0 0 0 1 20\n"),
+            x + ":2: column 8: temperature 20 K is -253.14999999999998 degC, outside -100..200 degC "
+                "(temperature.column)");
+  EXPECT_EQ(read("0.01 0 0 0 0 0 1 300\n0.02 0 0 0 0 0 1 nan\n"),
+            x + ":2: column 8: \"nan\" is not finite (temperature.column)");
+  EXPECT_EQ(read("0.01 0 0 0 0 0 1 300\n0.02 0 0 0 0 0 1\n"),
+            x + ":2: column 8: beyond the line's 7 columns (profile field temperature.column)");
+  EXPECT_EQ(read("0.01 0 0 0 0 0 1 473.15\n0.02 0 0 0 0 0 1 173.15\n"), "(no error)");  // +200, -100 degC
 }
 
 TEST(ImportText, ARateIsTheMeanOverTheIntervalEndingAtItsStamp) {

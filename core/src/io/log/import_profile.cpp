@@ -104,6 +104,8 @@ const std::vector<Unit>& units_of(ImportUnits which) {
   static const std::vector<Unit> accel_rate = {{"m/s^2", 1.0}, {"g", units::kG0}};
   static const std::vector<Unit> accel_increment = {{"m/s", 1.0}, {"pulse", 0.0}};
   static const std::vector<Unit> angle = {{"deg", units::deg(1.0)}, {"rad", 1.0}, {"counts", 0.0}};
+  // degC per unit; the offsets are in read_temperature.
+  static const std::vector<Unit> temperature = {{"C", 1.0}, {"K", 1.0}, {"F", 5.0 / 9.0}};
   switch (which) {
     case ImportUnits::Time:
       return time;
@@ -116,9 +118,11 @@ const std::vector<Unit>& units_of(ImportUnits which) {
     case ImportUnits::AccelIncrement:
       return accel_increment;
     case ImportUnits::Angle:
+      return angle;
+    case ImportUnits::Temperature:
       break;
   }
-  return angle;
+  return temperature;
 }
 
 Unit unit_named(const json& v, const std::string& field, const std::vector<Unit>& units,
@@ -227,6 +231,19 @@ GimbalColumns read_angles(const json& v, const std::string& field) {
   return g;
 }
 
+TemperatureColumn read_temperature(const json& v) {
+  const std::string field = "temperature";
+  object(v, field, {"column", "unit"});
+  TemperatureColumn t;
+  t.column = column_number(member(v, field, "column"), field + ".column");
+  const Unit unit =
+      unit_named(member(v, field, "unit"), field + ".unit", units_of(ImportUnits::Temperature), "");
+  t.unit = unit.name;
+  t.c_per_unit = unit.si;
+  t.offset = t.unit == "K" ? -273.15 : t.unit == "F" ? -32.0 : 0.0;
+  return t;
+}
+
 // Every column of one file is read for one thing only.
 void check_distinct(const std::vector<std::pair<std::size_t, std::string>>& columns) {
   for (std::size_t i = 0; i < columns.size(); ++i)
@@ -266,8 +283,8 @@ ImportProfile parse(const std::string& text_in) {
   } catch (const json::exception& e) {
     throw ImportProfileError(std::string("not valid JSON: ") + e.what());
   }
-  const std::vector<const char*> text_keys = {"delimiter", "decimal", "skip_lines", "time",
-                                              "gyro",      "accel",   "gimbal",     "rate_hz"};
+  const std::vector<const char*> text_keys = {"delimiter", "decimal", "skip_lines", "time",       "gyro",
+                                              "accel",     "gimbal",  "rate_hz",    "temperature"};
   std::vector<const char*> known = {"format", "name", "comment", "site", "unit_serial", "gimbal_log"};
   known.insert(known.end(), text_keys.begin(), text_keys.end());
   object(j, "", known);
@@ -289,6 +306,7 @@ ImportProfile parse(const std::string& text_in) {
     if (j.contains("gimbal"))
       p.gimbal =
           read_angles(object(j["gimbal"], "gimbal", {"unit", "counts_per_rev", "outer", "inner"}), "gimbal");
+    if (j.contains("temperature")) p.temperature = read_temperature(j["temperature"]);
     if (j.contains("rate_hz"))
       p.rate_hz = positive(j["rate_hz"], "rate_hz", "Hz");
     else if (p.time.counter)
@@ -302,6 +320,7 @@ ImportProfile parse(const std::string& text_in) {
       columns.emplace_back(p.gimbal->outer.column, p.gimbal->outer.field);
       columns.emplace_back(p.gimbal->inner.column, p.gimbal->inner.field);
     }
+    if (p.temperature) columns.emplace_back(p.temperature->column, p.temperature->field);
     check_distinct(columns);
   }
   if (!j.contains("site"))
@@ -365,6 +384,7 @@ std::string write_import_profile(const ImportProfile& p) {
     j["gyro"] = triad_json(p.gyro);
     j["accel"] = triad_json(p.accel);
     if (p.gimbal) write_angles(*p.gimbal, j["gimbal"]);
+    if (p.temperature) j["temperature"] = {{"column", p.temperature->column}, {"unit", p.temperature->unit}};
     j["rate_hz"] = p.rate_hz;
   }
   j["site"] = {{"latitude_deg", degrees(p.site.latitude_rad)},

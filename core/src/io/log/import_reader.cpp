@@ -93,6 +93,7 @@ struct RawSample {
   Vec3 gyro = Vec3::Zero(), accel = Vec3::Zero();
   double outer_rad = std::numeric_limits<double>::quiet_NaN();
   double inner_rad = std::numeric_limits<double>::quiet_NaN();
+  double temperature_c = std::numeric_limits<double>::quiet_NaN();
 };
 
 class RecordSource {
@@ -117,6 +118,14 @@ class TextSource : public RecordSource {
     if (p_.gimbal) {
       s.outer_rad = file_.value(p_.gimbal->outer) * p_.gimbal->rad_per_unit;
       s.inner_rad = file_.value(p_.gimbal->inner) * p_.gimbal->rad_per_unit;
+    }
+    if (const auto& t = p_.temperature) {
+      const double value = file_.value(t->column, t->field);
+      s.temperature_c = (value + t->offset) * t->c_per_unit;
+      if (!(s.temperature_c >= kMinTemperatureC && s.temperature_c <= kMaxTemperatureC))
+        throw LogError(file_.place(t->column) + ": temperature " + shortest(value) + " " + t->unit + " is " +
+                       shortest(s.temperature_c) + " degC, outside " + shortest(kMinTemperatureC) + ".." +
+                       shortest(kMaxTemperatureC) + " degC (" + t->field + ")");
     }
     return true;
   }
@@ -329,6 +338,7 @@ ImportReader::ImportReader(const std::string& filename, const LogImport& import)
   m.header.site = p.site;
   m.header.unit_serial = p.unit_serial;
   m.header.has_gimbal = p.gimbal.has_value() || m.gimbal_log.has_value();
+  m.header.has_temperature = p.temperature.has_value();
 }
 
 ImportReader::~ImportReader() = default;
@@ -361,6 +371,7 @@ bool ImportReader::next_block(std::vector<ImuSample>& samples, std::size_t max_s
       s.outer_rad = raw.outer_rad;
       s.inner_rad = raw.inner_rad;
     }
+    s.temperature_c = raw.temperature_c;
     samples.push_back(s);
     m.have_prev = true;
     m.prev_t_s = raw.t_s;

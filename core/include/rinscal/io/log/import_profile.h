@@ -67,6 +67,15 @@ struct GimbalColumns {
   SignedColumn outer, inner;
 };
 
+// The IMU temperature column: degC = (value + offset) * c_per_unit.
+struct TemperatureColumn {
+  std::size_t column = 0;
+  std::string unit;     // as the profile names it: "C", "K" or "F"
+  double offset = 0.0;  // in the unit: -273.15 K, -32 F
+  double c_per_unit = 1.0;
+  std::string field = "temperature.column";
+};
+
 // A separate gimbal log: its own text layout and clock, which must be the IMU log's.
 struct GimbalLogLayout {
   TextLayout text;
@@ -84,7 +93,8 @@ struct ImportProfile {
   TimeColumn time;
   TriadColumns gyro, accel;
   std::optional<GimbalColumns> gimbal;  // encoder columns in the IMU log
-  double rate_hz = 0.0;                 // nominal output rate; 0 in an IMR profile (the file has it)
+  std::optional<TemperatureColumn> temperature;
+  double rate_hz = 0.0;  // nominal output rate; 0 in an IMR profile (the file has it)
   Site site;
   std::string unit_serial;
   std::optional<GimbalLogLayout> gimbal_log;
@@ -110,7 +120,7 @@ void save_import_profile(const ImportProfile& profile, const std::string& filena
 // The unit names a profile field accepts, in the parser's order (for a
 // form's choices): the time column, a gyro or accelerometer of a kind, the
 // encoder angles.
-enum class ImportUnits { Time, GyroRate, GyroIncrement, AccelRate, AccelIncrement, Angle };
+enum class ImportUnits { Time, GyroRate, GyroIncrement, AccelRate, AccelIncrement, Angle, Temperature };
 std::vector<std::string> import_unit_names(ImportUnits which);
 
 }  // namespace rinscal
