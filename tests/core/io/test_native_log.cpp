@@ -5,8 +5,12 @@
 #include <filesystem>
 #include <limits>
 
+#include "rinscal/calibration/calibrator.h"
 #include "rinscal/io/log/imu_csv.h"
 #include "rinscal/io/log/native_log.h"
+#include "rinscal/math/units.h"
+#include "rinscal/simulation/scenario.h"
+#include "rinscal/simulation/simulated_session.h"
 #include "test_files.h"
 
 using namespace rinscal;
@@ -148,6 +152,55 @@ TEST(NativeLog, Version1StillReadsWithoutTemperature) {
   const ImuLog longer = read_native_log(path);
   EXPECT_EQ(longer.samples.size(), 2501u);
   EXPECT_EQ(read_file(path)[8], '\x01');
+}
+
+// The filter does not use the temperature: a 600 s session calibrates to
+// the same bits from a version 1 log, from version 2 with a temperature
+// ramp, and from IMU CSV with and without the column.
+TEST(NativeLog, OldLogsAndCsvWithoutTemperatureCalibrateAsLogsWithIt) {
+  const auto dir = test_dir();
+  Scenario sc = default_scenario();
+  sc.rate_hz = 200.0;
+  sc.duration_s = 600.0;
+  sc.path.steps.resize(6);
+  sc.path.end_s = 600.0;
+  const ImuLog plain = simulate_log(sc);
+  ImuLog warm = plain;
+  warm.header.has_temperature = true;
+  for (ImuSample& s : warm.samples) s.temperature_c = 15.0 + 15.0 * s.t_s / sc.duration_s;
+  const std::string v1 = (dir / "v1.rlog").string(), v2 = (dir / "v2.rlog").string(),
+                    csv = (dir / "plain.csv").string(), csv_t = (dir / "warm.csv").string();
+  write_native_log(plain, v1);
+  make_version_1(v1);
+  write_native_log(warm, v2);
+  write_imu_csv(plain, csv);
+  write_imu_csv(warm, csv_t);
+  CalibrationSettings cs;
+  cs.rounds = 1;
+  cs.filter.filter_rate_hz = 50.0;
+  cs.check_model = false;
+  const auto calibrate = [&](const std::string& path) {
+    const ImuLog log = read_log(path);
+    EXPECT_EQ(log.header.has_temperature, path == v2 || path == csv_t) << path;
+    EXPECT_EQ(log.samples.size(), 120000u) << path;
+    Calibrator cal(log.header.site, cs);
+    for (const ImuSample& s : log.samples) cal.push(s);
+    CalibrationResult r = cal.run();
+    EXPECT_TRUE(r.ok) << path << ": " << r.error;
+    return r;
+  };
+  const CalibrationResult r1 = calibrate(v1), r2 = calibrate(v2), rc = calibrate(csv), rct = calibrate(csv_t);
+  EXPECT_EQ(r1.estimate.to_vector(), r2.estimate.to_vector());
+  EXPECT_EQ(r1.sigma.to_vector(), r2.sigma.to_vector());
+  EXPECT_EQ(rc.estimate.to_vector(), rct.estimate.to_vector());
+  EXPECT_EQ(rc.sigma.to_vector(), rct.sigma.to_vector());
+  // And it is a calibration: the gyro biases of the simulated unit within 3 sigma.
+  for (int i = 0; i < 3; ++i) {
+    const double err = r1.estimate.gyro_bias[i] - sc.truth.gyro_bias[i];
+    std::printf("gyro bias %d: error %.3g deg/h, sigma %.3g deg/h\n", i, units::to_deg_per_h(err),
+                units::to_deg_per_h(r1.sigma.gyro_bias[i]));
+    EXPECT_LE(std::abs(err), 3.0 * r1.sigma.gyro_bias[i]) << i;
+  }
 }
 
 TEST(NativeLog, PulseLogsConvertToIncrementsWithTheNominalScales) {
