@@ -76,4 +76,21 @@ expect_exit 2 "$rinscal" --batch --log short.csv --db a.sqlite
 grep -q "short.csv: 40 usable samples, at least 100 needed to calibrate" err.txt || fail "short log: $(cat err.txt)"
 "$rinscal" --batch --list-sessions --db a.sqlite | grep -Eq "^ +3  .* failed .*short.csv \(.*40 usable samples" \
   || fail "the short log's session is not archived as failed: $("$rinscal" --batch --list-sessions --db a.sqlite)"
+# Temperature: a column of it (20 to 30 degC) calibrates to the same estimate (the filter does not use
+# it yet), the native log keeps it, and an absurd reading is bad input (exit 2) naming the line.
+awk -F, 'BEGIN { OFS = "," } /^#/ { print; next } /^t,/ { print $0 ",temperature_c"; next } { n++; print $0 "," 20 + n / 6000 }' \
+  s.csv > warm.csv
+"$rinscal" --batch --log warm.csv --limits loose.json --noise defaults --json warm.json --save-log warm.rlog > /dev/null
+cmp sim.json warm.json || fail "the temperature column changed the calibration"
+"$rinscal" --batch --log warm.rlog --export-csv warm-back.csv
+tail -1 warm-back.csv | grep -q ',30$' || fail "last temperature: $(tail -1 warm-back.csv)"
+cmp <(grep -v '^#' warm-back.csv) <(grep -v '^#' warm.csv) || fail "the native log did not keep the temperatures"
+line=$(($(grep -c '^#\|^t,' warm.csv) + 3))
+awk -F, 'BEGIN { OFS = "," } !/^#/ && !/^t,/ { k++; if (k == 3) $NF = 250 } { print }' warm.csv > hot.csv
+expect_exit 2 "$rinscal" --batch --log hot.csv
+grep -q "hot.csv:$line: column temperature_c: \"250\" degC is outside -100..200 degC" err.txt \
+  || fail "absurd temperature: $(cat err.txt)"
+awk -F, 'BEGIN { OFS = "," } !/^#/ && !/^t,/ { k++; if (k == 3) $NF = "nan" } { print }' warm.csv > nan.csv
+expect_exit 2 "$rinscal" --batch --log nan.csv
+grep -q "nan.csv:$line: column temperature_c: \"nan\" is not finite" err.txt || fail "NaN temperature: $(cat err.txt)"
 echo "batch end to end ok"
