@@ -209,6 +209,7 @@ void EmulatedUnit::advance(double t_s) {
     s.status = status_bits();
     // Slow, deterministic temperature drift: 25.00 degC + 0.5 degC per hour.
     s.temperature_cdeg = static_cast<std::int16_t>(2500 + std::lround(50.0 * s.sample.t_s / 3600.0));
+    s.sample.temperature_c = s.temperature_cdeg / 100.0;  // for --save-sent, as a recorder keeps it
     emit(link::encode(s, sequence_++), &s.sample);
   }
   run_queue();

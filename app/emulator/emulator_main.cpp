@@ -33,6 +33,7 @@ std::unique_ptr<rinscal::NativeLogWriter> open_sent_log(const rinscal::emulator:
   if (o.save_sent.empty()) return nullptr;
   rinscal::LogHeader h = rinscal::simulated_header(o.scenario);
   h.metadata = {{"source", "rins-emulator-sent-intact"}};
+  h.has_temperature = true;
   return std::make_unique<rinscal::NativeLogWriter>(o.save_sent, h);
 }
 

@@ -218,6 +218,7 @@ void DeviceSession::start() {
   header_.gyro_nominal_scale = id.gyro_nominal_scale;
   header_.accel_nominal_scale = id.accel_nominal_scale;
   header_.has_gimbal = id.has_encoders;
+  header_.has_temperature = true;  // every ImuSample frame carries one
   // Metadata values carry no white space (rinscal-imu-csv 1 keeps them as tokens).
   auto token = [](std::string v) {
     for (char& c : v)
@@ -325,7 +326,8 @@ void DeviceSession::onSample(const link::Sample& m) {
   lastAngleT_ = m.sample.t_s;
   anglesDirty_ = m.sample.has_gimbal();
   if (state_ != State::Recording) return;
-  const ImuSample& raw = m.sample;
+  ImuSample raw = m.sample;
+  raw.temperature_c = m.temperature_cdeg / 100.0;
   if (raw.t_s <= lastT_) {
     ++outOfOrder_;
     return;

@@ -13,6 +13,7 @@
 #include <QTest>
 #include <QTimer>
 #include <csignal>
+#include <cstring>
 
 #include <sys/resource.h>
 
@@ -157,7 +158,8 @@ Run runSession(DeviceSessionSettings s, int timeoutMs, double t_during = -1.0,
 
 bool same(const ImuSample& a, const ImuSample& b) {
   return a.t_s == b.t_s && a.dtheta_rad == b.dtheta_rad && a.dv_m_s == b.dv_m_s &&
-         a.outer_rad == b.outer_rad && a.inner_rad == b.inner_rad;
+         a.outer_rad == b.outer_rad && a.inner_rad == b.inner_rad &&
+         std::memcmp(&a.temperature_c, &b.temperature_c, sizeof(double)) == 0;
 }
 
 // How many of the first n samples of a and b differ in any field.
@@ -263,6 +265,11 @@ class TestDeviceSession : public QObject {
     std::size_t n = 0;
     compareLogs(s.logFile, sent, 1800.0, &n);
     QCOMPARE(n, std::size_t{360000});
+    // The unit's temperature (25.00 degC + 0.5 degC/h in 0.01 degC steps) is recorded as it came.
+    const ImuLog recorded = read_native_log(s.logFile.toStdString());
+    QVERIFY(recorded.header.has_temperature);
+    QCOMPARE(recorded.samples.front().temperature_c, 25.0);
+    QCOMPARE(recorded.samples.back().temperature_c, 25.25);
     // Reverse over the 1000 s there were at t_c, then forward over all 1800 s (10 Hz measurements).
     QCOMPARE(r.result.passes.size(), std::size_t{2});
     QCOMPARE(r.result.passes[0].measurements, 10000L);
