@@ -328,6 +328,20 @@ class TestImportDialog : public QObject {
              bad + QStringLiteral(": gyro.unit: expected rad/s, deg/s or deg/h for kind rate, not \"dps\""));
     QVERIFY(e->okButton()->isEnabled());
     QCOMPARE(ImportDialog::recentProfiles().size(), 1);
+
+    // The temperature mapping, which the form has no row for, is saved as the loaded profile had it.
+    const QString warm = file(QStringLiteral("warm.json")), resaved = file(QStringLiteral("warm-again"));
+    text = write_import_profile(p);
+    text.replace(text.find("\"rate_hz\""), 0, "\"temperature\": {\"column\": 3, \"unit\": \"C\"}, ");
+    std::ofstream(QFile::encodeName(warm).toStdString()) << text;
+    dialogs_->queueFileName(warm);
+    QTest::mouseClick(child<QPushButton>(e, "loadProfileButton"), Qt::LeftButton);
+    dialogs_->queueFileName(resaved);
+    QTest::mouseClick(child<QPushButton>(e, "saveProfileButton"), Qt::LeftButton);
+    const ImportProfile q = load_import_profile(QFile::encodeName(resaved + ".json").toStdString());
+    QVERIFY(q.temperature.has_value());
+    QCOMPARE(int(q.temperature->column), 3);
+    QCOMPARE(QString::fromStdString(q.temperature->unit), QStringLiteral("C"));
   }
 
   void imrWithAGimbalLogChosenInTheDialog() {

@@ -338,6 +338,8 @@ struct ImportForm::Sections {
   QLineEdit* height = nullptr;
   QLineEdit* serial = nullptr;
   std::string name, comment;  // of a loaded profile, written back when it is saved
+  // The form has no row for it yet: a loaded profile's mapping is kept as it was.
+  std::optional<TemperatureColumn> temperature;
 };
 
 ImportForm::ImportForm(QWidget* parent) : QWidget(parent), s_(std::make_unique<Sections>()) {
@@ -474,6 +476,7 @@ ImportProfile ImportForm::words() const {
     p.gyro = s.gyro.value();
     p.accel = s.accel.value();
     if (gimbalSource() == GimbalSource::LogColumns) p.gimbal = s.angles.value();
+    p.temperature = s.temperature;
     p.rate_hz = numberOf(s.rate);
   }
   p.site = {units::deg(numberOf(s.latitude)), units::deg(numberOf(s.longitude)), numberOf(s.height)};
@@ -489,6 +492,7 @@ void ImportForm::setWords(const ImportProfile& p) {
     const QSignalBlocker quiet(this);  // one changed() for the whole profile
     s.name = p.name;
     s.comment = p.comment;
+    s.temperature = p.temperature;
     if (p.has_text_layout) {
       s.layout.set(p.text);
       s.time.set(p.time);
