@@ -27,7 +27,7 @@ struct ImuSample {
 };
 
 // The temperatures a log may carry (degC): beyond them a reading is a fault,
-// not a chamber (IMUs are specified over -55..+85 degC at most).
+// not a chamber (military-grade IMUs are specified over -55..+85 degC).
 inline constexpr double kMinTemperatureC = -100.0;
 inline constexpr double kMaxTemperatureC = 200.0;
 

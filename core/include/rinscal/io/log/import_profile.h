@@ -119,7 +119,7 @@ void save_import_profile(const ImportProfile& profile, const std::string& filena
 
 // The unit names a profile field accepts, in the parser's order (for a
 // form's choices): the time column, a gyro or accelerometer of a kind, the
-// encoder angles.
+// encoder angles, the temperature.
 enum class ImportUnits { Time, GyroRate, GyroIncrement, AccelRate, AccelIncrement, Angle, Temperature };
 std::vector<std::string> import_unit_names(ImportUnits which);
 
