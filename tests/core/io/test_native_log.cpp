@@ -103,7 +103,28 @@ TEST(NativeLog, TemperatureRoundTripsBitForBitInVersion2) {
     test::expect_same_samples(back.samples, log.samples);
     EXPECT_TRUE(std::isnan(back.samples[7].temperature_c));
     EXPECT_EQ(back.samples[8].temperature_c, log.samples[8].temperature_c);
+    EXPECT_EQ(back.warnings,
+              std::vector<std::string>{path + ": 1 sample without a temperature, the first at t = 0.008 s"});
   }
+}
+
+// A recorder stores what the unit sent: an absurd reading is kept and
+// reported, and the log still reads whole (the CSV reader refuses one).
+TEST(NativeLog, AbsurdTemperaturesAreReportedNotRefused) {
+  const auto dir = test_dir();
+  ImuLog log = test::random_log(2500, false);
+  test::add_temperature(log);
+  log.samples[10].temperature_c = 250.0;
+  log.samples[11].temperature_c = -std::numeric_limits<double>::infinity();
+  log.samples[2000].temperature_c = -100.5;
+  const std::string path = (dir / "hot.rlog").string();
+  write_native_log(log, path);
+  const ImuLog back = read_native_log(path);
+  test::expect_same_samples(back.samples, log.samples);
+  EXPECT_EQ(
+      back.warnings,
+      std::vector<std::string>{
+          path + ": 3 samples with a temperature outside -100..200 degC, the first 250 degC at t = 0.011 s"});
 }
 
 namespace {

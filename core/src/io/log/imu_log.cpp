@@ -7,6 +7,7 @@
 #include <fstream>
 #include <optional>
 
+#include "../decimal.h"
 #include "import_reader.h"
 #include "rinscal/io/log/imu_csv.h"
 #include "rinscal/io/log/native_log.h"
@@ -112,6 +113,39 @@ void convert_to_increments(ImuLog& log) {
   log.header.accel_nominal_scale = Vec3::Ones();
 }
 
+// Samples of a log with a temperature column that have none or an absurd
+// one: a native log stores what the recorder had, so these are reported,
+// not refused (the CSV and import readers refuse them at their line).
+struct TemperatureScan {
+  struct Count {
+    std::size_t samples = 0;
+    double first_t_s = 0.0, first_value = 0.0;
+    void add(const ImuSample& s) {
+      if (samples++ == 0) first_t_s = s.t_s, first_value = s.temperature_c;
+    }
+  };
+  void add(const std::vector<ImuSample>& block) {
+    for (const ImuSample& s : block)
+      if (!s.has_temperature())
+        missing.add(s);
+      else if (!(s.temperature_c >= kMinTemperatureC && s.temperature_c <= kMaxTemperatureC))
+        absurd.add(s);
+  }
+  static std::string count(std::size_t n) { return std::to_string(n) + (n == 1 ? " sample" : " samples"); }
+  void report(const std::string& filename, std::vector<std::string>& warnings) const {
+    if (missing.samples > 0)
+      warnings.push_back(filename + ": " + count(missing.samples) +
+                         " without a temperature, the first at t = " + detail::shortest(missing.first_t_s) +
+                         " s");
+    if (absurd.samples > 0)
+      warnings.push_back(filename + ": " + count(absurd.samples) + " with a temperature outside " +
+                         detail::shortest(kMinTemperatureC) + ".." + detail::shortest(kMaxTemperatureC) +
+                         " degC, the first " + detail::shortest(absurd.first_value) +
+                         " degC at t = " + detail::shortest(absurd.first_t_s) + " s");
+  }
+  Count missing, absurd;
+};
+
 // One of the three readers, re-blocked to at most kBlockSamples because a
 // native block may hold up to kMaxBlockSamples.
 struct LogReader::Impl {
@@ -147,6 +181,7 @@ struct LogReader::Impl {
         warnings.push_back(filename + ": byte " + std::to_string(s.offset) + ": skipped " +
                            std::to_string(s.length) + " bytes (" + (s.samples_estimated ? "about " : "") +
                            std::to_string(s.samples) + " samples): " + s.reason);
+    temperatures.report(filename, warnings);
     if (!gaps.gaps().empty()) warnings.push_back(filename + ": " + describe_gaps(gaps.gaps()));
   }
 
@@ -157,6 +192,7 @@ struct LogReader::Impl {
   std::vector<ImuSample> file_block;
   std::size_t taken = 0;  // samples of file_block already returned
   GapScan gaps{0.0};
+  TemperatureScan temperatures;
   std::vector<std::string> warnings;
   std::size_t samples = 0;
   bool done = false;
@@ -192,6 +228,7 @@ bool LogReader::next(std::vector<ImuSample>& block) {
   m.taken += n;
   m.samples += n;
   m.gaps.add(block);
+  if (m.header().has_temperature) m.temperatures.add(block);
   return true;
 }
 
