@@ -17,6 +17,7 @@ add_library(rinscal_core STATIC
   src/nav/imu.cpp
   src/nav/strapdown.cpp
   src/nav/alignment.cpp
+  src/nav/thermal.cpp
   # gimbal/: rotation paths and gimbal kinematics
   src/gimbal/path.cpp
   src/gimbal/gimbal.cpp
@@ -31,6 +32,7 @@ add_library(rinscal_core STATIC
   # io/document/: the JSON and text documents (parameter sets, settings, compensation, noise)
   src/io/document/document_file.cpp
   src/io/document/params_json.cpp
+  src/io/document/errors_object.cpp
   src/io/document/settings_file.cpp
   src/io/document/compensation_file.cpp
   src/io/document/noise_file.cpp

@@ -10,6 +10,7 @@ rinscal_gtest(test_core
   math/test_rotation.cpp
   nav/test_earth_gimbal.cpp
   nav/test_navigation.cpp
+  nav/test_thermal.cpp
   gimbal/test_path.cpp
   simulation/test_simulator.cpp
   calibration/test_calibrator.cpp

@@ -114,9 +114,13 @@ void Calibrator::push(const ImuSample& s) {
     why = "specific force " + std::to_string(s.dv_m_s.norm() / dt) + " m/s^2 beyond 50 g";
   if (why.empty()) {
     samples_.push(s);
+    if (s.has_temperature()) {
+      const std::lock_guard<std::mutex> lock(arrival_mutex_);
+      temperature_.add(s.t_s, s.temperature_c);
+    }
     return;
   }
-  const std::lock_guard<std::mutex> lock(rejected_mutex_);
+  const std::lock_guard<std::mutex> lock(arrival_mutex_);
   ++rejected_count_;
   // The first 20 are named; the rest are counted.
   if (rejected_.size() < 20) rejected_.push_back("t = " + std::to_string(s.t_s) + " s: " + why);
@@ -193,7 +197,7 @@ class Calibrator::Run {
   void record_history(double t_s, int pass);
   void report_progress(std::size_t i, double t_s);
   void summarise(int pass);
-  void report_rejected();
+  void report_arrivals();
 
   const Calibrator& calibrator_;
   const CalibrationSettings& settings_;
@@ -254,7 +258,7 @@ bool Calibrator::Run::wait_for_data() {
 // data still to come, there is no verdict).
 bool Calibrator::Run::usable() {
   if (!finished()) return true;
-  const std::lock_guard<std::mutex> lock(calibrator_.rejected_mutex_);
+  const std::lock_guard<std::mutex> lock(calibrator_.arrival_mutex_);
   const std::size_t rejected = calibrator_.rejected_count_, total = s_.size() + rejected;
   if (rejected * 100 <= total) return true;
   result_.error = "the data are not usable: " + std::to_string(rejected) + " of " + std::to_string(total) +
@@ -405,8 +409,9 @@ void Calibrator::Run::summarise(int pass) {
   if (pass == 0) result_.sigma = calibration_sigma_of(filter_->covariance());
 }
 
-void Calibrator::Run::report_rejected() {
-  const std::lock_guard<std::mutex> lock(calibrator_.rejected_mutex_);
+void Calibrator::Run::report_arrivals() {
+  const std::lock_guard<std::mutex> lock(calibrator_.arrival_mutex_);
+  result_.temperature = calibrator_.temperature_.result();
   for (const std::string& r : calibrator_.rejected_) result_.warnings.push_back("sample rejected at " + r);
   if (calibrator_.rejected_count_ > calibrator_.rejected_.size())
     result_.warnings.push_back("and " +
@@ -427,7 +432,7 @@ CalibrationResult Calibrator::Run::finish(End end) {
   result_.filter_sigma = calibration_sigma_of(filter.covariance());
   if (result_.passes.empty()) result_.sigma = result_.filter_sigma;
   result_.final_nav = filter.nav();
-  report_rejected();
+  report_arrivals();
   std::vector<double> mean_nis;
   for (const PassSummary& p : result_.passes) mean_nis.push_back(p.mean_nis);
   const NoiseReport& noise = result_.noise;

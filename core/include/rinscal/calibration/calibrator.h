@@ -15,6 +15,7 @@
 #include "rinscal/calibration/model_check.h"
 #include "rinscal/calibration/noise_identification.h"
 #include "rinscal/io/store/sample_store.h"
+#include "rinscal/nav/thermal.h"
 
 namespace rinscal {
 
@@ -118,8 +119,9 @@ struct CalibrationResult {
   double alignment_heading_sigma_rad = 0.0;
   std::vector<std::string> warnings;  // e.g. gaps crossed on an assumption
   NoiseReport noise;
-  Consistency consistency;  // the sigma against the data (noise_identification.h)
-  ModelCheck model_check;   // the data against the error model (model_check.h)
+  Consistency consistency;         // the sigma against the data (noise_identification.h)
+  ModelCheck model_check;          // the data against the error model (model_check.h)
+  SessionTemperature temperature;  // of the samples calibrated (thermal.h)
 };
 
 // End of the static dwell that starts samples [0, n), from the data itself
@@ -184,9 +186,12 @@ class Calibrator {
   CalibrationSettings settings_;
   SampleStore samples_;
   std::atomic<bool> finished_{false};
-  mutable std::mutex rejected_mutex_;
+  // What push() notes beyond the store: the samples it kept out, and the
+  // temperature of those it kept.
+  mutable std::mutex arrival_mutex_;
   std::vector<std::string> rejected_;  // "t = ... s: why", in arrival order
   std::size_t rejected_count_ = 0;
+  SessionTemperatureAccumulator temperature_;
 };
 
 }  // namespace rinscal

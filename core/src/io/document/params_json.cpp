@@ -1,12 +1,11 @@
 #include "rinscal/io/document/params_json.h"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "../decimal.h"
+#include "errors_object.h"
 #include "rinscal/io/document/document_file.h"
 #include "rinscal/math/units.h"
 
@@ -14,53 +13,8 @@ namespace rinscal {
 namespace {
 
 using nlohmann::json;
-using Convert = double (*)(double);
 
 constexpr const char* kFormat = "rinscal-params/1";
-
-// A field of the format: its JSON name and the unit conversion at the edge.
-struct Unit {
-  Convert to_user, from_user;
-};
-constexpr Unit kDph{units::to_deg_per_h, units::deg_per_h};
-constexpr Unit kPpm{units::to_ppm, units::ppm};
-constexpr Unit kArcsec{units::to_arcsec, units::arcsec};
-constexpr Unit kUg{units::to_ug, units::ug};
-constexpr Unit kUgPerG2{units::to_ug_per_g2, units::ug_per_g2};
-constexpr Unit kMm{units::to_mm, units::mm};
-constexpr Unit kUs{units::to_us, units::us};
-
-constexpr const char* kGyroMis[3] = {"yx", "zx", "zy"};  // ImuErrors::gyro_misalignment order
-constexpr const char* kAccelMis[6] = {"xy", "xz", "yx", "yz", "zx", "zy"};
-
-double user_number(double si, Unit u) {
-  // from_chars, not stod: Qt programs run under the user's locale (decimal comma).
-  const std::string text = detail::user_decimal(si, u.to_user, u.from_user);
-  double x = 0.0;
-  std::from_chars(text.data(), text.data() + text.size(), x);
-  return x;
-}
-
-json vec_json(const Vec3& v, Unit u) {
-  return json::array({user_number(v[0], u), user_number(v[1], u), user_number(v[2], u)});
-}
-
-json errors_json(const ImuErrors& e) {
-  json gmis = json::object(), amis = json::object();
-  for (int i = 0; i < 3; ++i) gmis[kGyroMis[i]] = user_number(e.gyro_misalignment[i], kArcsec);
-  for (int i = 0; i < 6; ++i) amis[kAccelMis[i]] = user_number(e.accel_misalignment[i], kArcsec);
-  return {{"gyro",
-           {{"bias_dph", vec_json(e.gyro_bias, kDph)},
-            {"scale_ppm", vec_json(e.gyro_scale, kPpm)},
-            {"misalignment_arcsec", gmis}}},
-          {"accel",
-           {{"bias_ug", vec_json(e.accel_bias, kUg)},
-            {"scale_ppm", vec_json(e.accel_scale, kPpm)},
-            {"misalignment_arcsec", amis},
-            {"quadratic_ug_per_g2", vec_json(e.accel_quadratic, kUgPerG2)},
-            {"inner_lever_arm_mm", vec_json(e.inner_lever_arm, kMm)}}},
-          {"outer_lever_arm_mm", vec_json(e.outer_lever_arm, kMm)}};
-}
 
 // The accelerometer delay, added after the first files: written where the
 // value or its sigma is not zero, and a file without it reads as 0, not
@@ -68,90 +22,9 @@ json errors_json(const ImuErrors& e) {
 bool has_timing(const ParameterSet& set) {
   return set.value.accel_delay_s != 0.0 || (set.sigma && set.sigma->accel_delay_s != 0.0);
 }
-json timing_json(const ImuErrors& e) { return {{"accel_delay_us", user_number(e.accel_delay_s, kUs)}}; }
-
-// Reads one ImuErrors-shaped object; `prefix` ("" or "sigma.") names fields in errors.
-class ErrorsReader {
- public:
-  ErrorsReader(std::string prefix, bool is_sigma) : prefix_(std::move(prefix)), sigma_(is_sigma) {}
-
-  ImuErrors read(const json& j) const {
-    ImuErrors e;
-    if (j.contains("timing")) {
-      const json& t = object(j, "timing", "");
-      only(t, "timing", {"accel_delay_us"});
-      e.accel_delay_s = number(t, "timing.", "accel_delay_us", kUs);
-    }
-    const json& g = object(j, "gyro", "");
-    only(g, "gyro", {"bias_dph", "scale_ppm", "misalignment_arcsec"});
-    e.gyro_bias = vec(g, "gyro.bias_dph", "bias_dph", kDph);
-    e.gyro_scale = vec(g, "gyro.scale_ppm", "scale_ppm", kPpm);
-    const json& gm = object(g, "misalignment_arcsec", "gyro.");
-    only(gm, "gyro.misalignment_arcsec", {"yx", "zx", "zy"});
-    for (int i = 0; i < 3; ++i)
-      e.gyro_misalignment[i] = number(gm, "gyro.misalignment_arcsec.", kGyroMis[i], kArcsec);
-    const json& a = object(j, "accel", "");
-    only(a, "accel",
-         {"bias_ug", "scale_ppm", "misalignment_arcsec", "quadratic_ug_per_g2", "inner_lever_arm_mm"});
-    e.accel_bias = vec(a, "accel.bias_ug", "bias_ug", kUg);
-    e.accel_scale = vec(a, "accel.scale_ppm", "scale_ppm", kPpm);
-    const json& am = object(a, "misalignment_arcsec", "accel.");
-    only(am, "accel.misalignment_arcsec", {"xy", "xz", "yx", "yz", "zx", "zy"});
-    for (int i = 0; i < 6; ++i)
-      e.accel_misalignment[i] = number(am, "accel.misalignment_arcsec.", kAccelMis[i], kArcsec);
-    e.accel_quadratic = vec(a, "accel.quadratic_ug_per_g2", "quadratic_ug_per_g2", kUgPerG2);
-    e.inner_lever_arm = vec(a, "accel.inner_lever_arm_mm", "inner_lever_arm_mm", kMm);
-    e.outer_lever_arm = vec(j, "outer_lever_arm_mm", "outer_lever_arm_mm", kMm);
-    return e;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& field, const std::string& msg) const {
-    throw ParamsError(prefix_ + field + ": " + msg);
-  }
-
-  const json& object(const json& parent, const char* key, const std::string& where) const {
-    const auto it = parent.find(key);
-    if (it == parent.end()) fail(where + key, "missing");
-    if (!it->is_object()) fail(where + key, "expected an object");
-    return *it;
-  }
-
-  void only(const json& obj, const std::string& where, std::initializer_list<const char*> keys) const {
-    for (const auto& item : obj.items()) {
-      bool known = false;
-      for (const char* k : keys) known = known || item.key() == k;
-      if (!known) fail(where + "." + item.key(), "unknown field");
-    }
-  }
-
-  double checked(const json& v, const std::string& field, Unit u) const {
-    const double x = v.get<double>();  // finite: the parser refuses overflow, and JSON has no NaN
-    if (sigma_ && x < 0.0) fail(field, "a sigma cannot be negative");
-    return u.from_user(x);
-  }
-
-  double number(const json& obj, const std::string& where, const char* key, Unit u) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(where + key, "missing");
-    if (!it->is_number()) fail(where + key, "expected a number");
-    return checked(*it, where + key, u);
-  }
-
-  Vec3 vec(const json& obj, const std::string& field, const char* key, Unit u) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(field, "missing");
-    if (!it->is_array() || it->size() != 3 || !(*it)[0].is_number() || !(*it)[1].is_number() ||
-        !(*it)[2].is_number())
-      fail(field, "expected an array of 3 numbers");
-    Vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = checked((*it)[i], field + "[" + std::to_string(i) + "]", u);
-    return v;
-  }
-
-  std::string prefix_;
-  bool sigma_;
-};
+json timing_json(const ImuErrors& e) {
+  return {{"accel_delay_us", detail::user_number(e.accel_delay_s, units::to_us, units::us)}};
+}
 
 // JSON has no NaN or infinity (nlohmann would write null): refuse rather than write an unreadable file.
 void check_finite(const ImuErrors& e, const char* prefix) {
@@ -169,10 +42,10 @@ std::string params_to_json(const ParameterSet& set) {
   check_finite(set.value, "");
   if (set.sigma) check_finite(*set.sigma, "sigma.");
   json j = {{"format", kFormat}};
-  j.update(errors_json(set.value));
+  j.update(detail::errors_json(set.value));
   if (has_timing(set)) j["timing"] = timing_json(set.value);
   if (set.sigma) {
-    j["sigma"] = errors_json(*set.sigma);
+    j["sigma"] = detail::errors_json(*set.sigma);
     if (has_timing(set)) j["sigma"]["timing"] = timing_json(*set.sigma);
   }
   return j.dump(2) + "\n";
@@ -193,7 +66,7 @@ ParameterSet params_from_json(const std::string& text) {
     throw ParamsError("format: unknown format \"" + fmt->get<std::string>() + "\" (expected \"" + kFormat +
                       "\")");
   ParameterSet set;
-  set.value = ErrorsReader("", false).read(j);
+  set.value = detail::errors_from_json(j, "", false);
   const auto sigma = j.find("sigma");
   if (sigma != j.end()) {
     if (!sigma->is_object()) throw ParamsError("sigma: expected an object");
@@ -201,7 +74,7 @@ ParameterSet params_from_json(const std::string& text) {
       if (item.key() != "gyro" && item.key() != "accel" && item.key() != "outer_lever_arm_mm" &&
           item.key() != "timing")
         throw ParamsError("sigma." + item.key() + ": unknown field");
-    set.sigma = ErrorsReader("sigma.", true).read(*sigma);
+    set.sigma = detail::errors_from_json(*sigma, "sigma.", true);
   }
   return set;
 }
