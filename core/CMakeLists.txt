@@ -5,6 +5,7 @@ rinscal_embed(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.cpp
   paths/table2.json
   scenarios/default.json
   scenarios/verification.json
+  scenarios/thermal-example.json
   limits/default.json
 )
 
@@ -43,6 +44,7 @@ add_library(rinscal_core STATIC
   # simulation/: the RINS simulator and scenarios
   src/simulation/simulator.cpp
   src/simulation/warm_up_drift.cpp
+  src/simulation/temperature_profile.cpp
   src/simulation/gimbal_errors.cpp
   src/simulation/scenario.cpp
   src/simulation/simulated_session.cpp

@@ -13,6 +13,7 @@ rinscal_gtest(test_core
   nav/test_thermal.cpp
   gimbal/test_path.cpp
   simulation/test_simulator.cpp
+  simulation/test_thermal_simulation.cpp
   calibration/test_calibrator.cpp
   calibration/test_gap_crossing.cpp
   calibration/test_observability.cpp

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../io/document/errors_object.h"
 #include "rinscal/io/document/document_file.h"
 #include "rinscal/io/document/embedded.h"
 #include "rinscal/io/document/params_json.h"
@@ -138,6 +139,72 @@ GimbalErrors gimbal_errors(const json& j) {
   return e;
 }
 
+double temperature(const json& obj, const char* key, const std::string& where) {
+  const double c = number(obj, key, where);
+  if (!(c >= kMinTemperatureC && c <= kMaxTemperatureC))
+    throw ScenarioError(where + "." + key + ": must lie within " + std::to_string(int(kMinTemperatureC)) +
+                        " to " + std::to_string(int(kMaxTemperatureC)) + " degC");
+  return c;
+}
+
+TemperatureProfile temperature_profile(const json& j) {
+  const json& t = object(j, "temperature", "scenario");
+  const json& kind = member(t, "profile", "temperature");
+  if (kind == "constant") {
+    section(j, "temperature", "scenario", {"profile", "c"});
+    return TemperatureProfile::constant(temperature(t, "c", "temperature"));
+  }
+  if (kind == "ramp") {
+    section(j, "temperature", "scenario", {"profile", "start_c", "end_c", "start_s", "end_s"});
+    const TemperatureProfile p = TemperatureProfile::ramp(
+        temperature(t, "start_c", "temperature"), temperature(t, "end_c", "temperature"),
+        number(t, "start_s", "temperature"), number(t, "end_s", "temperature"));
+    if (!(p.end_s > p.start_s)) throw ScenarioError("temperature.end_s: must be after start_s");
+    return p;
+  }
+  if (kind == "warm_up") {
+    section(j, "temperature", "scenario", {"profile", "start_c", "end_c", "tau_s"});
+    const TemperatureProfile p = TemperatureProfile::warm_up(temperature(t, "start_c", "temperature"),
+                                                             temperature(t, "end_c", "temperature"),
+                                                             number(t, "tau_s", "temperature"));
+    if (!(p.tau_s > 0.0)) throw ScenarioError("temperature.tau_s: must be positive");
+    return p;
+  }
+  throw ScenarioError("temperature.profile: expected \"constant\", \"ramp\" or \"warm_up\"");
+}
+
+// One coefficient object of "thermal": rinscal-params/1-shaped, each field in
+// its user unit per degC (per_c) or per degC^2 (per_c2).
+ImuErrors thermal_coefficients(const json& thermal, const char* key) {
+  const std::string where = std::string("thermal.") + key;
+  const json& o = object(thermal, key, "thermal");
+  if (o.contains("timing"))
+    throw ScenarioError(where + ".timing: the simulated accelerometer delay does not follow temperature");
+  ImuErrors e;
+  try {
+    e = detail::errors_from_json(o, where + ".", false);
+  } catch (const ParamsError& err) {
+    throw ScenarioError(err.what());
+  }
+  if (!e.outer_lever_arm.isZero(0.0))
+    throw ScenarioError(where +
+                        ".outer_lever_arm_mm: must be zero (the simulator holds the outer lever arm fixed)");
+  return e;
+}
+
+ThermalCoefficients thermal_truth(const json& j) {
+  const json& t =
+      section(j, "thermal", "scenario", {"reference_c", "per_c", "per_c2", "gyro_bias_dph_per_c_per_min"});
+  ThermalCoefficients k;
+  k.reference_c = temperature(t, "reference_c", "thermal");
+  k.per_c = thermal_coefficients(t, "per_c");
+  if (t.contains("per_c2")) k.per_c2 = thermal_coefficients(t, "per_c2");
+  // deg/h per degC/min: rad/s per degC/s is 60 times the deg/h in rad/s.
+  k.gyro_bias_per_c_per_s =
+      optional_vector3(t, "gyro_bias_dph_per_c_per_min", "thermal") * (units::deg_per_h(1.0) * 60.0);
+  return k;
+}
+
 BiasModel bias_model(const json& obj, const char* key, const std::string& where) {
   if (!obj.contains(key)) return BiasModel::GaussMarkov;
   const json& v = obj[key];
@@ -212,6 +279,12 @@ Scenario scenario_from_json(const std::string& text) {
     sc.accel_warm_up = warm_up_drift(warm_up, "accel", "rate_ug_per_h", "amplitude_ug", units::ug(1.0));
   }
   sc.gimbal_errors = gimbal_errors(j);
+  if (j.contains("temperature")) sc.temperature = temperature_profile(j);
+  if (j.contains("thermal")) {
+    if (!sc.temperature.known())
+      throw ScenarioError("thermal: needs a \"temperature\" section, the profile the parameters follow");
+    sc.thermal = thermal_truth(j);
+  }
   if (j.contains("seeds")) {
     const json& seeds = object(j, "seeds", "scenario");
     auto seed = [&](const char* key) {
@@ -250,6 +323,15 @@ Scenario default_scenario() {
 
 Scenario verification_scenario() {
   return scenario_from_json(std::string(embedded_resource("scenarios/verification.json")));
+}
+
+Scenario thermal_example_scenario() {
+  return scenario_from_json(std::string(embedded_resource("scenarios/thermal-example.json")));
+}
+
+Scenario at_plateau(Scenario scenario, double temperature_c) {
+  scenario.temperature = TemperatureProfile::constant(temperature_c);
+  return scenario;
 }
 
 }  // namespace rinscal

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <stdexcept>
 
 #include "rinscal/math/units.h"
 
@@ -61,6 +63,26 @@ Simulator::Simulator(Scenario scenario)
   C_e_b_ = C_e_n0 * sc_.C_n_b();
   r_e_centre_ = ecef_from_site(sc_.site);
   count_ = static_cast<std::size_t>(std::llround(sc_.duration_s * sc_.rate_hz));
+  thermal_ = !sc_.thermal.is_zero();
+  if (thermal_) {
+    const ThermalCoefficients& k = sc_.thermal;
+    if (!sc_.temperature.known()) throw std::invalid_argument("a thermal truth needs a temperature profile");
+    if (!k.per_c.outer_lever_arm.isZero(0.0) || !k.per_c2.outer_lever_arm.isZero(0.0) ||
+        k.per_c.accel_delay_s != 0.0 || k.per_c2.accel_delay_s != 0.0)
+      throw std::invalid_argument(
+          "the thermal truth cannot move the outer lever arm or the accelerometer delay");
+  }
+  update_breakpoints();
+}
+
+void Simulator::update_breakpoints() {
+  breakpoints_ = gimbal_.breakpoints();
+  if (!thermal_) return;
+  const std::vector<double> corners = sc_.temperature.corners();
+  std::vector<double> merged;
+  std::merge(breakpoints_.begin(), breakpoints_.end(), corners.begin(), corners.end(),
+             std::back_inserter(merged));
+  breakpoints_ = std::move(merged);
 }
 
 TruthState Simulator::truth_at(double t) const {
@@ -97,7 +119,7 @@ TruthState Simulator::truth_at(double t) const {
 
 template <typename AtNode>
 void Simulator::quadrature(double t0, double t1, AtNode&& at_node) const {
-  const auto& bp = gimbal_.breakpoints();
+  const auto& bp = breakpoints_;
   auto it = std::upper_bound(bp.begin(), bp.end(), t0);
   double a = t0;
   // Two Gauss-Legendre nodes per smooth piece integrate cubics exactly; over
@@ -106,7 +128,7 @@ void Simulator::quadrature(double t0, double t1, AtNode&& at_node) const {
   while (a < t1) {
     const double b = (it != bp.end() && *it < t1) ? *it++ : t1;
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    for (double x : {mid - 2.0 * kNode * half, mid + 2.0 * kNode * half}) at_node(half, truth_at(x));
+    for (double x : {mid - 2.0 * kNode * half, mid + 2.0 * kNode * half}) at_node(half, x, truth_at(x));
     a = b;
   }
 }
@@ -114,22 +136,33 @@ void Simulator::quadrature(double t0, double t1, AtNode&& at_node) const {
 void Simulator::integrate(double t0, double t1, Vec3& dtheta, Vec3& dv) const {
   dtheta.setZero();
   dv.setZero();
-  const auto rate = [&](double weight, const TruthState& s) {
-    dtheta += weight * measured_rate(sc_.truth, s.w_I_iI);
+  // The parameters at a node: within a sample they vary only through T(t).
+  ImuErrors at_temperature;
+  const auto errors_at = [&](double t) -> const ImuErrors& {
+    if (!thermal_) return sc_.truth;
+    at_temperature = sc_.thermal.at(sc_.truth, sc_.temperature.temperature_c(t));
+    return at_temperature;
   };
-  const auto force = [&](double weight, const TruthState& s) {
-    dv += weight * measured_force(sc_.truth, s.f_I, s.w_I_iI);
+  const auto rate = [&](double weight, const ImuErrors& e, const TruthState& s) {
+    dtheta += weight * measured_rate(e, s.w_I_iI);
+  };
+  const auto force = [&](double weight, const ImuErrors& e, const TruthState& s) {
+    dv += weight * measured_force(e, s.f_I, s.w_I_iI);
   };
   const double delay = sc_.timing.accel_delay_s;
   if (delay == 0.0) {  // the accelerometers in step with the gyros: one set of nodes serves both
-    quadrature(t0, t1, [&](double weight, const TruthState& s) {
-      rate(weight, s);
-      force(weight, s);
+    quadrature(t0, t1, [&](double weight, double t, const TruthState& s) {
+      const ImuErrors& e = errors_at(t);
+      rate(weight, e, s);
+      force(weight, e, s);
     });
   } else {
-    quadrature(t0, t1, rate);
-    quadrature(t0 - delay, t1 - delay, force);
+    quadrature(t0, t1, [&](double weight, double t, const TruthState& s) { rate(weight, errors_at(t), s); });
+    quadrature(t0 - delay, t1 - delay,
+               [&](double weight, double t, const TruthState& s) { force(weight, errors_at(t), s); });
   }
+  // The dT/dt term integrates exactly: k (T(t1) - T(t0)).
+  if (thermal_) dtheta += sc_.thermal.gyro_bias_per_c_per_s * sc_.temperature.change_c(t0, t1);
 }
 
 bool Simulator::append_step(const RotationStep& step) {
@@ -137,6 +170,7 @@ bool Simulator::append_step(const RotationStep& step) {
   if (!sc_.path.steps.empty() && step.start_s < sc_.path.steps.back().start_s) return false;
   sc_.path.steps.push_back(step);
   gimbal_ = GimbalTrajectory(sc_.path);
+  update_breakpoints();
   return true;
 }
 
@@ -173,6 +207,9 @@ bool Simulator::next(ImuSample& out) {
   out.dv_m_s = dv;
   out.outer_rad = logged.outer_rad;
   out.inner_rad = logged.inner_rad;
+  // The temperature at the sample's time stamp, the end of its interval, as
+  // a unit reads its sensor when it latches the increments.
+  if (sc_.temperature.known()) out.temperature_c = sc_.temperature.temperature_c(t1);
   return true;
 }
 

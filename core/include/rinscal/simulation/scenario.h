@@ -21,5 +21,19 @@ Scenario default_scenario();
 // 4 h on the static base with the 16-position rotation modulation, 200 Hz,
 // the default scenario's sensors and errors.
 Scenario verification_scenario();
+// The shipped thermal example (resources/scenarios/thermal-example.json): the
+// default scenario's unit with a thermal truth of a navigation-grade FOG and
+// quartz-accelerometer IMU, about 20 degC, warming up from 20 to 36 degC
+// (tau 600 s, +15 degC over the 1800 s session).
+Scenario thermal_example_scenario();
+
+// One plateau of a chamber campaign: the unit held at temperature_c for the
+// whole session, its parameters scenario.thermal.at(scenario.truth,
+// temperature_c) (the truth stays that at thermal.reference_c); everything
+// else, the seeds included, as given. For a campaign:
+//   Scenario base = thermal_example_scenario();  // or any scenario with its thermal truth set
+//   base.seeds = seeds_from_base(k);             // independent noise per plateau
+//   Simulator sim(at_plateau(base, -20.0));
+Scenario at_plateau(Scenario scenario, double temperature_c);
 
 }  // namespace rinscal

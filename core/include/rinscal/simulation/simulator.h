@@ -5,7 +5,8 @@
 // increments integrated over each sample interval. Optionally it adds what
 // real units show beyond that error model: accelerometers sampling out of
 // step with the gyros, biases drifting while the unit warms up, and the
-// gimbal's own errors (gimbal_errors.h).
+// gimbal's own errors (gimbal_errors.h), and parameters that follow the
+// unit's temperature (thermal.h, temperature_profile.h).
 
 #include <cstdint>
 #include <random>
@@ -15,7 +16,9 @@
 #include "rinscal/gimbal/gimbal.h"
 #include "rinscal/nav/earth.h"
 #include "rinscal/nav/imu.h"
+#include "rinscal/nav/thermal.h"
 #include "rinscal/simulation/gimbal_errors.h"
+#include "rinscal/simulation/temperature_profile.h"
 #include "rinscal/simulation/warm_up_drift.h"
 
 namespace rinscal {
@@ -91,7 +94,16 @@ struct Scenario {
   SensorTiming timing;
   WarmUpDrift gyro_warm_up, accel_warm_up;
   GimbalErrors gimbal_errors;
+  // The true parameters; with a thermal truth, those at thermal.reference_c.
   ImuErrors truth;
+  // The unit's temperature, which the samples carry (None: they carry none).
+  TemperatureProfile temperature;
+  // How the true parameters follow it: at T(t) they are thermal.at(truth,
+  // T(t)), and the gyro bias has thermal.gyro_bias_per_c_per_s dT/dt on top.
+  // Zero: the truth at every temperature. Not zero, it needs a temperature
+  // profile, and its outer lever arm and accelerometer delay coefficients
+  // must be zero (the simulator holds the geometry and the timing fixed).
+  ThermalCoefficients thermal;
   NoiseSeeds seeds;
   std::string unit_serial = "SIM-0001";
   Mat3 C_n_b() const { return dcm_n_b_from_hpr(heading_rad, pitch_rad, roll_rad); }
@@ -109,6 +121,8 @@ struct TruthState {
 
 class Simulator {
  public:
+  // Throws std::invalid_argument for a thermal truth the simulator cannot
+  // follow (Scenario::thermal).
   explicit Simulator(Scenario scenario);
 
   std::size_t sample_count() const { return count_; }
@@ -116,10 +130,11 @@ class Simulator {
   bool next(ImuSample& out);
   TruthState truth_at(double t_s) const;
   const Scenario& scenario() const { return sc_; }
-  // Error-model output (noise-free, bias at its t=0 value) integrated by
-  // Gauss-Legendre quadrature split at the path's breakpoints: the angle
-  // increment over [t0, t1], the velocity increment over the same interval
-  // shifted by the accelerometer delay.
+  // Error-model output (noise-free, bias at its t=0 value, the parameters
+  // at the temperature of each instant) integrated by Gauss-Legendre
+  // quadrature split at the path's breakpoints and the temperature
+  // profile's corners: the angle increment over [t0, t1], the velocity
+  // increment over the same interval shifted by the accelerometer delay.
   void integrate(double t0_s, double t1_s, Vec3& dtheta, Vec3& dv) const;
 
   // A gimbal driven live (the emulator): the path grows as commands arrive.
@@ -135,11 +150,18 @@ class Simulator {
  private:
   Scenario sc_;
   GimbalTrajectory gimbal_;
+  // Whether the parameters follow the temperature; off, every node uses
+  // sc_.truth as before, at no cost.
+  bool thermal_ = false;
+  // Where the quadrature splits: the gimbal's breakpoints, and with thermal_
+  // the temperature profile's corners.
+  std::vector<double> breakpoints_;
+  void update_breakpoints();
   Mat3 C_e_b_;
   Vec3 r_e_centre_;
   Mat3 C_n0_e_;
   std::size_t count_ = 0, index_ = 0;
-  // at_node(weight, truth_at(x)) at each node x of the quadrature over [t0, t1].
+  // at_node(weight, x, truth_at(x)) at each node x of the quadrature over [t0, t1].
   template <typename AtNode>
   void quadrature(double t0_s, double t1_s, AtNode&& at_node) const;
   // A generator and a distribution per noise source: the distribution caches
