@@ -18,6 +18,7 @@ add_library(rinscal_core STATIC
   src/nav/strapdown.cpp
   src/nav/alignment.cpp
   src/nav/thermal.cpp
+  src/nav/thermal_model.cpp
   # gimbal/: rotation paths and gimbal kinematics
   src/gimbal/path.cpp
   src/gimbal/gimbal.cpp
@@ -56,6 +57,7 @@ add_library(rinscal_core STATIC
   src/calibration/unit_history.cpp
   src/calibration/noise_identification.cpp
   src/calibration/model_check.cpp
+  src/calibration/thermal_fit.cpp
   # verification/: free inertial navigation with a given calibration
   src/verification/free_navigation.cpp
   src/verification/verifier.cpp
