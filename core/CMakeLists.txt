@@ -37,6 +37,7 @@ add_library(rinscal_core STATIC
   src/io/document/settings_file.cpp
   src/io/document/compensation_file.cpp
   src/io/document/noise_file.cpp
+  src/io/document/thermal_file.cpp
   # io/link/: the device link's wire protocol
   src/io/link/protocol.cpp
   # io/store/: the in-memory store of a session's samples

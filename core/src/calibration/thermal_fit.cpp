@@ -141,7 +141,12 @@ ThermalFit fit_thermal(const std::vector<ThermalSessionInput>& sessions, const T
   if (sessions.size() < 2)
     throw ThermalFitError("a thermal fit needs sessions at two temperatures at least, not " +
                           std::to_string(sessions.size()));
-  for (const ThermalSessionInput& s : sessions) check(s);
+  for (std::size_t i = 0; i < sessions.size(); ++i) {
+    check(sessions[i]);
+    for (std::size_t k = 0; k < i; ++k)  // the file names sessions by id
+      if (sessions[k].id == sessions[i].id)
+        throw ThermalFitError("session " + sessions[i].id + ": given twice");
+  }
   const std::size_t n = sessions.size();
   std::vector<double> temp(n), d(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -229,6 +229,9 @@ TEST(ThermalFit, SessionCountsAndTemperaturesDecideWhatCanBeFitted) {
   s = campaign(t, kFive, 1.0, rng);
   s[1].sigma.accel_bias.y() = -1.0;
   EXPECT_EQ(message(s), "session 2: accel.bias.y sigma is negative or not finite");
+  s = campaign(t, kFive, 1.0, rng);
+  s[4].id = "2";  // the file names sessions by id
+  EXPECT_EQ(message(s), "session 2: given twice");
 }
 
 // Sessions that did not estimate the delay (sigma 0): it is not in the
