@@ -21,6 +21,7 @@ rinscal_gtest(test_core
   calibration/test_faults.cpp
   calibration/test_acceptance.cpp
   calibration/test_unit_history.cpp
+  calibration/test_thermal_fit.cpp
   calibration/test_noise_identification.cpp
   io/test_imu_csv.cpp
   io/test_native_log.cpp
@@ -29,6 +30,7 @@ rinscal_gtest(test_core
   io/test_params_json.cpp
   io/test_settings_file.cpp
   io/test_compensation_file.cpp
+  io/test_thermal_file.cpp
   io/test_protocol.cpp
   noise/test_allan.cpp
   verification/test_verification.cpp
