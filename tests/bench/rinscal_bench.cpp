@@ -57,6 +57,10 @@
 // clean, delay-0.1ms, delay-0.5ms, delay-1ms, drift-linear, drift-exp, non-orthogonal, encoder-scale,
 // encoder-delay.
 //
+// rinscal-bench thermal [--seeds N] [--rate HZ]: N campaigns (default 4) of
+// five plateaus fitted by the thermal fit, a prediction at an unseen
+// temperature and a verification there (thermal_study.cpp).
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
@@ -85,6 +89,7 @@
 #include "rinscal/simulation/scenario.h"
 #include "rinscal/simulation/simulated_session.h"
 #include "rinscal/verification/free_navigation.h"
+#include "thermal_study.h"
 
 using namespace rinscal;
 
@@ -100,6 +105,7 @@ int usage() {
                "       rinscal-bench design [--seeds N] [--rate HZ] [--rounds MAX]\n"
                "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model defaults|both|off] "
                "[--drift-scale S]\n"
+               "       rinscal-bench thermal [--seeds N] [--rate HZ]\n"
                "       rinscal-bench verify\n");
   return 2;
 }
@@ -919,13 +925,15 @@ int main(int argc, char** argv) {
   if (command == "perf") return argc == 2 ? perf() : usage();
   if (command == "verify") return argc == 2 ? verify() : usage();
   if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds" &&
-      command != "design" && command != "model")
+      command != "design" && command != "model" && command != "thermal")
     return usage();
-  int seeds = command == "design" || command == "model" ? 10 : 1, rounds = command == "rounds" ? 4
-                                                                           : command == "design"
-                                                                               ? 5
-                                                                               : CalibrationSettings{}.rounds;
-  double rate = command == "model" ? 200.0 : 1000.0, meas_v = 0.0, meas_p = 0.0;
+  int seeds = command == "design" || command == "model" ? 10
+              : command == "thermal"                    ? 4
+                                                        : 1,
+      rounds = command == "rounds"   ? 4
+               : command == "design" ? 5
+                                     : CalibrationSettings{}.rounds;
+  double rate = command == "model" || command == "thermal" ? 200.0 : 1000.0, meas_v = 0.0, meas_p = 0.0;
   std::string only_case, only_variant;
   double drift_scale = 1.0;
   bool with_truth = false;
@@ -959,6 +967,7 @@ int main(int argc, char** argv) {
   if (seeds < 1 || rate < 50.0 || rounds < 1) return usage();
   if (command == "model")
     return model_study(seeds, rate, only_case, only_variant, drift_scale, meas_v, meas_p);
+  if (command == "thermal") return thermal_study(seeds, rate);
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
   if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
