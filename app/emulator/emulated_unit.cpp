@@ -9,6 +9,15 @@ namespace rinscal::emulator {
 namespace {
 // The unit's own rate for go-home moves.
 constexpr double kHomeRateDegS = 20.0, kHomeAccelDegS2 = 20.0;
+
+// The unit's temperature at t in the frames' 0.01 degC: the scenario's
+// profile (that of its samples); a scenario without one gets a slow,
+// deterministic drift, 25.00 degC + 0.5 degC per hour.
+std::int16_t temperature_cdeg(const Scenario& scenario, double t_s) {
+  return static_cast<std::int16_t>(scenario.temperature.known()
+                                       ? std::lround(100.0 * scenario.temperature.temperature_c(t_s))
+                                       : 2500 + std::lround(50.0 * t_s / 3600.0));
+}
 }  // namespace
 
 EmulatedUnit::EmulatedUnit(Scenario scenario, Faults faults, Sink sink)
@@ -198,7 +207,6 @@ void EmulatedUnit::advance(double t_s) {
   if (!streaming_) return;
   const double dt = 1.0 / sim_.scenario().rate_hz;
   link::Sample s;
-  s.temperature_cdeg = 2500;
   while (sim_.time_s() + dt <= t_s) {
     run_queue();
     if (!sim_.next(s.sample)) {
@@ -207,8 +215,7 @@ void EmulatedUnit::advance(double t_s) {
     }
     s.index = static_cast<std::uint32_t>(samples_++);
     s.status = status_bits();
-    // Slow, deterministic temperature drift: 25.00 degC + 0.5 degC per hour.
-    s.temperature_cdeg = static_cast<std::int16_t>(2500 + std::lround(50.0 * s.sample.t_s / 3600.0));
+    s.temperature_cdeg = temperature_cdeg(sim_.scenario(), s.sample.t_s);
     s.sample.temperature_c = s.temperature_cdeg / 100.0;  // for --save-sent, as a recorder keeps it
     emit(link::encode(s, sequence_++), &s.sample);
   }
@@ -217,9 +224,9 @@ void EmulatedUnit::advance(double t_s) {
 
 void EmulatedUnit::send_status() {
   const GimbalMotion m = sim_.gimbal().at(sim_.time_s());
-  emit(link::encode(
-      link::Status{sim_.time_s(), status_bits(), m.outer.angle_rad, m.inner.angle_rad, 2500, sequence_},
-      sequence_++));
+  emit(link::encode(link::Status{sim_.time_s(), status_bits(), m.outer.angle_rad, m.inner.angle_rad,
+                                 temperature_cdeg(sim_.scenario(), sim_.time_s()), sequence_},
+                    sequence_++));
 }
 
 }  // namespace rinscal::emulator

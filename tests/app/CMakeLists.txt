@@ -71,7 +71,7 @@ if(RINSCAL_SANITIZE)
 endif()
 foreach(fn tcpTable2Online ptyTable2 ptyHangupResumes ptyClosedForGoodAborts tcpFaults unitLostIsArchivedAsAborted diskFullAbortsTheSessionAndKeepsTheRecording
     calibrationFailingMidRecordingFailsTheSessionAtTheEnd
-    faultsAreReproducible endpointUrls)
+    faultsAreReproducible temperatureFollowsTheScenariosRamp endpointUrls)
   add_test(NAME device.${fn} COMMAND test_device_session ${fn})
   set_tests_properties(device.${fn} PROPERTIES TIMEOUT ${_device_timeout}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${_qtest_timeout_ms}")

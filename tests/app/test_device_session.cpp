@@ -7,13 +7,16 @@
 
 #include <QDir>
 #include <QEventLoop>
+#include <QFile>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <algorithm>
 #include <csignal>
 #include <cstring>
+#include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
 
@@ -21,6 +24,7 @@
 #include "rinscal/db/archive.h"
 #include "rinscal/db/sha256.h"
 #include "rinscal/device/device_session.h"
+#include "rinscal/io/document/embedded.h"
 #include "rinscal/io/document/params_json.h"
 #include "rinscal/io/log/native_log.h"
 
@@ -598,6 +602,47 @@ class TestDeviceSession : public QObject {
     };
     QVERIFY(same(logs[0], logs[1]));
     QVERIFY(!same(logs[0], logs[2]));
+  }
+
+  // The emulator follows its scenario's temperature profile: a ramp from
+  // -10 degC at 20 s to +30 degC at 180 s is in the recording, each sample
+  // at the ramp's temperature at its time, to the frame's 0.01 degC.
+  void temperatureFollowsTheScenariosRamp() {
+    nlohmann::json scenario = nlohmann::json::parse(std::string(embedded_resource("scenarios/default.json")));
+    scenario["temperature"] = {
+        {"profile", "ramp"}, {"start_c", -10}, {"end_c", 30}, {"start_s", 20}, {"end_s", 180}};
+    const QString file = dir_.filePath(QStringLiteral("ramp-scenario.json"));
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(QByteArray::fromStdString(scenario.dump()));
+    f.close();
+    Emulator emu({QStringLiteral("--speed"), QStringLiteral("100"), QStringLiteral("--rate"),
+                  QStringLiteral("200"), QStringLiteral("--once"), QStringLiteral("--scenario"), file});
+    const std::optional<LinkEndpoint> endpoint = emu.tcpEndpoint();
+    QVERIFY(endpoint);
+    DeviceSessionSettings s = sessionSettings();
+    s.endpoint = *endpoint;
+    s.path.name = "short";
+    s.path.end_s = 200.0;
+    s.path.steps = {{60.0, GimbalAxis::Outer, 90.0, 20.0, 20.0},
+                    {100.0, GimbalAxis::Inner, 90.0, 20.0, 20.0}};
+    s.logFile = dir_.filePath(QStringLiteral("ramp.rlog"));
+    const Run r = runSession(s, 30000);
+    QCOMPARE(toString(r.progress.state), QStringLiteral("complete"));
+    const ImuLog recorded = read_native_log(s.logFile.toStdString());
+    QVERIFY(recorded.header.has_temperature);
+    QCOMPARE(recorded.samples.size(), std::size_t{40000});
+    // Within half the frame's 0.01 degC step (and the round-off of a
+    // half-way case, which may round either way).
+    std::size_t wrong = 0;
+    for (const ImuSample& x : recorded.samples) {
+      const double ramp = std::clamp(-10.0 + 40.0 * (x.t_s - 20.0) / 160.0, -10.0, 30.0);
+      wrong += !(std::abs(x.temperature_c - ramp) <= 0.005 + 1e-12);
+    }
+    QCOMPARE(wrong, std::size_t{0});
+    QCOMPARE(recorded.samples.front().temperature_c, -10.0);
+    QCOMPARE(recorded.samples[19999].temperature_c, 10.0);  // at 100 s: -10 + 40 x 80 / 160
+    QCOMPARE(recorded.samples.back().temperature_c, 30.0);
   }
 
   void endpointUrls() {

@@ -17,6 +17,7 @@ LogHeader simulated_header(const Scenario& scenario) {
   h.site = scenario.site;
   h.unit_serial = scenario.unit_serial;
   h.has_gimbal = true;
+  h.has_temperature = scenario.temperature.known();
   const auto deg = [](double rad) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.17g", units::to_deg(rad));

@@ -12,6 +12,7 @@
 #include "rinscal/io/document/embedded.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/scenario.h"
+#include "rinscal/simulation/simulated_session.h"
 #include "rinscal/simulation/simulator.h"
 
 using namespace rinscal;
@@ -203,6 +204,8 @@ TEST(ThermalScenario, SectionsAreReadInTheirUnitsAndErrorsNameTheField) {
   const nlohmann::json plain =
       nlohmann::json::parse(std::string(embedded_resource("scenarios/default.json")));
   EXPECT_FALSE(scenario_from_json(plain.dump()).temperature.known());
+  EXPECT_FALSE(simulated_header(default_scenario()).has_temperature);  // its logs as before
+  EXPECT_TRUE(simulated_header(thermal_example_scenario()).has_temperature);
   const nlohmann::json example =
       nlohmann::json::parse(std::string(embedded_resource("scenarios/thermal-example.json")));
   const Scenario ex = thermal_example_scenario();

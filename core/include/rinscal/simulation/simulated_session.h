@@ -15,9 +15,10 @@ namespace rinscal {
 // The four noise seeds from one base seed (the batch mode's --seed N).
 NoiseSeeds seeds_from_base(std::uint64_t base);
 
-// The header of the scenario's log: rate, site, unit, gimbal angles, and the
-// base attitude as metadata (base_heading_deg, base_pitch_deg, base_roll_deg),
-// the truth a verification measures the attitude against.
+// The header of the scenario's log: rate, site, unit, gimbal angles, the
+// temperature where the scenario has a profile, and the base attitude as
+// metadata (base_heading_deg, base_pitch_deg, base_roll_deg), the truth a
+// verification measures the attitude against.
 LogHeader simulated_header(const Scenario& scenario);
 
 // Every sample of the scenario with a header (rate, site, unit, gimbal angles).
