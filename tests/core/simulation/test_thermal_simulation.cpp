@@ -212,10 +212,10 @@ TEST(ThermalScenario, SectionsAreReadInTheirUnitsAndErrorsNameTheField) {
   EXPECT_EQ(ex.temperature.kind, TemperatureProfile::Kind::WarmUp);
   EXPECT_EQ(ex.temperature.end_c, 36.0);
   EXPECT_EQ(ex.thermal.reference_c, 20.0);
-  // 0.002 deg/h/degC, 12 ug/degC, 0.01 ppm/degC^2, 0.005 deg/h per degC/min (= 0.3 deg/h per degC/s).
+  // 0.002 deg/h/degC, 12 ug/degC, 0.006 ppm/degC^2, 0.005 deg/h per degC/min (= 0.3 deg/h per degC/s).
   EXPECT_DOUBLE_EQ(ex.thermal.per_c.gyro_bias.x(), units::deg_per_h(0.002));
   EXPECT_DOUBLE_EQ(ex.thermal.per_c.accel_bias.x(), units::ug(12.0));
-  EXPECT_DOUBLE_EQ(ex.thermal.per_c2.accel_scale.x(), units::ppm(0.01));
+  EXPECT_DOUBLE_EQ(ex.thermal.per_c2.accel_scale.x(), units::ppm(0.006));
   EXPECT_DOUBLE_EQ(ex.thermal.gyro_bias_per_c_per_s.x(), units::deg_per_h(0.3));
   EXPECT_EQ(ex.truth.accel_bias, scenario_from_json(plain.dump()).truth.accel_bias);
   nlohmann::json no_c2 = example;
