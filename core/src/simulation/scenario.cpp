@@ -142,8 +142,9 @@ GimbalErrors gimbal_errors(const json& j) {
 double temperature(const json& obj, const char* key, const std::string& where) {
   const double c = number(obj, key, where);
   if (!(c >= kMinTemperatureC && c <= kMaxTemperatureC))
-    throw ScenarioError(where + "." + key + ": must lie within " + std::to_string(int(kMinTemperatureC)) +
-                        " to " + std::to_string(int(kMaxTemperatureC)) + " degC");
+    throw ScenarioError(where + "." + key + ": must lie within " +
+                        std::to_string(static_cast<int>(kMinTemperatureC)) + " to " +
+                        std::to_string(static_cast<int>(kMaxTemperatureC)) + " degC");
   return c;
 }
 

@@ -82,6 +82,7 @@ void Simulator::update_breakpoints() {
   std::vector<double> merged;
   std::merge(breakpoints_.begin(), breakpoints_.end(), corners.begin(), corners.end(),
              std::back_inserter(merged));
+  merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
   breakpoints_ = std::move(merged);
 }
 
