@@ -106,10 +106,10 @@ std::vector<QCommandLineOption> optionTable() {
       {"quiet", QStringLiteral("Print only errors."), nullptr},
       // Archive
       {"db",
-       QStringLiteral(
-           "Archive the run in this SQLite file, or the shared archive"
-           " postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE] (the password from"
-           " PGPASSWORD or ~/.pgpass, never the URL); default for --list-sessions and --unit-history: %1.")
+       QStringLiteral("Archive the run in this SQLite file, or the shared archive"
+                      " postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE] (the password from"
+                      " PGPASSWORD or ~/.pgpass, never the URL); default for --list-sessions, --unit-history "
+                      "and --thermal-fit: %1.")
            .arg(db::Archive::defaultPath()),
        "FILE|URL"},
       {"station", QStringLiteral("The station the archive records new sessions by (default: the host name)."),
@@ -142,6 +142,19 @@ std::vector<QCommandLineOption> optionTable() {
        QStringLiteral("Print every parameter of this unit over its archived sessions and its repeatability"
                       " (--db; --csv writes the table, --report the PDF), then exit."),
        "SERIAL"},
+      {"thermal-fit",
+       QStringLiteral("Fit the --unit's thermal model over its accepted sessions in --db (each parameter a"
+                      " polynomial in temperature, weighted by each session's sigma), print it, write"
+                      " --save-thermal, then exit."),
+       nullptr},
+      {"order",
+       QStringLiteral("--thermal-fit: the polynomial's order, auto (default: 2 only where significant),"
+                      " 1 or 2."),
+       "auto|1|2"},
+      {"reference-c", QStringLiteral("--thermal-fit: the reference temperature T_ref (degC, default 20)."),
+       "C"},
+      {"save-thermal", QStringLiteral("--thermal-fit: write the model (rinscal-thermal/1 JSON)."),
+       "OUT.json"},
       {"export-csv", QStringLiteral("Convert the --log file to IMU CSV, then exit."), "FILE"},
       {"allan",
        QStringLiteral("Identify the --log file's noise from its static dwells (Allan deviation); with --json"
@@ -185,6 +198,7 @@ const Job kJobs[] = {
     {"db-push", runDbPush},
     {"unit-history", runUnitHistory},
     {"design-path", runDesignPath},
+    {"thermal-fit", runThermalFit},
 };
 
 }  // namespace
@@ -240,6 +254,8 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "Archive:      rinscal --batch --db-push STATION.sqlite --db postgresql://USER@HOST:PORT/DBNAME\n"
           "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
           "OUT.pdf]\n"
+          "Thermal fit:  rinscal --batch --thermal-fit --unit SERIAL [--db FILE|URL] [--order auto|1|2]\n"
+          "                [--reference-c C] [--save-thermal OUT.json]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"
           "                [--settings FILE] [--log FILE] [--seed N] --save-path OUT.json\n"
           "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +

@@ -16,6 +16,7 @@ int runDeviceJob(const Options& options);     // --device            (device_job
 int runDbPush(const Options& options);        // --db-push           (push_job.cpp)
 int runUnitHistory(const Options& options);   // --unit-history      (unit_history_job.cpp)
 int runDesignPath(const Options& options);    // --design-path       (design_job.cpp)
+int runThermalFit(const Options& options);    // --thermal-fit       (thermal_fit_job.cpp)
 int runCalibration(const Options& options);   // --log / --simulate  (calibration_job.cpp)
 
 }  // namespace rinscal::app

@@ -40,4 +40,16 @@ std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const
   return out;
 }
 
+std::optional<QList<AcceptedSession>> loadAcceptedSessions(const Archive& archive, const QString& unitSerial,
+                                                           QString* why) {
+  const std::optional<ArchivedUnitHistory> h = loadUnitHistory(archive, unitSerial, why);
+  if (!h) return std::nullopt;
+  QList<AcceptedSession> out;
+  for (int i = 0; i < h->sessions.size(); ++i) {
+    const UnitSession& u = h->history.sessions[i];
+    if (u.accepted && u.estimate.sigma) out.append({h->sessions[i], u.estimate});
+  }
+  return out;
+}
+
 }  // namespace rinscal::db

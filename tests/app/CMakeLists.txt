@@ -32,6 +32,12 @@ add_test(NAME app.batch_simulate_calibrate_score
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/batch)
 set_tests_properties(app.batch_simulate_calibrate_score PROPERTIES TIMEOUT 300)
 
+# The thermal fit over archived sessions at four temperatures (jq).
+find_program(JQ jq REQUIRED)
+add_test(NAME app.batch_thermal_fit
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_thermal_fit.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/thermal)
+set_tests_properties(app.batch_thermal_fit PROPERTIES TIMEOUT 300)
+
 # Acceptance limits, the PDF report (pdftotext, pdftoppm) and the archive comparison.
 find_program(PDFTOTEXT pdftotext REQUIRED)
 find_program(JQ jq REQUIRED)

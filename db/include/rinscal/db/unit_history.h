@@ -21,4 +21,13 @@ struct ArchivedUnitHistory {
 std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const QString& unitSerial,
                                                    QString* why);
 
+// The unit's accepted sessions whose estimate has a sigma, oldest first:
+// what a thermal fit is computed over. Nothing, and why, as loadUnitHistory.
+struct AcceptedSession {
+  SessionRecord record;
+  ParameterSet estimate;  // with sigma
+};
+std::optional<QList<AcceptedSession>> loadAcceptedSessions(const Archive& archive, const QString& unitSerial,
+                                                           QString* why);
+
 }  // namespace rinscal::db

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# End to end: one simulated session calibrated again from copies of its log at
+# 0, 20, 40 and 20.5 degC (the last cooling at 6 degC/h), all archived for one
+# unit; --thermal-fit over them. The estimates are the same at every
+# temperature, so c1 is 0 and the sigmas are the closed forms of equal weights.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+rinscal=$1
+work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+# shellcheck source=common.sh
+source "$here/common.sh"
+
+# 300 s, five turns: enough for a session the loose limits accept.
+cat > short.json <<'PATH'
+{"format": "rinscal-path/1", "name": "thermal test", "end_s": 300, "steps": [
+ {"start_s": 60, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 110, "axis": "inner", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 160, "axis": "outer", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 210, "axis": "inner", "angle_deg": 180, "rate_deg_s": 20, "accel_deg_s2": 20},
+ {"start_s": 260, "axis": "outer", "angle_deg": 90, "rate_deg_s": 20, "accel_deg_s2": 20}]}
+PATH
+echo '{"format": "rinscal-limits/1", "name": "short test session"}' > loose.json
+run() { "$rinscal" --batch --limits loose.json --noise defaults --db a.sqlite --unit TH-1 --quiet "$@"; }
+# The simulated session's log has no temperature: it is left out, and says why.
+run --simulate --path short.json --rate 100 --duration 300 --seed 7 --save-log s.csv --json sim.json
+# T0 + rate x t / 3600 in a last column (degC, rate degC/h).
+with_temperature() {
+  awk -v t0="$1" -v rate="$2" -F, '/^#/ { print; next }
+    /^t,/ { print $0 ",temperature_c"; next }
+    { printf "%s,%.3f\n", $0, t0 + rate * $1 / 3600 }' s.csv > "$3"
+}
+with_temperature 0 0 t0.csv
+with_temperature 20 0 t20.csv
+with_temperature 40 0 t40.csv
+with_temperature 20.75 -6 t20c.csv  # 20.75 to 20.25 degC over 300 s: mean 20.5, cooling
+for f in t0 t20 t40 t20c; do run --log $f.csv; done
+
+expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --save-thermal th.json
+grep -q "session 1 left out: no temperature (its log has no temperature)" err.txt || fail "left out: $(cat err.txt)"
+grep -q "^thermal fit of unit TH-1 in .*a.sqlite: 4 accepted session(s) with a temperature, of 5" out.txt \
+  || fail "summary: $(head -3 out.txt)"
+grep -Eq "^ +5 +20.50 +-6.00  cooling" out.txt || fail "the cooling session: $(cat out.txt)"
+grep -Eq "^ +3 +20.00 +0.00  heating" out.txt || fail "the heating session: $(cat out.txt)"
+grep -q "sessions 3 (20.00 degC) - 5 (20.50 degC)" out.txt || fail "hysteresis pair: $(cat out.txt)"
+[ "$(jq -r .format th.json)" = "rinscal-thermal/1" ] || fail "format"
+[ "$(jq -c .temperature_range_c th.json)" = "[0,40]" ] || fail "range $(jq -c .temperature_range_c th.json)"
+[ "$(jq '[.order[]] | unique' -c th.json)" = "[1]" ] || fail "orders: $(jq -c .order th.json)"
+[ "$(jq '.sessions | length' th.json)" = "4" ] || fail "sessions"
+# d = -20, 0, 20, 0.5 about 20 degC, equal sigmas s: sigma(p_ref) = s sqrt(S2 / D) and
+# sigma(c1) = s sqrt(S0 / D), S0 = 4, S1 = 0.5, S2 = 800.25, D = S0 S2 - S1^2; p_ref the
+# estimate, c1 0 (to rounding).
+jq -r '[.gyro.bias_dph[0], .sigma.gyro.bias_dph[0], .accel.bias_ug[2], .sigma.accel.bias_ug[2]] | @tsv' sim.json > est.txt
+jq -r '[.at_reference.gyro.bias_dph[0], .sigma.at_reference.gyro.bias_dph[0], .sigma.per_c.gyro.bias_dph[0],
+        .per_c.gyro.bias_dph[0], .at_reference.accel.bias_ug[2], .sigma.at_reference.accel.bias_ug[2],
+        .per_c.accel.bias_ug[2]] | @tsv' th.json > fit.txt
+paste est.txt fit.txt | awk '{
+  d = 4 * 800.25 - 0.25; kr = sqrt(800.25 / d); k1 = sqrt(4 / d)
+  if ((($5 - $1) ^ 2) > (1e-9 * $2) ^ 2) { print "gyro x bias p_ref " $5 " vs " $1; bad = 1 }
+  if ((($6 - $2 * kr) ^ 2) > (1e-9 * $2) ^ 2) { print "gyro x bias sigma(p_ref) " $6 " vs " $2 * kr; bad = 1 }
+  if ((($7 - $2 * k1) ^ 2) > (1e-9 * $2) ^ 2) { print "gyro x bias sigma(c1) " $7 " vs " $2 * k1; bad = 1 }
+  if (($8 ^ 2) > (1e-9 * $2) ^ 2) { print "gyro x bias c1 " $8; bad = 1 }
+  if ((($9 - $3) ^ 2) > (1e-9 * $4) ^ 2) { print "accel z bias p_ref " $9 " vs " $3; bad = 1 }
+  if ((($10 - $4 * kr) ^ 2) > (1e-9 * $4) ^ 2) { print "accel z bias sigma(p_ref)"; bad = 1 }
+  if (($11 ^ 2) > (1e-9 * $4) ^ 2) { print "accel z bias c1 " $11; bad = 1 }
+  exit bad }' || fail "the coefficients are not the closed forms"
+[ "$(jq '.hysteresis.pairs | length' th.json)" = "1" ] || fail "one hysteresis pair"
+
+# Order 2 asked: three plateaus (20 and 20.5 degC are one), so it is fitted.
+expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --order 2 --reference-c 25 \
+  --save-thermal th2.json --quiet
+[ "$(jq '[.order[]] | unique' -c th2.json)" = "[2]" ] || fail "order 2: $(jq -c .order th2.json)"
+[ "$(jq .reference_c th2.json)" = "25" ] || fail "reference"
+
+expect_exit 2 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --order 3
+grep -q -- '--order: expected auto, 1 or 2, got "3"' err.txt || fail "order message: $(cat err.txt)"
+expect_exit 2 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --reference-c 300
+grep -q -- '--reference-c: expected a temperature within -100..200 degC' err.txt || fail "reference: $(cat err.txt)"
+expect_exit 2 "$rinscal" --batch --thermal-fit --db a.sqlite
+grep -q -- '--thermal-fit needs --unit SERIAL' err.txt || fail "no unit: $(cat err.txt)"
+expect_exit 2 "$rinscal" --batch --thermal-fit --db a.sqlite --unit NOPE
+grep -q "unit NOPE, 0 accepted session(s) with a temperature: a thermal fit needs sessions at two temperatures" \
+  err.txt || fail "unknown unit: $(cat err.txt)"
+# A log changed since its calibration is not read for the temperature.
+echo "# changed" >> t40.csv
+expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --quiet
+grep -q "session 4 left out: no temperature (its log .*t40.csv is not the one calibrated (SHA-256))" err.txt \
+  || fail "changed log: $(cat err.txt)"
+echo "thermal fit: ok"
