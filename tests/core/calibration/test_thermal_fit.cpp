@@ -306,3 +306,39 @@ TEST(ThermalFit, HysteresisComparesHeatingAndCoolingAtOneTemperature) {
   EXPECT_EQ(by_rate.sessions[2].direction, h);  // warmer than the previous
   EXPECT_STREQ(thermal_direction_name(c), "cooling");
 }
+
+// The sigma at T from the coefficients' covariance, with the reference far
+// from the sessions (T_ref 0, plateaus 20..60: p_ref and c1 strongly
+// correlated): the closed form of a line, sigma^2 (1/n + (T - mean)^2 / Sxx),
+// whatever T_ref; and the scatter of at(T) over 400 campaigns agrees.
+TEST(ThermalFit, SigmaAtATemperatureCarriesTheCorrelations) {
+  const std::vector<double> temps = {20.0, 30.0, 40.0, 50.0, 60.0};  // mean 40, Sxx 1000
+  std::mt19937_64 rng0(8);
+  const Truth t = truth(rng0, 0.0);
+  const ThermalFit fit = fit_thermal(campaign(t, temps, 0.0, rng0), {0.0, ThermalOrder::Linear});
+  EXPECT_LT(fit.model.correlation[0][0], -0.9);  // p(0) and c1 of a line fitted at 20..60 degC
+  for (double temp : {-10.0, 0.0, 40.0, 75.0}) {
+    const ThermalVector s = thermal_vector(fit.model.sigma_at(temp));
+    const double k = std::sqrt(0.2 + (temp - 40.0) * (temp - 40.0) / 1000.0);
+    for (int p = 0; p < kNumThermalParams; ++p) EXPECT_NEAR(s[p], t.sigma[p] * k, 1e-9 * t.sigma[p]) << temp;
+  }
+  // Monte Carlo at -10 degC, outside the range: the scatter against the
+  // sigma of the noise-free fit (unscaled: the noisy fits' Birge scaling
+  // would make each one's own sigma conservative, as above).
+  double sum = 0.0;
+  int n = 0;
+  const ThermalVector s_at = thermal_vector(fit.model.sigma_at(-10.0));
+  for (int seed = 0; seed < 400; ++seed) {
+    std::mt19937_64 rng(2000 + seed);
+    const ThermalFit f = fit_thermal(campaign(t, temps, 1.0, rng), {0.0, ThermalOrder::Linear});
+    const ThermalVector at = thermal_vector(f.model.at(-10.0));
+    for (int p = 0; p < kNumThermalParams; ++p) {
+      const double truth_at = t.ref[p] - 30.0 * t.c1[p];  // the truth is about 20 degC
+      sum += std::pow((at[p] - truth_at) / s_at[p], 2);
+      ++n;
+    }
+  }
+  EXPECT_NEAR(std::sqrt(sum / n), 1.0, 0.03);  // 12400 values, sd of the RMS ~0.006
+  std::printf("thermal model at -10 degC (T_ref 0, plateaus 20..60): RMS(error/sigma_at) %.3f over %d\n",
+              std::sqrt(sum / n), n);
+}
