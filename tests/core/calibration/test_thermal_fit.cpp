@@ -133,7 +133,7 @@ TEST(ThermalFit, CoefficientErrorsMatchTheirSigmaOverManyCampaigns) {
 
 // Sessions scattering 3x more than their sigmas (20 plateaus, dof 18): the
 // Birge ratio is ~3, the sigmas are the unscaled ones times it, and the
-// scaled sigmas are honest again: RMS(error / sigma) near 1.
+// scaled sigmas are honest again: RMS(error / sigma) near 1 (1.06, a t).
 TEST(ThermalFit, OptimisticSigmasAreScaledByTheBirgeRatio) {
   std::vector<double> temps;
   for (int i = 0; i < 20; ++i) temps.push_back(-30.0 + 5.0 * i);
@@ -158,7 +158,11 @@ TEST(ThermalFit, OptimisticSigmasAreScaledByTheBirgeRatio) {
     }
   }
   EXPECT_NEAR(birge / n, 3.0, 0.15);  // E[sqrt(chi^2_18 / 18)] x 3 = 2.96
-  EXPECT_NEAR(std::sqrt(sum / n), 1.0, 0.08);
+  // error / scaled sigma is Student's t with 18 dof: variance 18 / 16.
+  EXPECT_NEAR(std::sqrt(sum / n), std::sqrt(18.0 / 16.0), 0.06);
+  std::printf(
+      "thermal fit, 20 sessions at 3x their sigma: mean Birge ratio %.3f, RMS(error/sigma) of c1 %.3f\n",
+      birge / n, std::sqrt(sum / n));
 }
 
 // The order test on data of known order, 5 plateaus. Linear truth: c2 is
