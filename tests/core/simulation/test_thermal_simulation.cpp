@@ -12,6 +12,7 @@
 #include "rinscal/io/document/embedded.h"
 #include "rinscal/math/units.h"
 #include "rinscal/simulation/scenario.h"
+#include "rinscal/simulation/simulated_session.h"
 #include "rinscal/simulation/simulator.h"
 
 using namespace rinscal;
@@ -203,16 +204,18 @@ TEST(ThermalScenario, SectionsAreReadInTheirUnitsAndErrorsNameTheField) {
   const nlohmann::json plain =
       nlohmann::json::parse(std::string(embedded_resource("scenarios/default.json")));
   EXPECT_FALSE(scenario_from_json(plain.dump()).temperature.known());
+  EXPECT_FALSE(simulated_header(default_scenario()).has_temperature);  // its logs as before
+  EXPECT_TRUE(simulated_header(thermal_example_scenario()).has_temperature);
   const nlohmann::json example =
       nlohmann::json::parse(std::string(embedded_resource("scenarios/thermal-example.json")));
   const Scenario ex = thermal_example_scenario();
   EXPECT_EQ(ex.temperature.kind, TemperatureProfile::Kind::WarmUp);
   EXPECT_EQ(ex.temperature.end_c, 36.0);
   EXPECT_EQ(ex.thermal.reference_c, 20.0);
-  // 0.002 deg/h/degC, 12 ug/degC, 0.01 ppm/degC^2, 0.005 deg/h per degC/min (= 0.3 deg/h per degC/s).
+  // 0.002 deg/h/degC, 12 ug/degC, 0.006 ppm/degC^2, 0.005 deg/h per degC/min (= 0.3 deg/h per degC/s).
   EXPECT_DOUBLE_EQ(ex.thermal.per_c.gyro_bias.x(), units::deg_per_h(0.002));
   EXPECT_DOUBLE_EQ(ex.thermal.per_c.accel_bias.x(), units::ug(12.0));
-  EXPECT_DOUBLE_EQ(ex.thermal.per_c2.accel_scale.x(), units::ppm(0.01));
+  EXPECT_DOUBLE_EQ(ex.thermal.per_c2.accel_scale.x(), units::ppm(0.006));
   EXPECT_DOUBLE_EQ(ex.thermal.gyro_bias_per_c_per_s.x(), units::deg_per_h(0.3));
   EXPECT_EQ(ex.truth.accel_bias, scenario_from_json(plain.dump()).truth.accel_bias);
   nlohmann::json no_c2 = example;
