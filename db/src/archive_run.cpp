@@ -17,6 +17,7 @@ bool archiveRun(Archive& archive, qint64 sessionId, const ArchivedRun& run) {
   if (!run.acceptanceJson.isEmpty() &&
       !archive.storeAcceptance(sessionId, run.limitsJson, run.passed, run.acceptanceJson))
     return false;
+  if (run.temperature.known() && !archive.storeTemperature(sessionId, run.temperature)) return false;
   return archive.finishSession(sessionId, run.state, run.endReason);
 }
 

@@ -40,4 +40,16 @@ std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const
   return out;
 }
 
+std::optional<QList<AcceptedSession>> acceptedSessionsWithTemperature(const Archive& archive,
+                                                                      const QString& unitSerial,
+                                                                      QString* why) {
+  const std::optional<ArchivedUnitHistory> h = loadUnitHistory(archive, unitSerial, why);
+  if (!h) return std::nullopt;
+  QList<AcceptedSession> out;
+  for (int i = 0; i < h->sessions.size(); ++i)
+    if (h->history.sessions[static_cast<std::size_t>(i)].accepted)
+      out.append({h->sessions[i], h->history.sessions[static_cast<std::size_t>(i)].estimate});
+  return out;
+}
+
 }  // namespace rinscal::db

@@ -450,6 +450,7 @@ void DeviceSession::finish(State final, const QString& reason) {
       db::ArchivedRun run;
       run.estimate = {result_.estimate, result_.sigma};
       run.history = &result_.history;
+      run.temperature = result_.temperature;
       run.limitsJson = settings_.limitsJson.isEmpty() ? QString::fromStdString(default_limits_json())
                                                       : settings_.limitsJson;
       run.acceptanceJson =

@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QVariant>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <thread>
@@ -21,6 +22,7 @@
 #include "qt_print.h"
 #include "rinscal/db/archive.h"
 #include "rinscal/db/archive_push.h"
+#include "rinscal/db/unit_history.h"
 
 using namespace rinscal::db;
 using test::RawDb;
@@ -45,6 +47,27 @@ rinscal::ParameterSet params(double gyro_bias_x_dph = 0.03) {
   rinscal::ParameterSet p = rinscal::params_from_json(kParams);
   p.value.gyro_bias.x() = gyro_bias_x_dph * 3.14159265358979323846 / 180.0 / 3600.0;
   return p;
+}
+
+// A warming session's temperature, with values that are not round in binary.
+rinscal::SessionTemperature temperature(double mean_c) {
+  rinscal::SessionTemperature t;
+  t.samples = 74000;
+  t.mean_c = mean_c;
+  t.min_c = mean_c - 0.7;
+  t.max_c = mean_c + 0.9;
+  t.rate_c_per_h = 3.1;
+  return t;
+}
+
+// Doubles stored as DOUBLE PRECISION come back bit for bit, in SQLite (REAL,
+// 8 bytes) and PostgreSQL (float8, passed as text with 17 digits or binary).
+void expectTemperature(const rinscal::SessionTemperature& got, const rinscal::SessionTemperature& want) {
+  EXPECT_EQ(got.samples, want.samples);
+  EXPECT_EQ(got.mean_c, want.mean_c);
+  EXPECT_EQ(got.min_c, want.min_c);
+  EXPECT_EQ(got.max_c, want.max_c);
+  EXPECT_EQ(got.rate_c_per_h, want.rate_c_per_h);
 }
 
 NewSession newSession(const QString& unit, const QString& op = QStringLiteral("li")) {
@@ -96,10 +119,10 @@ TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchema) {
     EXPECT_EQ(raw.scalar(QStringLiteral(
                              "SELECT string_agg(version::text, ',' ORDER BY version) FROM schema_version"))
                   .toString(),
-              QStringLiteral("1,2,3,4,5"));
+              QStringLiteral("1,2,3,4,5,6"));
   } else {
     EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA journal_mode")).toString(), QStringLiteral("wal"));
-    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 5);
+    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 6);
   }
 }
 
@@ -116,7 +139,7 @@ TEST_F(ArchiveTest, ANewerSchemaIsRefused) {
   Archive a;
   const QString error = a.open(path_);
   EXPECT_TRUE(
-      error.startsWith(path_ + QStringLiteral(": archive schema version 7 is newer than this program's (5)")))
+      error.startsWith(path_ + QStringLiteral(": archive schema version 7 is newer than this program's (6)")))
       << error.toStdString();
   EXPECT_FALSE(a.isOpen());
 }
@@ -188,6 +211,85 @@ TEST_F(ArchiveTest, SessionLifecycleKeepsEveryField) {
   EXPECT_EQ(raw.scalar(QStringLiteral("SELECT details FROM audit WHERE action = 'finish' ORDER BY id DESC"))
                 .toString(),
             QStringLiteral("aborted: ") + why);
+}
+
+TEST_F(ArchiveTest, TheSessionTemperatureRoundTripsAndIsNullWithoutOne) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  const auto warm = a.createSession(newSession(QStringLiteral("RINS-1")));
+  const auto none = a.createSession(newSession(QStringLiteral("RINS-1")));
+  ASSERT_TRUE(warm && none);
+  EXPECT_FALSE(a.session(*warm)->temperature.known());  // until it is stored
+  ASSERT_TRUE(a.storeTemperature(*warm, temperature(20.123456789))) << a.lastError().toStdString();
+  expectTemperature(a.session(*warm)->temperature, temperature(20.123456789));
+  expectTemperature(a.listSessions()[1].temperature, temperature(20.123456789));
+  EXPECT_EQ(a.audit(1)[0].action, QStringLiteral("temperature"));
+  EXPECT_EQ(a.audit(1)[0].details, QStringLiteral("mean 20.12 degC, min 19.42, max 21.02, rate 3.10 degC/h"));
+
+  // A log without a temperature: NULL in every column, whatever the fields held.
+  rinscal::SessionTemperature unknown = temperature(5.0);
+  unknown.samples = 0;
+  ASSERT_TRUE(a.storeTemperature(*none, unknown));
+  EXPECT_FALSE(a.session(*none)->temperature.known());
+  EXPECT_TRUE(std::isnan(a.session(*none)->temperature.mean_c));
+  RawDb raw(path_);
+  EXPECT_EQ(
+      raw.scalar(QStringLiteral("SELECT COUNT(*) FROM sessions WHERE id = %1 AND temperature_mean_c IS NULL"
+                                " AND temperature_min_c IS NULL AND temperature_max_c IS NULL"
+                                " AND temperature_rate_c_per_h IS NULL AND temperature_samples = 0")
+                     .arg(*none))
+          .toInt(),
+      1);
+  EXPECT_FALSE(a.storeTemperature(*none + 100, temperature(1.0)));
+  EXPECT_EQ(a.lastError(), QStringLiteral("no session %1").arg(*none + 100));
+}
+
+TEST_F(ArchiveTest, AcceptedSessionsComeWithEstimateSigmaAndTemperature) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  rinscal::ParameterSet withSigma = params(0.01);
+  withSigma.sigma = rinscal::ImuErrors::from_vector(withSigma.value.to_vector().cwiseAbs() / 10.0);
+  // Oldest first: accepted and warm, failed, accepted without a temperature,
+  // still recording, and another unit's.
+  const char* const starts[] = {"2026-01-01T08:00:00Z", "2026-02-01T08:00:00Z", "2026-03-01T08:00:00Z",
+                                "2026-04-01T08:00:00Z"};
+  QList<qint64> ids;
+  for (int i = 0; i < 4; ++i) {
+    NewSession ns = newSession(QStringLiteral("RINS-1"));
+    ns.startedUtc = QDateTime::fromString(QString::fromLatin1(starts[i]), Qt::ISODate);
+    const auto id = a.createSession(ns);
+    ASSERT_TRUE(id);
+    ids << *id;
+    ASSERT_TRUE(a.addParameterSet(*id, ParameterKind::Estimate, i == 0 ? withSigma : params(0.02 * i)));
+  }
+  ASSERT_TRUE(a.storeTemperature(ids[0], temperature(35.0)));
+  ASSERT_TRUE(a.storeAcceptance(ids[0], QStringLiteral("{}"), true, QStringLiteral("{}")));
+  ASSERT_TRUE(a.storeTemperature(ids[1], temperature(10.0)));
+  ASSERT_TRUE(a.storeAcceptance(ids[1], QStringLiteral("{}"), false, QStringLiteral("{}")));
+  ASSERT_TRUE(a.storeAcceptance(ids[2], QStringLiteral("{}"), true, QStringLiteral("{}")));
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(a.finishSession(ids[i], SessionState::Complete));
+  const auto other = a.createSession(newSession(QStringLiteral("RINS-2")));
+  ASSERT_TRUE(other && a.addParameterSet(*other, ParameterKind::Estimate, params()) &&
+              a.storeAcceptance(*other, QStringLiteral("{}"), true, QStringLiteral("{}")) &&
+              a.finishSession(*other, SessionState::Complete));
+
+  QString why;
+  const auto got = acceptedSessionsWithTemperature(a, QStringLiteral("RINS-1"), &why);
+  ASSERT_TRUE(got) << why.toStdString();
+  ASSERT_EQ(got->size(), 2);
+  EXPECT_EQ((*got)[0].session.id, ids[0]);
+  EXPECT_EQ((*got)[0].estimate.value, withSigma.value);
+  // The sigma is stored in the document's units (deg/h, ppm, ...): back to SI
+  // to within the rounding of one conversion each way.
+  ASSERT_TRUE((*got)[0].estimate.sigma);
+  EXPECT_TRUE((*got)[0].estimate.sigma->to_vector().isApprox(withSigma.sigma->to_vector(), 1e-14));
+  expectTemperature((*got)[0].session.temperature, temperature(35.0));
+  EXPECT_EQ((*got)[1].session.id, ids[2]);
+  EXPECT_EQ((*got)[1].estimate, params(0.02 * 2));
+  EXPECT_FALSE((*got)[1].session.temperature.known());
+  const auto unknown = acceptedSessionsWithTemperature(a, QStringLiteral("RINS-9"), &why);
+  ASSERT_TRUE(unknown);
+  EXPECT_TRUE(unknown->isEmpty());
 }
 
 TEST_F(ArchiveTest, ListSessionsFiltersByUnitAndText) {
@@ -339,9 +441,9 @@ TEST_F(ArchiveTest, DeleteCascadesAndIsAudited) {
   EXPECT_TRUE(audit[0].details.endsWith(QStringLiteral("1 parameter set(s) including the active one")))
       << audit[0].details.toStdString();
   EXPECT_LE(qAbs(audit[0].timeUtc.secsTo(QDateTime::currentDateTimeUtc())), 60);
-  // Every change before it is in the trail too: the schema 2 to 5 migrations
+  // Every change before it is in the trail too: the schema 2 to 6 migrations
   // of the new file, unit, 2 sessions, 2 sets, 1 activation, acceptance, history.
-  EXPECT_EQ(audit.size(), 13);
+  EXPECT_EQ(audit.size(), 14);
 
   RawDb raw(path_);
   for (const char* table : {"parameter_sets", "acceptance_results", "convergence_history"})
@@ -392,7 +494,7 @@ TEST_F(ArchiveFileTest, NewerSchemaIsRefusedAndLeftUnchanged) {
   const QByteArray before = fileBytes(path_);
   Archive a;
   EXPECT_EQ(a.open(path_),
-            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (5); "
+            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (6); "
                                    "open it with a newer RINScal. The file was left unchanged."));
   EXPECT_FALSE(a.isOpen());
   EXPECT_EQ(a.lastError(), a.open(path_));
@@ -477,7 +579,7 @@ TEST_F(ArchiveFileTest, Version1ArchiveIsMigratedWithItsData) {
   }
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.schemaVersion(), 5);
+  EXPECT_EQ(a.schemaVersion(), 6);
   EXPECT_TRUE(a.verifications(10).isEmpty());  // version 4 table, empty for old sessions
   const std::optional<SessionRecord> s = a.session(10);
   EXPECT_EQ(s->endReason, QString());  // version 3 column, empty for old sessions
@@ -499,17 +601,22 @@ TEST_F(ArchiveFileTest, Version1ArchiveIsMigratedWithItsData) {
   EXPECT_EQ(s->uid.size(), 32);
   EXPECT_NE(s->uid, a.session(11)->uid);
   EXPECT_EQ(s->station, QString());
+  // Schema 6: old sessions have no temperature (NULL, read as not known).
+  EXPECT_FALSE(s->temperature.known());
+  EXPECT_TRUE(std::isnan(s->temperature.mean_c) && std::isnan(s->temperature.rate_c_per_h));
+  RawDb raw(path_);
+  EXPECT_TRUE(raw.scalar(QStringLiteral("SELECT temperature_mean_c FROM sessions WHERE id = 10")).isNull());
   const QList<AuditEntry> audit = a.audit();
-  ASSERT_EQ(audit.size(), 5);
-  for (int i = 0; i < 4; ++i) {
-    EXPECT_EQ(audit[4 - i].action, QStringLiteral("migrate"));
-    EXPECT_EQ(audit[4 - i].object, QStringLiteral("schema %1").arg(i + 2));
+  ASSERT_EQ(audit.size(), 6);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(audit[5 - i].action, QStringLiteral("migrate"));
+    EXPECT_EQ(audit[5 - i].object, QStringLiteral("schema %1").arg(i + 2));
   }
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
   // A second open finds nothing to do.
   a.close();
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.audit().size(), 5);
+  EXPECT_EQ(a.audit().size(), 6);
 }
 
 TEST_F(ArchiveTest, ReaderThreadNeverSeesALockWhileAWriterCommits) {
@@ -582,6 +689,7 @@ TEST_F(ArchiveTest, PushCopiesEachFinishedSessionOnceWithAllItHolds) {
   ASSERT_TRUE(station.storeVerification(*recent, QString(), false, QStringLiteral("{\"v\": 3}")));
   History h{{QStringLiteral("t_s"), QStringLiteral("x")}, {0.0, 1.5, 0.1, -2.25}};
   ASSERT_TRUE(station.storeHistory(*recent, h));
+  ASSERT_TRUE(station.storeTemperature(*recent, temperature(21.5)));
   ASSERT_TRUE(station.finishSession(*old, SessionState::Complete));
   ASSERT_TRUE(station.finishSession(*recent, SessionState::Aborted, QStringLiteral("it's done")));
 
@@ -616,6 +724,8 @@ TEST_F(ArchiveTest, PushCopiesEachFinishedSessionOnceWithAllItHolds) {
   ASSERT_EQ(to->verifications.size(), 1);
   EXPECT_EQ(to->verifications[0].resultJson, QStringLiteral("{\"v\": 3}"));
   EXPECT_EQ(to->history, h);
+  expectTemperature(to->session.temperature, temperature(21.5));
+  EXPECT_FALSE(lab.session(first.copied[0].toId)->temperature.known());
   // The station's active set is the newest: active here too.
   EXPECT_FALSE(first.copied[0].activated && lab.parameterSets(first.copied[0].toId)[0].active);
   EXPECT_TRUE(first.copied[1].activated);

@@ -53,7 +53,9 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
   q.prepare(QStringLiteral(
       "INSERT INTO sessions (unit_id, operator, started_utc, ended_utc, source, log_path,"
       " log_sha256, path_json, settings_json, state, software_version, notes, end_reason, uid,"
-      " station) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (uid) DO NOTHING"));
+      " station, temperature_samples, temperature_mean_c, temperature_min_c, temperature_max_c,"
+      " temperature_rate_c_per_h) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"
+      " ON CONFLICT (uid) DO NOTHING"));
   bind(q, *unit);
   bind(q, s.operatorName);
   bind(q, isoUtc(s.startedUtc));
@@ -69,6 +71,10 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
   bind(q, s.endReason);
   bind(q, s.uid);
   bind(q, s.station);
+  bind(q, static_cast<qint64>(s.temperature.samples));
+  for (const double v :
+       {s.temperature.mean_c, s.temperature.min_c, s.temperature.max_c, s.temperature.rate_c_per_h})
+    bind(q, orNull(v));
   if (!exec(q)) return std::nullopt;
   if (q.numRowsAffected() == 0) {
     q.prepare(QStringLiteral("SELECT id FROM sessions WHERE uid = ?"));

@@ -107,10 +107,21 @@ const QList<QStringList>& migrations() {
        QStringLiteral("CREATE UNIQUE INDEX sessions_by_uid ON sessions(uid)"),
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
                       " VALUES ({now}, 'rinscal', 'migrate', 'schema 5',"
-                      " 'sessions get a unique id and the station that recorded them')")}};
+                      " 'sessions get a unique id and the station that recorded them')")},
+      // 6: the temperature of the session's log (issue 31), for the thermal
+      // model fitted over a unit's sessions. NULL: the log had none, or the
+      // session is older than this step.
+      {QStringLiteral("ALTER TABLE sessions ADD COLUMN temperature_samples INTEGER NOT NULL DEFAULT 0"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN temperature_mean_c DOUBLE PRECISION"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN temperature_min_c DOUBLE PRECISION"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN temperature_max_c DOUBLE PRECISION"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN temperature_rate_c_per_h DOUBLE PRECISION"),
+       QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
+                      " VALUES ({now}, 'rinscal', 'migrate', 'schema 6',"
+                      " 'sessions keep the temperature of their log')")}};
   return steps;
 }
-static_assert(Archive::kSchemaVersion == 5, "add the migration step to migrations()");
+static_assert(Archive::kSchemaVersion == 6, "add the migration step to migrations()");
 
 }  // namespace
 

@@ -175,10 +175,36 @@ bool Archive::finishSession(qint64 id, SessionState state, const QString& reason
   return addAudit(QStringLiteral("finish"), QStringLiteral("session %1").arg(id), details) && t.commit();
 }
 
+bool Archive::storeTemperature(qint64 id, const SessionTemperature& temperature) {
+  // Not known: whatever its fields hold, the columns get NULL (the defaults' NaN).
+  const SessionTemperature stored = temperature.known() ? temperature : SessionTemperature{};
+  Transaction t(*this);
+  if (!t.ok()) return false;
+  QSqlQuery q(QSqlDatabase::database(connection_, false));
+  q.prepare(
+      QStringLiteral("UPDATE sessions SET temperature_samples = ?, temperature_mean_c = ?,"
+                     " temperature_min_c = ?, temperature_max_c = ?, temperature_rate_c_per_h = ?"
+                     " WHERE id = ?"));
+  bind(q, static_cast<qint64>(stored.samples));
+  for (const double v : {stored.mean_c, stored.min_c, stored.max_c, stored.rate_c_per_h}) bind(q, orNull(v));
+  bind(q, id);
+  if (!exec(q)) return false;
+  if (q.numRowsAffected() != 1) return fail(QStringLiteral("no session %1").arg(id));
+  const QString details = stored.known() ? QStringLiteral("mean %1 degC, min %2, max %3, rate %4 degC/h")
+                                               .arg(stored.mean_c, 0, 'f', 2)
+                                               .arg(stored.min_c, 0, 'f', 2)
+                                               .arg(stored.max_c, 0, 'f', 2)
+                                               .arg(stored.rate_c_per_h, 0, 'f', 2)
+                                         : QStringLiteral("not in the log");
+  return addAudit(QStringLiteral("temperature"), QStringLiteral("session %1").arg(id), details) && t.commit();
+}
+
 namespace {
 const char* const kSessionColumns =
     "s.id, u.serial, s.operator, s.started_utc, s.ended_utc, s.source, s.log_path, s.log_sha256, s.path_json,"
-    " s.settings_json, s.state, s.software_version, s.notes, s.end_reason, s.uid, s.station"
+    " s.settings_json, s.state, s.software_version, s.notes, s.end_reason, s.uid, s.station,"
+    " s.temperature_samples, s.temperature_mean_c, s.temperature_min_c, s.temperature_max_c,"
+    " s.temperature_rate_c_per_h"
     " FROM sessions s JOIN units u ON u.id = s.unit_id";
 
 SessionRecord sessionFrom(const QSqlQuery& q) {
@@ -199,6 +225,11 @@ SessionRecord sessionFrom(const QSqlQuery& q) {
   r.endReason = q.value(13).toString();
   r.uid = q.value(14).toString();
   r.station = q.value(15).toString();
+  r.temperature.samples = static_cast<std::size_t>(q.value(16).toLongLong());
+  r.temperature.mean_c = orNaN(q.value(17));
+  r.temperature.min_c = orNaN(q.value(18));
+  r.temperature.max_c = orNaN(q.value(19));
+  r.temperature.rate_c_per_h = orNaN(q.value(20));
   return r;
 }
 

@@ -6,6 +6,7 @@
 #include <QSqlQuery>
 #include <QString>
 #include <QVariant>
+#include <limits>
 
 namespace rinscal::db {
 
@@ -15,6 +16,12 @@ inline QString isoUtc(const QDateTime& t) { return t.toUTC().toString(Qt::ISODat
 inline QDateTime fromIso(const QVariant& v) {
   if (v.isNull()) return {};
   return QDateTime::fromString(v.toString(), Qt::ISODateWithMs).toUTC();  // stored with a Z suffix
+}
+
+// A measurement that may be missing: NaN is NULL, both ways.
+inline QVariant orNull(double v) { return v == v ? QVariant(v) : QVariant(); }
+inline double orNaN(const QVariant& v) {
+  return v.isNull() ? std::numeric_limits<double>::quiet_NaN() : v.toDouble();
 }
 
 template <class T>

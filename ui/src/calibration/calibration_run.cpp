@@ -355,6 +355,7 @@ void CalibrationController::onWorkerFinished(const std::shared_ptr<const Calibra
       run.estimate = {result->estimate, result->sigma};
       run.truth = o.truth;
       run.history = &result->history;
+      run.temperature = result->temperature;
       if (result->ok) {
         run.limitsJson = limitsJson_;
         run.acceptanceJson = QString::fromStdString(

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "rinscal/io/document/params_json.h"
+#include "rinscal/nav/thermal.h"
 
 class QSqlError;
 class QSqlQuery;
@@ -88,6 +89,9 @@ struct SessionRecord {
   QString softwareVersion;
   QString notes;
   QString endReason;  // why it ended aborted or failed; empty otherwise
+  // Of its log's samples; not known() when the log has no temperature, the
+  // run did not finish, or the session is older than schema 6.
+  SessionTemperature temperature;
 };
 
 struct SessionFilter {
@@ -158,7 +162,7 @@ struct SessionBundle {
 
 class Archive {
  public:
-  static constexpr int kSchemaVersion = 5;
+  static constexpr int kSchemaVersion = 6;
 
   Archive();
   ~Archive();
@@ -206,6 +210,9 @@ class Archive {
   // Records the end time, the final state and why it ended (aborted or
   // failed; audited too), and re-hashes the log, now complete.
   bool finishSession(qint64 sessionId, SessionState state, const QString& reason = {});
+  // The temperature of the session's log (CalibrationResult::temperature);
+  // one that is not known() stores NULL. Audited.
+  bool storeTemperature(qint64 sessionId, const SessionTemperature& temperature);
   std::optional<SessionRecord> session(qint64 sessionId) const;
   // Newest first.
   QList<SessionRecord> listSessions(const SessionFilter& filter = {}) const;

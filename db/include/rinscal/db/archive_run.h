@@ -19,10 +19,11 @@ struct ArchivedRun {
   QString limitsJson, acceptanceJson;  // both empty: no acceptance stored (aborted runs)
   bool passed = false;
   SessionState state = SessionState::Complete;
-  QString endReason;  // aborted or failed: why
+  QString endReason;               // aborted or failed: why
+  SessionTemperature temperature;  // CalibrationResult::temperature; stored when known()
 };
 
-// Parameter sets, history, acceptance, then the final state; false with
+// Parameter sets, history, acceptance, the temperature, then the final state; false with
 // archive.lastError() on the first failure. The one rule for what becomes
 // active, the same for the batch, the GUI and device sessions: the estimate of
 // a complete run whose verdict passed (limits and consistency) becomes the

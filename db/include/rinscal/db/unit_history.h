@@ -21,4 +21,18 @@ struct ArchivedUnitHistory {
 std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const QString& unitSerial,
                                                    QString* why);
 
+// An accepted session of a unit, as a fit over temperature (the thermal model)
+// takes it: its estimate with sigma, and session.temperature.
+struct AcceptedSession {
+  SessionRecord session;
+  ParameterSet estimate;
+};
+// The unit's accepted sessions (as loadUnitHistory counts them), oldest
+// first; those whose log had no temperature too, with session.temperature
+// not known(), for the caller to leave out or to count. Nothing, and why, as
+// loadUnitHistory.
+std::optional<QList<AcceptedSession>> acceptedSessionsWithTemperature(const Archive& archive,
+                                                                      const QString& unitSerial,
+                                                                      QString* why);
+
 }  // namespace rinscal::db
