@@ -17,32 +17,6 @@
 namespace rinscal::app {
 namespace {
 
-// THE SESSION'S TEMPERATURE: the one place it comes from. Until the archive
-// keeps each session's temperature (issue 31, branch t31-session), it is
-// read from the session's log again, where it was recorded and unchanged
-// (its SHA-256 as archived), accumulated as the calibration did. Unknown,
-// with why, for a simulated session, a moved or changed log, or one read
-// through an import profile.
-SessionTemperature sessionTemperature(const db::SessionRecord& s, std::string& why) {
-  if (s.logPath.isEmpty()) return why = "no log archived", SessionTemperature{};
-  if (!QFileInfo::exists(s.logPath))
-    return why = "its log " + str(s.logPath) + " is gone", SessionTemperature{};
-  if (s.logSha256.isEmpty() || db::sha256Of(s.logPath) != s.logSha256)
-    return why = "its log " + str(s.logPath) + " is not the one calibrated (SHA-256)", SessionTemperature{};
-  SessionTemperatureAccumulator acc;
-  try {
-    LogReader reader(str(s.logPath));
-    std::vector<ImuSample> block;
-    while (reader.next(block))
-      for (const ImuSample& x : block) acc.add(x.t_s, x.temperature_c);
-  } catch (const std::exception& e) {
-    return why = e.what(), SessionTemperature{};
-  }
-  const SessionTemperature t = acc.result();
-  if (!t.known()) why = "its log has no temperature";
-  return t;
-}
-
 ThermalOrder order_option(const Options& o) {
   if (!o.isSet("order") || o.text("order") == "auto") return ThermalOrder::Auto;
   if (o.text("order") == "1") return ThermalOrder::Linear;
@@ -136,12 +110,10 @@ int runThermalFit(const Options& o) {
   for (const db::AcceptedSession& a : *accepted) {
     ThermalSessionInput s;
     s.id = std::to_string(a.record.id);
-    std::string unknown;
-    s.temperature = sessionTemperature(a.record, unknown);
+    s.temperature = a.record.temperature;
     if (!s.temperature.known()) {
       // Not an error: a campaign may hold sessions from before the unit had a sensor.
-      std::fprintf(stderr, "rinscal: session %s left out: no temperature (%s)\n", s.id.c_str(),
-                   unknown.c_str());
+      std::fprintf(stderr, "rinscal: session %s left out: its log has no temperature\n", s.id.c_str());
       continue;
     }
     s.estimate = a.estimate.value;

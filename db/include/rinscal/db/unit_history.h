@@ -22,7 +22,8 @@ std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const
                                                    QString* why);
 
 // The unit's accepted sessions whose estimate has a sigma, oldest first:
-// what a thermal fit is computed over. Nothing, and why, as loadUnitHistory.
+// what a thermal fit is computed over (record.temperature is not known()
+// for a log without temperature). Nothing, and why, as loadUnitHistory.
 struct AcceptedSession {
   SessionRecord record;
   ParameterSet estimate;  // with sigma
