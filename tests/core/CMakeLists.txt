@@ -29,6 +29,7 @@ rinscal_gtest(test_core
   io/test_settings_file.cpp
   io/test_compensation_file.cpp
   io/test_protocol.cpp
+  io/test_sample_store.cpp
   noise/test_allan.cpp
   verification/test_verification.cpp
 )

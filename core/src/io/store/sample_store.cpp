@@ -1,6 +1,8 @@
 #include "rinscal/io/store/sample_store.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <type_traits>
@@ -29,9 +31,23 @@ void SampleStore::push(const ImuSample& s) {
 #endif
     chunk.reset(std::uninitialized_default_construct_n(static_cast<Stored*>(p), kChunk) - kChunk);
   }
+  if (s.has_temperature()) {
+    std::atomic<float*>& t = temperatures_[n / kChunk];
+    float* p = t.load(std::memory_order_relaxed);
+    if (!p) {
+      p = new float[kChunk];
+      std::fill_n(p, kChunk, std::numeric_limits<float>::quiet_NaN());
+      t.store(p, std::memory_order_release);
+    }
+    p[n % kChunk] = static_cast<float>(s.temperature_c);
+  }
   chunk[n % kChunk] = {s.t_s, s.dtheta_rad, s.dv_m_s, static_cast<float>(s.outer_rad),
                        static_cast<float>(s.inner_rad)};
   size_.store(n + 1, std::memory_order_release);
+}
+
+SampleStore::~SampleStore() {
+  for (std::atomic<float*>& t : temperatures_) delete[] t.load(std::memory_order_relaxed);
 }
 
 void SampleStore::Free::operator()(Stored* p) const { std::free(p); }

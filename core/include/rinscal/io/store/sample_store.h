@@ -6,7 +6,10 @@
 // The gimbal encoder angles are kept as float: 64 bytes a sample instead of
 // 72 (a 30-minute 1000 Hz session in 115 MB), at a resolution of 2.4e-7 rad
 // (0.05 arcsec) at +-pi, far finer than an encoder's; the increments and the
-// time stay double.
+// time stay double. The temperature, when the source has one, is a float
+// in a parallel chunk allocated only for chunks with a reading (0.25 MB
+// each, 4 bytes a sample): a log without temperature stays at 64 bytes a
+// sample and reads as it did, one pointer test more per sample.
 
 #include <array>
 #include <atomic>
@@ -24,6 +27,7 @@ class SampleStore {
   static constexpr std::size_t kCapacity = kChunk * kMaxChunks;
 
   SampleStore() = default;
+  ~SampleStore();
   SampleStore(const SampleStore&) = delete;
   SampleStore& operator=(const SampleStore&) = delete;
 
@@ -39,6 +43,10 @@ class SampleStore {
     out.dv_m_s = s.dv_m_s;
     out.outer_rad = s.outer_rad;  // NaN (no encoder) stays NaN
     out.inner_rad = s.inner_rad;
+    // Acquire: a chunk allocated after sample k was published holds NaN at k,
+    // so either pointer gives the same value.
+    if (const float* t = temperatures_[k / kChunk].load(std::memory_order_acquire))
+      out.temperature_c = t[k % kChunk];
     return out;
   }
   ImuSample back() const { return (*this)[size() - 1]; }
@@ -54,6 +62,9 @@ class SampleStore {
     void operator()(Stored* p) const;
   };
   std::array<std::unique_ptr<Stored[], Free>, kMaxChunks> chunks_;
+  // Owned (freed by the destructor); atomic because a chunk's temperatures
+  // may be allocated in its middle, while readers read its first samples.
+  std::array<std::atomic<float*>, kMaxChunks> temperatures_{};
   std::atomic<std::size_t> size_{0};
 };
 
