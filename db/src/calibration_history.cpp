@@ -10,6 +10,9 @@ QStringList columnNames() {
   for (const char* n : nav) states << QString::fromLatin1(n);
   for (const char* n : calib_param_names()) states << QString::fromLatin1(n);
   states << QStringLiteral("timing.accel_delay");
+  for (const char* sensor : {"gyro", "accel"})
+    for (const char* axis : {"x", "y", "z"})
+      states << QStringLiteral("temperature.%1.bias.%2").arg(QLatin1String(sensor), QLatin1String(axis));
   QStringList cols{QStringLiteral("t_s"), QStringLiteral("pass"), QStringLiteral("reverse")};
   for (const QString& s : states) cols << QStringLiteral("x.") + s;
   for (const QString& s : states) cols << QStringLiteral("sigma.") + s;
@@ -34,12 +37,14 @@ History historyTable(const std::vector<HistoryPoint>& points) {
 
 std::vector<HistoryPoint> historyPoints(const History& table) {
   // By name, so that a history stored before the delay state (39 states,
-  // without timing.accel_delay) still reads: that state at 0, not estimated.
+  // without timing.accel_delay) or before the bias-temperature states still
+  // reads: those states at 0, not estimated.
   const QStringList want = columnNames();
   std::vector<int> at(static_cast<std::size_t>(want.size()));
   for (int c = 0; c < want.size(); ++c) {
     at[static_cast<std::size_t>(c)] = static_cast<int>(table.columns.indexOf(want[c]));
-    if (at[static_cast<std::size_t>(c)] < 0 && !want[c].endsWith(QLatin1String(".timing.accel_delay")))
+    if (at[static_cast<std::size_t>(c)] < 0 && !want[c].endsWith(QLatin1String(".timing.accel_delay")) &&
+        !want[c].contains(QLatin1String(".temperature.")))
       return {};
   }
   std::vector<HistoryPoint> out;

@@ -1,5 +1,5 @@
 #pragma once
-// One covariance step of the 39-state filter to compare and time the dense
+// One covariance step of the calibration filter to compare and time the dense
 // and structured updates on: a covariance with the filter's scales and random
 // correlations, F and H of a turning gimbal, and the measurement noise.
 
@@ -17,10 +17,15 @@ struct FilterStep {
   MeasurementMatrix H;
   Eigen::Matrix<double, 6, 1> r;
 
-  FilterStep() {
+  // With `temperature`, the bias-temperature coefficients are estimated
+  // (their covariance non-zero); without, as the default filter has them.
+  explicit FilterStep(bool temperature = false) {
     const FilterSettings fs = default_filter_settings();
     StateVector sig;
-    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector();
+    const double kg = temperature ? fs.gyro_bias_per_c_prior_rad_s : 0.0,
+                 ka = temperature ? fs.accel_bias_per_c_prior_m_s2 : 0.0;
+    sig << 1e-3, 1e-3, 5e-3, 0.01, 0.01, 0.01, 1.6e-8, 2e-8, 0.1, fs.prior_sigma.to_vector(),
+        fs.prior_sigma.accel_delay_s, kg, kg, kg, ka, ka, ka;
     std::mt19937_64 rng(5);
     std::normal_distribution<double> g;
     StateMatrix L = StateMatrix::Identity();
@@ -33,6 +38,7 @@ struct FilterStep {
     lp.w_I = Vec3(0.35, 0.01, -0.002);
     lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
     lp.w2_I = lp.w_I.cwiseAbs2();
+    lp.temperature_offset_c = temperature ? 3.5 : 0.0;
     F = error_dynamics(lp);
     H = centre_measurement(lp, Vec3(0.03, -0.05, 0.07)).H;
     r = measurement_noise(fs, lp.position);
@@ -52,8 +58,10 @@ struct FilterStep {
 
   // Largest difference of two covariances, relative to sqrt(P_ii P_jj).
   static double difference(const StateMatrix& a, const StateMatrix& b) {
+    // States left out (zero variance) compare exactly.
     const StateVector d = a.diagonal().cwiseSqrt();
-    return ((a - b).cwiseQuotient(d * d.transpose())).cwiseAbs().maxCoeff();
+    const StateMatrix scale = (d * d.transpose()).unaryExpr([](double x) { return x > 0.0 ? x : 1.0; });
+    return ((a - b).cwiseQuotient(scale)).cwiseAbs().maxCoeff();
   }
 };
 

@@ -32,6 +32,9 @@ FilterSettings default_filter_settings() {
   p.inner_lever_arm.setConstant(units::mm(10));
   p.outer_lever_arm.setConstant(units::mm(100));
   p.accel_delay_s = units::ms(1.0);
+  // A navigation-grade unit's biases move by up to about this per degC.
+  s.gyro_bias_per_c_prior_rad_s = units::deg_per_h(0.01);
+  s.accel_bias_per_c_prior_m_s2 = units::ug(50.0);
   return s;
 }
 
@@ -99,6 +102,7 @@ ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p) {
   // f(t - x) = f - x df/dt, and a force fixed in n turns in I as
   // df/dt = f x w (imu.h); reversed, the mechanisation is fed -w.
   F.delay = -sign * C * f_I.cross(w_I);
+  F.temperature_offset_c = p.temperature_offset_c;
   return F;
 }
 
@@ -109,12 +113,21 @@ StateMatrix error_dynamics(const LinearisationPoint& p) {
   F.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX) = b.gyro;
   F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX) = b.accel;
   F.block<3, 1>(idx::VEL, idx::ACCEL_DELAY) = b.delay;
+  // b(T) = b + k (T - T_ref): the coefficient's column is the bias's times the offset.
+  F.block<3, 3>(idx::ATT, idx::GYRO_BIAS_TEMP) = b.gyro.rightCols<3>() * b.temperature_offset_c;
+  F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS_TEMP) = b.accel.rightCols<3>() * b.temperature_offset_c;
   return F;
 }
 
 ErrorDynamics error_dynamics_blocks(const StateMatrix& F) {
-  return {F.topLeftCorner<idx::CALIB, idx::CALIB>(), F.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX),
-          F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX), F.block<3, 1>(idx::VEL, idx::ACCEL_DELAY)};
+  ErrorDynamics b{
+      F.topLeftCorner<idx::CALIB, idx::CALIB>(), F.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX),
+      F.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX), F.block<3, 1>(idx::VEL, idx::ACCEL_DELAY)};
+  // The offset back from the accelerometer bias block (C, orthonormal, never zero).
+  const Mat3 bias = F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS);
+  b.temperature_offset_c =
+      (bias.transpose() * F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS_TEMP)).trace() / bias.squaredNorm();
+  return b;
 }
 
 CentreMeasurement centre_measurement(const LinearisationPoint& p, const Vec3& l) {
@@ -158,49 +171,83 @@ void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att
   s.gyro = f.gyro * T;
   s.accel = f.accel * T;
   s.delay = f.delay * T;
+  s.temperature_offset_c = f.temperature_offset_c;
   s.q_att = q_att;
   s.q_vel = q_vel;
 }
 
+namespace {
+
+// P <- [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q on P's first N rows and
+// columns (N: all the states, or those without the temperature
+// coefficients, whose rows and columns are then zero and stay so). With the
+// navigation and the coupled states first and the t = N - d tail states
+// last (the delay, then the coefficients), X = [Phi Gamma] P_(n+m),all +
+// Gamma_t P_t,all:
+//   P_nc' = X_c,   P_nn' = X_(n+m) [Phi Gamma]^T + X_t Gamma_t^T + Q.
+template <int N, class Block, class Psi, class Gamma, class Tail, class Q>
+void compose(Block P, const Psi& psi, const Gamma& gamma, const Tail& gamma_t, const Q& q) {
+  constexpr int n = idx::CALIB, m = kGyroStates + kAccelStates, d = idx::ACCEL_DELAY, t = N - d, c = N - n,
+                np = n + 1;
+  Eigen::Matrix<double, np, n + m> T;
+  T << psi.template leftCols<n>(), gamma;
+  const auto tail = gamma_t.template leftCols<t>();
+  Eigen::Matrix<double, np, N> X = T.lazyProduct(P.template topRows<n + m>());
+  X.noalias() += tail.lazyProduct(P.template middleRows<t>(d));
+  const Eigen::Matrix<double, np, np> Pnn = X.template leftCols<n + m>().lazyProduct(T.transpose()) +
+                                            X.template rightCols<t>() * tail.transpose() + q;
+  P.template topLeftCorner<n, n>() = Pnn.template topLeftCorner<n, n>();
+  P.template topRightCorner<n, c>() = X.template topRightCorner<n, c>();
+  P.template bottomLeftCorner<c, n>() = X.template topRightCorner<n, c>().transpose();
+}
+
+bool temperature_left_out(const StateMatrix& P) {
+  return (P.diagonal().segment<6>(idx::BIAS_TEMP).array() == 0.0).all();
+}
+
+}  // namespace
+
 void CovarianceInterval::apply(StateMatrix& P) {
   if (steps_.empty()) return;
-  constexpr int n = idx::CALIB, c = kNumStates - n, m = kGyroStates + kAccelStates, np = kPadded,
-                d = idx::ACCEL_DELAY;
+  constexpr int m = kGyroStates + kAccelStates, np = kPadded, d = idx::ACCEL_DELAY, t = kNumStates - d;
   static_assert(idx::ACCEL_MATRIX == idx::GYRO_MATRIX + kGyroStates && idx::OUTER_LEVER == idx::CALIB + m &&
-                    d == kNumStates - 1,
-                "the coupled calibration states come first, then the outer lever arm, the delay last");
+                    idx::BIAS_TEMP == d + 1 && idx::ACCEL_BIAS_TEMP == idx::GYRO_BIAS_TEMP + 3 &&
+                    kNumStates == idx::ACCEL_BIAS_TEMP + 3,
+                "the coupled calibration states come first, then the outer lever arm, the delay and the "
+                "temperature coefficients last");
   // Step k: Phi_k = [phi G B; 0 I] with phi = I + A + A^2 / 2 and G = I + A / 2,
   // the two terms of (F T)^2 / 2. Backwards from the last step, with Psi the
   // product of the phi after step k: Phi = Psi_0, Gamma = sum Psi_k+1 G_k B_k,
   // Q = sum Psi_k+1 Q_k Psi_k+1^T. Psi G and Psi phi share Y = Psi A. The
-  // padding row stays zero in Y, W, Gamma and Q.
+  // padding row stays zero in Y, W, Gamma and Q. A coefficient's column of
+  // B_k is its bias's times the step's temperature offset.
   Padded psi = Padded::Identity();
   Eigen::Matrix<double, np, m> gamma = Eigen::Matrix<double, np, m>::Zero();
-  Eigen::Matrix<double, np, 1> gamma_d = Eigen::Matrix<double, np, 1>::Zero();  // the delay's column
+  // The tail: the delay's column, then the gyro and accelerometer coefficients'.
+  Eigen::Matrix<double, np, t> gamma_t = Eigen::Matrix<double, np, t>::Zero();
   Padded Q = Padded::Zero();
   for (auto s = steps_.rbegin(); s != steps_.rend(); ++s) {
     const Padded Y = psi.lazyProduct(s->A);
     const Eigen::Matrix<double, np, 6> W = psi.leftCols<6>() + 0.5 * Y.leftCols<6>();
     gamma.leftCols<kGyroStates>().noalias() += W.leftCols<3>().lazyProduct(s->gyro);
     gamma.rightCols<kAccelStates>().noalias() += W.rightCols<3>().lazyProduct(s->accel);
-    gamma_d.noalias() += W.rightCols<3>() * s->delay;
+    gamma_t.col(0).noalias() += W.rightCols<3>() * s->delay;
+    if (s->temperature_offset_c != 0.0) {
+      gamma_t.middleCols<3>(1).noalias() +=
+          s->temperature_offset_c * W.leftCols<3>().lazyProduct(s->gyro.rightCols<3>());
+      gamma_t.rightCols<3>().noalias() +=
+          s->temperature_offset_c * W.rightCols<3>().lazyProduct(s->accel.rightCols<3>());
+    }
     Q.noalias() += s->q_att * psi.leftCols<3>().lazyProduct(psi.leftCols<3>().transpose());
     Q.noalias() += s->q_vel * psi.middleCols<3>(3).lazyProduct(psi.middleCols<3>(3).transpose());
     psi += Y + 0.5 * Y.lazyProduct(s->A);
   }
   steps_.clear();
-  // [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q leaves P_cc alone. With the
-  // navigation and the coupled states first and the delay d last,
-  // X = [Phi Gamma] P_(n+m),all + Gamma_d P_d,all:
-  //   P_nc' = X_c,   P_nn' = X_(n+m) [Phi Gamma]^T + X_d Gamma_d^T + Q.
-  Eigen::Matrix<double, np, n + m> T;
-  T << psi.leftCols<n>(), gamma;
-  Eigen::Matrix<double, np, kNumStates> X = T.lazyProduct(P.topRows<n + m>());
-  X.noalias() += gamma_d * P.row(d);
-  const Padded Pnn = X.leftCols<n + m>().lazyProduct(T.transpose()) + X.col(d) * gamma_d.transpose() + Q;
-  P.topLeftCorner<n, n>() = Pnn.topLeftCorner<n, n>();
-  P.topRightCorner<n, c>() = X.topRightCorner<n, c>();
-  P.bottomLeftCorner<c, n>() = X.topRightCorner<n, c>().transpose();
+  if (temperature_left_out(P))
+    compose<kStatesWithoutTemperature>(
+        P.topLeftCorner<kStatesWithoutTemperature, kStatesWithoutTemperature>(), psi, gamma, gamma_t, Q);
+  else
+    compose<kNumStates>(P.topLeftCorner<kNumStates, kNumStates>(), psi, gamma, gamma_t, Q);
   P.diagonal().segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias_;
   P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias_;
   q_gyro_bias_ = q_accel_bias_ = 0.0;
@@ -218,25 +265,29 @@ void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool d
   step.apply(P);
 }
 
-bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
-                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& ldlt) {
+namespace {
+
+// The structured update on P's first N rows and columns and K's first N
+// rows (the rest of K zero): with the temperature coefficients left out,
+// their rows of P and K are zero.
+template <int N>
+bool structured_update(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
+                       GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& ldlt) {
   // H has non-zero columns only for the navigation states and the outer
   // lever arm; the structured products skip the 27 zero columns.
   constexpr int nav = idx::CALIB, lever = idx::OUTER_LEVER;
-  GainMatrix PHt;
-  Eigen::Matrix<double, 6, 6> S;
-  if (dense) {
-    PHt = P * H.transpose();
-    S = H * PHt;
-  } else {
-    PHt = P.leftCols<nav>() * H.leftCols<nav>().transpose() +
-          P.middleCols<3>(lever) * H.middleCols<3>(lever).transpose();
-    S = H.leftCols<nav>() * PHt.topRows<nav>() + H.middleCols<3>(lever) * PHt.middleRows<3>(lever);
-  }
+  auto Pn = P.topLeftCorner<N, N>();
+  const Eigen::Matrix<double, N, 6> PHt =
+      Pn.template leftCols<nav>() * H.leftCols<nav>().transpose() +
+      Pn.template middleCols<3>(lever) * H.middleCols<3>(lever).transpose();
+  Eigen::Matrix<double, 6, 6> S = H.leftCols<nav>() * PHt.template topRows<nav>() +
+                                  H.middleCols<3>(lever) * PHt.template middleRows<3>(lever);
   S.diagonal() += r;
   ldlt.compute(S);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
-  K = ldlt.solve(PHt.transpose()).transpose();
+  const Eigen::Matrix<double, N, 6> Kn = ldlt.solve(PHt.transpose()).transpose();
+  K.setZero();
+  K.template topRows<N>() = Kn;
   // Joseph form, (I - K H) P (I - K H)^T + K R K^T; structured, the same
   // expression multiplied out, P - K (P H^T)^T - (P H^T) K^T + K S K^T,
   // regrouped as P + [K  P H^T] [D; -K^T] with D = S K^T - (P H^T)^T, and
@@ -244,21 +295,33 @@ bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::
   // product packs its operands, which costs more than it saves at this size).
   // D vanishes for the exact gain, and the first-order effect of an error
   // in K still cancels (K S = P H^T).
-  if (dense) {
-    StateMatrix IKH = StateMatrix::Identity();
-    IKH.noalias() -= K * H;
-    P = IKH * P * IKH.transpose();
-    P.noalias() += K * r.asDiagonal() * K.transpose();
-    P = 0.5 * (P + P.transpose()).eval();
-    return true;
-  }
-  Eigen::Matrix<double, kNumStates, 12> U;
-  U << K, PHt;
-  Eigen::Matrix<double, 12, kNumStates> V;
-  V << S * K.transpose() - PHt.transpose(), -K.transpose();
-  for (int j = 0; j < kNumStates; ++j)
-    P.col(j).tail(kNumStates - j).noalias() += U.bottomRows(kNumStates - j) * V.col(j);
-  P = P.selfadjointView<Eigen::Lower>();
+  Eigen::Matrix<double, N, 12> U;
+  U << Kn, PHt;
+  Eigen::Matrix<double, 12, N> V;
+  V << S * Kn.transpose() - PHt.transpose(), -Kn.transpose();
+  for (int j = 0; j < N; ++j) Pn.col(j).tail(N - j).noalias() += U.bottomRows(N - j) * V.col(j);
+  Pn = Pn.template selfadjointView<Eigen::Lower>();
+  return true;
+}
+
+}  // namespace
+
+bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
+                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& ldlt) {
+  if (!dense)
+    return temperature_left_out(P) ? structured_update<kStatesWithoutTemperature>(P, H, r, K, ldlt)
+                                   : structured_update<kNumStates>(P, H, r, K, ldlt);
+  const GainMatrix PHt = P * H.transpose();
+  Eigen::Matrix<double, 6, 6> S = H * PHt;
+  S.diagonal() += r;
+  ldlt.compute(S);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
+  K = ldlt.solve(PHt.transpose()).transpose();
+  StateMatrix IKH = StateMatrix::Identity();
+  IKH.noalias() -= K * H;
+  P = IKH * P * IKH.transpose();
+  P.noalias() += K * r.asDiagonal() * K.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
   return true;
 }
 
@@ -278,6 +341,20 @@ CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site&
     P_.diagonal().segment<kNumCalibParams>(idx::CALIB) = settings.prior_sigma.to_vector().cwiseAbs2();
   if (delay_estimated())
     P_(idx::ACCEL_DELAY, idx::ACCEL_DELAY) = std::pow(settings.prior_sigma.accel_delay_s, 2);
+  if (temperature_estimated()) {
+    P_.diagonal()
+        .segment<3>(idx::GYRO_BIAS_TEMP)
+        .setConstant(std::pow(settings.gyro_bias_per_c_prior_rad_s, 2));
+    P_.diagonal()
+        .segment<3>(idx::ACCEL_BIAS_TEMP)
+        .setConstant(std::pow(settings.accel_bias_per_c_prior_m_s2, 2));
+  }
+}
+
+void CalibrationFilter::compensate_temperature(double temperature_c) {
+  if (!std::isnan(temperature_c)) temperature_offset_c_ = temperature_c - settings_.reference_temperature_c;
+  compensation_.errors.gyro_bias = estimate_.gyro_bias + bias_per_c_.head<3>() * temperature_offset_c_;
+  compensation_.errors.accel_bias = estimate_.accel_bias + bias_per_c_.tail<3>() * temperature_offset_c_;
 }
 
 void CalibrationFilter::set_direction(TimeDirection d) {
@@ -290,7 +367,10 @@ void CalibrationFilter::set_direction(TimeDirection d) {
   P_.middleCols<3>(idx::VEL) *= -1.0;
 }
 
-bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt) {
+bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt, double temperature_c) {
+  // The biases at this sample's temperature; only the two bias vectors
+  // change, so the compensation's inverses stay.
+  if (temperature_estimated()) compensate_temperature(temperature_c);
   Vec3 dtheta, dv;
   compensation_.apply(dtheta_raw, dv_raw, dt, dtheta, dv);
   if (nav_.direction() == TimeDirection::Reverse) dtheta = -dtheta;
@@ -302,6 +382,7 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
   sum_w_ += dtheta;
   sum_f_ += dv;
   sum_w2_ += w.cwiseProduct(w) * dt;
+  sum_temperature_offset_ += temperature_offset_c_ * dt;
   interval_s_ += dt;
   since_measurement_s_ += dt;
   // Half a sample of slack so that rates that divide evenly never drift.
@@ -317,12 +398,13 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
   return true;
 }
 
-bool CalibrationFilter::process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt) {
+bool CalibrationFilter::process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt,
+                                             double temperature_c) {
   apply_time_updates();
   P_.diagonal().segment<3>(idx::ATT).array() += 0.5 * settings_.gyro_quantum_rad * settings_.gyro_quantum_rad;
   P_.diagonal().segment<3>(idx::VEL).array() +=
       0.5 * settings_.accel_quantum_m_s * settings_.accel_quantum_m_s;
-  return process(dtheta_raw, dv_raw, dt);
+  return process(dtheta_raw, dv_raw, dt, temperature_c);
 }
 
 void CalibrationFilter::bridge_gap(const Vec3& dtheta_I, double gap_s, double attitude_sigma,
@@ -359,11 +441,13 @@ void CalibrationFilter::time_update() {
   nav_.complete_update();
   const double T = interval_s_;
   const NavState& n = nav_.state();
-  LinearisationPoint lp{n.C_n_I(), n.v_n, n.position, sum_w_ / T, sum_f_ / T, sum_w2_ / T, nav_.direction()};
+  LinearisationPoint lp{n.C_n_I(),  n.v_n,       n.position,       sum_w_ / T,
+                        sum_f_ / T, sum_w2_ / T, nav_.direction(), sum_temperature_offset_ / T};
   last_w_I_ = lp.w_I;
   sum_w_.setZero();
   sum_f_.setZero();
   sum_w2_.setZero();
+  sum_temperature_offset_ = 0.0;
   interval_s_ = 0.0;
 
   // G W G^T: white rate noise through -C, specific-force noise through C;
@@ -439,18 +523,21 @@ void CalibrationFilter::feed_back(const StateVector& x) {
   estimate_ = ImuErrors::from_vector(estimate_.to_vector() + x.segment<kNumCalibParams>(idx::CALIB));
   estimate_.accel_delay_s = delay;
   compensation_ = Compensation(estimate_);
+  if (temperature_estimated()) {
+    bias_per_c_ += x.segment<6>(idx::BIAS_TEMP);
+    compensate_temperature(std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 bool CalibrationFilter::covariance_ok() {
-  // Held calibration states (and a delay left out) have zero variance by design.
-  const auto d = P_.diagonal().head(settings_.hold_calibration ? idx::CALIB
-                                    : delay_estimated()        ? kNumStates
-                                                               : idx::ACCEL_DELAY);
-  if (!d.allFinite()) {
+  // Held calibration states (and a delay or coefficients left out) have zero variance by design.
+  const auto d = P_.diagonal().head(settings_.hold_calibration ? idx::CALIB : idx::ACCEL_DELAY);
+  if (!P_.diagonal().allFinite()) {
     error_ = "covariance is not finite";
     return false;
   }
-  if ((d.array() <= 0.0).any()) {
+  if ((d.array() <= 0.0).any() || (delay_estimated() && !(P_(idx::ACCEL_DELAY, idx::ACCEL_DELAY) > 0.0)) ||
+      (temperature_estimated() && (P_.diagonal().segment<6>(idx::BIAS_TEMP).array() <= 0.0).any())) {
     error_ = "covariance lost positiveness";
     return false;
   }

@@ -197,6 +197,8 @@ class Calibrator::Run {
   void record_history(double t_s, int pass);
   void report_progress(std::size_t i, double t_s);
   void summarise(int pass);
+  void bias_temperature(FilterSettings& fs);
+  void bias_temperature_sigma();
   void report_arrivals();
 
   const Calibrator& calibrator_;
@@ -213,6 +215,7 @@ class Calibrator::Run {
   double dt_s_ = 0.0;               // the nominal sample interval
   double done_ = 0.0;               // samples processed by the completed passes
   std::optional<CalibrationFilter> filter_;
+  BiasTemperatureVector prior_per_c_ = BiasTemperatureVector::Zero();  // of the coefficients estimated
 };
 
 Calibrator::Run::Run(const Calibrator& calibrator, const CalibrationSettings& settings,
@@ -288,7 +291,38 @@ FilterSettings Calibrator::Run::filter_settings() {
   FilterSettings fs = settings_.filter;
   fs.gyro_arw_rad_sqrt_s = noise.gyro_arw_rad_sqrt_s;
   fs.accel_vrw_m_s_sqrt_s = noise.accel_vrw_m_s_sqrt_s;
+  if (fs.estimate_bias_temperature) bias_temperature(fs);
   return fs;
+}
+
+// The temperature of the data so far (online: at the start of the run) sets
+// the coefficients' reference, its mean; a span too small to show them
+// leaves them out, saying so.
+void Calibrator::Run::bias_temperature(FilterSettings& fs) {
+  SessionTemperature t;
+  {
+    const std::lock_guard<std::mutex> lock(calibrator_.arrival_mutex_);
+    t = calibrator_.temperature_.result();
+  }
+  char buf[200];
+  if (!t.known())
+    std::snprintf(buf, sizeof buf, "the data carry no temperature");
+  else if (!(t.span_c() >= kMinBiasTemperatureSpanC))
+    std::snprintf(buf, sizeof buf, "the temperature spans only %.2f degC (%.1f needed)", t.span_c(),
+                  kMinBiasTemperatureSpanC);
+  else
+    buf[0] = '\0';
+  if (buf[0]) {
+    fs.estimate_bias_temperature = false;
+    result_.warnings.push_back(std::string(buf) +
+                               ": the bias-temperature coefficients are not observable and not estimated");
+    return;
+  }
+  fs.reference_temperature_c = t.mean_c;
+  result_.bias_temperature.estimated = true;
+  result_.bias_temperature.coefficients.reference_c = t.mean_c;
+  prior_per_c_ << Vec3::Constant(fs.gyro_bias_per_c_prior_rad_s),
+      Vec3::Constant(fs.accel_bias_per_c_prior_m_s2);
 }
 
 // Coarse alignment on the dwell that starts the first pass: at t_c (the end)
@@ -356,7 +390,8 @@ Calibrator::Run::End Calibrator::Run::pass(int pass) {
 bool Calibrator::Run::step(std::size_t k, int pass, bool reverse) {
   const bool gap = gap_before_s(s_, k, dt_s_) > 0.0;
   if (!reverse && gap && !cross(k, pass)) return false;
-  if (!filter_->process(s_[k].dtheta_rad, s_[k].dv_m_s, dt_s_)) return false;
+  const ImuSample sample = s_[k];
+  if (!filter_->process(sample.dtheta_rad, sample.dv_m_s, dt_s_, sample.temperature_c)) return false;
   return !(reverse && gap) || cross(k, pass);
 }
 
@@ -380,6 +415,7 @@ void Calibrator::Run::record_history(double t, int pass) {
   h.estimate.head<idx::CALIB>() = filter.last_correction().head<idx::CALIB>();
   h.estimate.segment<kNumCalibParams>(idx::CALIB) = filter.estimate().to_vector();
   h.estimate[idx::ACCEL_DELAY] = filter.estimate().accel_delay_s;
+  h.estimate.segment<6>(idx::BIAS_TEMP) = filter.bias_per_c();
   h.sigma = sigma_of(filter.covariance());
   result_.history.push_back(h);
   if (observer_) observer_->on_history(h);
@@ -406,7 +442,17 @@ void Calibrator::Run::summarise(int pass) {
     summary.row_nis[row] = nis.count ? nis.row_sum[row] / nis.count : 0.0;
   summary.estimate = filter_->estimate();
   result_.passes.push_back(summary);
-  if (pass == 0) result_.sigma = calibration_sigma_of(filter_->covariance());
+  if (pass != 0) return;
+  result_.sigma = calibration_sigma_of(filter_->covariance());
+  if (result_.bias_temperature.estimated) bias_temperature_sigma();
+}
+
+void Calibrator::Run::bias_temperature_sigma() {
+  const BiasTemperatureVector sigma = sigma_of(filter_->covariance()).segment<6>(idx::BIAS_TEMP);
+  BiasTemperatureResult& b = result_.bias_temperature;
+  b.sigma_per_c.gyro_bias = sigma.head<3>();
+  b.sigma_per_c.accel_bias = sigma.tail<3>();
+  for (int i = 0; i < 6; ++i) b.determined[i] = sigma[i] < 0.5 * prior_per_c_[i];
 }
 
 void Calibrator::Run::report_arrivals() {
@@ -432,6 +478,19 @@ CalibrationResult Calibrator::Run::finish(End end) {
   result_.filter_sigma = calibration_sigma_of(filter.covariance());
   if (result_.passes.empty()) result_.sigma = result_.filter_sigma;
   result_.final_nav = filter.nav();
+  if (result_.bias_temperature.estimated) {
+    BiasTemperatureResult& b = result_.bias_temperature;
+    if (result_.passes.empty()) bias_temperature_sigma();
+    b.coefficients.per_c.gyro_bias = filter.bias_per_c().head<3>();
+    b.coefficients.per_c.accel_bias = filter.bias_per_c().tail<3>();
+    static const char* const names[6] = {"gyro x",          "gyro y",          "gyro z",
+                                         "accelerometer x", "accelerometer y", "accelerometer z"};
+    for (int i = 0; i < 6; ++i)
+      if (!b.determined[i])
+        result_.warnings.push_back(std::string("the ") + names[i] +
+                                   " bias-temperature coefficient is not determined by the data (its sigma is"
+                                   " above half its prior): it is not a measurement");
+  }
   report_arrivals();
   std::vector<double> mean_nis;
   for (const PassSummary& p : result_.passes) mean_nis.push_back(p.mean_nis);

@@ -12,7 +12,8 @@ namespace {
 // The error-free motion of the IMU at t: what F and H are linearised about.
 // In reverse time the mechanisation is fed the negated rate (Eq. 18-20).
 LinearisationPoint nominal_point(const GimbalTrajectory& g, const Site& site, const Mat3& C_n_b, double t,
-                                 TimeDirection direction = TimeDirection::Forward) {
+                                 TimeDirection direction = TimeDirection::Forward,
+                                 double temperature_offset_c = 0.0) {
   const GimbalMotion m = g.at(t);
   LinearisationPoint p;
   p.C_n_I = C_n_b * m.C_b_I;
@@ -23,6 +24,7 @@ LinearisationPoint nominal_point(const GimbalTrajectory& g, const Site& site, co
   p.w2_I = p.w_I.cwiseProduct(p.w_I);
   if (direction == TimeDirection::Reverse) p.w_I = -p.w_I;
   p.direction = direction;
+  p.temperature_offset_c = temperature_offset_c;
   return p;
 }
 
@@ -52,6 +54,17 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   prior[idx::ACCEL_DELAY] = fs.prior_sigma.accel_delay_s > 0.0
                                 ? fs.prior_sigma.accel_delay_s
                                 : default_filter_settings().prior_sigma.accel_delay_s;
+  // The bias-temperature coefficients are studied where the temperature is
+  // said to change over the path (settings.temperature_span_c), with the
+  // filter's priors or the defaults.
+  const int studied = st.temperature_span_c > 0.0 ? kNumStates : kStatesWithoutTemperature;
+  const FilterSettings defaults = default_filter_settings();
+  prior.segment<3>(idx::GYRO_BIAS_TEMP)
+      .setConstant(fs.gyro_bias_per_c_prior_rad_s > 0.0 ? fs.gyro_bias_per_c_prior_rad_s
+                                                        : defaults.gyro_bias_per_c_prior_rad_s);
+  prior.segment<3>(idx::ACCEL_BIAS_TEMP)
+      .setConstant(fs.accel_bias_per_c_prior_m_s2 > 0.0 ? fs.accel_bias_per_c_prior_m_s2
+                                                        : defaults.accel_bias_per_c_prior_m_s2);
   const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, site);
   const StateMatrix S = prior.asDiagonal();
 
@@ -71,7 +84,10 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
   for (double t = 0.0; t < path.end_s;) {
     const double dt = std::min(moving(g, t) ? st.moving_step_s : st.static_step_s, path.end_s - t);
-    const LinearisationPoint p = nominal_point(g, site, st.C_n_b, t + 0.5 * dt);
+    // A steady warm-up over the path: the offset from its mean, linear in time.
+    const double mid = t + 0.5 * dt;
+    const LinearisationPoint p = nominal_point(g, site, st.C_n_b, mid, TimeDirection::Forward,
+                                               st.temperature_span_c * (mid / path.end_s - 0.5));
     const StateMatrix FT = error_dynamics(p) * dt;
     // Fourth order: the model's chains are at most four integrations deep and
     // |F dt| stays below 0.1 apart from the nilpotent couplings.
@@ -101,6 +117,9 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   }
   for (int i = 0; i < kNumStates; ++i) {
     if (sv[i] >= st.unobservable_below) continue;
+    Eigen::Index dominant;
+    eig.eigenvectors().col(i).cwiseAbs().maxCoeff(&dominant);
+    if (dominant >= studied) continue;  // a coefficient not studied
     std::vector<std::pair<int, double>> dir;
     for (int k = 0; k < kNumStates; ++k)
       if (std::abs(eig.eigenvectors()(k, i)) > 0.2) dir.emplace_back(k, eig.eigenvectors()(k, i));
@@ -109,9 +128,9 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   const StateVector sigma = P.diagonal().cwiseMax(0.0).cwiseSqrt();
   res.sigma_ratio = sigma.cwiseQuotient(prior);
   res.correlation = sigma.cwiseInverse().asDiagonal() * P * sigma.cwiseInverse().asDiagonal();
-  for (int i = idx::CALIB; i < kNumStates; ++i) {
+  for (int i = idx::CALIB; i < studied; ++i) {
     if (res.sigma_ratio[i] > 0.5) res.not_excited.push_back(i);
-    for (int j = i + 1; j < kNumStates; ++j)
+    for (int j = i + 1; j < studied; ++j)
       if (std::abs(res.correlation(i, j)) > 0.99 && res.sigma_ratio[i] > 0.1 && res.sigma_ratio[j] > 0.1)
         res.coupled.emplace_back(i, j);
   }

@@ -321,33 +321,66 @@ TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
   // reassociated, so equal to round-off: 1e-12 of each entry's scale for the
   // time updates; 1e-9 for the multiplied-out Joseph form, whose terms cancel
   // to the posterior (the prior entries are 1e3 times larger).
-  StepFixture f;
-  StateMatrix Pd = f.P, Ps = f.P;
-  const double T = 0.01, qa = 1e-14, qv = 1e-8;
-  CovarianceInterval interval;
-  for (int k = 0; k < 10; ++k) {
-    LinearisationPoint lp = f.lp;
-    lp.C_n_I = f.lp.C_n_I * dcm_from_rotvec(f.lp.w_I * T * k);
-    lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
-    propagate_covariance(Pd, error_dynamics(lp), T, true);
-    Pd.diagonal().segment<3>(idx::ATT).array() += qa;
-    Pd.diagonal().segment<3>(idx::VEL).array() += qv;
-    interval.add_step(error_dynamics_blocks(lp), T, qa, qv);
+  // With the bias-temperature coefficients estimated (a temperature offset
+  // that changes from step to step) and left out (the structured products
+  // then run on the other 40 states).
+  for (bool temperature : {false, true}) {
+    SCOPED_TRACE(temperature ? "temperature coefficients" : "without");
+    StepFixture f(temperature);
+    StateMatrix Pd = f.P, Ps = f.P;
+    const double T = 0.01, qa = 1e-14, qv = 1e-8;
+    CovarianceInterval interval;
+    for (int k = 0; k < 10; ++k) {
+      LinearisationPoint lp = f.lp;
+      lp.C_n_I = f.lp.C_n_I * dcm_from_rotvec(f.lp.w_I * T * k);
+      lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
+      if (temperature) lp.temperature_offset_c = -4.0 + 0.7 * k;
+      propagate_covariance(Pd, error_dynamics(lp), T, true);
+      Pd.diagonal().segment<3>(idx::ATT).array() += qa;
+      Pd.diagonal().segment<3>(idx::VEL).array() += qv;
+      interval.add_step(error_dynamics_blocks(lp), T, qa, qv);
+    }
+    interval.apply(Ps);
+    EXPECT_TRUE(interval.empty());
+    EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-12);
+    // One step through propagate_covariance: the same as its dense form.
+    StateMatrix P1d = f.P, P1s = f.P;
+    propagate_covariance(P1d, f.F, T, true);
+    propagate_covariance(P1s, f.F, T, false);
+    EXPECT_LT(StepFixture::difference(P1d, P1s), 1e-12);
+    GainMatrix Kd, Ks;
+    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Sd, Ss;
+    ASSERT_TRUE(update_covariance(Pd, f.H, f.r, true, Kd, Sd));
+    ASSERT_TRUE(update_covariance(Ps, f.H, f.r, false, Ks, Ss));
+    EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-9);
+    EXPECT_LT((Kd - Ks).norm() / Kd.norm(), 1e-12);
+    // Left out, the coefficients stay out: zero rows and gains.
+    if (!temperature) {
+      EXPECT_EQ(Ps.middleRows<6>(idx::BIAS_TEMP).cwiseAbs().maxCoeff(), 0.0);
+      EXPECT_EQ(Ks.middleRows<6>(idx::BIAS_TEMP).cwiseAbs().maxCoeff(), 0.0);
+    }
   }
-  interval.apply(Ps);
-  EXPECT_TRUE(interval.empty());
-  EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-12);
-  // One step through propagate_covariance: the same as its dense form.
-  StateMatrix P1d = f.P, P1s = f.P;
-  propagate_covariance(P1d, f.F, T, true);
-  propagate_covariance(P1s, f.F, T, false);
-  EXPECT_LT(StepFixture::difference(P1d, P1s), 1e-12);
-  GainMatrix Kd, Ks;
-  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Sd, Ss;
-  ASSERT_TRUE(update_covariance(Pd, f.H, f.r, true, Kd, Sd));
-  ASSERT_TRUE(update_covariance(Ps, f.H, f.r, false, Ks, Ss));
-  EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-9);
-  EXPECT_LT((Kd - Ks).norm() / Kd.norm(), 1e-12);
+}
+
+TEST(Calibrator, BiasTemperatureColumnsAreTheBiasColumnsTimesTheTemperatureOffset) {
+  // b(T) = b + k (T - T_ref): a coefficient error dk acts as a bias error
+  // dk (T - T_ref), so its columns of F are the bias's times the offset, in
+  // both time directions (the gyro bias's changes sign in reverse, Eq. 20).
+  for (TimeDirection dir : {TimeDirection::Forward, TimeDirection::Reverse}) {
+    StepFixture f;
+    f.lp.direction = dir;
+    f.lp.temperature_offset_c = 7.5;
+    const StateMatrix F = error_dynamics(f.lp);
+    const Mat3 gyro = F.block<3, 3>(idx::ATT, idx::GYRO_BIAS),
+               accel = F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS);
+    EXPECT_TRUE((F.block<3, 3>(idx::ATT, idx::GYRO_BIAS_TEMP) == 7.5 * gyro));
+    EXPECT_TRUE((F.block<3, 3>(idx::VEL, idx::ACCEL_BIAS_TEMP) == 7.5 * accel));
+    // Nothing else: no other rows, and H does not see them.
+    const double total = F.middleCols<6>(idx::BIAS_TEMP).cwiseAbs().sum();
+    EXPECT_EQ(total, 7.5 * (gyro.cwiseAbs().sum() + accel.cwiseAbs().sum()));
+    EXPECT_EQ(f.H.middleCols<6>(idx::BIAS_TEMP).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_NEAR(error_dynamics_blocks(F).temperature_offset_c, 7.5, 1e-14);
+  }
 }
 
 TEST(Calibrator, FastTimeUpdatesMatchTheDenseReferenceOverARun) {

@@ -1,12 +1,14 @@
 #pragma once
 // The self-calibration Kalman filter (docs/design.md §4-5, paper Eq. 7-13,
-// 20): the paper's 39 states and the accelerometer delay as state 39.
+// 20): the paper's 39 states, the accelerometer delay as state 39 and the
+// biases' temperature coefficients as states 40-45 (optional).
 // Error-state, closed loop: navigation errors are fed back after each
 // measurement update and calibration errors folded into the compensation of
 // the raw increments. docs/filter.md derives F, G and H for our error model.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,16 +17,21 @@
 
 namespace rinscal {
 
-inline constexpr int kNumStates = 40;
+inline constexpr int kNumStates = 46;
 using StateVector = Eigen::Matrix<double, kNumStates, 1>;
 using StateMatrix = Eigen::Matrix<double, kNumStates, kNumStates>;
 
-// State offsets (docs/design.md §4; ACCEL_DELAY: docs/filter.md).
+// State offsets (docs/design.md §4; ACCEL_DELAY, GYRO_BIAS_TEMP, ACCEL_BIAS_TEMP: docs/filter.md).
 namespace idx {
 inline constexpr int ATT = 0, VEL = 3, POS = 6, CALIB = 9;
 inline constexpr int GYRO_MATRIX = 9, GYRO_BIAS = 15, ACCEL_MATRIX = 18, ACCEL_QUAD = 27, INNER_LEVER = 30,
-                     ACCEL_BIAS = 33, OUTER_LEVER = 36, ACCEL_DELAY = 39;
+                     ACCEL_BIAS = 33, OUTER_LEVER = 36, ACCEL_DELAY = 39, BIAS_TEMP = 40, GYRO_BIAS_TEMP = 40,
+                     ACCEL_BIAS_TEMP = 43;
 }  // namespace idx
+// The states without the temperature coefficients: while those are left out
+// (their covariance zero), the covariance updates run on this corner only.
+inline constexpr int kStatesWithoutTemperature = idx::BIAS_TEMP;
+using BiasTemperatureVector = Eigen::Matrix<double, 6, 1>;  // gyro rad/s/degC, then accel m/s^2/degC
 
 struct FilterSettings {
   double filter_rate_hz = 100.0;      // covariance time updates
@@ -50,6 +57,16 @@ struct FilterSettings {
   // model check (Calibrator::run). The reported biases are those at the end
   // of the session.
   bool estimate_bias_drift = true;
+  // Settings "model.bias_temperature": the gyro and accelerometer biases
+  // follow the temperature, b(t) = b + k (T(t) - reference_temperature_c),
+  // with k as states 40-45 of these priors (per degC); off (the default),
+  // the states have zero covariance and k stays 0. The calibrator sets the
+  // reference (the session's mean temperature) and leaves the states out of
+  // a session whose temperature spans too little to show them.
+  bool estimate_bias_temperature = false;
+  double reference_temperature_c = 20.0;
+  double gyro_bias_per_c_prior_rad_s = 0.0;
+  double accel_bias_per_c_prior_m_s2 = 0.0;
   double gyro_bias_drift_rad_s_sqrt_s = 0.0;
   double accel_bias_drift_m_s2_sqrt_s = 0.0;
   // Whether the biases drift in this filter: estimated, of a strength.
@@ -95,19 +112,23 @@ struct LinearisationPoint {
   Vec3 f_I;   // mean specific force
   Vec3 w2_I;  // mean of the squared rate components (size effect)
   TimeDirection direction = TimeDirection::Forward;
+  // Mean over the interval of T - reference_temperature_c (bias-temperature states).
+  double temperature_offset_c = 0.0;
 };
 
 // F of the continuous error dynamics (docs/filter.md; paper Eq. 9, 20).
 // The calibration states are constant, so F = [Fnn Fnc; 0 0], and Fnc has
 // three non-zero blocks: attitude rows x the 9 gyro states, velocity rows x
 // the 18 accelerometer states and x the accelerometer delay (the outer
-// lever arm enters only H).
+// lever arm enters only H). The temperature coefficients' columns are the
+// bias columns times the temperature offset.
 inline constexpr int kGyroStates = 9, kAccelStates = 18;
 struct ErrorDynamics {
   Eigen::Matrix<double, idx::CALIB, idx::CALIB> nav;
   Eigen::Matrix<double, 3, kGyroStates> gyro;
   Eigen::Matrix<double, 3, kAccelStates> accel;
   Vec3 delay;
+  double temperature_offset_c = 0.0;
 };
 ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p);
 // The same as the full matrix, and its blocks back from it.
@@ -143,7 +164,9 @@ class CovarianceInterval {
     q_gyro_bias_ += q_gyro_bias;
     q_accel_bias_ += q_accel_bias;
   }
-  // Applies the steps added since the last call; none: P unchanged.
+  // Applies the steps added since the last call; none: P unchanged. With the
+  // temperature coefficients' variances zero (left out), on P's first
+  // kStatesWithoutTemperature rows and columns only.
   void apply(StateMatrix& P);
   bool empty() const { return steps_.empty(); }
 
@@ -158,6 +181,7 @@ class CovarianceInterval {
     Eigen::Matrix<double, 3, kGyroStates> gyro;  // the blocks of B = Fnc T
     Eigen::Matrix<double, 3, kAccelStates> accel;
     Vec3 delay;
+    double temperature_offset_c;
     double q_att, q_vel;
   };
   std::vector<Step> steps_;
@@ -168,7 +192,8 @@ class CovarianceInterval {
 // products, the reference; otherwise CovarianceInterval with that one step.
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense);
 
-// Measurement update of P for H and noise r (diagonal of R), Joseph form.
+// Measurement update of P for H and noise r (diagonal of R), Joseph form;
+// with the temperature coefficients left out, on the other states only.
 // Returns the gain K and fills the innovation covariance factorisation;
 // false when S is not positive definite (P untouched then).
 using GainMatrix = Eigen::Matrix<double, kNumStates, 6>;
@@ -186,14 +211,18 @@ class CalibrationFilter {
                     const ImuErrors& estimate, double level_sigma_rad, double heading_sigma_rad,
                     TimeDirection direction);
 
-  // One raw sample over dt_s, in the filter's current time direction.
-  // Returns false when the covariance lost positiveness or finiteness (see error()).
-  bool process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s);
+  // One raw sample over dt_s, in the filter's current time direction, at
+  // temperature_c (NaN: unknown, the last known one holds; used by the
+  // bias-temperature states only). Returns false when the covariance lost
+  // positiveness or finiteness (see error()).
+  bool process(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s,
+               double temperature_c = std::numeric_limits<double>::quiet_NaN());
   // The same for a sample interpolated in place of a lost one: the lost
   // increment's pulse remainder is unknown, so the attitude and velocity
   // variances grow by quantum^2 / 2 per axis (a difference of two uniform
   // remainders, rounded up).
-  bool process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s);
+  bool process_interpolated(const Vec3& dtheta_raw, const Vec3& dv_raw, double dt_s,
+                            double temperature_c = std::numeric_limits<double>::quiet_NaN());
 
   // Crosses a gap in the data of gap_s seconds, in the current direction.
   // dtheta_I is the rotation of I over the gap in forward time (from the
@@ -218,6 +247,8 @@ class CalibrationFilter {
   TimeDirection direction() const { return nav_.direction(); }
 
   const ImuErrors& estimate() const { return estimate_; }
+  // The biases' temperature coefficients (states 40-45; zero when not estimated).
+  const BiasTemperatureVector& bias_per_c() const { return bias_per_c_; }
   // As of the last measurement update (or direction change, gap): the
   // time updates in between are applied together (CovarianceInterval). They
   // leave the calibration block alone, so its sigmas are current.
@@ -239,7 +270,9 @@ class CalibrationFilter {
   Site site_;
   Strapdown nav_;
   ImuErrors estimate_;
+  BiasTemperatureVector bias_per_c_ = BiasTemperatureVector::Zero();
   Compensation compensation_;
+  double temperature_offset_c_ = 0.0;  // of the last sample with a reading
   StateMatrix P_;
   StateVector last_correction_ = StateVector::Zero();
   std::string error_;
@@ -249,9 +282,12 @@ class CalibrationFilter {
 
   // Means over the current filter interval of what the mechanisation was fed.
   Vec3 sum_w_ = Vec3::Zero(), sum_f_ = Vec3::Zero(), sum_w2_ = Vec3::Zero();
+  double sum_temperature_offset_ = 0.0;  // times dt
   double interval_s_ = 0.0, since_measurement_s_ = 0.0;
   Vec3 last_w_I_ = Vec3::Zero();  // mean rate of the last interval (lever-arm velocity)
 
+  // The compensation's biases at temperature_c (NaN: the last reading's).
+  void compensate_temperature(double temperature_c);
   void time_update();
   void apply_time_updates();
   // The partial step too: P (and the navigation) current at this sample.
@@ -260,6 +296,9 @@ class CalibrationFilter {
   void feed_back(const StateVector& x);
   bool covariance_ok();
   bool bias_drift() const { return settings_.drifts() && !settings_.hold_calibration; }
+  bool temperature_estimated() const {
+    return settings_.estimate_bias_temperature && !settings_.hold_calibration;
+  }
   bool delay_estimated() const {
     return settings_.estimate_accel_delay && !settings_.hold_calibration &&
            settings_.prior_sigma.accel_delay_s > 0.0;

@@ -103,6 +103,27 @@ struct PassSummary {
   ImuErrors estimate;  // at the end of the pass
 };
 
+// The biases' temperature coefficients of a run with
+// FilterSettings::estimate_bias_temperature (docs/filter.md, "Bias
+// temperature"): b(T) = b + k (T - reference_c), where b is the reported
+// bias, the bias at the reference (the session's mean temperature).
+struct BiasTemperatureResult {
+  // The run estimated them: asked for, and the session's temperature spans
+  // at least kMinBiasTemperatureSpanC (otherwise a warning says why not).
+  bool estimated = false;
+  ThermalCoefficients coefficients;  // reference_c; per_c.gyro_bias and per_c.accel_bias (SI per degC)
+  ImuErrors sigma_per_c;             // their 1-sigma, in the same two members (after the first pass)
+  // Per coefficient, gyro x y z then accelerometer x y z: the data pin it
+  // down (its sigma below half its prior); those that are not are named in
+  // the result's warnings.
+  std::array<bool, 6> determined{};
+};
+
+// Below this temperature span (degC) the coefficients cannot be told from
+// the biases themselves: at the default priors, k * span would stay under
+// the bias's own sigma (0.01 deg/h/degC x 2 degC = 0.02 deg/h).
+inline constexpr double kMinBiasTemperatureSpanC = 2.0;
+
 struct CalibrationResult {
   bool ok = false;
   bool cancelled = false;
@@ -122,6 +143,7 @@ struct CalibrationResult {
   Consistency consistency;         // the sigma against the data (noise_identification.h)
   ModelCheck model_check;          // the data against the error model (model_check.h)
   SessionTemperature temperature;  // of the samples calibrated (thermal.h)
+  BiasTemperatureResult bias_temperature;
 };
 
 // End of the static dwell that starts samples [0, n), from the data itself

@@ -21,6 +21,11 @@ struct ObservabilitySettings {
   // A direction is unobservable when the path tells less about it than this
   // fraction of what the prior knew (singular value of the scaled SVD).
   double unobservable_below = 1.0;
+  // The temperature rise over the path (degC, a steady ramp): above 0 the
+  // bias-temperature coefficients (states 40-45) are studied too; 0 leaves
+  // them out of the unobservable directions and the lists below (their
+  // sigma ratio is then 1).
+  double temperature_span_c = 0.0;
 };
 
 struct ObservabilityResult {
