@@ -29,13 +29,14 @@ add_library(rinscal_core STATIC
   src/io/log/import_reader.cpp
   src/io/log/imr.cpp
   src/io/log/gimbal_log.cpp
-  # io/document/: the JSON and text documents (parameter sets, settings, compensation, noise)
+  # io/document/: the JSON and text documents (parameter sets, settings, compensation, noise, campaign)
   src/io/document/document_file.cpp
   src/io/document/params_json.cpp
   src/io/document/errors_object.cpp
   src/io/document/settings_file.cpp
   src/io/document/compensation_file.cpp
   src/io/document/noise_file.cpp
+  src/io/document/campaign_file.cpp
   # io/link/: the device link's wire protocol
   src/io/link/protocol.cpp
   # io/store/: the in-memory store of a session's samples
@@ -52,6 +53,7 @@ add_library(rinscal_core STATIC
   src/calibration/gap_crossing.cpp
   src/calibration/observability.cpp
   src/calibration/path_design.cpp
+  src/calibration/campaign.cpp
   src/calibration/acceptance.cpp
   src/calibration/unit_history.cpp
   src/calibration/noise_identification.cpp

@@ -17,6 +17,7 @@ rinscal_gtest(test_core
   calibration/test_gap_crossing.cpp
   calibration/test_observability.cpp
   calibration/test_path_design.cpp
+  calibration/test_campaign.cpp
   calibration/test_faults.cpp
   calibration/test_acceptance.cpp
   calibration/test_unit_history.cpp
