@@ -131,6 +131,31 @@ std::vector<QCommandLineOption> optionTable() {
        nullptr},
       {"save-path", QStringLiteral("--design-path: write the designed path (rinscal-path/1 JSON)."),
        "OUT.json"},
+      {"design-campaign",
+       QStringLiteral("Plan a temperature campaign in a chamber: the plateaus --from C to --to C by --step C"
+                      " (and back down with --up-and-down), the soak at each, the path (--path FILE, else as"
+                      " --design-path designs it) and the chamber time; prints it, writes --save-campaign"
+                      " (rinscal-campaign/1), then exits (1 when a designed path misses a limit)."),
+       nullptr},
+      {"from", QStringLiteral("--design-campaign: the first plateau (degC)."), "C"},
+      {"to", QStringLiteral("--design-campaign: the last plateau (degC; at least --from)."), "C"},
+      {"step", QStringLiteral("--design-campaign: between plateaus (degC, positive)."), "C"},
+      {"up-and-down",
+       QStringLiteral("--design-campaign: after --to come back down through the same plateaus, so that"
+                      " each is calibrated heating and cooling (the hysteresis)."),
+       nullptr},
+      {"soak-s",
+       QStringLiteral("--design-campaign: the soak at every plateau (s); default: until the unit is within"
+                      " 0.1 degC of the air, by its --time-constant-s."),
+       "S"},
+      {"time-constant-s",
+       QStringLiteral(
+           "--design-campaign: the unit's thermal time constant in the chamber (s, default 1200)."),
+       "S"},
+      {"chamber-rate-c-per-min",
+       QStringLiteral("--design-campaign: the chamber's ramp rate (degC/min, default 1)."), "R"},
+      {"save-campaign", QStringLiteral("--design-campaign: write the plan (rinscal-campaign/1 JSON)."),
+       "OUT.json"},
       {"list-sessions", QStringLiteral("Print the archived sessions (of --unit, if given), then exit."),
        nullptr},
       {"db-push",
@@ -185,6 +210,7 @@ const Job kJobs[] = {
     {"db-push", runDbPush},
     {"unit-history", runUnitHistory},
     {"design-path", runDesignPath},
+    {"design-campaign", runDesignCampaign},
 };
 
 }  // namespace
@@ -195,6 +221,14 @@ double Options::number(const char* name, double lo) const {
   if (!ok || !std::isfinite(v) || v < lo)
     throw Failure{kBadInput, std::string("--") + name + ": expected a number >= " + std::to_string(lo) +
                                  ", got \"" + text(name) + "\""};
+  return v;
+}
+
+double Options::number(const char* name) const {
+  bool ok = false;
+  const double v = value(name).toDouble(&ok);
+  if (!ok || !std::isfinite(v))
+    throw Failure{kBadInput, std::string("--") + name + ": expected a number, got \"" + text(name) + "\""};
   return v;
 }
 
@@ -242,6 +276,9 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "OUT.pdf]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"
           "                [--settings FILE] [--log FILE] [--seed N] --save-path OUT.json\n"
+          "Campaign:     rinscal --batch --design-campaign --from C --to C --step C [--up-and-down]\n"
+          "                [--soak-s S] [--time-constant-s S] [--chamber-rate-c-per-min R]\n"
+          "                [--path FILE] [--save-campaign OUT.json]\n"
           "Other jobs:   --show-path, --list-sessions, --export-csv FILE, --version\n\n") +
       QString::fromLatin1(kExitCodes));
   const QCommandLineOption help = parser.addHelpOption();

@@ -24,6 +24,8 @@ class Options {
   std::string text(const char* name) const { return str(value(name)); }
   // The value as a number >= lo; Failure (exit 2) naming the option otherwise.
   double number(const char* name, double lo) const;
+  // The value as a finite number; Failure (exit 2) naming the option otherwise.
+  double number(const char* name) const;
 
  private:
   const QCommandLineParser& parser_;

@@ -143,6 +143,12 @@ add_test(NAME app.design_path
           $<TARGET_FILE:rins-emulator> ${CMAKE_CURRENT_BINARY_DIR}/design)
 set_tests_properties(app.design_path PROPERTIES TIMEOUT 600)
 
+# Campaign planning: --design-campaign with a given path, its totals and its bad input.
+add_test(NAME app.design_campaign
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_design_campaign.sh $<TARGET_FILE:rinscal>
+          ${CMAKE_CURRENT_BINARY_DIR}/campaign)
+set_tests_properties(app.design_campaign PROPERTIES TIMEOUT 60)
+
 # The emulator's timed faults: which fires at which emulated time.
 rinscal_gtest(test_fault_schedule test_fault_schedule.cpp)
 target_link_libraries(test_fault_schedule PRIVATE rinscal_emulator)

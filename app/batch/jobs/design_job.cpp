@@ -16,12 +16,11 @@
 
 namespace rinscal::app {
 
-int runDesignPath(const Options& o) {
-  if (!o.isSet("save-path")) throw Failure{kBadInput, "--design-path needs --save-path OUT.json"};
+PathDesignRun design_path_for(const Options& o) {
   if (o.isSet("duration") && o.isSet("shortest"))
     throw Failure{kBadInput, "give --duration S or --shortest, not both"};
-  const bool verbose = !o.isSet("quiet");
-  DesignSettings st;
+  PathDesignRun run;
+  DesignSettings& st = run.settings;
   CalibrationSettings& cs = st.prediction.calibration;
   cs = calibration_settings(o);
   // The white noise: --settings', else the unit's as its log's static dwells
@@ -35,24 +34,36 @@ int runDesignPath(const Options& o) {
     identified = identify_noise(samples, samples.size(), cs.static_rate_threshold_rad_s);
     if (identified.dwells.empty()) throw Failure{kBadInput, o.text("log") + ": " + identified.reason};
   }
-  const NoiseReport noise = resolve_noise(cs, identified);
-  cs.filter.gyro_arw_rad_sqrt_s = noise.gyro_arw_rad_sqrt_s;
-  cs.filter.accel_vrw_m_s_sqrt_s = noise.accel_vrw_m_s_sqrt_s;
-  const LimitsOption limits = limits_option(o);
-  st.limits = limits.limits;
+  run.noise = resolve_noise(cs, identified);
+  cs.filter.gyro_arw_rad_sqrt_s = run.noise.gyro_arw_rad_sqrt_s;
+  cs.filter.accel_vrw_m_s_sqrt_s = run.noise.accel_vrw_m_s_sqrt_s;
+  run.limits = limits_option(o);
+  st.limits = run.limits.limits;
   // Without --duration: as short as possible.
   if (o.isSet("duration")) st.constraints.duration_s = o.number("duration", 1.0);
   if (o.isSet("seed")) st.seed = static_cast<std::uint64_t>(o.number("seed", 0.0));
-  const Site site = default_scenario().site;
   const bool progress = o.isSet("progress");
-  const PathDesign d = design_path(site, st, [progress](const DesignProgress& p) {
+  run.design = design_path(default_scenario().site, st, [progress](const DesignProgress& p) {
     if (progress)
       std::fprintf(stderr, "design %3.0f %%: %.0f s, worst sigma/limit %.3f\n", 100.0 * p.fraction,
                    p.duration_s, p.best_ratio);
   });
+  const PathDesign& d = run.design;
   if (!d.ok) throw Failure{kBadInput, (o.isSet("duration") ? "--duration: " : "--shortest: ") + d.error};
   for (const PathProblem& p : validate(d.path, st.constraints.gimbal))
     throw Failure{kInternalError, "the designed path is not valid: " + p.message};
+  return run;
+}
+
+int runDesignPath(const Options& o) {
+  if (!o.isSet("save-path")) throw Failure{kBadInput, "--design-path needs --save-path OUT.json"};
+  const bool verbose = !o.isSet("quiet");
+  const PathDesignRun run = design_path_for(o);
+  const PathDesign& d = run.design;
+  const DesignSettings& st = run.settings;
+  const NoiseReport& noise = run.noise;
+  const LimitsOption& limits = run.limits;
+  const Site site = default_scenario().site;
   save_path(d.path, o.text("save-path"));
 
   const RotationPath t2 = table2_path();

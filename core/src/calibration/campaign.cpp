@@ -48,8 +48,10 @@ std::string campaign_problem(const CampaignSettings& s) {
   if (!(s.step_c > 0.0) || !std::isfinite(s.step_c))
     return format("step %g degC: the step must be positive", s.step_c);
   if (s.from_c > s.to_c)
-    return format("from %g degC is above to %g degC: the plateaus go up, and up and down come back", s.from_c,
-                  s.to_c);
+    return format(
+        "from %g degC is above to %g degC: a campaign climbs from the one to the other (and may come back "
+        "down)",
+        s.from_c, s.to_c);
   if (!(s.chamber_rate_c_per_min > 0.0) || !std::isfinite(s.chamber_rate_c_per_min))
     return format("chamber rate %g degC/min: it must be positive", s.chamber_rate_c_per_min);
   if (!(s.time_constant_s > 0.0) || !std::isfinite(s.time_constant_s))

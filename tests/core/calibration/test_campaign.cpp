@@ -108,7 +108,8 @@ TEST(Campaign, BadSettingsSayWhy) {
   };
   EXPECT_EQ(campaign_problem(zero_to_twenty()), "");
   EXPECT_EQ(problem([](CampaignSettings& s) { s.from_c = 30.0; }),
-            "from 30 degC is above to 20 degC: the plateaus go up, and up and down come back");
+            "from 30 degC is above to 20 degC: a campaign climbs from the one to the other (and may come "
+            "back down)");
   EXPECT_EQ(problem([](CampaignSettings& s) { s.step_c = 0.0; }), "step 0 degC: the step must be positive");
   EXPECT_EQ(problem([](CampaignSettings& s) { s.step_c = -5.0; }), "step -5 degC: the step must be positive");
   EXPECT_EQ(problem([](CampaignSettings& s) { s.to_c = 250.0; }), "to 250 degC is beyond -100..200 degC");
