@@ -18,6 +18,7 @@ add_library(rinscal_core STATIC
   src/nav/strapdown.cpp
   src/nav/alignment.cpp
   src/nav/thermal.cpp
+  src/nav/thermal_model.cpp
   # gimbal/: rotation paths and gimbal kinematics
   src/gimbal/path.cpp
   src/gimbal/gimbal.cpp
@@ -37,6 +38,7 @@ add_library(rinscal_core STATIC
   src/io/document/compensation_file.cpp
   src/io/document/noise_file.cpp
   src/io/document/campaign_file.cpp
+  src/io/document/thermal_file.cpp
   # io/link/: the device link's wire protocol
   src/io/link/protocol.cpp
   # io/store/: the in-memory store of a session's samples
@@ -58,6 +60,7 @@ add_library(rinscal_core STATIC
   src/calibration/unit_history.cpp
   src/calibration/noise_identification.cpp
   src/calibration/model_check.cpp
+  src/calibration/thermal_fit.cpp
   # verification/: free inertial navigation with a given calibration
   src/verification/free_navigation.cpp
   src/verification/verifier.cpp
