@@ -1,5 +1,6 @@
 #include "rinscal/verification/verifier.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "rinscal/io/document/noise_file.h"
@@ -12,12 +13,36 @@ Verifier::Verifier(const LogHeader& header, const ImuErrors& parameters, const V
       with_(header.site, header.rate_hz, parameters, settings, declared_base_attitude(header)),
       without_(header.site, header.rate_hz, ImuErrors{}, settings, declared_base_attitude(header)) {}
 
+Verifier::Verifier(const LogHeader& header, const ThermalModel& thermal, const VerificationSettings& settings)
+    : Verifier(header, thermal.at_reference, settings) {
+  thermal_ = thermal;
+}
+
 void Verifier::push(const ImuSample& raw) {
   if (samples_++ == 0) first_t_s_ = raw.t_s;
   last_t_s_ = raw.t_s;
+  const double t_c = raw.temperature_c;
+  if (raw.has_temperature() && t_c >= kMinTemperatureC && t_c <= kMaxTemperatureC) {
+    temperature_.add(raw.t_s, t_c);
+    if (thermal_ && t_c != thermal_at_c_) {
+      thermal_compensation_ = Compensation(thermal_->at(t_c));
+      thermal_at_c_ = t_c;
+    }
+  }
   const ImuSample s = to_increments(header_, raw);
-  with_.push(s);
   without_.push(s);
+  if (!thermal_ || std::isnan(thermal_at_c_)) {
+    with_.push(s);
+    return;
+  }
+  const double dt = 1.0 / header_.rate_hz;
+  Vec3 dtheta, dv;
+  thermal_compensation_.apply(s.dtheta_rad, s.dv_m_s, dt, dtheta, dv);
+  const Vec3 w = dtheta / dt;
+  ImuSample at_reference = s;
+  at_reference.dtheta_rad = measured_rate(thermal_->at_reference, w) * dt;
+  at_reference.dv_m_s = measured_force(thermal_->at_reference, dv / dt, w) * dt;
+  with_.push(at_reference);
 }
 
 Verification Verifier::finish() {
@@ -27,6 +52,8 @@ Verification Verifier::finish() {
   v.samples = samples_;
   v.rate_hz = header_.rate_hz;
   v.duration_s = samples_ ? span_s() + 1.0 / header_.rate_hz : 0.0;
+  v.temperature = temperature_.result();
+  v.thermal = thermal_.has_value();
   return v;
 }
 
@@ -52,19 +79,26 @@ json figures_json(const VerificationResult& r) {
 
 std::string verification_to_json(const Verification& v, const std::string& params_name,
                                  const DriftVerdict& verdict) {
-  const json j = {{"format", "rinscal-verify/1"},
-                  {"duration_s", v.duration_s},
-                  {"rate_hz", v.rate_hz},
-                  {"parameters", params_name},
-                  {"alignment_s", v.compensated.alignment_s},
-                  {"navigation_s", v.compensated.summary.navigation_s},
-                  {"attitude_reference", v.compensated.attitude_from_log ? "log" : "alignment"},
-                  {"compensated", figures_json(v.compensated)},
-                  {"uncompensated", figures_json(v.uncompensated)},
-                  {"max_drift_nmi_per_h",
-                   verdict.limit_m_s ? json(units::to_nmi_per_h(*verdict.limit_m_s)) : json(nullptr)},
-                  {"verdict", verdict.passed ? "pass" : "fail"},
-                  {"reason", verdict.reason}};
+  json j = {{"format", "rinscal-verify/1"},
+            {"duration_s", v.duration_s},
+            {"rate_hz", v.rate_hz},
+            {"parameters", params_name},
+            {"alignment_s", v.compensated.alignment_s},
+            {"navigation_s", v.compensated.summary.navigation_s},
+            {"attitude_reference", v.compensated.attitude_from_log ? "log" : "alignment"},
+            {"compensated", figures_json(v.compensated)},
+            {"uncompensated", figures_json(v.uncompensated)},
+            {"max_drift_nmi_per_h",
+             verdict.limit_m_s ? json(units::to_nmi_per_h(*verdict.limit_m_s)) : json(nullptr)},
+            {"verdict", verdict.passed ? "pass" : "fail"},
+            {"reason", verdict.reason},
+            {"thermal", v.thermal}};
+  if (v.temperature.known())
+    j["temperature"] = {{"samples", v.temperature.samples},
+                        {"mean_c", v.temperature.mean_c},
+                        {"min_c", v.temperature.min_c},
+                        {"max_c", v.temperature.max_c},
+                        {"rate_c_per_h", v.temperature.rate_c_per_h}};
   // The noise the expectation rests on, as the calibration's result has it.
   return add_noise_report(j.dump(), v.compensated.noise);
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 
 #include "default_calibration.h"
 #include "rinscal/calibration/calibrator.h"
@@ -144,7 +145,7 @@ TEST(Verification, TheExpectationRestsOnTheNoiseTheDwellShows) {
 
 TEST(Verification, LogsItCannotNavigateSayWhy) {
   Scenario sc = one_hour_verification();
-  sc.duration_s = 300.0;  // the dwell only: nothing after the alignment
+  sc.duration_s = 700.0;  // the dwell only: nothing after the alignment
   sc.path.steps.clear();
   sc.path.end_s = sc.duration_s;
   FreeNavigation still(sc.site, sc.rate_hz, sc.truth, {});
@@ -163,3 +164,106 @@ TEST(Verification, LogsItCannotNavigateSayWhy) {
 }
 
 }  // namespace
+
+namespace {
+
+// A unit whose parameters follow its temperature, from the simulated one
+// whose truth does not: each increment compensated with the truth (the
+// rate and force the unit felt, to 1e-12 relative, imu.h) and put through
+// the error model at the sample's temperature. Only linear terms follow
+// the temperature here, so the forward model is exact.
+ThermalModel thermal_truth(const ImuErrors& truth_at_reference) {
+  ThermalModel m;
+  m.coefficients.reference_c = 20.0;
+  m.at_reference = truth_at_reference;
+  ImuErrors& c1 = m.coefficients.per_c;
+  c1.gyro_bias = Vec3(2.0, -1.5, 1.0) * units::deg_per_h(1e-3);
+  c1.gyro_scale = Vec3(0.5, -0.3, 0.4) * 1e-6;
+  c1.accel_bias = Vec3(-2.0, 1.0, 3.0) * units::ug(1.0);
+  c1.accel_scale = Vec3(1.0, 0.5, -0.5) * 1e-6;
+  m.coefficients.per_c2.accel_bias = Vec3(0.05, 0.0, -0.05) * units::ug(1.0);
+  m.min_c = 10.0;
+  m.max_c = 50.0;
+  return m;
+}
+
+Verification verify_thermal_unit(const Scenario& sc, const ThermalModel& unit, double from_c, double to_c,
+                                 const std::function<Verifier(const LogHeader&)>& make) {
+  Verifier verifier = make(simulated_header(sc));
+  Simulator sim(sc);
+  const Compensation truth(sc.truth);
+  const double dt = 1.0 / sc.rate_hz;
+  ImuSample s;
+  while (sim.next(s)) {
+    s.temperature_c = from_c + (to_c - from_c) * s.t_s / sc.duration_s;
+    Vec3 dtheta, dv;
+    truth.apply(s.dtheta_rad, s.dv_m_s, dt, dtheta, dv);
+    const ImuErrors p = unit.at(s.temperature_c);
+    const Vec3 w = dtheta / dt;
+    s.dtheta_rad = measured_rate(p, w) * dt;
+    s.dv_m_s = measured_force(p, dv / dt, w) * dt;
+    verifier.push(s);
+  }
+  return verifier.finish();
+}
+
+}  // namespace
+
+// The parameters of a thermal model follow each sample's temperature: a unit
+// heating from 10 to 50 degC, verified with its own thermal model, navigates
+// as the unit at one temperature does with its truth (the same compensated
+// increments to 1e-12, so the same errors to a millimetre), and better than
+// with the parameters at the session's mean temperature.
+TEST(Verification, ThermalModelFollowsTheTemperatureSampleBySample) {
+  Scenario sc = one_hour_verification();
+  sc.duration_s = 1200.0;
+  sc.path = truncated(sc.path, sc.duration_s);
+  const VerificationSettings vs = declared(sc);
+  const ThermalModel unit = thermal_truth(sc.truth);
+  const Verification reference = verify(sc, sc.truth, vs);
+  const Verification thermal =
+      verify_thermal_unit(sc, unit, 10.0, 50.0, [&](const LogHeader& h) { return Verifier(h, unit, vs); });
+  const Verification at_mean = verify_thermal_unit(
+      sc, unit, 10.0, 50.0, [&](const LogHeader& h) { return Verifier(h, unit.at(30.0), vs); });
+  ASSERT_TRUE(thermal.compensated.ok) << thermal.compensated.error;
+  ASSERT_TRUE(at_mean.compensated.ok) << at_mean.compensated.error;
+  print("one temperature", reference.compensated);
+  print("thermal model", thermal.compensated);
+  print("at the mean", at_mean.compensated);
+  EXPECT_TRUE(thermal.thermal);
+  EXPECT_FALSE(at_mean.thermal);
+  EXPECT_EQ(thermal.temperature.samples, thermal.samples);
+  EXPECT_NEAR(thermal.temperature.mean_c, 30.0, 0.01);
+  EXPECT_NEAR(thermal.temperature.rate_c_per_h, 40.0 / 1200.0 * 3600.0, 1e-6);
+  ASSERT_EQ(thermal.compensated.series.size(), reference.compensated.series.size());
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < thermal.compensated.series.size(); ++i)
+    worst_m = std::max(worst_m, (thermal.compensated.series[i].position_error_m -
+                                 reference.compensated.series[i].position_error_m)
+                                    .norm());
+  EXPECT_LT(worst_m, 1e-3);
+  EXPECT_GT(at_mean.compensated.summary.max_position_error_m,
+            2.0 * thermal.compensated.summary.max_position_error_m);
+}
+
+// A log without a temperature navigates with the model at its reference
+// temperature, and says it had none.
+TEST(Verification, ThermalModelOfALogWithoutTemperatureStaysAtTheReference) {
+  Scenario sc = one_hour_verification();
+  sc.duration_s = 700.0;
+  sc.path = truncated(sc.path, sc.duration_s);
+  const VerificationSettings vs = declared(sc);
+  const ThermalModel unit = thermal_truth(sc.truth);
+  Verifier thermal(simulated_header(sc), unit, vs);  // no temperature in the simulated samples
+  Verifier reference(simulated_header(sc), unit.at_reference, vs);
+  Simulator sim(sc);
+  ImuSample s;
+  while (sim.next(s)) {
+    thermal.push(s);
+    reference.push(s);
+  }
+  const Verification a = thermal.finish(), b = reference.finish();
+  EXPECT_FALSE(a.temperature.known());
+  ASSERT_TRUE(a.compensated.ok) << a.compensated.error;
+  EXPECT_EQ(a.compensated.summary.drift_m_s, b.compensated.summary.drift_m_s);
+}
