@@ -131,3 +131,152 @@ TEST(CompensationFile, ErrorsNameLineAndKey) {
             "nav.comp:" + std::to_string(line_count) + ": outer_lever_arm_m: \"x\" is not a number");
   EXPECT_EQ(error_of(but_last), "nav.comp: missing outer_lever_arm_m");
 }
+
+namespace {
+
+// Table 4's errors at 20 degC, each following the temperature: linear terms
+// everywhere, quadratic ones in the biases and scale factors.
+ThermalModel thermal_model() {
+  ThermalModel m;
+  m.at_reference = table4_like();
+  m.at_reference.accel_delay_s = 2e-4;
+  m.coefficients.reference_c = 20.0;
+  ImuErrors& c1 = m.coefficients.per_c;
+  c1.gyro_bias = Vec3(2.0, -1.5, 1.0) * units::deg_per_h(1e-3);
+  c1.gyro_scale = Vec3(0.5, -0.3, 0.4) * units::ppm(1);
+  c1.gyro_misalignment = Vec3(0.1, -0.2, 0.3) * units::arcsec(1);
+  c1.accel_bias = Vec3(-2.0, 1.0, 3.0) * units::ug(1);
+  c1.accel_scale = Vec3(1.0, 0.5, -0.5) * units::ppm(1);
+  c1.accel_misalignment << 0.1, 0.2, -0.1, 0.3, -0.2, 0.1;
+  c1.accel_misalignment *= units::arcsec(1);
+  c1.accel_quadratic = Vec3(0.1, 0.2, 0.3) * units::ug_per_g2(1);
+  c1.outer_lever_arm = Vec3(0.01, 0.0, -0.01) * units::mm(1);
+  c1.accel_delay_s = 1e-7;
+  ImuErrors& c2 = m.coefficients.per_c2;
+  c2.gyro_bias = Vec3(0.02, 0.0, -0.01) * units::deg_per_h(1e-3);
+  c2.accel_bias = Vec3(0.05, 0.0, -0.05) * units::ug(1);
+  c2.accel_scale = Vec3(0.01, 0.02, 0.0) * units::ppm(1);
+  m.min_c = -20.0;
+  m.max_c = 60.0;
+  return m;
+}
+
+// Largest difference of the matrices and the vectors of two compensations.
+double difference(const Compensation& a, const Compensation& b) {
+  const ImuErrors &x = a.errors, &y = b.errors;
+  return std::max({(a.gyro_inverse - b.gyro_inverse).cwiseAbs().maxCoeff(),
+                   (a.accel_inverse - b.accel_inverse).cwiseAbs().maxCoeff(),
+                   (x.gyro_bias - y.gyro_bias).cwiseAbs().maxCoeff() / units::deg_per_h(1),
+                   (x.accel_bias - y.accel_bias).cwiseAbs().maxCoeff() / units::ug(1),
+                   (x.accel_quadratic - y.accel_quadratic).cwiseAbs().maxCoeff() / units::ug_per_g2(1),
+                   (x.outer_lever_arm - y.outer_lever_arm).cwiseAbs().maxCoeff(),
+                   std::abs(x.accel_delay_s - y.accel_delay_s)});
+}
+
+}  // namespace
+
+// The coefficients read back as written (shortest round-trip numbers) and
+// give at T what the model gives: the matrices to 1e-15 (the inverse of an
+// inverse), the vectors to their last bits.
+TEST(CompensationFile, ThermalCoefficientsRoundTrip) {
+  const ThermalModel m = thermal_model();
+  const std::string text = thermal_compensation_to_text(m);
+  EXPECT_EQ(text.rfind("# rinscal-compensation 2\n", 0), 0u);
+  EXPECT_NE(text.find("\nthermal_reference_c = 20\n"), std::string::npos);
+  EXPECT_NE(text.find("\nthermal_range_c = -20 60\n"), std::string::npos);
+  const ThermalCompensation tc = thermal_compensation_from_text(text, "thermal.comp");
+  ASSERT_TRUE(tc.coefficients);
+  EXPECT_TRUE(tc.table.empty());
+  EXPECT_EQ(tc.reference_c, 20.0);
+  EXPECT_EQ(tc.min_c, -20.0);
+  EXPECT_EQ(tc.max_c, 60.0);
+  const Compensation reference(m.at_reference);
+  EXPECT_EQ(tc.at_reference.gyro_inverse, reference.gyro_inverse);
+  EXPECT_EQ(tc.at_reference.accel_inverse, reference.accel_inverse);
+  EXPECT_EQ(tc.coefficients->first.gyro_matrix, m.coefficients.per_c.gyro_matrix());
+  EXPECT_EQ(tc.coefficients->first.accel_matrix, m.coefficients.per_c.accel_matrix());
+  EXPECT_EQ(tc.coefficients->second.accel_bias, m.coefficients.per_c2.accel_bias);
+  EXPECT_EQ(tc.coefficients->first.accel_delay_s, 1e-7);
+  for (const double t : {-20.0, 0.0, 20.0, 37.5, 60.0}) {
+    const Compensation direct(m.at(t));
+    EXPECT_LT(difference(tc.at(t), direct), 1e-13) << t << " degC";
+    EXPECT_LT((tc.at(t).errors.gyro_scale - m.at(t).gyro_scale).cwiseAbs().maxCoeff(), 1e-15);
+  }
+}
+
+// The table's rows are the model's compensations at their temperatures, bit
+// for bit; between rows the interpolation is within |c2| h^2 / 4 of the model
+// (the quadratic's largest deviation from its chord over a step h).
+TEST(CompensationFile, ThermalTableRoundTripsAndInterpolates) {
+  const ThermalModel m = thermal_model();
+  const CompensationTableSpec spec{10.0, m.min_c, m.max_c};
+  const ThermalCompensation tc =
+      thermal_compensation_from_text(thermal_compensation_to_text(m, spec), "thermal.comp");
+  EXPECT_FALSE(tc.coefficients);
+  ASSERT_EQ(tc.table_c, (std::vector<double>{-20, -10, 0, 10, 20, 30, 40, 50, 60}));
+  for (std::size_t k = 0; k < tc.table.size(); ++k) {
+    const Compensation direct(m.at(tc.table_c[k]));
+    EXPECT_EQ(tc.table[k].gyro_inverse, direct.gyro_inverse);
+    EXPECT_EQ(tc.table[k].accel_inverse, direct.accel_inverse);
+    EXPECT_EQ(tc.table[k].errors.accel_bias, direct.errors.accel_bias);
+    EXPECT_EQ(tc.table[k].errors.accel_delay_s, direct.errors.accel_delay_s);
+  }
+  // Midway between 30 and 40 degC the accelerometer bias is off by c2 (h/2)^2 = c2 25 exactly.
+  const Vec3 midway = tc.at(35.0).errors.accel_bias - m.at(35.0).accel_bias;
+  const Vec3 bound = m.coefficients.per_c2.accel_bias * 25.0;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(midway[i], bound[i], 1e-12 * units::ug(1)) << i;
+  // Beyond the ends: the end rows.
+  EXPECT_EQ(tc.at(-40.0).gyro_inverse, tc.table.front().gyro_inverse);
+  EXPECT_EQ(tc.at(99.0).errors.accel_bias, tc.table.back().errors.accel_bias);
+  // A range that is not a multiple of the step ends at its end.
+  EXPECT_EQ(compensation_table_temperatures({15.0, 0.0, 40.0}), (std::vector<double>{0, 15, 30, 40}));
+}
+
+TEST(CompensationFile, ThermalErrorsNameTheLine) {
+  auto error_of = [](const std::string& text) {
+    try {
+      thermal_compensation_from_text(text, "thermal.comp");
+    } catch (const CompensationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const ThermalModel m = thermal_model();
+  const std::string table = thermal_compensation_to_text(m, CompensationTableSpec{20.0, -20.0, 60.0});
+  const std::string coefficients = thermal_compensation_to_text(m);
+  EXPECT_EQ(error_of(table + "gyro_bias_rad_s_per_c = 1 2 3\n"),
+            "thermal.comp: coefficients and a table: give one of the two");
+  const std::string last_row = "table_row = 60 ";
+  const std::string swapped = table.substr(0, table.find(last_row)) + "table_row = 30" +
+                              table.substr(table.find(last_row) + last_row.size() - 1);
+  const int lines = static_cast<int>(std::count(table.begin(), table.end(), '\n'));
+  EXPECT_EQ(error_of(swapped),
+            "thermal.comp:" + std::to_string(lines) + ": table_row: 30 degC after 40 degC: rows must ascend");
+  const std::size_t per_c2 = coefficients.find("\ngyro_matrix_per_c2");
+  EXPECT_EQ(error_of(coefficients.substr(0, per_c2 + 1)), "thermal.comp: missing gyro_matrix_per_c2");
+  EXPECT_EQ(error_of(table + "table_row = 70 1 2\n"),
+            "thermal.comp:" + std::to_string(lines + 1) + ": table_row: expected 35 numbers, found 3");
+  const std::size_t range = coefficients.find("\nthermal_range_c =");
+  const std::string no_range =
+      coefficients.substr(0, range) + coefficients.substr(coefficients.find('\n', range + 1));
+  EXPECT_EQ(error_of(no_range), "thermal.comp: missing thermal_range_c");
+  // Version 1 reads as a compensation that does not follow the temperature.
+  const ThermalCompensation v1 =
+      thermal_compensation_from_text(compensation_to_text(table4_like()), "v1.comp");
+  EXPECT_FALSE(v1.coefficients);
+  EXPECT_EQ(v1.at(-30.0).gyro_inverse, Compensation(table4_like()).gyro_inverse);
+  // And version 2 is not version 1.
+  try {
+    compensation_from_text(coefficients, "thermal.comp");
+    ADD_FAILURE() << "version 2 read as version 1";
+  } catch (const CompensationError& e) {
+    EXPECT_NE(std::string(e.what()).find("first line must be \"# rinscal-compensation 1\""),
+              std::string::npos);
+  }
+  try {
+    compensation_table_temperatures({0.0, 0.0, 10.0});
+    ADD_FAILURE() << "step 0";
+  } catch (const CompensationError& e) {
+    EXPECT_EQ(std::string(e.what()), "table step 0 degC: it must be positive");
+  }
+}
