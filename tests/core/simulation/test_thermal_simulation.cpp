@@ -190,6 +190,33 @@ TEST(ThermalSimulation, RateTermShiftsTheGyroBiasByKTimesTheSlope) {
     EXPECT_NEAR(static_cast<double>(sum[j]), k[j] * 40.0, 1e-9 * std::abs(k[j] * 40.0));
 }
 
+TEST(ThermalSimulation, PathGrownLiveKeepsTheRampsCorners) {
+  // The emulator appends each gimbal command when it arrives; the
+  // quadrature's splits are then rebuilt and must keep the ramp's corners:
+  // bit for bit the samples of the path given up front.
+  Scenario full = thermal_example_scenario();
+  full.rate_hz = 100.0;
+  full.duration_s = 460.0;
+  full.temperature = kRamp;
+  full.path.steps.resize(4);  // Table 2's first four, from 180 s to 455 s
+  // Unquantised: a pulse output would hide a difference in its remainder.
+  full.sensors.gyro_quantum_rad = full.sensors.accel_quantum_m_s = 0.0;
+  Scenario live = full;
+  live.path.steps.clear();
+  Simulator a(full), b(live);
+  std::size_t next_step = 0, differing = 0;
+  ImuSample sa, sb;
+  while (a.next(sa)) {
+    while (next_step < full.path.steps.size() && full.path.steps[next_step].start_s <= b.time_s())
+      ASSERT_TRUE(b.append_step(full.path.steps[next_step++]));
+    ASSERT_TRUE(b.next(sb));
+    differing +=
+        sa.dtheta_rad != sb.dtheta_rad || sa.dv_m_s != sb.dv_m_s || sa.temperature_c != sb.temperature_c;
+  }
+  EXPECT_EQ(next_step, 4u);
+  EXPECT_EQ(differing, 0u);
+}
+
 TEST(ThermalSimulation, WithoutATemperatureTheSamplesCarryNoneAndAThermalTruthIsRefused) {
   Scenario sc = static_scenario(1.0);
   for (const ImuSample& s : run(sc)) ASSERT_TRUE(std::isnan(s.temperature_c));
