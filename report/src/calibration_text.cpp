@@ -11,6 +11,14 @@ QString schemeText(Scheme scheme, int rounds) {
                                         : Report::tr("traditional (one forward pass)");
 }
 
+QString temperatureText(const SessionTemperature& t) {
+  if (!t.known()) return Report::tr("not in the log");
+  return Report::tr("mean %1 °C, span %2 °C, rate %3 °C/h")
+      .arg(t.mean_c, 0, 'f', 2)
+      .arg(t.span_c(), 0, 'f', 2)
+      .arg(QString::asprintf("%+.2f", t.rate_c_per_h));
+}
+
 QString paramGroupTitle(ParamGroup group) {
   switch (group) {
     case ParamGroup::GyroScale:

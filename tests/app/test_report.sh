@@ -49,6 +49,8 @@ grep -q "short session limits" r1.txt || fail "no limits name"
 grep -q "Figure 4. Convergence: lever arms and quadratic terms" r1.txt || fail "no figure 4"
 grep -q "Sign-off" r1.txt || fail "no signature block"
 grep -q "UEN" r1.txt || fail "no attitude letters"
+# The simulated unit's samples carry no temperature (test_batch.sh checks a log with one).
+grep -Eq "^ *Temperature +not in the log$" r1.txt || fail "temperature row: $(grep -i temperature r1.txt)"
 [ "$(grep -Ec " PASS *$" r1.txt)" -eq 30 ] || fail "not 30 PASS rows in the accepted report"
 
 # Every parameter: its row holds the --json estimate and sigma (to the printed digits).

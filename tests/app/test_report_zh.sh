@@ -31,6 +31,7 @@ for text in "IMU 标定验收报告" "验收不合格" "总体结论" "会话" "
   "Allan 标准差" "回溯，3 轮" "张工"; do
   grep -qF "$text" zh.txt || fail "no \"$text\" in the report"
 done
+grep -Eq "^ *温度 +日志中没有$" zh.txt || fail "no temperature row: $(grep 温度 zh.txt)"
 [ "$(grep -Ec ' 合格 *$' zh.txt)" -gt 0 ] || fail "no row marked 合格"
 # Parameter names, units and limits stay as they are.
 for text in "gyro.scale.x" "accel.misalignment.yz" "outer_lever.z" "deg/h" "arcsec" "ug/g^2" "σ ≤ 0.01; |Δ| ≤ 0.02"; do

@@ -62,6 +62,7 @@ void sessionBlock(PageDocument& d, const CalibrationReportData& r) {
       {Report::tr("Duration"), hms(r.durationS)},
       {Report::tr("Sample rate"), number(r.rateHz, 0) + QStringLiteral(" Hz")},
       {Report::tr("Scheme"), schemeText(r.scheme, r.rounds)},
+      {Report::tr("Temperature"), temperatureText(r.result->temperature)},
       {Report::tr("Archive"),
        r.sessionId ? Report::tr("session %1").arg(*r.sessionId) : Report::tr("not archived")},
       {notesKey, r.notes.isEmpty() ? dash() : r.notes},

@@ -16,6 +16,10 @@ namespace rinscal::report {
 // "backtracking, 3 round(s)" or "traditional (one forward pass)".
 QString schemeText(Scheme scheme, int rounds);
 
+// The session's temperature (CalibrationResult::temperature): "mean 20.00 °C,
+// span 0.40 °C, rate +1.20 °C/h", or "not in the log".
+QString temperatureText(const SessionTemperature& temperature);
+
 // A value in user units as the report prints it (fixed decimals per group:
 // 5 for gyro bias in deg/h, 3 for every other group).
 QString formatUserValue(double value_user, ParamGroup group);
