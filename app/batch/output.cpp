@@ -175,6 +175,18 @@ void print_noise(const NoiseReport& noise) {
       id.static_s, id.reason.empty() ? "" : "; ", id.reason.c_str());
 }
 
+std::string temperature_text(const SessionTemperature& t) {
+  if (!t.known()) return "not in the log";
+  char text[96];
+  std::snprintf(text, sizeof text, "mean %.2f degC, span %.2f degC, rate %+.2f degC/h", t.mean_c, t.span_c(),
+                t.rate_c_per_h);
+  return text;
+}
+
+void print_temperature(const SessionTemperature& t) {
+  std::printf("temperature: %s\n", temperature_text(t).c_str());
+}
+
 std::string read_text(const std::string& filename) {
   std::ifstream in(filename, std::ios::binary);
   std::ostringstream text;

@@ -39,6 +39,10 @@ void print_passes(const char* what, const CalibrationResult& r);
 
 // The noise the filter used, where it came from, and what the data showed.
 void print_noise(const NoiseReport& noise);
+// "mean 20.00 degC, span 0.40 degC, rate +1.20 degC/h", or "not in the log".
+std::string temperature_text(const SessionTemperature& t);
+// "temperature: " and that.
+void print_temperature(const SessionTemperature& t);
 // --settings and --noise: the filter's settings and where its white noise
 // comes from (rinscal/calibration/noise_identification.h has the precedence).
 CalibrationSettings calibration_settings(const Options& o);

@@ -80,8 +80,22 @@ grep -q "short.csv: 40 usable samples, at least 100 needed to calibrate" err.txt
 # it yet), the native log keeps it, and an absurd reading is bad input (exit 2) naming the line.
 awk -F, 'BEGIN { OFS = "," } /^#/ { print; next } /^t,/ { print $0 ",temperature_c"; next } { n++; print $0 "," 20 + n / 6000 }' \
   s.csv > warm.csv
-"$rinscal" --batch --log warm.csv --limits loose.json --noise defaults --json warm.json --save-log warm.rlog > /dev/null
+"$rinscal" --batch --log warm.csv --limits loose.json --noise defaults --json warm.json --save-log warm.rlog \
+  --db a.sqlite --unit RINS-T --report warm.pdf > warm.txt
 cmp sim.json warm.json || fail "the temperature column changed the calibration"
+# Sample n of 60000 at 100 Hz reads 20 + n/6000: mean 20 + 60001/12000, span 59999/6000, 1/60 degC/s.
+grep -qx "temperature: mean 25.00 degC, span 10.00 degC, rate +60.00 degC/h" warm.txt \
+  || fail "temperature line: $(grep temperature warm.txt)"
+grep -qx "temperature: not in the log" sim.txt || fail "no temperature line: $(grep temperature sim.txt)"
+pdftotext -layout warm.pdf warm-report.txt
+grep -Eq "^ *Temperature +mean 25.00 °C, span 10.00 °C, rate \+60.00 °C/h$" warm-report.txt \
+  || fail "report temperature: $(grep -i temperature warm-report.txt)"
+"$rinscal" --batch --list-sessions --db a.sqlite > list.txt
+grep -Eq "^ +4  RINS-T .* complete +25.00 +10.00 +\+60.00  .*warm.csv" list.txt || fail "warm row: $(cat list.txt)"
+grep -Eq "^ +1  RINS-7 .* complete +- +- +-  .*s.rlog" list.txt || fail "no temperature row: $(cat list.txt)"
+"$rinscal" --batch --unit-history RINS-T --db a.sqlite > warm-history.txt
+grep -Eq "^ +4  .* (yes|no) +mean 25.00 degC, span 10.00 degC, rate \+60.00 degC/h$" warm-history.txt \
+  || fail "unit history: $(head -4 warm-history.txt)"
 "$rinscal" --batch --log warm.rlog --export-csv warm-back.csv
 tail -1 warm-back.csv | grep -q ',30$' || fail "last temperature: $(tail -1 warm-back.csv)"
 cmp <(grep -v '^#' warm-back.csv) <(grep -v '^#' warm.csv) || fail "the native log did not keep the temperatures"

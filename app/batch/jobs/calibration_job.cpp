@@ -122,6 +122,7 @@ void printCalibration(const Run& run, const CalibrationResult& result, const std
     std::printf("compared with the active parameter set of unit %s (session %lld)\n",
                 qPrintable(run.unitSerial), static_cast<long long>(session.previousSession.value_or(0)));
   print_noise(result.noise);
+  print_temperature(result.temperature);
   print_table(result, truth, acceptance);
   print_acceptance(acceptance, run.limits.name);
 }
@@ -144,6 +145,7 @@ void archiveResult(ArchiveSession& session, const Options& o, const JobInput& in
   archived.estimate = {result.estimate, result.sigma};
   if (input.simulated()) archived.truth = truth;
   archived.history = &result.history;
+  archived.temperature = result.temperature;
   archived.limitsJson = QString::fromStdString(run.limits.text);
   archived.acceptanceJson = QString::fromStdString(acceptanceJson);
   archived.passed = acceptance.passed;

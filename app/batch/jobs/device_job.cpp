@@ -110,6 +110,7 @@ int runDeviceJob(const Options& options) {
     print_passes("backtracking calibration online", r);
     for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
     print_noise(r.noise);
+    print_temperature(r.temperature);
     if (session.previousSession())
       std::printf("compared with the active parameter set of unit %s (session %lld)\n",
                   session.header().unit_serial.c_str(), static_cast<long long>(*session.previousSession()));

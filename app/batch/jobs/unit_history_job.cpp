@@ -68,10 +68,12 @@ int runUnitHistory(const Options& o) {
     std::printf("unit %s in %s: %zu session(s), %d accepted, %s to %s\n", qPrintable(serial),
                 qPrintable(archive.path()), sessions.size(), accepted,
                 qPrintable(utc(sessions.front().time_s)), qPrintable(utc(sessions.back().time_s)));
-    std::printf("%8s  %-20s  %-16s  %s\n", "session", "started (UTC)", "station", "accepted");
+    std::printf("%8s  %-20s  %-16s  %-8s  %s\n", "session", "started (UTC)", "station", "accepted",
+                "temperature");
     for (int i = 0; i < h->sessions.size(); ++i)
-      std::printf("%8s  %-20s  %-16s  %s\n", sessions[i].label.c_str(), qPrintable(utc(sessions[i].time_s)),
-                  qPrintable(h->sessions[i].station), sessions[i].accepted ? "yes" : "no");
+      std::printf("%8s  %-20s  %-16s  %-8s  %s\n", sessions[i].label.c_str(),
+                  qPrintable(utc(sessions[i].time_s)), qPrintable(h->sessions[i].station),
+                  sessions[i].accepted ? "yes" : "no", temperature_text(h->sessions[i].temperature).c_str());
     std::printf(
         "\nrepeatability over the accepted sessions (outliers left out; an outlier lies more than %g robust\n"
         "standard deviations from the median): sd/sigma near 1 means the sigmas are honest and the unit"
