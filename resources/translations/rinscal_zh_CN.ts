@@ -147,6 +147,18 @@
         <source>Predicted calibration 1-sigma: at most %1 % of the default limits (%2)</source>
         <translation>预测标定 1σ：最大为默认限值的 %1 %（%2）</translation>
     </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>The column of the IMU temperature, from 1; none: the log has none</source>
+        <translation>IMU 温度所在的列，从 1 起；无：日志中没有温度</translation>
+    </message>
+    <message>
+        <source>C: degrees Celsius, K: kelvin, F: degrees Fahrenheit</source>
+        <translation>C：摄氏度，K：开尔文，F：华氏度</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>
@@ -933,6 +945,18 @@ Warning: </source>
         <source>passed: %1</source>
         <translation>通过：%1</translation>
     </message>
+    <message>
+        <source>not in the log</source>
+        <translation>日志中没有</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>mean %1 °C, span %2 °C, rate %3 °C/h</source>
+        <translation>均值 %1 °C，温度范围 %2 °C，温变率 %3 °C/h</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>
@@ -1584,6 +1608,26 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
         <source>Cannot export the plot</source>
         <translation>无法导出曲线</translation>
     </message>
+    <message>
+        <source>time since the first sample (s)</source>
+        <translation>自首个采样起的时间 (s)</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>IMU temperature</source>
+        <translation>IMU 温度</translation>
+    </message>
+    <message>
+        <source>Temperature: %1</source>
+        <translation>温度：%1</translation>
+    </message>
+    <message>
+        <source>(the log&apos;s samples are not open here)</source>
+        <translation>（此处未打开该日志的采样）</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::DevicePanel</name>
@@ -1901,6 +1945,10 @@ line %1: %2</source>
         <source>An IMR log&apos;s header gives its rate</source>
         <translation>IMR 日志的文件头给出其采样率</translation>
     </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::ImportPreviewPlot</name>
@@ -1939,6 +1987,14 @@ line %1: %2</source>
     <message>
         <source>Gimbal angles: none in this import</source>
         <translation>框架角：此次导入中没有</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>IMU</source>
+        <translation>IMU</translation>
     </message>
 </context>
 <context>
@@ -2959,6 +3015,10 @@ The navigation computer&apos;s compensation should then be updated; the change i
     <message>
         <source>Model check: %1</source>
         <translation>模型检验：%1</translation>
+    </message>
+    <message>
+        <source>Temperature: %1.</source>
+        <translation>温度：%1。</translation>
     </message>
 </context>
 <context>

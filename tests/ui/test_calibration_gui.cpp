@@ -10,6 +10,7 @@
 // Runs: the 600 s short path of tests/app/test_batch.sh (outer and inner
 // rotations) simulated at 100 Hz, backtracking 1 round (about 1-2 s each);
 // the cancel test uses Table 2 (1800 s) at 100 Hz so the reverse pass lasts.
+#include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_intervalcurve.h>
 
@@ -33,6 +34,7 @@
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QThread>
@@ -442,7 +444,18 @@ class TestCalibrationGui : public QObject {
     sc.rate_hz = 100.0;
     sc.unit_serial = "RINS-LOG-7";
     const QString logFile = file(QStringLiteral("session.rlog"));
-    write_native_log(simulate_log(sc), QFile::encodeName(logFile).toStdString());
+    // The unit warms at 0.01 degC/s (36 degC/h) from 20 degC.
+    ImuLog log = simulate_log(sc);
+    log.header.has_temperature = true;
+    double sum = 0.0, lo = 1e9, hi = -1e9;
+    for (ImuSample& s : log.samples) {
+      s.temperature_c = 20.0 + 0.01 * (s.t_s - log.samples.front().t_s);
+      sum += s.temperature_c;
+      lo = std::min(lo, s.temperature_c);
+      hi = std::max(hi, s.temperature_c);
+    }
+    const double mean = sum / static_cast<double>(log.samples.size());
+    write_native_log(log, QFile::encodeName(logFile).toStdString());
     auto w = makeWindow(file(QStringLiteral("log.sqlite")));
     CalibrationWorkbench* wb = w->calibration();
     QSignalSpy loaded(w->logLoader(), &LogLoader::loaded);
@@ -462,6 +475,39 @@ class TestCalibrationGui : public QObject {
     QCOMPARE(int(sessions[0].source), int(db::SessionSource::Log));
     QCOMPARE(sessions[0].unitSerial, QStringLiteral("RINS-LOG-7"));
     QCOMPARE(sessions[0].logSha256.size(), 64);
+    // The session's temperature: in the results, archived, and plotted over time.
+    const SessionTemperature& t = sessions[0].temperature;
+    QCOMPARE(t.samples, log.samples.size());
+    QVERIFY2(std::abs(t.mean_c - mean) < 1e-9 && std::abs(t.span_c() - (hi - lo)) < 1e-9 &&
+                 std::abs(t.rate_c_per_h - 36.0) < 1e-6,
+             qPrintable(QStringLiteral("%1 %2 %3").arg(t.mean_c).arg(t.span_c()).arg(t.rate_c_per_h)));
+    QCOMPARE(wb->results()->temperatureLabel()->text(),
+             QStringLiteral("Temperature: mean %1 \u00b0C, span %2 \u00b0C, rate +36.00 \u00b0C/h.")
+                 .arg(mean, 0, 'f', 2)
+                 .arg(hi - lo, 0, 'f', 2));
+    QwtPlot* plot = wb->convergence()->temperaturePlot();
+    const QwtPlotItemList items = plot->itemList(QwtPlotItem::Rtti_PlotCurve);
+    QCOMPARE(items.size(), 1);
+    const auto* curve = static_cast<const QwtPlotCurve*>(items[0]);
+    QVERIFY(curve->dataSize() <= 2000 && curve->dataSize() >= 1000);
+    // Each point is the mean of a run of consecutive samples: on the ramp.
+    for (std::size_t i : {std::size_t(0), curve->dataSize() - 1}) {
+      const QPointF p = curve->sample(i);
+      QVERIFY2(std::abs(p.y() - (20.0 + 0.01 * p.x())) < 1e-9, qPrintable(QString::number(p.y())));
+    }
+    QVERIFY(plot->title().text().startsWith(QStringLiteral("Temperature: mean ")));
+    wb->results()->grab().save(screenshotPath(QStringLiteral("results_view_temperature")));
+    wb->convergence()->figureTabs()->setCurrentWidget(plot);
+    QCoreApplication::processEvents();
+    wb->convergence()->grab().save(screenshotPath(QStringLiteral("convergence_temperature")));
+    // Opened again from the archive: the summary, without the samples.
+    QVERIFY(wb->archiveBrowser()->openSession(sessions[0].id));
+    QCOMPARE(wb->results()->temperatureLabel()->text(),
+             QStringLiteral("Temperature: mean %1 \u00b0C, span %2 \u00b0C, rate +36.00 \u00b0C/h.")
+                 .arg(mean, 0, 'f', 2)
+                 .arg(hi - lo, 0, 'f', 2));
+    QVERIFY(plot->itemList(QwtPlotItem::Rtti_PlotCurve).isEmpty());
+    QVERIFY(plot->title().text().endsWith(QStringLiteral("(the log's samples are not open here)")));
   }
 
   void aDelayTheModelLeavesOutRejectsTheRunInTheWindow() {

@@ -329,19 +329,46 @@ class TestImportDialog : public QObject {
     QVERIFY(e->okButton()->isEnabled());
     QCOMPARE(ImportDialog::recentProfiles().size(), 1);
 
-    // The temperature mapping, which the form has no row for, is saved as the loaded profile had it.
+    // The temperature mapping: a loaded profile's shows in its row and the
+    // preview plots it (layout (a)'s third column reads 21.5); as saved, the
+    // row's column and unit, or none.
+    QVERIFY(!e->previewPlot()->temperaturePlot()->isVisibleTo(e));
     const QString warm = file(QStringLiteral("warm.json")), resaved = file(QStringLiteral("warm-again"));
     text = write_import_profile(p);
     text.replace(text.find("\"rate_hz\""), 0, "\"temperature\": {\"column\": 3, \"unit\": \"C\"}, ");
     std::ofstream(QFile::encodeName(warm).toStdString()) << text;
     dialogs_->queueFileName(warm);
     QTest::mouseClick(child<QPushButton>(e, "loadProfileButton"), Qt::LeftButton);
+    QCOMPARE(child<QSpinBox>(e->form(), "temperatureColumn")->value(), 3);
+    QCOMPARE(child<QComboBox>(e->form(), "temperatureUnit")->currentData().toString(), QStringLiteral("C"));
+    QVERIFY(child<QComboBox>(e->form(), "temperatureUnit")->isEnabled());
+    e->validateNow();
+    QVERIFY2(e->okButton()->isEnabled(), qPrintable(e->validationLabel()->text()));
+    QwtPlot* temperature = e->previewPlot()->temperaturePlot();
+    QVERIFY(temperature->isVisibleTo(e));
+    const auto warmCurves = curves(temperature);
+    QCOMPARE(int(warmCurves.size()), 1);
+    QVERIFY(warmCurves[0]->dataSize() >= 6000);
+    for (std::size_t i : {std::size_t(0), std::size_t(5999)}) QCOMPARE(warmCurves[0]->sample(i).y(), 21.5);
+    e->linesView()->moveCursor(QTextCursor::Start);
+    QCoreApplication::processEvents();
+    e->grab().save(screenshotPath(QStringLiteral("import_preview_temperature")));
+    choose(e->form(), "temperatureUnit", QStringLiteral("F"));
     dialogs_->queueFileName(resaved);
     QTest::mouseClick(child<QPushButton>(e, "saveProfileButton"), Qt::LeftButton);
     const ImportProfile q = load_import_profile(QFile::encodeName(resaved + ".json").toStdString());
     QVERIFY(q.temperature.has_value());
     QCOMPARE(int(q.temperature->column), 3);
-    QCOMPARE(QString::fromStdString(q.temperature->unit), QStringLiteral("C"));
+    QCOMPARE(QString::fromStdString(q.temperature->unit), QStringLiteral("F"));
+    // None: the unit is not asked for, the profile has no mapping and the preview no plot.
+    setColumn(e->form(), "temperatureColumn", 0);
+    QCOMPARE(child<QSpinBox>(e->form(), "temperatureColumn")->text(), QStringLiteral("none"));
+    QVERIFY(!child<QComboBox>(e->form(), "temperatureUnit")->isEnabled());
+    e->validateNow();
+    QVERIFY(!temperature->isVisibleTo(e));
+    dialogs_->queueFileName(resaved);
+    QTest::mouseClick(child<QPushButton>(e, "saveProfileButton"), Qt::LeftButton);
+    QVERIFY(!load_import_profile(QFile::encodeName(resaved + ".json").toStdString()).temperature);
   }
 
   void imrWithAGimbalLogChosenInTheDialog() {

@@ -118,6 +118,7 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
   }
   if (!haveEstimate) return fail(QStringLiteral("session %1 has no estimate").arg(sessionId));
   if (const auto h = archive.loadHistory(sessionId)) result->history = db::historyPoints(*h);
+  result->temperature = session->temperature;
   result->ok = session->state == db::SessionState::Complete;
   result->cancelled = session->state == db::SessionState::Aborted;
   if (!result->history.empty()) {

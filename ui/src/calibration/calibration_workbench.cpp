@@ -270,6 +270,8 @@ bool CalibrationWorkbench::run() {
     return false;
   }
   convergence_->setTruth(job.scenario ? std::optional<ImuErrors>(job.scenario->truth) : std::nullopt);
+  convergence_->setTemperature({}, nullptr);
+  runLog_ = job.log;
   results_->clear();
   return true;
 }
@@ -306,6 +308,9 @@ void CalibrationWorkbench::showOutcome(const CalibrationOutcome& o) {
                    o.sessionId);
   panel_->showFinished(text, o.state == db::SessionState::Complete);
   window_->statusBar()->showMessage(text, 8000);
+  convergence_->setTemperature(o.result ? o.result->temperature : SessionTemperature{},
+                               runLog_ ? &runLog_->samples : nullptr);
+  runLog_.reset();
   if (o.state != db::SessionState::Failed) {
     results_->setOutcome(o);
     verification_->setResults(o);
@@ -317,6 +322,8 @@ void CalibrationWorkbench::showOutcome(const CalibrationOutcome& o) {
 void CalibrationWorkbench::showArchived(const CalibrationOutcome& o) {
   convergence_->setTruth(o.truth);
   convergence_->setHistory(o.result->history);
+  // The archive keeps the summary, not the samples.
+  convergence_->setTemperature(o.result->temperature, nullptr);
   results_->setOutcome(o);
   verification_->setResults(o);
   resultsDock_->raise();

@@ -3,7 +3,10 @@
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
 #include <qwt_picker_machine.h>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
@@ -22,6 +25,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "rinscal/report/calibration_text.h"
 #include "rinscal/report/convergence_plot.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
@@ -134,6 +138,21 @@ ConvergenceView::ConvergenceView(DialogProvider* dialogs, QWidget* parent)
     }
     tabs_->addTab(box, tr("Fig. %1 \u00b7 %2").arg(f + 1).arg(figures[f].caption));
   }
+  temperature_ = new QwtPlot(tabs_);
+  temperature_->setObjectName(QStringLiteral("temperaturePlot"));
+  temperature_->setCanvasBackground(Qt::white);
+  if (auto* canvas = qobject_cast<QwtPlotCanvas*>(temperature_->canvas()))
+    canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
+  auto* grid = new QwtPlotGrid;
+  grid->setPen(QColor(220, 220, 220), 0.0, Qt::DotLine);
+  grid->attach(temperature_);
+  temperature_->setAxisTitle(QwtPlot::yLeft, QwtText(QStringLiteral("\u00b0C"), QwtText::PlainText));
+  temperature_->setAxisTitle(QwtPlot::xBottom,
+                             QwtText(tr("time since the first sample (s)"), QwtText::PlainText));
+  new ValuePicker(temperature_->canvas(), QStringLiteral("\u00b0C"));
+  report::setPlotFontSize(*temperature_, 8.0);
+  tabs_->addTab(temperature_, tr("Temperature"));
+  setTemperature({}, nullptr);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
   layout->addLayout(top);
@@ -146,6 +165,45 @@ ConvergenceView::ConvergenceView(DialogProvider* dialogs, QWidget* parent)
   connect(redraw_, &QTimer::timeout, this, &ConvergenceView::refreshNow);
   connect(showError_, &QCheckBox::toggled, this, &ConvergenceView::setShowError);
   connect(resetZoomButton, &QToolButton::clicked, this, &ConvergenceView::resetZoom);
+}
+
+void ConvergenceView::setTemperature(const SessionTemperature& summary,
+                                     const std::vector<ImuSample>* samples) {
+  temperature_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+  QVector<QPointF> points;
+  std::size_t readings = 0;
+  if (samples)
+    for (const ImuSample& s : *samples) readings += s.has_temperature();
+  if (readings > 0) {
+    // Means of equal runs of readings: a 30-minute 1000 Hz log is 1.8 million.
+    const std::size_t per = (readings + kTemperaturePoints - 1) / kTemperaturePoints;
+    const double t0 = samples->front().t_s;
+    double st = 0.0, sy = 0.0;
+    std::size_t n = 0;
+    for (const ImuSample& s : *samples) {
+      if (!s.has_temperature()) continue;
+      st += s.t_s - t0;
+      sy += s.temperature_c;
+      if (++n == per) {
+        points.append({st / n, sy / n});
+        st = sy = 0.0;
+        n = 0;
+      }
+    }
+    if (n > 0) points.append({st / n, sy / n});
+    auto* c = new QwtPlotCurve(tr("IMU temperature"));
+    c->setPen(QColor(200, 110, 0), 1.5);
+    c->setSamples(points);
+    c->attach(temperature_);
+  }
+  QString title = tr("Temperature: %1").arg(report::temperatureText(summary));
+  if (summary.known() && points.isEmpty())
+    title += QStringLiteral("\n") + tr("(the log's samples are not open here)");
+  QwtText text(title, QwtText::PlainText);
+  text.setRenderFlags(Qt::AlignHCenter | Qt::TextWordWrap);  // the dock may be narrow
+  temperature_->setTitle(text);
+  report::setPlotFontSize(*temperature_, 8.0);
+  temperature_->replot();
 }
 
 void ConvergenceView::setRedrawIntervalMs(int ms) { redraw_->setInterval(ms); }

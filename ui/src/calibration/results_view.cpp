@@ -259,6 +259,10 @@ ResultsView::ResultsView(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   noise_->setObjectName(QStringLiteral("resultsNoise"));
   noise_->setWordWrap(true);
   noise_->setTextFormat(Qt::PlainText);
+  temperature_ = new QLabel(this);
+  temperature_->setObjectName(QStringLiteral("resultsTemperature"));
+  temperature_->setWordWrap(true);
+  temperature_->setTextFormat(Qt::PlainText);
   table_ = new QTableView(this);
   table_->setObjectName(QStringLiteral("resultsTable"));
   table_->setModel(model_);
@@ -310,6 +314,7 @@ ResultsView::ResultsView(DialogProvider* dialogs, QWidget* parent) : QWidget(par
   v->addWidget(verdict_);
   v->addWidget(header_);
   v->addWidget(noise_);
+  v->addWidget(temperature_);
   v->addWidget(table_, 1);
   v->addLayout(buttons);
 
@@ -324,6 +329,8 @@ void ResultsView::clear() {
   header_->clear();
   noise_->clear();
   noise_->hide();
+  temperature_->clear();
+  temperature_->hide();
   updateButtons();
 }
 
@@ -407,6 +414,10 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
                                                  : QStringLiteral("color: #666;"));
   }
   noise_->show();
+  const SessionTemperature& t = o.result ? o.result->temperature : SessionTemperature{};
+  temperature_->setText(tr("Temperature: %1.").arg(report::temperatureText(t)));
+  temperature_->setStyleSheet(t.known() ? QString() : QStringLiteral("color: #666;"));
+  temperature_->show();
   table_->resizeColumnsToContents();
   updateButtons();
 }

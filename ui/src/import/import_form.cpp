@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -305,6 +306,35 @@ struct AngleRows {
   }
 };
 
+// The IMU temperature: a column and its unit, or none (column 0).
+struct TemperatureRows {
+  QSpinBox* column = nullptr;
+  QComboBox* unit = nullptr;
+
+  void add(QFormLayout* form, QWidget* parent) {
+    column = new QSpinBox(parent);
+    column->setObjectName(QStringLiteral("temperatureColumn"));
+    column->setRange(0, 9999);
+    column->setSpecialValueText(QObject::tr("none"));
+    column->setToolTip(QObject::tr("The column of the IMU temperature, from 1; none: the log has none"));
+    unit = unitCombo(parent, QStringLiteral("temperatureUnit"), ImportUnits::Temperature);
+    unit->setToolTip(QObject::tr("C: degrees Celsius, K: kelvin, F: degrees Fahrenheit"));
+    form->addRow(QObject::tr("Column, unit"), row(parent, {column, unit}));
+  }
+  void updateEnabled() { unit->setEnabled(column->value() > 0); }
+  std::optional<TemperatureColumn> value() const {
+    if (column->value() == 0) return std::nullopt;
+    TemperatureColumn t;
+    t.column = static_cast<std::size_t>(column->value());
+    t.unit = wordOf(unit);
+    return t;
+  }
+  void set(const std::optional<TemperatureColumn>& t) {
+    column->setValue(t ? static_cast<int>(t->column) : 0);
+    if (t) setWord(unit, t->unit);
+  }
+};
+
 QGroupBox* group(QWidget* parent, const QString& title, const char* name, QFormLayout*& form) {
   auto* g = new QGroupBox(title, parent);
   g->setObjectName(QLatin1String(name));
@@ -337,9 +367,9 @@ struct ImportForm::Sections {
   QLineEdit* longitude = nullptr;
   QLineEdit* height = nullptr;
   QLineEdit* serial = nullptr;
+  QGroupBox* temperatureBox = nullptr;
+  TemperatureRows temperature;
   std::string name, comment;  // of a loaded profile, written back when it is saved
-  // The form has no row for it yet: a loaded profile's mapping is kept as it was.
-  std::optional<TemperatureColumn> temperature;
 };
 
 ImportForm::ImportForm(QWidget* parent) : QWidget(parent), s_(std::make_unique<Sections>()) {
@@ -355,6 +385,8 @@ ImportForm::ImportForm(QWidget* parent) : QWidget(parent), s_(std::make_unique<S
   s.gyro.add(f, s.gyroBox, QStringLiteral("gyro"), true);
   s.accelBox = group(this, tr("Accelerometers"), "accelGroup", f);
   s.accel.add(f, s.accelBox, QStringLiteral("accel"), false);
+  s.temperatureBox = group(this, tr("Temperature"), "temperatureGroup", f);
+  s.temperature.add(f, s.temperatureBox);
 
   QGroupBox* gimbalBox = group(this, tr("Gimbal angles"), "gimbalGroup", f);
   s.gimbalSource = wordCombo(gimbalBox, QStringLiteral("gimbalSource"),
@@ -401,10 +433,10 @@ ImportForm::ImportForm(QWidget* parent) : QWidget(parent), s_(std::make_unique<S
   f->addRow(tr("Height (m)"), s.height);
   f->addRow(tr("Unit serial"), s.serial);
 
-  for (QWidget* w :
-       {static_cast<QWidget*>(s.layoutBox), static_cast<QWidget*>(s.timeBox),
-        static_cast<QWidget*>(s.gyroBox), static_cast<QWidget*>(s.accelBox), static_cast<QWidget*>(gimbalBox),
-        static_cast<QWidget*>(s.gimbalLogBox), static_cast<QWidget*>(unitBox)})
+  for (QWidget* w : {static_cast<QWidget*>(s.layoutBox), static_cast<QWidget*>(s.timeBox),
+                     static_cast<QWidget*>(s.gyroBox), static_cast<QWidget*>(s.accelBox),
+                     static_cast<QWidget*>(s.temperatureBox), static_cast<QWidget*>(gimbalBox),
+                     static_cast<QWidget*>(s.gimbalLogBox), static_cast<QWidget*>(unitBox)})
     v->addWidget(w);
   v->addStretch(1);
 
@@ -429,7 +461,9 @@ ImportForm::~ImportForm() = default;
 
 void ImportForm::updateEnabled() {
   Sections& s = *s_;
-  for (QWidget* w : {s.layoutBox, s.timeBox, s.gyroBox, s.accelBox}) w->setEnabled(!imr_);
+  // NovAtel IMR has no temperature field (docs/formats.md).
+  for (QWidget* w : {s.layoutBox, s.timeBox, s.gyroBox, s.accelBox, s.temperatureBox}) w->setEnabled(!imr_);
+  s.temperature.updateEnabled();
   s.rate->setEnabled(!imr_);
   s.rate->setToolTip(imr_ ? tr("An IMR log's header gives its rate") : tr("The nominal output rate"));
   // An IMR log has no encoder columns: its angles come from a gimbal log.
@@ -476,7 +510,7 @@ ImportProfile ImportForm::words() const {
     p.gyro = s.gyro.value();
     p.accel = s.accel.value();
     if (gimbalSource() == GimbalSource::LogColumns) p.gimbal = s.angles.value();
-    p.temperature = s.temperature;
+    p.temperature = s.temperature.value();
     p.rate_hz = numberOf(s.rate);
   }
   p.site = {units::deg(numberOf(s.latitude)), units::deg(numberOf(s.longitude)), numberOf(s.height)};
@@ -492,8 +526,8 @@ void ImportForm::setWords(const ImportProfile& p) {
     const QSignalBlocker quiet(this);  // one changed() for the whole profile
     s.name = p.name;
     s.comment = p.comment;
-    s.temperature = p.temperature;
     if (p.has_text_layout) {
+      s.temperature.set(p.temperature);
       s.layout.set(p.text);
       s.time.set(p.time);
       s.gyro.set(p.gyro);

@@ -18,7 +18,7 @@ namespace rinscal::ui {
 
 namespace {
 
-enum class Quantity { Gyro, Accel, Outer, Inner };
+enum class Quantity { Gyro, Accel, Outer, Inner, Temperature };
 
 // One quantity of the preview's samples against time since the first sample.
 class PreviewSeries : public QwtSeriesData<QPointF> {
@@ -40,6 +40,8 @@ class PreviewSeries : public QwtSeriesData<QPointF> {
         return {t, s[i].dv_m_s[axis_] / dt_s};
       case Quantity::Outer:
         return {t, units::to_deg(s[i].outer_rad)};
+      case Quantity::Temperature:
+        return {t, s[i].temperature_c};
       case Quantity::Inner:
         break;
     }
@@ -80,8 +82,9 @@ ImportPreviewPlot::ImportPreviewPlot(QWidget* parent) : QWidget(parent) {
   plots_[0] = newPlot(this, tr("Gyros"), tr("deg/s"));
   plots_[1] = newPlot(this, tr("Accelerometers"), tr("m/s^2"));
   plots_[2] = newPlot(this, tr("Gimbal angles"), tr("deg"));
-  const char* names[3] = {"gyroPreview", "accelPreview", "gimbalPreview"};
-  for (int i = 0; i < 3; ++i) {
+  plots_[3] = newPlot(this, tr("Temperature"), QStringLiteral("\u00b0C"));
+  const char* names[4] = {"gyroPreview", "accelPreview", "gimbalPreview", "temperaturePreview"};
+  for (int i = 0; i < 4; ++i) {
     plots_[i]->setObjectName(QLatin1String(names[i]));
     v->addWidget(plots_[i], 1);
   }
@@ -109,7 +112,11 @@ void ImportPreviewPlot::setPreview(std::shared_ptr<const ImportPreview> preview)
       add(plots_[2], tr("outer"), Quantity::Outer, 0, axisColors[0]);
       add(plots_[2], tr("inner"), Quantity::Inner, 0, axisColors[2]);
     }
+    if (preview_->header.has_temperature)
+      add(plots_[3], tr("IMU"), Quantity::Temperature, 0, QColor(200, 110, 0));
   }
+  // Only a profile that maps the temperature has one to show.
+  plots_[3]->setVisible(samples && preview_->header.has_temperature);
   plots_[2]->setTitle(QwtText(samples && !preview_->header.has_gimbal
                                   ? tr("Gimbal angles: none in this import")
                                   : tr("Gimbal angles"),

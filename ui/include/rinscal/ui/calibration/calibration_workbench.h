@@ -21,6 +21,9 @@ class QAction;
 class QDockWidget;
 class QMenu;
 
+namespace rinscal {
+struct ImuLog;
+}
 namespace rinscal::db {
 class Archive;
 }
@@ -115,6 +118,8 @@ class CalibrationWorkbench : public QObject {
   QDockWidget* verificationDock_ = nullptr;
   QAction* cancelAction_ = nullptr;
   bool deviceRun_ = false;  // the Device dock's session, started from the panel, runs
+  // The log of the run (source Log), whose temperature the plots show with its outcome.
+  std::shared_ptr<const ImuLog> runLog_;
   QElapsedTimer deviceClock_;
 };
 

@@ -5,15 +5,18 @@
 // single-shot timer (about 25 Hz), never per point. Legend items toggle their
 // parameter's curves, the left button zooms (right: back), the middle button
 // pans, a picker shows the value under the cursor; with a known truth the
-// curves can show the error against it.
+// curves can show the error against it. A last tab plots the temperature of
+// the session's log over time.
 
 #include <QWidget>
 #include <optional>
 #include <vector>
 
 #include "rinscal/calibration/calibrator.h"
+#include "rinscal/nav/imu.h"
 
 class QCheckBox;
+class QwtPlot;
 class QLabel;
 class QTabWidget;
 class QTimer;
@@ -40,6 +43,7 @@ class ConvergenceView : public QWidget {
   QTabWidget* figureTabs() const { return tabs_; }
   // Refreshes done so far (the redraws are throttled, tests count them).
   int refreshCount() const { return refreshes_; }
+  QwtPlot* temperaturePlot() const { return temperature_; }
   // Interval of the coalescing redraw timer (ms, default 40).
   void setRedrawIntervalMs(int ms);
 
@@ -57,6 +61,12 @@ class ConvergenceView : public QWidget {
   // The truth of a simulated session; enables "error against truth".
   void setTruth(const std::optional<rinscal::ImuErrors>& truth);
   void setShowError(bool on);
+  // The session's temperature: titled with its summary, and over time from
+  // the samples of its log (kept as at most kTemperaturePoints means of
+  // consecutive samples). No samples (a simulation, a session from the
+  // archive): the summary alone.
+  void setTemperature(const rinscal::SessionTemperature& summary,
+                      const std::vector<rinscal::ImuSample>* samples);
   void resetZoom();
   void refreshNow();
 
@@ -64,7 +74,10 @@ class ConvergenceView : public QWidget {
   void promptExport(int plot);
   void syncLegend(report::ConvergencePlot* plot);
 
+  static constexpr std::size_t kTemperaturePoints = 2000;
+
   DialogProvider* dialogs_;
+  QwtPlot* temperature_ = nullptr;
   std::vector<HistoryPoint> history_;
   std::vector<report::ConvergencePlot*> plots_;
   std::vector<std::vector<QString>> hidden_;  // per plot, titles of hidden parameters

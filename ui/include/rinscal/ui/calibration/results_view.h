@@ -3,9 +3,9 @@
 // of the paper's Table 4 (parameter, estimate, 1-sigma, the unit's active set,
 // change, acceptance limit, verdict per row; truth and error when simulated)
 // with the overall verdict, the noise the filter used with its origin and
-// whether the sigma is consistent with the data; copy as text or CSV, export JSON, the compensation
-// file and the PDF report (report::writeCalibrationPdf, as the batch mode), and "Make
-// active for this unit" (confirmed through the dialog wrapper, audited by the archive).
+// whether the sigma is consistent with the data, the session's temperature; copy as text or CSV, export JSON,
+// the compensation file and the PDF report (report::writeCalibrationPdf, as the batch mode), and "Make active
+// for this unit" (confirmed through the dialog wrapper, audited by the archive).
 
 #include <QAbstractTableModel>
 #include <QWidget>
@@ -69,6 +69,7 @@ class ResultsView : public QWidget {
   QTableView* table() const { return table_; }
   QLabel* verdictLabel() const { return verdict_; }
   QLabel* noiseLabel() const { return noise_; }
+  QLabel* temperatureLabel() const { return temperature_; }
   // Export > PDF report..., enabled while a complete run is shown.
   QAction* reportAction() const { return report_; }
 
@@ -96,6 +97,7 @@ class ResultsView : public QWidget {
   QLabel* verdict_ = nullptr;
   QLabel* header_ = nullptr;
   QLabel* noise_ = nullptr;
+  QLabel* temperature_ = nullptr;
   QPushButton* copy_ = nullptr;
   QPushButton* export_ = nullptr;
   QAction* copyText_ = nullptr;
