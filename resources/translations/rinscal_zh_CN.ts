@@ -3107,6 +3107,14 @@ Ended: %1</source>
         <source>Station</source>
         <translation>工位</translation>
     </message>
+    <message>
+        <source>Temperature: %1</source>
+        <translation>温度：%1</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::SignedColumnBox</name>

@@ -500,8 +500,14 @@ class TestCalibrationGui : public QObject {
     wb->convergence()->figureTabs()->setCurrentWidget(plot);
     QCoreApplication::processEvents();
     wb->convergence()->grab().save(screenshotPath(QStringLiteral("convergence_temperature")));
+    // The archive browser lists it with its mean, the span and rate in the tooltip.
+    ArchiveBrowser* browser = wb->archiveBrowser();
+    browser->refresh();
+    const QModelIndex cell = browser->proxy()->index(0, SessionListModel::Temperature);
+    QCOMPARE(cell.data().toString(), QStringLiteral("%1 \u00b0C").arg(mean, 0, 'f', 2));
+    QVERIFY(cell.data(Qt::ToolTipRole).toString().endsWith(QStringLiteral("rate +36.00 \u00b0C/h")));
     // Opened again from the archive: the summary, without the samples.
-    QVERIFY(wb->archiveBrowser()->openSession(sessions[0].id));
+    QVERIFY(browser->openSession(sessions[0].id));
     QCOMPARE(wb->results()->temperatureLabel()->text(),
              QStringLiteral("Temperature: mean %1 \u00b0C, span %2 \u00b0C, rate +36.00 \u00b0C/h.")
                  .arg(mean, 0, 'f', 2)

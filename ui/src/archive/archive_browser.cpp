@@ -127,6 +127,11 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
       case Verified:
         if (!row.verifiedDrift) return role == SortRole ? QVariant(-1.0) : QStringLiteral("\u2014");
         return role == SortRole ? QVariant(*row.verifiedDrift) : QVariant(row.verifiedText);
+      case Temperature:
+        // The mean in the column, the span and rate in its tooltip.
+        if (!r.temperature.known()) return role == SortRole ? QVariant(-1e9) : QStringLiteral("\u2014");
+        return role == SortRole ? QVariant(r.temperature.mean_c)
+                                : QVariant(QStringLiteral("%1 \u00b0C").arg(r.temperature.mean_c, 0, 'f', 2));
       default:
         return {};
     }
@@ -137,6 +142,8 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
     return row.verifiedPassed ? kPassInk : kFailInk;
   if (role == Qt::ToolTipRole && index.column() == Verified && row.verifiedDrift)
     return row.verifiedLines.join(QLatin1Char('\n'));
+  if (role == Qt::ToolTipRole && index.column() == Temperature)
+    return tr("Temperature: %1").arg(report::temperatureText(r.temperature));
   if (role == Qt::ToolTipRole)
     return tr("Session %1\nLog: %2\nNotes: %3\nSoftware: %4%5")
         .arg(r.id)
@@ -148,9 +155,9 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
 QVariant SessionListModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
   static const char* const names[] = {
-      QT_TR_NOOP("ID"),       QT_TR_NOOP("Unit"),    QT_TR_NOOP("Started (UTC)"),
-      QT_TR_NOOP("Operator"), QT_TR_NOOP("Station"), QT_TR_NOOP("Source"),
-      QT_TR_NOOP("State"),    QT_TR_NOOP("Verdict"), QT_TR_NOOP("Verified")};
+      QT_TR_NOOP("ID"),       QT_TR_NOOP("Unit"),       QT_TR_NOOP("Started (UTC)"), QT_TR_NOOP("Operator"),
+      QT_TR_NOOP("Station"),  QT_TR_NOOP("Source"),     QT_TR_NOOP("State"),         QT_TR_NOOP("Verdict"),
+      QT_TR_NOOP("Verified"), QT_TR_NOOP("Temperature")};
   return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
 }
 

@@ -36,7 +36,19 @@ class SessionListModel : public QAbstractTableModel {
  public:
   // Verified: the newest verification of the session's parameters (drift and
   // verdict), every one in the tooltip.
-  enum Column { Id, Unit, Started, Operator, Station, Source, State, Verdict, Verified, ColumnCount };
+  enum Column {
+    Id,
+    Unit,
+    Started,
+    Operator,
+    Station,
+    Source,
+    State,
+    Verdict,
+    Verified,
+    Temperature,
+    ColumnCount
+  };
   static constexpr int SortRole = Qt::UserRole + 1;
   explicit SessionListModel(QObject* parent = nullptr);
 
