@@ -24,6 +24,7 @@ add_library(rinscal_batch STATIC
   batch/jobs/path_job.cpp
   batch/jobs/design_job.cpp
   batch/jobs/campaign_job.cpp
+  batch/jobs/thermal_job.cpp
 )
 target_include_directories(rinscal_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/batch)
 target_link_libraries(rinscal_batch PUBLIC rinscal_device rinscal_report rinscal_db rinscal_core)

@@ -183,6 +183,19 @@ std::vector<QCommandLineOption> optionTable() {
            " of --limits decides (--json rinscal-verify/1, --csv, --report)."),
        nullptr},
       {"params", QStringLiteral("--verify: the parameter set to navigate with (rinscal-params/1)."), "FILE"},
+      {"thermal",
+       QStringLiteral("A thermal model (rinscal-thermal/1): --verify navigates with its parameters at each"
+                      " sample's temperature; alone, --at-temperature C states them, --compensation OUT"
+                      " writes the model for the navigation computer (rinscal-compensation 2)."),
+       "FILE"},
+      {"at-temperature",
+       QStringLiteral("--thermal: the parameters and their sigma at this temperature (degC), printed;"
+                      " --json writes them (rinscal-params/1), --compensation their compensation."),
+       "C"},
+      {"table-step",
+       QStringLiteral("--thermal --compensation: a table a step apart (degC) over the model's range (or"
+                      " --from C --to C) instead of the coefficients."),
+       "C"},
       {"session",
        QStringLiteral("--verify: navigate with the estimate of this archived session (--db); the verification"
                       " is archived with it."),
@@ -207,6 +220,7 @@ const Job kJobs[] = {
     {"export-csv", runExportCsv},
     {"allan", runAllan},
     {"verify", runVerify},
+    {"thermal", runThermal},
     {"db-push", runDbPush},
     {"unit-history", runUnitHistory},
     {"design-path", runDesignPath},
@@ -266,7 +280,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "FILE.pdf]\n"
           "Noise:        rinscal --batch --allan --log FILE [--json OUT.json] [--csv OUT.csv]\n"
           "Verification: rinscal --batch --verify (--log FILE | --simulate [--scenario FILE])\n"
-          "                (--params P.json | --db ARCHIVE --session N) [--limits FILE]\n"
+          "                (--params P.json | --thermal T.json | --db ARCHIVE --session N) [--limits FILE]\n"
           "                [--json OUT.json] [--csv OUT.csv] [--report OUT.pdf]\n"
           "Import:       every --log job reads other layouts with --import-profile PROFILE.json\n"
           "                [--gimbal-log FILE]; e.g. --log unit.txt --import-profile lab.json --export-csv "
@@ -276,6 +290,10 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "OUT.pdf]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"
           "                [--settings FILE] [--log FILE] [--seed N] --save-path OUT.json\n"
+          "Thermal:      rinscal --batch --thermal T.json --at-temperature C [--json P.json] [--compensation "
+          "OUT]\n"
+          "              rinscal --batch --thermal T.json --compensation OUT [--table-step C [--from C --to "
+          "C]]\n"
           "Campaign:     rinscal --batch --design-campaign --from C --to C --step C [--up-and-down]\n"
           "                [--soak-s S] [--time-constant-s S] [--chamber-rate-c-per-min R]\n"
           "                [--path FILE] [--save-campaign OUT.json]\n"

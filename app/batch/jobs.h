@@ -14,11 +14,12 @@ int runListSessions(const Options& options);    // --list-sessions     (list_ses
 int runExportCsv(const Options& options);       // --export-csv        (export_csv_job.cpp)
 int runAllan(const Options& options);           // --allan             (allan_job.cpp)
 int runVerify(const Options& options);          // --verify            (verify_job.cpp)
+int runThermal(const Options& options);         // --thermal           (thermal_job.cpp)
 int runDeviceJob(const Options& options);       // --device            (device_job.cpp)
 int runDbPush(const Options& options);          // --db-push           (push_job.cpp)
 int runUnitHistory(const Options& options);     // --unit-history      (unit_history_job.cpp)
 int runDesignPath(const Options& options);      // --design-path       (design_job.cpp)
-int runDesignCampaign(const Options& options);  // --design-campaign (campaign_job.cpp)
+int runDesignCampaign(const Options& options);  // --design-campaign   (campaign_job.cpp)
 int runCalibration(const Options& options);     // --log / --simulate  (calibration_job.cpp)
 
 // The path --design-path designs from the options (--duration or --shortest,

@@ -149,6 +149,12 @@ add_test(NAME app.design_campaign
           ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 set_tests_properties(app.design_campaign PROPERTIES TIMEOUT 60)
 
+# A thermal model in use: --verify --thermal, --at-temperature, the thermal compensation.
+add_test(NAME app.thermal_use
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_thermal_use.sh $<TARGET_FILE:rinscal>
+          ${CMAKE_CURRENT_BINARY_DIR}/thermal_use)
+set_tests_properties(app.thermal_use PROPERTIES TIMEOUT 120)
+
 # The emulator's timed faults: which fires at which emulated time.
 rinscal_gtest(test_fault_schedule test_fault_schedule.cpp)
 target_link_libraries(test_fault_schedule PRIVATE rinscal_emulator)

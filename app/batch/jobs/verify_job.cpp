@@ -1,6 +1,8 @@
 // rinscal --batch --verify (--log FILE | --simulate [--scenario FILE])
-//   (--params P.json | --db ARCHIVE --session N) [--json OUT.json] [--csv OUT.csv] [--report OUT.pdf]:
-// free inertial navigation of the log with the parameter set and with the
+//   (--params P.json | --thermal T.json | --db ARCHIVE --session N) [--json OUT.json] [--csv OUT.csv]
+//   [--report OUT.pdf]:
+// free inertial navigation of the log with the parameter set (or a thermal
+// model's, at each sample's temperature) and with the
 // nominal model (no compensation), both in one pass over the streamed log;
 // the figures, the drift limit's verdict (rinscal-limits/1), rinscal-verify/1,
 // the error series, the report page, and the archive entry with the session
@@ -21,6 +23,7 @@
 #include "rinscal/db/provenance.h"
 #include "rinscal/io/document/params_json.h"
 #include "rinscal/io/document/settings_file.h"
+#include "rinscal/io/document/thermal_file.h"
 #include "rinscal/math/units.h"
 #include "rinscal/report/verification_report.h"
 #include "rinscal/simulation/scenario.h"
@@ -77,10 +80,15 @@ struct Parameters {
   ImuErrors value;
   std::string name;
   std::optional<qint64> sessionId;
+  std::optional<ThermalModel> thermal;  // --thermal: value is its at_reference
 };
 
 Parameters parametersToVerify(const Options& o, db::Archive& archive, const JobInput& input) {
-  if (o.isSet("params")) return {load_params(o.text("params")).value, o.text("params"), std::nullopt};
+  if (o.isSet("params")) return {load_params(o.text("params")).value, o.text("params"), std::nullopt, {}};
+  if (o.isSet("thermal")) {
+    const ThermalModel model = load_thermal(o.text("thermal")).model;
+    return {model.at_reference, o.text("thermal") + " at the log's temperature", std::nullopt, model};
+  }
   if (o.isSet("session")) {
     open_archive(archive, o, o.value("db"));
     const auto sessionId = static_cast<qint64>(o.number("session", 1.0));
@@ -90,10 +98,11 @@ Parameters parametersToVerify(const Options& o, db::Archive& archive, const JobI
     if (!estimate)
       throw Failure{kBadInput,
                     o.text("db") + ": session " + o.text("session") + " has no parameter estimate"};
-    return {estimate->parameters().value, "session " + o.text("session") + " of " + o.text("db"), sessionId};
+    return {
+        estimate->parameters().value, "session " + o.text("session") + " of " + o.text("db"), sessionId, {}};
   }
-  if (input.simulated()) return {input.scenario()->truth, "the simulated truth", std::nullopt};
-  throw Failure{kBadInput, "--verify needs --params P.json or --db ARCHIVE --session N"};
+  if (input.simulated()) return {input.scenario()->truth, "the simulated truth", std::nullopt, {}};
+  throw Failure{kBadInput, "--verify needs --params P.json, --thermal T.json or --db ARCHIVE --session N"};
 }
 
 void printVerification(const Verification& v, const JobInput& input, const Parameters& params,
@@ -114,6 +123,13 @@ void printVerification(const Verification& v, const JobInput& input, const Param
       "drift: least-squares slope of the radial error through the origin; noise-limited: the same slope of "
       "the RMS radial error the alignment and the sensor white noise predict\n");
   print_noise(compensated.noise);
+  if (params.thermal) {
+    const SessionTemperature& t = v.temperature;
+    std::printf(
+        "thermal model: the parameters at each sample's temperature; the log %.2f degC (%.2f to %.2f), the "
+        "model fitted over %.2f to %.2f degC\n",
+        t.mean_c, t.min_c, t.max_c, params.thermal->min_c, params.thermal->max_c);
+  }
   std::printf("drift limit: %s: %s\n", verdict.reason.c_str(), verdict.passed ? "ACCEPTED" : "REJECTED");
 }
 
@@ -145,8 +161,9 @@ void writeVerificationReport(const Options& o, const JobInput& input, const Veri
 int runVerify(const Options& o) {
   if (o.isSet("simulate") == o.isSet("log"))
     throw Failure{kBadInput, "--verify: give exactly one input: --log FILE or --simulate"};
-  if (o.isSet("params") && o.isSet("session"))
-    throw Failure{kBadInput, "--verify: give --params FILE or --db ARCHIVE --session N, not both"};
+  if (o.isSet("params") + o.isSet("thermal") + o.isSet("session") > 1)
+    throw Failure{kBadInput,
+                  "--verify: give one of --params FILE, --thermal FILE or --db ARCHIVE --session N"};
   if (o.isSet("session") && !o.isSet("db")) throw Failure{kBadInput, "--session N goes with --db ARCHIVE"};
   if (o.isSet("db") && !o.isSet("session"))
     throw Failure{kBadInput,
@@ -166,9 +183,23 @@ int runVerify(const Options& o) {
   const AcceptanceLimits limits = o.isSet("limits") ? load_limits(o.text("limits")) : default_limits();
   check_report_folder(o);
 
-  Verifier verifier(input.header(), params.value, vs);
+  if (params.thermal && !input.header().has_temperature)
+    throw Failure{kBadInput, input.name() + ": no IMU temperature in the log: --thermal needs one"};
+  Verifier verifier = params.thermal ? Verifier(input.header(), *params.thermal, vs)
+                                     : Verifier(input.header(), params.value, vs);
   input.stream([&](const ImuSample& raw) { verifier.push(raw); });
   const Verification v = verifier.finish();
+  if (params.thermal && !v.temperature.known())
+    throw Failure{kBadInput,
+                  input.name() + ": no sample has a plausible IMU temperature: --thermal needs one"};
+  // Beyond the fitted sessions the model extrapolates: said, not refused.
+  if (params.thermal &&
+      (v.temperature.min_c < params.thermal->min_c || v.temperature.max_c > params.thermal->max_c))
+    std::fprintf(
+        stderr,
+        "rinscal: warning: the log's temperature (%.2f to %.2f degC) leaves the thermal model's range"
+        " (%.2f to %.2f degC): the model extrapolates\n",
+        v.temperature.min_c, v.temperature.max_c, params.thermal->min_c, params.thermal->max_c);
   for (const VerificationResult* r : {&v.compensated, &v.uncompensated})
     if (!r->ok) throw Failure{kBadInput, input.name() + ": cannot verify: " + r->error};
   const DriftVerdict verdict = evaluate_drift(limits, v.compensated.summary.drift_m_s);
