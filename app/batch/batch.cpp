@@ -137,8 +137,13 @@ std::vector<QCommandLineOption> optionTable() {
                       " --design-path designs it) and the chamber time; prints it, writes --save-campaign"
                       " (rinscal-campaign/1), then exits (1 when a designed path misses a limit)."),
        nullptr},
-      {"from", QStringLiteral("--design-campaign: the first plateau (degC)."), "C"},
-      {"to", QStringLiteral("--design-campaign: the last plateau (degC; at least --from)."), "C"},
+      {"from",
+       QStringLiteral("--design-campaign: the first plateau (degC); --table-step: the table's first row."),
+       "C"},
+      {"to",
+       QStringLiteral(
+           "--design-campaign: the last plateau (degC; at least --from); --table-step: the last row."),
+       "C"},
       {"step", QStringLiteral("--design-campaign: between plateaus (degC, positive)."), "C"},
       {"up-and-down",
        QStringLiteral("--design-campaign: after --to come back down through the same plateaus, so that"

@@ -38,10 +38,12 @@ void Verifier::push(const ImuSample& raw) {
   const double dt = 1.0 / header_.rate_hz;
   Vec3 dtheta, dv;
   thermal_compensation_.apply(s.dtheta_rad, s.dv_m_s, dt, dtheta, dv);
-  const Vec3 w = dtheta / dt;
+  const ImuErrors& reference = thermal_->at_reference;
+  const Vec3 w = dtheta / dt, f = dv / dt;
   ImuSample at_reference = s;
-  at_reference.dtheta_rad = measured_rate(thermal_->at_reference, w) * dt;
-  at_reference.dv_m_s = measured_force(thermal_->at_reference, dv / dt, w) * dt;
+  at_reference.dtheta_rad = measured_rate(reference, w) * dt;
+  // The delay, which measured_force leaves out, to the first order Compensation undoes it to.
+  at_reference.dv_m_s = measured_force(reference, f - reference.accel_delay_s * f.cross(w), w) * dt;
   with_.push(at_reference);
 }
 

@@ -171,17 +171,20 @@ namespace {
 // whose truth does not: each increment compensated with the truth (the
 // rate and force the unit felt, to 1e-12 relative, imu.h) and put through
 // the error model at the sample's temperature. Only linear terms follow
-// the temperature here, so the forward model is exact.
+// the temperature here (and the delay), so the forward model is exact (the
+// delay to first order, as Compensation undoes it).
 ThermalModel thermal_truth(const ImuErrors& truth_at_reference) {
   ThermalModel m;
   m.coefficients.reference_c = 20.0;
   m.at_reference = truth_at_reference;
+  m.at_reference.accel_delay_s = 5e-5;  // not the simulated unit's: the unit here is p(T)
   ImuErrors& c1 = m.coefficients.per_c;
   c1.gyro_bias = Vec3(2.0, -1.5, 1.0) * units::deg_per_h(1e-3);
   c1.gyro_scale = Vec3(0.5, -0.3, 0.4) * 1e-6;
   c1.accel_bias = Vec3(-2.0, 1.0, 3.0) * units::ug(1.0);
   c1.accel_scale = Vec3(1.0, 0.5, -0.5) * 1e-6;
   m.coefficients.per_c2.accel_bias = Vec3(0.05, 0.0, -0.05) * units::ug(1.0);
+  m.coefficients.per_c.accel_delay_s = 2e-6;  // 80 us over the 40 degC
   m.min_c = 10.0;
   m.max_c = 50.0;
   return m;
@@ -199,9 +202,9 @@ Verification verify_thermal_unit(const Scenario& sc, const ThermalModel& unit, d
     Vec3 dtheta, dv;
     truth.apply(s.dtheta_rad, s.dv_m_s, dt, dtheta, dv);
     const ImuErrors p = unit.at(s.temperature_c);
-    const Vec3 w = dtheta / dt;
+    const Vec3 w = dtheta / dt, f = dv / dt;
     s.dtheta_rad = measured_rate(p, w) * dt;
-    s.dv_m_s = measured_force(p, dv / dt, w) * dt;
+    s.dv_m_s = measured_force(p, f - p.accel_delay_s * f.cross(w), w) * dt;  // the delay to first order
     verifier.push(s);
   }
   return verifier.finish();
@@ -241,6 +244,7 @@ TEST(Verification, ThermalModelFollowsTheTemperatureSampleBySample) {
     worst_m = std::max(worst_m, (thermal.compensated.series[i].position_error_m -
                                  reference.compensated.series[i].position_error_m)
                                     .norm());
+  std::printf("largest position difference from the unit at one temperature: %.2g m\n", worst_m);
   EXPECT_LT(worst_m, 1e-3);
   EXPECT_GT(at_mean.compensated.summary.max_position_error_m,
             2.0 * thermal.compensated.summary.max_position_error_m);

@@ -334,7 +334,7 @@ void save_thermal_compensation(const ThermalModel& model, const std::optional<Co
 
 ThermalCompensation thermal_compensation_from_text(const std::string& text, const std::string& source) {
   ThermalCompensation tc;
-  if (text.rfind(magic_line(1) + "\n", 0) == 0 || text == magic_line(1)) {
+  if (trim(std::string_view(text).substr(0, text.find('\n'))) == magic_line(1)) {
     tc.at_reference = compensation_from_text(text, source);
     return tc;
   }
