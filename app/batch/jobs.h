@@ -20,6 +20,7 @@ int runDbPush(const Options& options);          // --db-push           (push_job
 int runUnitHistory(const Options& options);     // --unit-history      (unit_history_job.cpp)
 int runDesignPath(const Options& options);      // --design-path       (design_job.cpp)
 int runDesignCampaign(const Options& options);  // --design-campaign   (campaign_job.cpp)
+int runThermalFit(const Options& options);      // --thermal-fit       (thermal_fit_job.cpp)
 int runCalibration(const Options& options);     // --log / --simulate  (calibration_job.cpp)
 
 // The path --design-path designs from the options (--duration or --shortest,
