@@ -137,8 +137,13 @@ std::vector<QCommandLineOption> optionTable() {
                       " --design-path designs it) and the chamber time; prints it, writes --save-campaign"
                       " (rinscal-campaign/1), then exits (1 when a designed path misses a limit)."),
        nullptr},
-      {"from", QStringLiteral("--design-campaign: the first plateau (degC)."), "C"},
-      {"to", QStringLiteral("--design-campaign: the last plateau (degC; at least --from)."), "C"},
+      {"from",
+       QStringLiteral("--design-campaign: the first plateau (degC); --table-step: the table's first row."),
+       "C"},
+      {"to",
+       QStringLiteral(
+           "--design-campaign: the last plateau (degC; at least --from); --table-step: the last row."),
+       "C"},
       {"step", QStringLiteral("--design-campaign: between plateaus (degC, positive)."), "C"},
       {"up-and-down",
        QStringLiteral("--design-campaign: after --to come back down through the same plateaus, so that"
@@ -196,6 +201,19 @@ std::vector<QCommandLineOption> optionTable() {
            " of --limits decides (--json rinscal-verify/1, --csv, --report)."),
        nullptr},
       {"params", QStringLiteral("--verify: the parameter set to navigate with (rinscal-params/1)."), "FILE"},
+      {"thermal",
+       QStringLiteral("A thermal model (rinscal-thermal/1): --verify navigates with its parameters at each"
+                      " sample's temperature; alone, --at-temperature C states them, --compensation OUT"
+                      " writes the model for the navigation computer (rinscal-compensation 2)."),
+       "FILE"},
+      {"at-temperature",
+       QStringLiteral("--thermal: the parameters and their sigma at this temperature (degC), printed;"
+                      " --json writes them (rinscal-params/1), --compensation their compensation."),
+       "C"},
+      {"table-step",
+       QStringLiteral("--thermal --compensation: a table a step apart (degC) over the model's range (or"
+                      " --from C --to C) instead of the coefficients."),
+       "C"},
       {"session",
        QStringLiteral("--verify: navigate with the estimate of this archived session (--db); the verification"
                       " is archived with it."),
@@ -220,11 +238,12 @@ const Job kJobs[] = {
     {"export-csv", runExportCsv},
     {"allan", runAllan},
     {"verify", runVerify},
+    {"thermal", runThermal},
     {"db-push", runDbPush},
     {"unit-history", runUnitHistory},
     {"design-path", runDesignPath},
-    {"thermal-fit", runThermalFit},
     {"design-campaign", runDesignCampaign},
+    {"thermal-fit", runThermalFit},
 };
 
 }  // namespace
@@ -280,7 +299,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "FILE.pdf]\n"
           "Noise:        rinscal --batch --allan --log FILE [--json OUT.json] [--csv OUT.csv]\n"
           "Verification: rinscal --batch --verify (--log FILE | --simulate [--scenario FILE])\n"
-          "                (--params P.json | --db ARCHIVE --session N) [--limits FILE]\n"
+          "                (--params P.json | --thermal T.json | --db ARCHIVE --session N) [--limits FILE]\n"
           "                [--json OUT.json] [--csv OUT.csv] [--report OUT.pdf]\n"
           "Import:       every --log job reads other layouts with --import-profile PROFILE.json\n"
           "                [--gimbal-log FILE]; e.g. --log unit.txt --import-profile lab.json --export-csv "
@@ -292,6 +311,10 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "                [--reference-c C] [--save-thermal OUT.json]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"
           "                [--settings FILE] [--log FILE] [--seed N] --save-path OUT.json\n"
+          "Thermal:      rinscal --batch --thermal T.json --at-temperature C [--json P.json] [--compensation "
+          "OUT]\n"
+          "              rinscal --batch --thermal T.json --compensation OUT [--table-step C [--from C --to "
+          "C]]\n"
           "Campaign:     rinscal --batch --design-campaign --from C --to C --step C [--up-and-down]\n"
           "                [--soak-s S] [--time-constant-s S] [--chamber-rate-c-per-min R]\n"
           "                [--path FILE] [--save-campaign OUT.json]\n"

@@ -127,7 +127,7 @@ le "$(jq .compensated.drift_nmi_per_h dev.json)" "$(jq '3 * .compensated.predict
 
 # Bad input, named.
 expect_exit 2 "$rinscal" --batch --verify --log v.rlog
-grep -q "needs --params P.json or --db ARCHIVE --session N" err.txt || fail "$(cat err.txt)"
+grep -q "needs --params P.json, --thermal T.json or --db ARCHIVE --session N" err.txt || fail "$(cat err.txt)"
 expect_exit 2 "$rinscal" --batch --verify --log v.rlog --session 1
 grep -q "\-\-session N goes with --db" err.txt || fail "$(cat err.txt)"
 expect_exit 2 "$rinscal" --batch --verify --log v.rlog --db archive.sqlite --session 7
