@@ -47,6 +47,10 @@ add_library(rinscal_report STATIC
   src/allan_plot.cpp
   include/rinscal/report/unit_history_plot.h
   src/unit_history_plot.cpp
+  include/rinscal/report/thermal_plot.h
+  src/thermal_plot.cpp
+  include/rinscal/report/thermal_report.h
+  src/pdf/thermal_report.cpp
   include/rinscal/report/noise_text.h
   src/noise_text.cpp
   include/rinscal/report/library_versions.h

@@ -101,3 +101,8 @@ set_tests_properties(test_unit_history.offscreen PROPERTIES FIXTURES_REQUIRED pg
 # The window in Simplified Chinese: every string of the window and
 # its docks, before and after a short calibration run, Chinese. Offscreen only.
 rinscal_qtest_nodisplay(test_chinese test_chinese.cpp)
+
+# The unit history against temperature and the thermal report, English and
+# Chinese, over a campaign written into a station archive (no calibration).
+# Offscreen only.
+rinscal_qtest_nodisplay(test_thermal_view test_thermal_view.cpp)

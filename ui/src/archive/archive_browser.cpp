@@ -355,7 +355,7 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   lv->setContentsMargins(0, 0, 0, 0);
   lv->addWidget(comparisonLabel_);
   lv->addWidget(comparisonTable_, 1);
-  history_ = new UnitHistoryView(this);
+  history_ = new UnitHistoryView(dialogs_, this);
   tabs_ = new QTabWidget(this);
   tabs_->setObjectName(QStringLiteral("archiveTabs"));
   tabs_->addTab(lower, tr("Comparison"));

@@ -1,15 +1,23 @@
 #include "rinscal/ui/archive/unit_history_view.h"
 
+#include <qwt_legend.h>
+
 #include <QComboBox>
 #include <QDateTime>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPushButton>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "rinscal/db/provenance.h"
+#include "rinscal/report/thermal_plot.h"
+#include "rinscal/report/thermal_report.h"
 #include "rinscal/report/unit_history_plot.h"
+#include "rinscal/ui/window/dialog_provider.h"
 
 namespace rinscal::ui {
 namespace {
@@ -21,7 +29,8 @@ QString day(double time_s) {
 
 }  // namespace
 
-UnitHistoryView::UnitHistoryView(QWidget* parent) : QWidget(parent) {
+UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
+    : QWidget(parent), dialogs_(dialogs) {
   setObjectName(QStringLiteral("unitHistoryView"));
   unit_ = new QComboBox(this);
   unit_->setObjectName(QStringLiteral("historyUnitCombo"));
@@ -30,6 +39,22 @@ UnitHistoryView::UnitHistoryView(QWidget* parent) : QWidget(parent) {
   for (int p = 0; p < kNumCalibParams; ++p)
     parameter_->addItem(QStringLiteral("%1 (%2)").arg(QString::fromLatin1(calib_param_names()[p]),
                                                       QString::fromLatin1(calib_param_units()[p].unit)));
+  axis_ = new QComboBox(this);
+  axis_->setObjectName(QStringLiteral("historyAxisCombo"));
+  axis_->addItems({tr("Date", "plot the history against the session date"),
+                   tr("Temperature", "plot the history against the session temperature")});
+  axis_->setToolTip(
+      tr("Against temperature: each accepted session at its mean temperature, heating and "
+         "cooling apart, with the thermal model fitted over them and its 1σ band."));
+  thermalReport_ = new QPushButton(tr("Thermal report…"), this);
+  thermalReport_->setObjectName(QStringLiteral("thermalReportButton"));
+  thermalReport_->setToolTip(
+      tr("A PDF of the unit's thermal model: the campaign, the coefficients with "
+         "their sigma, the outliers, the hysteresis and the main parameters' plots."));
+  thermalSummary_ = new QLabel(this);
+  thermalSummary_->setObjectName(QStringLiteral("thermalSummary"));
+  thermalSummary_->setWordWrap(true);
+  thermalSummary_->hide();
   summary_ = new QLabel(this);
   summary_->setObjectName(QStringLiteral("historySummary"));
   summary_->setWordWrap(true);
@@ -38,6 +63,10 @@ UnitHistoryView::UnitHistoryView(QWidget* parent) : QWidget(parent) {
   auto* top = new QFormLayout;
   top->addRow(tr("Unit", "the RINS unit whose history is shown"), unit_);
   top->addRow(tr("Parameter"), parameter_);
+  auto* against = new QHBoxLayout;
+  against->addWidget(axis_, 1);
+  against->addWidget(thermalReport_);
+  top->addRow(tr("Against", "what the history is plotted against: date or temperature"), against);
 
   table_ = new QTableWidget(kNumCalibParams, 8, this);
   table_->setObjectName(QStringLiteral("repeatabilityTable"));
@@ -58,6 +87,9 @@ UnitHistoryView::UnitHistoryView(QWidget* parent) : QWidget(parent) {
   auto* plotHolder = new QWidget(this);
   plotArea_ = new QVBoxLayout(plotHolder);
   plotArea_->setContentsMargins(0, 0, 0, 0);
+  // The archive dock is short; without a floor the summaries above squeeze
+  // the plot to its axes.
+  plotHolder->setMinimumHeight(300);
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(plotHolder);
   split->addWidget(table_);
@@ -67,14 +99,23 @@ UnitHistoryView::UnitHistoryView(QWidget* parent) : QWidget(parent) {
   v->setContentsMargins(0, 0, 0, 0);
   v->addLayout(top);
   v->addWidget(summary_);
+  v->addWidget(thermalSummary_);
   v->addWidget(split, 1);
 
   connect(unit_, QOverload<int>::of(&QComboBox::activated), this,
           [this](int i) { showUnit(unit_->itemText(i)); });
   connect(parameter_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           &UnitHistoryView::showParameter);
+  connect(axis_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this] { showParameter(parameter_->currentIndex()); });
   connect(table_, &QTableWidget::cellClicked, this,
           [this](int row, int) { parameter_->setCurrentIndex(row); });
+  connect(thermalReport_, &QPushButton::clicked, this, [this] {
+    const QString f = dialogs_->saveFileName(this, tr("Thermal report"), QString(), tr("PDF (*.pdf)"));
+    if (f.isEmpty()) return;
+    const QString err = exportThermalReport(f);
+    if (!err.isEmpty()) dialogs_->error(this, tr("Thermal report"), err);
+  });
 }
 
 void UnitHistoryView::setArchive(const db::Archive* archive) {
@@ -93,13 +134,17 @@ void UnitHistoryView::setArchive(const db::Archive* archive) {
 
 bool UnitHistoryView::showUnit(const QString& serial) {
   history_.reset();
+  campaign_.reset();
+  serial_ = serial;
   bool ok = true;
   if (!archive_ || serial.isEmpty()) {
     summary_->setText(archive_ ? tr("The archive holds no unit yet.") : tr("No archive open."));
   } else {
     QString why;
     history_ = db::loadUnitHistory(*archive_, serial, &why);
-    ok = history_.has_value();
+    if (history_) campaign_ = db::loadThermalCampaign(*archive_, serial, {}, &why);
+    ok = history_.has_value() && campaign_.has_value();
+    if (!ok) history_.reset();
     if (!ok) {
       summary_->setText(tr("The history of %1 cannot be read: %2").arg(serial, why));
     } else {
@@ -123,12 +168,96 @@ bool UnitHistoryView::showUnit(const QString& serial) {
 void UnitHistoryView::showParameter(int p) {
   delete plot_;
   plot_ = nullptr;
+  delete thermalPlot_;
+  thermalPlot_ = nullptr;
+  const bool temperature = axis_->currentIndex() == 1;
+  thermalSummary_->setVisible(temperature);
+  // The repeatability is the scatter about one mean: across a campaign it
+  // is the temperature's doing, and the plot needs the dock's height.
+  table_->setVisible(!temperature);
+  thermalReport_->setEnabled(campaign_ && campaign_->fit);
+  describeThermal(p);
   if (!history_ || history_->history.sessions.empty() || p < 0) return;
-  plot_ = new report::UnitHistoryPlot(history_->history, p, this);
-  plot_->setObjectName(QStringLiteral("unitHistoryPlot"));
-  plotArea_->addWidget(plot_);
-  plot_->replot();
+  QwtPlot* shown = nullptr;
+  if (temperature) {
+    shown = thermalPlot_ = new report::ThermalPlot(*campaign_, p, this);
+    thermalPlot_->setObjectName(QStringLiteral("thermalPlot"));
+    // Five entries below the plot wrap to two rows in the dock's width and
+    // take the height the plot needs; on the right they take none.
+    thermalPlot_->insertLegend(new QwtLegend, QwtPlot::RightLegend);
+  } else {
+    shown = plot_ = new report::UnitHistoryPlot(history_->history, p, this);
+    plot_->setObjectName(QStringLiteral("unitHistoryPlot"));
+  }
+  plotArea_->addWidget(shown);
+  shown->replot();
   table_->selectRow(p);
+}
+
+void UnitHistoryView::describeThermal(int p) {
+  if (!campaign_ || p < 0) {
+    thermalSummary_->clear();
+    return;
+  }
+  const db::ThermalCampaign& c = *campaign_;
+  QStringList parts;
+  if (!c.fit && c.plateaus < 2) {
+    parts << tr("No curve: the accepted sessions with a temperature are at %n plateau(s); a thermal model "
+                "needs two at least, %1 °C apart or more.",
+                nullptr, c.plateaus)
+                 .arg(kThermalPlateauC);
+  } else if (!c.fit) {
+    parts << tr("No curve: %1").arg(c.whyNoFit);
+  } else {
+    const ThermalModel& m = c.fit->model;
+    int heating = 0, cooling = 0;
+    for (const ThermalFitSession& s : c.fit->sessions) {
+      heating += s.direction == ThermalDirection::Heating;
+      cooling += s.direction == ThermalDirection::Cooling;
+    }
+    parts << tr("Thermal model over %n session(s) from %1 to %2 °C (%3 heating, %4 cooling).", nullptr,
+                static_cast<int>(c.inputs.size()))
+                 .arg(m.min_c, 0, 'f', 1)
+                 .arg(m.max_c, 0, 'f', 1)
+                 .arg(heating)
+                 .arg(cooling);
+    const report::ThermalParamUnit u = report::thermal_param_unit(p);
+    const double k = u.si_per_unit;
+    const QString unit = QString::fromLatin1(u.unit);
+    if (m.order[p] == 0) {
+      parts << tr("This parameter is not in the model: a session has no sigma for it.");
+    } else {
+      parts << tr("Order %1; at %2 °C %3 ± %4 %5; c1 = %6 ± %7 %5/°C.")
+                   .arg(m.order[p])
+                   .arg(m.coefficients.reference_c, 0, 'f', 1)
+                   .arg(thermal_vector(m.at_reference)[p] / k, 0, 'g', 6)
+                   .arg(thermal_vector(m.sigma_at_reference)[p] / k, 0, 'g', 3)
+                   .arg(unit)
+                   .arg(thermal_vector(m.coefficients.per_c)[p] / k, 0, 'g', 4)
+                   .arg(thermal_vector(m.sigma_per_c)[p] / k, 0, 'g', 3);
+      if (m.order[p] == 2)
+        parts << tr("c2 = %1 ± %2 %3/°C².")
+                     .arg(thermal_vector(m.coefficients.per_c2)[p] / k, 0, 'g', 4)
+                     .arg(thermal_vector(m.sigma_per_c2)[p] / k, 0, 'g', 3)
+                     .arg(unit);
+    }
+  }
+  if (c.withoutTemperature > 0)
+    parts << tr("%n accepted session(s) without a temperature left out.", nullptr, c.withoutTemperature);
+  if (c.withoutSigma > 0)
+    parts << tr("%n accepted session(s) without a sigma left out.", nullptr, c.withoutSigma);
+  thermalSummary_->setText(parts.join(QLatin1Char(' ')));
+}
+
+QString UnitHistoryView::exportThermalReport(const QString& fileName) const {
+  if (!campaign_) return tr("No unit shown.");
+  report::ThermalReportData rd;
+  rd.unitSerial = serial_;
+  rd.archiveName = archive_ ? archive_->path() : QString();
+  rd.softwareVersion = QStringLiteral("rinscal ") + db::softwareVersion();
+  rd.createdUtc = QDateTime::currentDateTimeUtc();
+  rd.campaign = &*campaign_;
+  return report::writeThermalPdf(rd, fileName);
 }
 
 void UnitHistoryView::fillTable() {

@@ -3,37 +3,57 @@
 // parameter's estimates with their 1-sigma over the sessions (report's
 // UnitHistoryPlot), and every parameter's repeatability, the scatter of the
 // accepted sessions against their sigma, with the outlier sessions named.
+// Against temperature instead of the date, the unit's thermal campaign: the
+// estimates at each session's temperature, heating and cooling apart, with
+// the fitted model and its band (report's ThermalPlot), and its thermal
+// report.
 
 #include <QWidget>
 #include <optional>
 
+#include "rinscal/db/thermal_campaign.h"
 #include "rinscal/db/unit_history.h"
 
 class QComboBox;
 class QLabel;
+class QPushButton;
 class QTableWidget;
 class QVBoxLayout;
 
 namespace rinscal::report {
+class ThermalPlot;
 class UnitHistoryPlot;
-}
+}  // namespace rinscal::report
 
 namespace rinscal::ui {
+
+class DialogProvider;
 
 class UnitHistoryView : public QWidget {
   Q_OBJECT
 
  public:
-  explicit UnitHistoryView(QWidget* parent = nullptr);
+  // The dialogs ask where the thermal report goes.
+  explicit UnitHistoryView(DialogProvider* dialogs, QWidget* parent = nullptr);
 
   // Lists the archive's units; a closed or null archive shows nothing.
   void setArchive(const db::Archive* archive);
   QComboBox* unitCombo() const { return unit_; }
   QComboBox* parameterCombo() const { return parameter_; }
   QTableWidget* table() const { return table_; }
+  // "Date" (index 0) or "Temperature" (1): what the plot is against.
+  QComboBox* axisCombo() const { return axis_; }
   QLabel* summary() const { return summary_; }
+  // Against temperature: the model of the parameter shown, or why there is none.
+  QLabel* thermalSummary() const { return thermalSummary_; }
+  QPushButton* thermalReportButton() const { return thermalReport_; }
+  // The one shown; the other is null.
   report::UnitHistoryPlot* plot() const { return plot_; }
+  report::ThermalPlot* thermalPlot() const { return thermalPlot_; }
   const std::optional<db::ArchivedUnitHistory>& history() const { return history_; }
+  const std::optional<db::ThermalCampaign>& campaign() const { return campaign_; }
+  // The thermal report of the unit shown; an empty string, else why not.
+  QString exportThermalReport(const QString& fileName) const;
 
  public Q_SLOTS:
   // Reads the unit's sessions again; false (the reason in summary()) when the archive cannot.
@@ -42,15 +62,23 @@ class UnitHistoryView : public QWidget {
 
  private:
   void fillTable();
+  void describeThermal(int parameter);
 
+  DialogProvider* dialogs_;
   const db::Archive* archive_ = nullptr;
   std::optional<db::ArchivedUnitHistory> history_;
+  std::optional<db::ThermalCampaign> campaign_;
+  QString serial_;
   QComboBox* unit_ = nullptr;
   QComboBox* parameter_ = nullptr;
+  QComboBox* axis_ = nullptr;
   QLabel* summary_ = nullptr;
+  QLabel* thermalSummary_ = nullptr;
+  QPushButton* thermalReport_ = nullptr;
   QTableWidget* table_ = nullptr;
   QVBoxLayout* plotArea_ = nullptr;
   report::UnitHistoryPlot* plot_ = nullptr;
+  report::ThermalPlot* thermalPlot_ = nullptr;
 };
 
 }  // namespace rinscal::ui
