@@ -933,6 +933,159 @@ Warning: </source>
         <source>passed: %1</source>
         <translation>通过：%1</translation>
     </message>
+    <message>
+        <source>heating</source>
+        <translation>升温</translation>
+    </message>
+    <message>
+        <source>cooling</source>
+        <translation>降温</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <comment>the direction of a session&apos;s temperature</comment>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>… and %1 more.</source>
+        <translation>……另有 %1 条。</translation>
+    </message>
+    <message>
+        <source>Thermal model, unit %1</source>
+        <translation>产品 %1 的温度模型</translation>
+    </message>
+    <message>
+        <source>thermal model</source>
+        <translation>温度模型</translation>
+    </message>
+    <message>
+        <source>Thermal model</source>
+        <translation>温度模型</translation>
+    </message>
+    <message>
+        <source>Unit %1: %2 accepted session(s) from %3 to %4 °C (%5 heating, %6 cooling), reference %7 °C.</source>
+        <translation>产品 %1：%2 次验收合格会话，温度 %3 至 %4 °C（升温 %5 次，降温 %6 次），参考温度 %7 °C。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n accepted session(s) without a temperature left out.</source>
+        <translation>
+            <numerusform>%n 次无温度的验收合格会话未计入。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n accepted session(s) without a sigma left out.</source>
+        <translation>
+            <numerusform>%n 次无 σ 的验收合格会话未计入。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Archive: %1</source>
+        <translation>档案：%1</translation>
+    </message>
+    <message>
+        <source>Campaign</source>
+        <translation>温度试验</translation>
+    </message>
+    <message>
+        <source>Started (UTC)</source>
+        <translation>开始时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>工位</translation>
+    </message>
+    <message>
+        <source>Mean (°C)</source>
+        <translation>平均温度 (°C)</translation>
+    </message>
+    <message>
+        <source>Span (°C)</source>
+        <translation>温度范围 (°C)</translation>
+    </message>
+    <message>
+        <source>Rate (°C/h)</source>
+        <translation>温变率 (°C/h)</translation>
+    </message>
+    <message>
+        <source>A session heats or cools by its own rate where it exceeds %1 °C/h, else by its temperature against the previous session&apos;s.</source>
+        <translation>温变率超过 %1 °C/h 的会话按其自身温变率判定升温或降温，否则按其温度与上一次会话温度的比较判定。</translation>
+    </message>
+    <message>
+        <source>Outliers</source>
+        <translation>异常值</translation>
+    </message>
+    <message>
+        <source>None: every session lies within %1 of its own sigma of the model.</source>
+        <translation>无：每次会话与模型之差均在其自身 σ 的 %1 倍以内。</translation>
+    </message>
+    <message>
+        <source>Residual / 1σ</source>
+        <translation>残差 / 1σ</translation>
+    </message>
+    <message>
+        <source>Hysteresis</source>
+        <translation>迟滞</translation>
+    </message>
+    <message>
+        <source>No heating and cooling session within %1 °C of each other.</source>
+        <translation>没有温度相差 %1 °C 以内的升温与降温会话。</translation>
+    </message>
+    <message>
+        <source>Heating</source>
+        <translation>升温</translation>
+    </message>
+    <message>
+        <source>Cooling</source>
+        <translation>降温</translation>
+    </message>
+    <message>
+        <source>Largest |z|</source>
+        <translation>|z| 最大的参数</translation>
+    </message>
+    <message>
+        <source>Heating − cooling</source>
+        <translation>升温 − 降温</translation>
+    </message>
+    <message>
+        <source>Pairs of a heating and a cooling session within %1 °C: their difference with the model&apos;s change between the two temperatures taken out, and its z against both sessions&apos; sigmas. Every parameter&apos;s is in the rinscal-thermal/1 file.</source>
+        <translation>温度相差 %1 °C 以内的升温与降温会话对：二者之差（已扣除模型在两个温度之间的变化）及其相对两次会话 σ 的 z 值。每个参数的结果见 rinscal-thermal/1 文件。</translation>
+    </message>
+    <message>
+        <source>Coefficients</source>
+        <translation>温度系数</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>阶次</translation>
+    </message>
+    <message>
+        <source>c1 (/°C)</source>
+        <translation>c1 (/°C)</translation>
+    </message>
+    <message>
+        <source>c2 (/°C²)</source>
+        <translation>c2 (/°C²)</translation>
+    </message>
+    <message>
+        <source>Each parameter fitted by weighted least squares over the sessions&apos; mean temperatures, weighted by each session&apos;s sigma; c1 in the unit per °C, c2 per °C². Order 2 is kept only where |c2 / σ| of the quadratic fit exceeds %1 (c2 / σ is that test; — where it was not tried). Where χ² / dof exceeds 1 the sessions scatter more than their sigmas claim and the coefficients&apos; sigmas are scaled by its square root. Order 0: not in the model, a session has no sigma for it. The model holds from %2 to %3 °C; beyond, it extrapolates.</source>
+        <translation>各参数以会话平均温度为自变量、按各次会话的 σ 加权最小二乘拟合；c1 的单位为参数单位 /°C，c2 为 /°C²。仅当二次拟合的 |c2 / σ| 超过 %1 时保留二阶（c2 / σ 即该检验；— 表示未做该检验）。χ² / dof 大于 1 时，会话的离散大于其 σ 所示，系数的 σ 按其平方根放大。阶次 0：该参数不在模型中，有会话没有它的 σ。模型适用于 %2 至 %3 °C，超出此范围为外推。</translation>
+    </message>
+    <message>
+        <source>Temperature (°C)</source>
+        <translation>温度 (°C)</translation>
+    </message>
+    <message>
+        <source>model ± 1σ</source>
+        <translation>模型 ± 1σ</translation>
+    </message>
+    <message>
+        <source>model, order %1</source>
+        <translation>模型，%1 阶</translation>
+    </message>
+    <message>
+        <source>direction unknown</source>
+        <translation>方向未知</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>
@@ -3120,6 +3273,85 @@ Ended: %1</source>
         <source>Unit</source>
         <comment>of measure</comment>
         <translation>单位</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <comment>plot the history against the session date</comment>
+        <translation>日期</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <comment>plot the history against the session temperature</comment>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>Against temperature: each accepted session at its mean temperature, heating and cooling apart, with the thermal model fitted over them and its 1σ band.</source>
+        <translation>按温度：每次验收合格会话绘于其平均温度处，升温与降温分别标示，并绘出在这些会话上拟合的温度模型及其 1σ 带。</translation>
+    </message>
+    <message>
+        <source>Thermal report…</source>
+        <translation>温度模型报告…</translation>
+    </message>
+    <message>
+        <source>A PDF of the unit&apos;s thermal model: the campaign, the coefficients with their sigma, the outliers, the hysteresis and the main parameters&apos; plots.</source>
+        <translation>产品温度模型的 PDF 报告：温度试验、温度系数及其 σ、异常值、迟滞，以及主要参数的曲线。</translation>
+    </message>
+    <message>
+        <source>Against</source>
+        <comment>what the history is plotted against: date or temperature</comment>
+        <translation>横轴</translation>
+    </message>
+    <message>
+        <source>Thermal report</source>
+        <translation>温度模型报告</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message numerus="yes">
+        <source>No curve: the accepted sessions with a temperature are at %n plateau(s); a thermal model needs two at least, %1 °C apart or more.</source>
+        <translation>
+            <numerusform>无曲线：有温度的验收合格会话只在 %n 个温度点上；温度模型至少需要两个相差 %1 °C 以上的温度点。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No curve: %1</source>
+        <translation>无曲线：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Thermal model over %n session(s) from %1 to %2 °C (%3 heating, %4 cooling).</source>
+        <translation>
+            <numerusform>温度模型基于 %n 次会话，温度 %1 至 %2 °C（升温 %3 次，降温 %4 次）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>This parameter is not in the model: a session has no sigma for it.</source>
+        <translation>该参数不在模型中：有会话没有它的 σ。</translation>
+    </message>
+    <message>
+        <source>Order %1; at %2 °C %3 ± %4 %5; c1 = %6 ± %7 %5/°C.</source>
+        <translation>%1 阶；%2 °C 时为 %3 ± %4 %5；c1 = %6 ± %7 %5/°C。</translation>
+    </message>
+    <message>
+        <source>c2 = %1 ± %2 %3/°C².</source>
+        <translation>c2 = %1 ± %2 %3/°C²。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n accepted session(s) without a temperature left out.</source>
+        <translation>
+            <numerusform>%n 次无温度的验收合格会话未计入。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n accepted session(s) without a sigma left out.</source>
+        <translation>
+            <numerusform>%n 次无 σ 的验收合格会话未计入。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No unit shown.</source>
+        <translation>未显示任何产品。</translation>
     </message>
 </context>
 <context>
