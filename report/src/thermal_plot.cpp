@@ -56,10 +56,15 @@ ThermalPlot::ThermalPlot(const db::ThermalCampaign& c, int p, QWidget* parent) :
   const QString name = QString::fromLatin1(thermal_param_names()[p]);
   setTitle(name);
   setCanvasBackground(Qt::white);
-  setAxisTitle(QwtPlot::yLeft, QStringLiteral("%1 (%2)").arg(name, QString::fromLatin1(unit.unit)));
+  // The unit alone: the title names the parameter, and the archive dock
+  // leaves the axis little height for more.
+  setAxisTitle(QwtPlot::yLeft, QString::fromLatin1(unit.unit));
   setAxisTitle(QwtPlot::xBottom, Report::tr("Temperature (°C)"));
   auto* grid = new QwtPlotGrid;
   grid->setPen(QColor(0xd8, 0xd8, 0xd8), 0.0, Qt::DotLine);
+  // Under everything: plateaus sit on round temperatures, and Qwt's default
+  // z for a grid (10) would draw its lines over their 1-sigma bars.
+  grid->setZ(0.0);
   grid->attach(this);
 
   if (c.fit && c.fit->model.order[p] > 0) {
@@ -103,8 +108,7 @@ ThermalPlot::ThermalPlot(const db::ThermalCampaign& c, int p, QWidget* parent) :
   }
   attachSessions(this, Report::tr("heating"), QwtSymbol::UTriangle, kHeating, points[0], bars[0]);
   attachSessions(this, Report::tr("cooling"), QwtSymbol::DTriangle, kCooling, points[1], bars[1]);
-  attachSessions(this, Report::tr("direction unknown"), QwtSymbol::Ellipse, kUnknown, points[2],
-                 bars[2]);
+  attachSessions(this, Report::tr("direction unknown"), QwtSymbol::Ellipse, kUnknown, points[2], bars[2]);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
   setAutoReplot(false);
 }

@@ -11,6 +11,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "rinscal/db/provenance.h"
@@ -87,9 +88,6 @@ UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
   auto* plotHolder = new QWidget(this);
   plotArea_ = new QVBoxLayout(plotHolder);
   plotArea_->setContentsMargins(0, 0, 0, 0);
-  // The archive dock is short; without a floor the summaries above squeeze
-  // the plot to its axes.
-  plotHolder->setMinimumHeight(300);
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(plotHolder);
   split->addWidget(table_);
@@ -191,6 +189,10 @@ void UnitHistoryView::showParameter(int p) {
   }
   plotArea_->addWidget(shown);
   shown->replot();
+  // Again once the layout has given it its size (the table just shown or
+  // hidden, the summaries' lines): drawn before, the canvas keeps the scale
+  // maps of its first size and its points miss the axes' ticks.
+  QTimer::singleShot(0, shown, &QwtPlot::replot);
   table_->selectRow(p);
 }
 
