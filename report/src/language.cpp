@@ -43,6 +43,10 @@ QString languageName(const QString& language) {
   return language == kEnglish ? QStringLiteral("English") : QLocale(language).nativeLanguageName();
 }
 
+QString joinSentences(const QStringList& sentences) {
+  return sentences.join(QLocale().language() == QLocale::Chinese ? QString() : QStringLiteral(" "));
+}
+
 LanguageScope::LanguageScope(const QString& language) {
   if (!languages().contains(language)) return;
   if (language == kEnglish) {

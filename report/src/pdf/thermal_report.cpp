@@ -7,6 +7,7 @@
 #include "page_document.h"
 #include "report_text.h"
 #include "rinscal/report/convergence_plot.h"
+#include "rinscal/report/language.h"
 #include "rinscal/report/thermal_plot.h"
 #include "value_text.h"
 
@@ -99,7 +100,7 @@ QString writeThermalPdf(const ThermalReportData& r, const QString& filename) {
     if (c.withoutSigma > 0)
       summary << Report::tr("%n accepted session(s) without a sigma left out.", nullptr, c.withoutSigma);
     summary << Report::tr("Archive: %1").arg(r.archiveName);
-    d.y += d.text(kLeft, d.y, kContentW, 10.0, summary.join(QLatin1Char(' ')), PageDocument::font(8.5), kGrey,
+    d.y += d.text(kLeft, d.y, kContentW, 10.0, joinSentences(summary), PageDocument::font(8.5), kGrey,
                   Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap) +
            2.0;
     d.heading(Report::tr("Campaign"));

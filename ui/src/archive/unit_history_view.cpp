@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "rinscal/db/provenance.h"
+#include "rinscal/report/language.h"
 #include "rinscal/report/thermal_plot.h"
 #include "rinscal/report/thermal_report.h"
 #include "rinscal/report/unit_history_plot.h"
@@ -248,7 +249,7 @@ void UnitHistoryView::describeThermal(int p) {
     parts << tr("%n accepted session(s) without a temperature left out.", nullptr, c.withoutTemperature);
   if (c.withoutSigma > 0)
     parts << tr("%n accepted session(s) without a sigma left out.", nullptr, c.withoutSigma);
-  thermalSummary_->setText(parts.join(QLatin1Char(' ')));
+  thermalSummary_->setText(report::joinSentences(parts));
 }
 
 QString UnitHistoryView::exportThermalReport(const QString& fileName) const {

@@ -25,6 +25,10 @@ QString languageFor(const QLocale& locale);
 // The language's name in that language ("English", "简体中文"), for a menu.
 QString languageName(const QString& language);
 
+// Sentences run together as the language installed writes them: a space
+// between them in English, none in Chinese (its full stop is full width).
+QString joinSentences(const QStringList& sentences);
+
 // While it lives, the translations of a language (RINScal's and Qt's own)
 // are installed in the running application and its locale is the default,
 // so tr() and QLocale() speak it, and the application font has a family
