@@ -175,7 +175,7 @@ std::vector<QCommandLineOption> optionTable() {
       {"thermal-fit",
        QStringLiteral("Fit the --unit's thermal model over its accepted sessions in --db (each parameter a"
                       " polynomial in temperature, weighted by each session's sigma), print it, write"
-                      " --save-thermal, then exit."),
+                      " --save-thermal and the thermal report (--report), then exit."),
        nullptr},
       {"order",
        QStringLiteral("--thermal-fit: the polynomial's order, auto (default: 2 only where significant),"
@@ -308,7 +308,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
           "OUT.pdf]\n"
           "Thermal fit:  rinscal --batch --thermal-fit --unit SERIAL [--db FILE|URL] [--order auto|1|2]\n"
-          "                [--reference-c C] [--save-thermal OUT.json]\n"
+          "                [--reference-c C] [--save-thermal OUT.json] [--report OUT.pdf]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"
           "                [--settings FILE] [--log FILE] [--seed N] --save-path OUT.json\n"
           "Thermal:      rinscal --batch --thermal T.json --at-temperature C [--json P.json] [--compensation "

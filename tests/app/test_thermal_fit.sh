@@ -37,8 +37,8 @@ with_temperature 20.75 -6 t20c.csv  # 20.75 to 20.25 degC over 300 s: mean 20.5,
 for f in t0 t20 t40 t20c; do run --log $f.csv; done
 
 expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --save-thermal th.json
-grep -q "session 1 left out: no temperature (its log has no temperature)" err.txt || fail "left out: $(cat err.txt)"
-grep -q "^thermal fit of unit TH-1 in .*a.sqlite: 4 accepted session(s) with a temperature, of 5" out.txt \
+grep -q "1 accepted session(s) left out: their log had no temperature" err.txt || fail "left out: $(cat err.txt)"
+grep -q "^thermal fit of unit TH-1 in .*a.sqlite: 4 accepted session(s) with a temperature$" out.txt \
   || fail "summary: $(head -3 out.txt)"
 grep -Eq "^ +5 +20.50 +-6.00  cooling" out.txt || fail "the cooling session: $(cat out.txt)"
 grep -Eq "^ +3 +20.00 +0.00  heating" out.txt || fail "the heating session: $(cat out.txt)"
@@ -66,6 +66,26 @@ paste est.txt fit.txt | awk '{
   exit bad }' || fail "the coefficients are not the closed forms"
 [ "$(jq '.hysteresis.pairs | length' th.json)" = "1" ] || fail "one hysteresis pair"
 
+# The thermal report: the coefficient table in user units, as the JSON has it
+# (p(T_ref) to its 6 printed digits, the closed-form sigma(c1) to its 3).
+expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --report th.pdf --quiet
+pdftotext -layout th.pdf th.txt
+for text in "Thermal model" "Campaign" "Hysteresis" "Coefficients" "T_ref = 20.0 °C" "cooling"; do
+  grep -qF "$text" th.txt || fail "no \"$text\" in the report"
+done
+row=$(grep -E '^ *gyro\.bias\.x +deg/h +1 ' th.txt) || fail "no gyro.bias.x row: $(cat th.txt)"
+jq -r '[.at_reference.gyro.bias_dph[0], .sigma.per_c.gyro.bias_dph[0]] | @tsv' th.json |
+  awk -v row="$row" '{ split(row, c, " +"); i = (c[1] == "" ? 2 : 1)
+    if ((c[i + 3] - $1) ^ 2 > (1e-5 * $1) ^ 2) { print "p(T_ref) " c[i + 3] " vs " $1; exit 1 }
+    if ((c[i + 6] - $2) ^ 2 > (2e-3 * $2) ^ 2) { print "sigma(c1) " c[i + 6] " vs " $2; exit 1 } }' ||
+  fail "the report's gyro.bias.x row: $row"
+# In Chinese, the parameter names as they are.
+expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --report th_zh.pdf --language zh_CN --quiet
+pdftotext -layout th_zh.pdf - | perl -CSD -MUnicode::Normalize -pe 's/([\x{2F00}-\x{2FD5}])/NFKC($1)/ge' > th_zh.txt
+for text in "温度模型" "温度试验" "迟滞" "温度系数" "降温" "gyro.bias.x"; do
+  grep -qF "$text" th_zh.txt || fail "no \"$text\" in the Chinese report"
+done
+
 # Order 2 asked: three plateaus (20 and 20.5 degC are one), so it is fitted.
 expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --order 2 --reference-c 25 \
   --save-thermal th2.json --quiet
@@ -81,9 +101,8 @@ grep -q -- '--thermal-fit needs --unit SERIAL' err.txt || fail "no unit: $(cat e
 expect_exit 2 "$rinscal" --batch --thermal-fit --db a.sqlite --unit NOPE
 grep -q "unit NOPE, 0 accepted session(s) with a temperature: a thermal fit needs sessions at two temperatures" \
   err.txt || fail "unknown unit: $(cat err.txt)"
-# A log changed since its calibration is not read for the temperature.
-echo "# changed" >> t40.csv
-expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --quiet
-grep -q "session 4 left out: no temperature (its log .*t40.csv is not the one calibrated (SHA-256))" err.txt \
-  || fail "changed log: $(cat err.txt)"
+# The temperature is the archive's, kept at calibration: a log changed or gone since changes nothing.
+rm t40.csv
+expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --save-thermal th3.json --quiet
+cmp -s th.json th3.json || fail "the fit changed without its log"
 echo "thermal fit: ok"

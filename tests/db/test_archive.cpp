@@ -250,7 +250,7 @@ TEST_F(ArchiveTest, AcceptedSessionsComeWithEstimateSigmaAndTemperature) {
   rinscal::ParameterSet withSigma = params(0.01);
   withSigma.sigma = rinscal::ImuErrors::from_vector(withSigma.value.to_vector().cwiseAbs() / 10.0);
   // Oldest first: accepted and warm, failed, accepted without a temperature,
-  // still recording (and without sigma), and another unit's.
+  // still recording, and another unit's.
   const char* const starts[] = {"2026-01-01T08:00:00Z", "2026-02-01T08:00:00Z", "2026-03-01T08:00:00Z",
                                 "2026-04-01T08:00:00Z"};
   QList<qint64> ids;
@@ -260,10 +260,7 @@ TEST_F(ArchiveTest, AcceptedSessionsComeWithEstimateSigmaAndTemperature) {
     const auto id = a.createSession(ns);
     ASSERT_TRUE(id);
     ids << *id;
-    rinscal::ParameterSet estimate = params(0.02 * i);
-    if (i == 3) estimate.sigma.reset();
-    else estimate.sigma = withSigma.sigma;
-    ASSERT_TRUE(a.addParameterSet(*id, ParameterKind::Estimate, i == 0 ? withSigma : estimate));
+    ASSERT_TRUE(a.addParameterSet(*id, ParameterKind::Estimate, i == 0 ? withSigma : params(0.02 * i)));
   }
   ASSERT_TRUE(a.storeTemperature(ids[0], temperature(35.0)));
   ASSERT_TRUE(a.storeAcceptance(ids[0], QStringLiteral("{}"), true, QStringLiteral("{}")));
@@ -277,20 +274,20 @@ TEST_F(ArchiveTest, AcceptedSessionsComeWithEstimateSigmaAndTemperature) {
               a.finishSession(*other, SessionState::Complete));
 
   QString why;
-  const auto got = loadAcceptedSessions(a, QStringLiteral("RINS-1"), &why);
+  const auto got = acceptedSessionsWithTemperature(a, QStringLiteral("RINS-1"), &why);
   ASSERT_TRUE(got) << why.toStdString();
   ASSERT_EQ(got->size(), 2);
-  EXPECT_EQ((*got)[0].record.id, ids[0]);
+  EXPECT_EQ((*got)[0].session.id, ids[0]);
   EXPECT_EQ((*got)[0].estimate.value, withSigma.value);
   // The sigma is stored in the document's units (deg/h, ppm, ...): back to SI
   // to within the rounding of one conversion each way.
   ASSERT_TRUE((*got)[0].estimate.sigma);
   EXPECT_TRUE((*got)[0].estimate.sigma->to_vector().isApprox(withSigma.sigma->to_vector(), 1e-14));
-  expectTemperature((*got)[0].record.temperature, temperature(35.0));
-  EXPECT_EQ((*got)[1].record.id, ids[2]);
-  EXPECT_EQ((*got)[1].estimate.value, params(0.02 * 2).value);
-  EXPECT_FALSE((*got)[1].record.temperature.known());
-  const auto unknown = loadAcceptedSessions(a, QStringLiteral("RINS-9"), &why);
+  expectTemperature((*got)[0].session.temperature, temperature(35.0));
+  EXPECT_EQ((*got)[1].session.id, ids[2]);
+  EXPECT_EQ((*got)[1].estimate, params(0.02 * 2));
+  EXPECT_FALSE((*got)[1].session.temperature.known());
+  const auto unknown = acceptedSessionsWithTemperature(a, QStringLiteral("RINS-9"), &why);
   ASSERT_TRUE(unknown);
   EXPECT_TRUE(unknown->isEmpty());
 }

@@ -1,18 +1,19 @@
 // rinscal --batch --thermal-fit --db ARCHIVE --unit SERIAL [--order auto|1|2]
-// [--reference-c 20] [--save-thermal OUT.json]: the unit's thermal model over
-// its accepted sessions (core/include/rinscal/calibration/thermal_fit.h).
+// [--reference-c 20] [--save-thermal OUT.json] [--report OUT.pdf]: the unit's
+// thermal model over its accepted sessions
+// (core/include/rinscal/calibration/thermal_fit.h), and its thermal report.
 
-#include <QFileInfo>
+#include <QDateTime>
 #include <cmath>
 #include <cstdio>
 
 #include "batch.h"
 #include "jobs.h"
 #include "output.h"
-#include "rinscal/db/sha256.h"
-#include "rinscal/db/unit_history.h"
+#include "rinscal/db/provenance.h"
+#include "rinscal/db/thermal_campaign.h"
 #include "rinscal/io/document/thermal_file.h"
-#include "rinscal/io/log/imu_log.h"
+#include "rinscal/report/thermal_report.h"
 
 namespace rinscal::app {
 namespace {
@@ -103,40 +104,35 @@ int runThermalFit(const Options& o) {
   db::Archive archive;
   open_archive(archive, o, o.isSet("db") ? o.value("db") : db::Archive::defaultPath());
   QString why;
-  const std::optional<QList<db::AcceptedSession>> accepted = db::loadAcceptedSessions(archive, serial, &why);
-  if (!accepted) throw Failure{kBadInput, str(archive.path() + QStringLiteral(": ") + why)};
+  std::optional<db::ThermalCampaign> campaign = db::loadThermalCampaign(archive, serial, options, &why);
+  if (!campaign) throw Failure{kBadInput, str(archive.path() + QStringLiteral(": ") + why)};
   const bool verbose = !o.isSet("quiet");
-  std::vector<ThermalSessionInput> sessions;
-  for (const db::AcceptedSession& a : *accepted) {
-    ThermalSessionInput s;
-    s.id = std::to_string(a.record.id);
-    s.temperature = a.record.temperature;
-    if (!s.temperature.known()) {
-      // Not an error: a campaign may hold sessions from before the unit had a sensor.
-      std::fprintf(stderr, "rinscal: session %s left out: its log has no temperature\n", s.id.c_str());
-      continue;
-    }
-    s.estimate = a.estimate.value;
-    s.sigma = *a.estimate.sigma;
-    sessions.push_back(std::move(s));
-  }
-  ThermalFit fit;
-  try {
-    fit = fit_thermal(sessions, options);
-  } catch (const ThermalFitError& e) {
+  // Not an error: a campaign may hold sessions from before the unit had a sensor.
+  if (campaign->withoutTemperature > 0)
+    std::fprintf(stderr, "rinscal: %d accepted session(s) left out: their log had no temperature\n",
+                 campaign->withoutTemperature);
+  if (campaign->withoutSigma > 0)
+    std::fprintf(stderr, "rinscal: %d accepted session(s) left out: their estimate has no sigma\n",
+                 campaign->withoutSigma);
+  if (!campaign->fit)
     throw Failure{kBadInput, str(archive.path()) + ": unit " + str(serial) + ", " +
-                                 std::to_string(sessions.size()) +
-                                 " accepted session(s) with a temperature: " + e.what()};
-  }
+                                 std::to_string(campaign->inputs.size()) +
+                                 " accepted session(s) with a temperature: " + str(campaign->whyNoFit)};
+  const ThermalFit& fit = *campaign->fit;
   if (verbose) {
-    std::printf("thermal fit of unit %s in %s: %zu accepted session(s) with a temperature, of %lld\n",
-                qPrintable(serial), qPrintable(archive.path()), sessions.size(),
-                static_cast<long long>(accepted->size()));
+    std::printf("thermal fit of unit %s in %s: %zu accepted session(s) with a temperature\n",
+                qPrintable(serial), qPrintable(archive.path()), campaign->inputs.size());
     print_fit(fit);
   }
   if (o.isSet("save-thermal")) {
     save_thermal(fit, o.text("save-thermal"));
     if (verbose) std::printf("wrote %s (rinscal-thermal/1)\n", o.text("save-thermal").c_str());
+  }
+  if (o.isSet("report")) {
+    const report::ThermalReportData rd{serial, archive.path(),
+                                       QStringLiteral("rinscal ") + db::softwareVersion(),
+                                       QDateTime::currentDateTimeUtc(), &*campaign};
+    write_pdf(o, verbose, [&](const QString& filename) { return report::writeThermalPdf(rd, filename); });
   }
   return kAccepted;
 }

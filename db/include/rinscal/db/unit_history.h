@@ -21,14 +21,18 @@ struct ArchivedUnitHistory {
 std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const QString& unitSerial,
                                                    QString* why);
 
-// The unit's accepted sessions whose estimate has a sigma, oldest first:
-// what a thermal fit is computed over (record.temperature is not known()
-// for a log without temperature). Nothing, and why, as loadUnitHistory.
+// An accepted session of a unit, as a fit over temperature (the thermal model)
+// takes it: its estimate with sigma, and session.temperature.
 struct AcceptedSession {
-  SessionRecord record;
-  ParameterSet estimate;  // with sigma
+  SessionRecord session;
+  ParameterSet estimate;
 };
-std::optional<QList<AcceptedSession>> loadAcceptedSessions(const Archive& archive, const QString& unitSerial,
-                                                           QString* why);
+// The unit's accepted sessions (as loadUnitHistory counts them), oldest
+// first; those whose log had no temperature too, with session.temperature
+// not known(), for the caller to leave out or to count. Nothing, and why, as
+// loadUnitHistory.
+std::optional<QList<AcceptedSession>> acceptedSessionsWithTemperature(const Archive& archive,
+                                                                      const QString& unitSerial,
+                                                                      QString* why);
 
 }  // namespace rinscal::db
