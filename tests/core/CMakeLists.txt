@@ -15,6 +15,7 @@ rinscal_gtest(test_core
   simulation/test_simulator.cpp
   simulation/test_thermal_simulation.cpp
   calibration/test_calibrator.cpp
+  calibration/test_bias_temperature.cpp
   calibration/test_gap_crossing.cpp
   calibration/test_observability.cpp
   calibration/test_path_design.cpp
