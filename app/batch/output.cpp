@@ -54,9 +54,24 @@ void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& tru
   if (truth)
     std::printf("summary: %d of %d parameters within 3 sigma of the truth, RMS(error/sigma) = %.2f\n",
                 within3, kNumCalibParams, std::sqrt(sum_z2 / kNumCalibParams));
+  // The biases' temperature coefficients (docs/filter.md, "Bias temperature"), when estimated.
+  const BiasTemperatureResult& b = r.bias_temperature;
+  if (!b.estimated) return;
+  std::printf("bias-temperature coefficients about %.2f degC (the biases above are those there):\n",
+              b.coefficients.reference_c);
+  for (int i = 0; i < 6; ++i) {
+    const bool gyro = i < 3;
+    const double k = gyro ? units::deg_per_h(1.0) : units::ug(1.0);
+    const double value = gyro ? b.coefficients.per_c.gyro_bias[i] : b.coefficients.per_c.accel_bias[i - 3];
+    const double sigma = gyro ? b.sigma_per_c.gyro_bias[i] : b.sigma_per_c.accel_bias[i - 3];
+    std::printf("%-24s %12.5f %10.5f  %-11s %s\n", calibration_state_name(idx::BIAS_TEMP + i), value / k,
+                sigma / k, gyro ? "deg/h/degC" : "ug/degC",
+                b.determined[i] ? "" : "not determined by the data");
+  }
 }
 
 void print_acceptance(const AcceptanceResult& a, const std::string& limits_name) {
+  std::printf("change limits against: %s\n", a.change_reason.c_str());
   if (!a.model_check_failed()) std::printf("model check: %s\n", model_check_summary(a.model_check).c_str());
   if (a.passed) {
     std::printf("acceptance: ACCEPTED against %s\n", limits_name.c_str());

@@ -73,12 +73,13 @@ TEST(CalibrationHistory, AHistoryOfThe39StatesReadsWithTheDelayAtZero) {
   ASSERT_EQ(back.size(), points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     EXPECT_EQ(back[i].t_s, points[i].t_s);
-    for (int k = 0; k < kNumStates - 1; ++k) {
+    for (int k = 0; k < kNumStates; ++k) {
+      if (k == idx::ACCEL_DELAY) continue;
       EXPECT_EQ(back[i].estimate[k], points[i].estimate[k]) << k;
       EXPECT_EQ(back[i].sigma[k], points[i].sigma[k]) << k;
     }
-    EXPECT_EQ(back[i].estimate[kNumStates - 1], 0.0);
-    EXPECT_EQ(back[i].sigma[kNumStates - 1], 0.0);
+    EXPECT_EQ(back[i].estimate[idx::ACCEL_DELAY], 0.0);
+    EXPECT_EQ(back[i].sigma[idx::ACCEL_DELAY], 0.0);
   }
   // A 39-state history missing another state is not one of ours.
   old.columns.removeAt(5);

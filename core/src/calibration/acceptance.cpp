@@ -147,10 +147,14 @@ AcceptanceLimits limits_from_json(const std::string& text) {
       if (!value.is_number() || !std::isfinite(value.get<double>()) || !(value.get<double>() > 0.0))
         throw LimitsError(key + ": expected a number > 0 (nmi/h)");
       limits.max_drift_m_s = units::nmi_per_h(value.get<double>());
+    } else if (key == "change_temperature_window_c") {
+      if (!value.is_number() || !std::isfinite(value.get<double>()) || !(value.get<double>() > 0.0))
+        throw LimitsError(key + ": expected a number > 0 (degC)");
+      limits.change_temperature_window_c = value.get<double>();
     } else if (key != "comment") {
       throw LimitsError(key +
-                        ": unknown field (expected format, name, comment, groups, parameters or"
-                        " max_drift_nmi_per_h)");
+                        ": unknown field (expected format, name, comment, groups, parameters,"
+                        " max_drift_nmi_per_h or change_temperature_window_c)");
     }
   }
   return limits;
@@ -175,9 +179,57 @@ int AcceptanceResult::failed_count() const {
   return n;
 }
 
+namespace {
+
+// The reference the change limits use, and the sentence that says so.
+std::optional<ImuErrors> change_reference(const AcceptanceLimits& limits, const ChangeReference& ref,
+                                          AcceptanceResult& out) {
+  char buf[240];
+  const double t = ref.session_temperature_c, t_prev = ref.previous_temperature_c;
+  if (ref.predicted) {
+    out.change_reference = ChangeReferenceKind::Model;
+    std::snprintf(buf, sizeof buf, "the thermal model at %.1f degC", t);
+    out.change_reason = buf;
+    return ref.predicted;
+  }
+  if (!ref.previous) {
+    out.change_reason = "no previous set to compare";
+    return std::nullopt;
+  }
+  const bool known = !std::isnan(t) && !std::isnan(t_prev);
+  const std::optional<double>& window = limits.change_temperature_window_c;
+  if (window && known && !(std::abs(t - t_prev) <= *window)) {
+    std::snprintf(buf, sizeof buf,
+                  "no earlier session within %g degC: change limit not applied (the previous accepted set at "
+                  "%.1f degC, this session at %.1f degC)",
+                  *window, t_prev, t);
+    out.change_reason = buf;
+    return std::nullopt;
+  }
+  out.change_reference = ChangeReferenceKind::Previous;
+  if (known)
+    std::snprintf(buf, sizeof buf, "the previous accepted set at %.1f degC (this session at %.1f degC)",
+                  t_prev, t);
+  else
+    std::snprintf(buf, sizeof buf, "the previous accepted set%s",
+                  window ? " (temperature not recorded for both sessions: compared regardless)" : "");
+  out.change_reason = buf;
+  return ref.previous;
+}
+
+}  // namespace
+
 AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
                                      const std::optional<ImuErrors>& previous) {
+  ChangeReference ref;
+  ref.previous = previous;
+  return evaluate_acceptance(limits, result, ref);
+}
+
+AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
+                                     const ChangeReference& reference) {
   AcceptanceResult out;
+  const std::optional<ImuErrors> previous = change_reference(limits, reference, out);
   out.has_previous = previous.has_value();
   const CalibVector est = result.value.to_vector();
   const CalibVector sig = result.sigma ? result.sigma->to_vector() : CalibVector::Constant(NAN);
@@ -200,7 +252,7 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
           "1-sigma " + reason_number(v.sigma, g) + " > " + reason_number(*v.limit.max_sigma, g) + " " + unit);
     if (v.limit.max_change) {
       if (!v.change)
-        add(notes, "no previous set to compare");
+        add(notes, out.change_reason);
       else if (!(std::abs(*v.change) <= *v.limit.max_change))
         add(failures, "change " + reason_number(*v.change, g) + " exceeds " +
                           reason_number(*v.limit.max_change, g) + " " + unit);
@@ -289,7 +341,16 @@ ModelCheck model_check_from_json(const json& j) {
 
 AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
                                    const std::optional<ImuErrors>& previous) {
-  AcceptanceResult a = evaluate_acceptance(limits, {result.estimate, result.sigma}, previous);
+  ChangeReference ref;
+  ref.previous = previous;
+  return judge_calibration(limits, result, ref);
+}
+
+AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
+                                   ChangeReference reference) {
+  if (std::isnan(reference.session_temperature_c))
+    reference.session_temperature_c = result.temperature.mean_c;
+  AcceptanceResult a = evaluate_acceptance(limits, {result.estimate, result.sigma}, reference);
   a.consistency_problems = result.consistency.problems;
   a.model_check = result.model_check;
   if (!a.consistency_problems.empty() || a.model_check_failed()) a.passed = false;
@@ -319,6 +380,11 @@ std::string acceptance_to_json(const AcceptanceResult& a, const std::string& lim
       {"verdict", a.passed ? "pass" : "fail"},
       {"failed", a.failed_count()},
       {"compared_with_previous", a.has_previous},
+      {"change_reference",
+       {{"kind", a.change_reference == ChangeReferenceKind::Model      ? "model"
+                 : a.change_reference == ChangeReferenceKind::Previous ? "previous"
+                                                                       : "none"},
+        {"reason", a.change_reason}}},
       {"parameters", params},
       {"consistency", {{"ok", a.consistency_problems.empty()}, {"problems", a.consistency_problems}}},
       {"model_check", model_check_json(a.model_check)}};

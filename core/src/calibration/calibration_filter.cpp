@@ -15,6 +15,15 @@ double default_gyro_bias_drift_rad_s_sqrt_s() {
 }
 double default_accel_bias_drift_m_s2_sqrt_s() { return units::ug_per_sqrt_h(28.0); }
 
+const char* calibration_state_name(int state) {
+  static const char* const temperature[6] = {"temperature.gyro.bias.x",  "temperature.gyro.bias.y",
+                                             "temperature.gyro.bias.z",  "temperature.accel.bias.x",
+                                             "temperature.accel.bias.y", "temperature.accel.bias.z"};
+  if (state == idx::ACCEL_DELAY) return "timing.accel_delay";
+  if (state >= idx::BIAS_TEMP) return temperature[state - idx::BIAS_TEMP];
+  return calib_param_names()[static_cast<std::size_t>(state - idx::CALIB)];
+}
+
 FilterSettings default_filter_settings() {
   FilterSettings s;
   s.gyro_arw_rad_sqrt_s = units::deg_per_sqrt_h(0.0005);

@@ -69,6 +69,7 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   const StateMatrix S = prior.asDiagonal();
 
   ObservabilityResult res;
+  res.temperature_studied = studied == kNumStates;
   // One walk along the path in piecewise-constant steps (PWCS: F frozen at
   // the step's midpoint), finer while the gimbal turns. Two studies share it:
   // - SVD of the total observability matrix Q = R^-1/2 [H_1 Phi_1; H_2 Phi_2; ...] S,

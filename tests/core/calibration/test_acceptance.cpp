@@ -72,9 +72,9 @@ TEST(Limits, ErrorsNameTheField) {
             std::string::npos);
   EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "parameters": {"gyro.bias.w": {}}})"),
             "parameters.gyro.bias.w: unknown parameter (names as in gyro.bias.x)");
-  EXPECT_EQ(
-      error_of(R"({"format": "rinscal-limits/1", "group": {}})"),
-      "group: unknown field (expected format, name, comment, groups, parameters or max_drift_nmi_per_h)");
+  EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "group": {}})"),
+            "group: unknown field (expected format, name, comment, groups, parameters, max_drift_nmi_per_h or"
+            " change_temperature_window_c)");
   EXPECT_EQ(error_of("[1]"), "expected a JSON object");
   EXPECT_EQ(error_of("{").rfind("invalid JSON: ", 0), 0u);
 }
@@ -127,6 +127,66 @@ TEST(Acceptance, ChangeAgainstThePreviousSetIsBounded) {
   EXPECT_TRUE(a.parameters[index_of("accel.bias.x")].passed);
   EXPECT_NEAR(*a.parameters[index_of("accel.bias.x")].change, units::ug(40), 1e-15);
   EXPECT_EQ(a.failed_count(), 1);
+}
+
+TEST(Acceptance, ChangeLimitsCompareOnlyWithinTheTemperatureWindow) {
+  // The default limits' window is 5 degC: a change of 25 ppm (limit 20)
+  // fails against a session 3 degC away, is not judged against one 8 degC
+  // away (the verdict says why), and is judged when either temperature is
+  // unknown (saying so).
+  ParameterSet r = result_at(0.5);
+  r.value.accel_scale.y() = units::ppm(30);
+  ImuErrors previous;
+  previous.accel_scale.y() = units::ppm(5);
+  ASSERT_EQ(default_limits().change_temperature_window_c, 5.0);
+  ChangeReference ref;
+  ref.previous = previous;
+  ref.previous_temperature_c = 22.0;
+  ref.session_temperature_c = 25.0;
+  AcceptanceResult a = evaluate_acceptance(default_limits(), r, ref);
+  EXPECT_EQ(a.change_reference, ChangeReferenceKind::Previous);
+  EXPECT_EQ(a.change_reason, "the previous accepted set at 22.0 degC (this session at 25.0 degC)");
+  EXPECT_FALSE(a.passed);
+  ref.session_temperature_c = 30.0;
+  a = evaluate_acceptance(default_limits(), r, ref);
+  EXPECT_TRUE(a.passed);
+  EXPECT_FALSE(a.has_previous);
+  EXPECT_EQ(a.change_reference, ChangeReferenceKind::None);
+  EXPECT_EQ(
+      a.change_reason,
+      "no earlier session within 5 degC: change limit not applied (the previous accepted set at 22.0 degC,"
+      " this session at 30.0 degC)");
+  EXPECT_EQ(a.parameters[index_of("accel.scale.y")].reason, "ok (" + a.change_reason + ")");
+  ref.previous_temperature_c = NAN;
+  a = evaluate_acceptance(default_limits(), r, ref);
+  EXPECT_FALSE(a.passed);
+  EXPECT_EQ(a.change_reason,
+            "the previous accepted set (temperature not recorded for both sessions: compared regardless)");
+  const json j = json::parse(acceptance_to_json(a, "test", NoiseReport{}));
+  EXPECT_EQ(j["change_reference"]["kind"], "previous");
+}
+
+TEST(Acceptance, AThermalModelsPredictionIsTheChangeReferenceWhenGiven) {
+  // Predicted at the session's temperature: judged against it whatever the
+  // previous session's temperature.
+  ParameterSet r = result_at(0.5);
+  r.value.accel_scale.y() = units::ppm(30);
+  ChangeReference ref;
+  ref.previous = ImuErrors{};
+  ref.previous_temperature_c = 0.0;
+  ref.session_temperature_c = 35.2;
+  ImuErrors predicted;
+  predicted.accel_scale.y() = units::ppm(28);
+  ref.predicted = predicted;
+  AcceptanceResult a = evaluate_acceptance(default_limits(), r, ref);
+  EXPECT_TRUE(a.passed);
+  EXPECT_EQ(a.change_reference, ChangeReferenceKind::Model);
+  EXPECT_EQ(a.change_reason, "the thermal model at 35.2 degC");
+  EXPECT_NEAR(*a.parameters[index_of("accel.scale.y")].change, units::ppm(2), 1e-15);
+  predicted.accel_scale.y() = units::ppm(-28);
+  ref.predicted = predicted;
+  EXPECT_FALSE(evaluate_acceptance(default_limits(), r, ref).passed);
+  EXPECT_EQ(json::parse(acceptance_to_json(a, "test", NoiseReport{}))["change_reference"]["kind"], "model");
 }
 
 TEST(Acceptance, MissingSigmaFailsSigmaLimits) {

@@ -16,9 +16,7 @@ const Site kBeijing{units::deg(39.7), units::deg(116.3), 50.0};
 std::string state_name(int k) {
   static const char* nav[9] = {"att.E", "att.N",   "att.U",   "vel.E", "vel.N",
                                "vel.U", "pos.lat", "pos.lon", "pos.h"};
-  return k < idx::CALIB          ? nav[k]
-         : k == idx::ACCEL_DELAY ? "timing.accel_delay"
-                                 : calib_param_names()[k - idx::CALIB];
+  return k < idx::CALIB ? nav[k] : calibration_state_name(k);
 }
 
 void print(const ObservabilityResult& r) {
@@ -44,7 +42,12 @@ TEST(Observability, Table2ExcitesEveryCalibrationParameter) {
     for (const auto& [k, c] : dir) EXPECT_LT(k, idx::CALIB) << state_name(k) << " unobservable on Table 2";
   // Every calibration sigma falls to a fifth of its prior or less (largest:
   // the gyro biases, about 0.07).
-  for (int k = idx::CALIB; k < kNumStates; ++k) EXPECT_LT(r.sigma_ratio[k], 0.2) << state_name(k);
+  for (int k = idx::CALIB; k < kStatesWithoutTemperature; ++k)
+    EXPECT_LT(r.sigma_ratio[k], 0.2) << state_name(k);
+  // The bias-temperature coefficients are studied only over a stated
+  // temperature rise: without one, nothing is learnt and nothing is listed.
+  for (int k = idx::BIAS_TEMP; k < kNumStates; ++k) EXPECT_EQ(r.sigma_ratio[k], 1.0) << state_name(k);
+  for (int k : r.not_excited) EXPECT_LT(k, idx::BIAS_TEMP);
 }
 
 TEST(Observability, AccelerometerDelayIsObservableOnTable2AndNotWithoutRotations) {

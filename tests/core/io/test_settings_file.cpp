@@ -26,7 +26,7 @@ const char* kFull = R"({
     "outer_lever_arm_mm": [90, 120, 150]},
   "measurement": {"rate_hz": 20, "velocity_sigma_m_s": 0.002, "position_sigma_m": 0.03},
   "covariance_rate_hz": 50,
-  "model": {"accel_delay": "off", "bias_drift": "estimate"},
+  "model": {"accel_delay": "off", "bias_drift": "estimate", "bias_temperature": "estimate"},
   "scheme": "traditional",
   "rounds": 3
 })";
@@ -44,6 +44,7 @@ void expect_same_file_fields(const CalibrationSettings& a, const CalibrationSett
   EXPECT_EQ(f.filter_rate_hz, g.filter_rate_hz);
   EXPECT_EQ(f.estimate_accel_delay, g.estimate_accel_delay);
   EXPECT_EQ(f.estimate_bias_drift, g.estimate_bias_drift);
+  EXPECT_EQ(f.estimate_bias_temperature, g.estimate_bias_temperature);
   EXPECT_EQ(f.gyro_bias_drift_rad_s_sqrt_s, g.gyro_bias_drift_rad_s_sqrt_s);
   EXPECT_EQ(f.accel_bias_drift_m_s2_sqrt_s, g.accel_bias_drift_m_s2_sqrt_s);
   EXPECT_EQ(a.scheme, b.scheme);
@@ -77,6 +78,7 @@ TEST(SettingsFile, ReadsEveryFieldInItsUserUnit) {
   EXPECT_NEAR(f.prior_sigma.accel_delay_s, 800e-6, 1e-15 * 800e-6);
   EXPECT_FALSE(f.estimate_accel_delay);
   EXPECT_TRUE(f.estimate_bias_drift);
+  EXPECT_TRUE(f.estimate_bias_temperature);  // the default is off
   // deg/h/sqrt(h): (pi / 180 / 3600) rad/s per sqrt(3600 s); ug/sqrt(h): 9.80665e-6 m/s^2 per 60 sqrt(s).
   EXPECT_NEAR(f.gyro_bias_drift_rad_s_sqrt_s, 0.02 * pi / 180.0 / 3600.0 / 60.0,
               1e-15 * f.gyro_bias_drift_rad_s_sqrt_s);
@@ -195,7 +197,7 @@ TEST(SettingsFile, EachBadInputNamesItsField) {
       {f + R"("model": {"accel_delay": true}})",
        "cal.json: model.accel_delay: expected \"estimate\" or \"off\""},
       {f + R"("model": {"delay": "off"}})",
-       "cal.json: model.delay: unknown field (expected accel_delay or bias_drift)"},
+       "cal.json: model.delay: unknown field (expected accel_delay, bias_drift or bias_temperature)"},
       {f + R"("model": "off"})", "cal.json: model: expected an object"},
       {f + R"("prior_sigma": {"timing": {"accel_delay_us": -1}}})",
        "cal.json: prior_sigma.timing.accel_delay_us: a sigma cannot be negative"},

@@ -17,15 +17,13 @@ namespace rinscal::ui {
 
 namespace {
 
-// The 30 parameters' names, and the settings' name of the delay (state 39).
-QString paramName(int state) {
-  if (state == idx::ACCEL_DELAY) return QStringLiteral("timing.accel_delay");
-  return QString::fromLatin1(calib_param_names()[static_cast<std::size_t>(state - idx::CALIB)]);
-}
+// The 30 parameters' names, the delay's (state 39) and the temperature coefficients' (40-45).
+QString paramName(int state) { return QString::fromLatin1(calibration_state_name(state)); }
 
 const char* kExplain =
     "Observability = -log10(sigma ratio), sigma ratio = posterior / prior 1-sigma of the parameter after\n"
-    "this path (covariance study of the 40-state filter with noise only, paper §3.3).\n"
+    "this path (covariance study of the filter with noise only, paper §3.3; the bias-temperature\n"
+    "coefficients only over a stated temperature rise).\n"
     "0: the path tells nothing about it, 1: its uncertainty shrinks ten times, 2: a hundred times, 3+: a\n"
     "thousand times or more. Red: not excited (sigma ratio above 0.5); amber: less than tenfold.";
 
@@ -33,7 +31,8 @@ const char* kExplain =
 
 ObservabilitySummary summarise_observability(const ObservabilityResult& result) {
   ObservabilitySummary s;
-  for (int state = idx::CALIB; state < kNumStates; ++state) {
+  const int studied = result.temperature_studied ? kNumStates : kStatesWithoutTemperature;
+  for (int state = idx::CALIB; state < studied; ++state) {
     const double ratio = result.sigma_ratio[state];
     const bool excited =
         std::find(result.not_excited.begin(), result.not_excited.end(), state) == result.not_excited.end();

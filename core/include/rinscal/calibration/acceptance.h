@@ -6,6 +6,7 @@
 // reasons speak the user units of calib_param_units().
 
 #include <array>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -49,6 +50,10 @@ struct AcceptanceLimits {
   // Verification (free_navigation.h): the largest accepted radial error
   // growth (m/s SI; "max_drift_nmi_per_h" in the file). Empty: no limit.
   std::optional<double> max_drift_m_s;
+  // Change limits compare like with like: against the unit's last accepted
+  // session only when the two mean temperatures are within this window
+  // (degC; "change_temperature_window_c" in the file). Empty: no window.
+  std::optional<double> change_temperature_window_c;
   // The limit that applies to parameter i.
   ParamLimit limit_for(int i) const;
 };
@@ -74,9 +79,23 @@ AcceptanceLimits default_limits();
 // its folder; empty: none), else "the default limits".
 std::string limits_name(const AcceptanceLimits& limits, const std::string& filename = {});
 
+// What the change limits compare with. A thermal model's prediction at the
+// session's temperature, when given, is the reference; else the previous
+// accepted set, within limits.change_temperature_window_c of it when both
+// temperatures are known (unknown on either side: compared regardless, and
+// the verdict says so).
+struct ChangeReference {
+  std::optional<ImuErrors> previous;  // the unit's last accepted set, SI
+  double previous_temperature_c = std::numeric_limits<double>::quiet_NaN();  // its session's mean
+  std::optional<ImuErrors> predicted;  // a thermal model's set at this session's temperature
+  double session_temperature_c = std::numeric_limits<double>::quiet_NaN();  // this session's mean
+};
+
+enum class ChangeReferenceKind { None, Previous, Model };
+
 struct ParamVerdict {
   double estimate = 0.0, sigma = 0.0;  // SI
-  std::optional<double> previous;      // the previous active value, SI
+  std::optional<double> previous;      // the reference's value (previous set or model), SI
   std::optional<double> change;        // estimate - previous, SI
   ParamLimit limit;
   bool passed = true;
@@ -87,7 +106,12 @@ struct ParamVerdict {
 
 struct AcceptanceResult {
   bool passed = true;
-  bool has_previous = false;
+  bool has_previous = false;  // the change limits had a reference (kind != None)
+  ChangeReferenceKind change_reference = ChangeReferenceKind::None;
+  // Which reference the change limits used, or why none: "the previous
+  // accepted set at 21.4 degC (this session 22.0 degC)", "the thermal model
+  // at 35.2 degC", "no earlier session within 5 degC: change limit not applied".
+  std::string change_reason;
   // Why the sigma cannot be trusted (require_consistency); any entry fails the verdict.
   std::vector<std::string> consistency_problems;
   // The data against the error model (model_check.h); made and failed fails the verdict.
@@ -102,6 +126,8 @@ struct AcceptanceResult {
 // `previous` when given.
 AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
                                      const std::optional<ImuErrors>& previous);
+AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
+                                     const ChangeReference& reference);
 
 // The verdict on a calibration, the same in the batch, the GUI and device
 // sessions: evaluate_acceptance of its estimate and sigma, failed as well when
@@ -110,6 +136,10 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
 // (result.model_check).
 AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
                                    const std::optional<ImuErrors>& previous);
+// The same with a reference; its session_temperature_c, when NaN, is the
+// result's mean temperature.
+AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
+                                   ChangeReference reference);
 
 // A verification's drift against limits.max_drift_m_s: passed, and "ok",
 // "no drift limit" or why it failed in nmi/h ("drift 0.31 > 0.2 nmi/h").

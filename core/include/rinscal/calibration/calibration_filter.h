@@ -32,6 +32,9 @@ inline constexpr int GYRO_MATRIX = 9, GYRO_BIAS = 15, ACCEL_MATRIX = 18, ACCEL_Q
 // (their covariance zero), the covariance updates run on this corner only.
 inline constexpr int kStatesWithoutTemperature = idx::BIAS_TEMP;
 using BiasTemperatureVector = Eigen::Matrix<double, 6, 1>;  // gyro rad/s/degC, then accel m/s^2/degC
+// The name of calibration state `state` (idx::CALIB and after) as the files
+// spell it: "gyro.bias.x", "timing.accel_delay", "temperature.accel.bias.z".
+const char* calibration_state_name(int state);
 
 struct FilterSettings {
   double filter_rate_hz = 100.0;      // covariance time updates

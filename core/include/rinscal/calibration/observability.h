@@ -47,6 +47,9 @@ struct ObservabilityResult {
   std::vector<std::pair<int, int>> coupled;
   // Calibration states the path does not excite: sigma ratio above 0.5.
   std::vector<int> not_excited;
+  // The bias-temperature coefficients were studied (a temperature rise was
+  // given); otherwise their entries above mean nothing.
+  bool temperature_studied = false;
   // What a backtracking calibration of a session on the path (from home) with
   // these filter settings will report as its 1-sigma: predict_calibration_sigma.
   ImuErrors predicted_sigma;

@@ -127,10 +127,12 @@ ImuErrors read_prior_sigma(const json& patch, const ImuErrors& base) {
 void read_model(const json& v, FilterSettings& f) {
   if (!v.is_object()) fail("model", "expected an object");
   for (const auto& [key, value] : v.items()) {
-    if (key != "accel_delay" && key != "bias_drift")
-      fail("model." + key, "unknown field (expected accel_delay or bias_drift)");
+    if (key != "accel_delay" && key != "bias_drift" && key != "bias_temperature")
+      fail("model." + key, "unknown field (expected accel_delay, bias_drift or bias_temperature)");
     if (value != "estimate" && value != "off") fail("model." + key, "expected \"estimate\" or \"off\"");
-    (key == "accel_delay" ? f.estimate_accel_delay : f.estimate_bias_drift) = value == "estimate";
+    (key == "accel_delay"  ? f.estimate_accel_delay
+     : key == "bias_drift" ? f.estimate_bias_drift
+                           : f.estimate_bias_temperature) = value == "estimate";
   }
 }
 
@@ -279,7 +281,8 @@ std::string settings_file_json(const CalibrationSettings& settings) {
   j["measurement"] = section_json(f, "measurement", kMeasurement);
   j[kCovarianceRate.key] = user_number(f, kCovarianceRate, kCovarianceRate.key);
   j["model"] = {{"accel_delay", f.estimate_accel_delay ? "estimate" : "off"},
-                {"bias_drift", f.estimate_bias_drift ? "estimate" : "off"}};
+                {"bias_drift", f.estimate_bias_drift ? "estimate" : "off"},
+                {"bias_temperature", f.estimate_bias_temperature ? "estimate" : "off"}};
   j["scheme"] = settings.scheme == Scheme::Backtracking ? "backtracking" : "traditional";
   j["rounds"] = settings.rounds;
   return j.dump(2) + "\n";
