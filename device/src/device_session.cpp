@@ -254,6 +254,8 @@ void DeviceSession::start() {
     if (const auto active = archive_->activeParameterSet(QString::fromStdString(header_.unit_serial))) {
       previous_ = active->parameters().value;
       previousSession_ = active->sessionId;
+      if (const auto from = archive_->session(active->sessionId))
+        previousTemperatureC_ = from->temperature.mean_c;
     }
   }
   if (settings_.logFile.isEmpty()) {
@@ -437,7 +439,8 @@ void DeviceSession::finish(State final, const QString& reason) {
   }
   if (final != State::Complete) result_.ok = false;
   if (final == State::Complete) {
-    acceptance_ = judge_calibration(settings_.limits, result_, previous_);
+    acceptance_ = judge_calibration(settings_.limits, result_,
+                                    ChangeReference{previous_, previousTemperatureC_, {}, NAN});
     limitsName_ =
         !settings_.limitsName.isEmpty() ? settings_.limitsName.toStdString() : limits_name(settings_.limits);
   }

@@ -36,6 +36,26 @@ with_temperature 40 0 t40.csv
 with_temperature 20.75 -6 t20c.csv  # 20.75 to 20.25 degC over 300 s: mean 20.5, cooling
 for f in t0 t20 t40 t20c; do run --log $f.csv; done
 
+
+# Change limits compare like with like: the previous accepted set's session was
+# 40 degC away, outside the limits' 5 degC window, so no change limit applies;
+# within the window it does.
+cat > change.json <<'LIM'
+{"format": "rinscal-limits/1", "name": "change only",
+ "groups": {"accel_bias": {"unit": "ug", "max_change": 50}}, "change_temperature_window_c": 5}
+LIM
+judge() { "$rinscal" --batch --limits change.json --noise defaults --db b.sqlite --unit TH-2 "$@"; }
+judge --log t0.csv --quiet
+expect_exit 0 judge --log t40.csv --acceptance acc40.json
+grep -q "change limits against: no earlier session within 5 degC: change limit not applied (the previous accepted set at 0.0 degC, this session at 40.0 degC)" \
+  out.txt || fail "window: $(grep change out.txt)"
+[ "$(jq -r .change_reference.kind acc40.json)" = "none" ] || fail "kind $(jq -c .change_reference acc40.json)"
+expect_exit 0 judge --log t20c.csv --acceptance acc20.json
+expect_exit 0 judge --log t20.csv --acceptance acc20.json
+[ "$(jq -r .change_reference.kind acc20.json)" = "previous" ] || fail "kind $(jq -c .change_reference acc20.json)"
+grep -q "change limits against: the previous accepted set at 20.5 degC (this session at 20.0 degC)" out.txt \
+  || fail "within the window: $(grep change out.txt)"
+
 expect_exit 0 "$rinscal" --batch --thermal-fit --db a.sqlite --unit TH-1 --save-thermal th.json
 grep -q "1 accepted session(s) left out: their log had no temperature" err.txt || fail "left out: $(cat err.txt)"
 grep -q "^thermal fit of unit TH-1 in .*a.sqlite: 4 accepted session(s) with a temperature$" out.txt \

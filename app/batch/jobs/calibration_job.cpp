@@ -7,7 +7,9 @@
 
 #include <QApplication>
 #include <QFileInfo>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "batch.h"
@@ -52,6 +54,7 @@ struct ArchiveSession {
   // The unit's active set before this run (what the change is measured against) and its session.
   std::optional<ImuErrors> previous;
   std::optional<qint64> previousSession;
+  double previousTemperatureC = std::numeric_limits<double>::quiet_NaN();  // its session's mean
 
   // The failure to throw, the session (if any) marked failed with it.
   Failure fail(int code, const std::string& why) {
@@ -65,6 +68,8 @@ void openSession(ArchiveSession& s, const Options& o, const JobInput& input, con
   if (const auto active = s.archive.activeParameterSet(run.unitSerial)) {
     s.previous = active->parameters().value;
     s.previousSession = active->sessionId;
+    if (const auto from = s.archive.session(active->sessionId))
+      s.previousTemperatureC = from->temperature.mean_c;
   }
   db::NewSession ns;
   ns.unitSerial = run.unitSerial;
@@ -219,7 +224,8 @@ int runCalibration(const Options& o) {
   if (o.isSet("db")) openSession(session, o, input, run);
 
   const Calibrated c = calibrate(o, input, run, session);
-  const AcceptanceResult acceptance = judge_calibration(run.limits.limits, c.result, session.previous);
+  const AcceptanceResult acceptance = judge_calibration(
+      run.limits.limits, c.result, ChangeReference{session.previous, session.previousTemperatureC, {}, NAN});
   const std::string acceptanceJson = acceptance_to_json(acceptance, run.limits.name, c.result.noise);
 
   if (verbose) printCalibration(run, c.result, truth, acceptance, session);

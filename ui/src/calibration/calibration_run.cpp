@@ -258,6 +258,7 @@ bool CalibrationController::start(const CalibrationJob& job, QString* error) {
   sessionId_.reset();
   previous_.reset();
   previousSession_.reset();
+  previousTemperatureC_ = NAN;
   startedUtc_ = QDateTime::currentDateTimeUtc();
   if (archive_ && archive_->isOpen()) {
     archive_->setActor(job.operatorName);
@@ -265,6 +266,8 @@ bool CalibrationController::start(const CalibrationJob& job, QString* error) {
       if (const auto active = archive_->activeParameterSet(job.unitSerial)) {
         previous_ = active->parameters().value;
         previousSession_ = active->sessionId;
+        if (const auto from = archive_->session(active->sessionId))
+          previousTemperatureC_ = from->temperature.mean_c;
       }
     } catch (const std::exception&) {
       // A damaged active set: compared with nothing.
@@ -342,7 +345,8 @@ void CalibrationController::onWorkerFinished(const std::shared_ptr<const Calibra
   o.limitsJson = limitsJson_;
   const bool haveEstimate = result->ok || (result->cancelled && !result->history.empty());
   if (haveEstimate) {
-    o.acceptance = judge_calibration(limits_, *result, previous_);
+    o.acceptance =
+        judge_calibration(limits_, *result, ChangeReference{previous_, previousTemperatureC_, {}, NAN});
     o.hasAcceptance = result->ok;
     o.noiseKnown = true;
   }

@@ -12,6 +12,7 @@
 #include <QString>
 #include <QTimer>
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -165,6 +166,7 @@ class DeviceSession : public QObject {
   std::optional<qint64> archiveSession_;
   std::optional<ImuErrors> previous_;  // the unit's active set when the session started
   std::optional<qint64> previousSession_;
+  double previousTemperatureC_ = NAN;  // the mean of the session the previous set came from
   AcceptanceResult acceptance_;
   std::string limitsName_;
   bool madeActive_ = false;

@@ -18,6 +18,7 @@
 #include <QThread>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -152,6 +153,7 @@ class CalibrationController : public QObject {
   bool running_ = false;
   CalibrationJob job_;
   std::optional<qint64> sessionId_, previousSession_;
+  double previousTemperatureC_ = NAN;  // the mean of the session the previous set came from
   std::optional<ImuErrors> previous_;
   QDateTime startedUtc_;
   QElapsedTimer clock_, cancelClock_;
