@@ -914,6 +914,13 @@ class TestCalibrationGui : public QObject {
     other.setSettings(panel.settings());
     QCOMPARE(other.findChild<QComboBox*>(QStringLiteral("biasDrift"))->currentIndex(), 1);
     QCOMPARE(other.findChild<QDoubleSpinBox*>(QStringLiteral("accelBiasDrift"))->value(), 40.0);
+    // The bias-temperature states: off by default, on as settings "model.bias_temperature": "estimate".
+    auto* temperature = panel.findChild<QComboBox*>(QStringLiteral("biasTemperature"));
+    QVERIFY(temperature && !panel.settings().filter.estimate_bias_temperature);
+    temperature->setCurrentIndex(1);
+    QVERIFY(panel.settings().filter.estimate_bias_temperature);
+    other.setSettings(panel.settings());
+    QCOMPARE(other.findChild<QComboBox*>(QStringLiteral("biasTemperature"))->currentIndex(), 1);
     panel.resize(420, 900);
     panel.findChild<QWidget*>(QStringLiteral("calibrationSettingsBox"))
         ->grab()

@@ -212,6 +212,14 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   biasDrift_->setToolTip(
       tr("From the data: constant biases unless the model check finds them drifting, then random walks "
          "of the default strengths. The biases reported are those at the end of the session."));
+  biasTemperature_ = new QComboBox(settingsBox);
+  biasTemperature_->setObjectName(QStringLiteral("biasTemperature"));
+  biasTemperature_->addItem(tr("Off (biases independent of temperature)"), false);
+  biasTemperature_->addItem(tr("Estimated (six more states)"), true);
+  biasTemperature_->setToolTip(
+      tr("The biases' temperature coefficients, b(T) = b + k (T - T_mean), as six more states: for a session "
+         "whose temperature changes by 2 degC or more (a warm-up). On a steadier session they are left out "
+         "with a warning."));
   gyroBiasDrift_ = spin(settingsBox, "gyroBiasDrift", 0.0, 10.0, 4, tr(" deg/h/\u221ah"));
   gyroBiasDrift_->setSingleStep(0.001);
   accelBiasDrift_ = spin(settingsBox, "accelBiasDrift", 0.0, 1e4, 1, tr(" ug/\u221ah"));
@@ -223,6 +231,7 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
   settingsForm->addRow(tr("Bias drift"), biasDrift_);
   settingsForm->addRow(tr("Gyro bias drift"), gyroBiasDrift_);
   settingsForm->addRow(tr("Accel. bias drift"), accelBiasDrift_);
+  settingsForm->addRow(tr("Bias vs temperature"), biasTemperature_);
 
   auto* noiseBox = new QGroupBox(tr("Sensor noise (the filter's white noise)"), this);
   noiseBox->setObjectName(QStringLiteral("noiseBox"));
@@ -407,6 +416,7 @@ CalibrationSettings CalibrationPanel::settings() const {
   s.rounds = rounds_->value();
   s.filter.measurement_rate_hz = measurementRate_->value();
   s.filter.estimate_accel_delay = accelDelay_->currentData().toBool();
+  s.filter.estimate_bias_temperature = biasTemperature_->currentData().toBool();
   const auto drift = static_cast<Drift>(biasDrift_->currentData().toInt());
   s.filter.estimate_bias_drift = drift != Drift::Off;
   const bool strengths = drift == Drift::Estimated;
@@ -482,6 +492,7 @@ void CalibrationPanel::setSettings(const CalibrationSettings& s) {
   rounds_->setValue(s.rounds);
   measurementRate_->setValue(s.filter.measurement_rate_hz);
   accelDelay_->setCurrentIndex(accelDelay_->findData(s.filter.estimate_accel_delay));
+  biasTemperature_->setCurrentIndex(biasTemperature_->findData(s.filter.estimate_bias_temperature));
   const FilterSettings& f = s.filter;
   const Drift drift = f.drift_from_data() ? Drift::FromData : f.drifts() ? Drift::Estimated : Drift::Off;
   biasDrift_->setCurrentIndex(biasDrift_->findData(static_cast<int>(drift)));
@@ -576,8 +587,8 @@ void CalibrationPanel::updateEnabled() {
   // A device session takes none of them: shown, they would say otherwise.
   for (QWidget* box : runSettingsBoxes_) box->setVisible(!device);
   deviceNote_->setVisible(device);
-  for (QWidget* w : std::initializer_list<QWidget*>{scheme_, measurementRate_, accelDelay_, biasDrift_, unit_,
-                                                    operator_, notes_, limits_})
+  for (QWidget* w : std::initializer_list<QWidget*>{scheme_, measurementRate_, accelDelay_, biasDrift_,
+                                                    biasTemperature_, unit_, operator_, notes_, limits_})
     w->setEnabled(!running_);
   const bool strengths = biasDrift_->currentData().toInt() == static_cast<int>(Drift::Estimated);
   for (QWidget* w : std::initializer_list<QWidget*>{gyroBiasDrift_, accelBiasDrift_})

@@ -127,6 +127,7 @@ class CalibrationPanel : public QWidget {
   // The model beyond the paper's 39 states (settings "model").
   QComboBox* accelDelay_ = nullptr;
   QComboBox* biasDrift_ = nullptr;            // from the data, estimated, off
+  QComboBox* biasTemperature_ = nullptr;      // the six coefficient states: off, estimated
   QDoubleSpinBox* gyroBiasDrift_ = nullptr;   // deg/h/sqrt(h)
   QDoubleSpinBox* accelBiasDrift_ = nullptr;  // ug/sqrt(h)
   std::array<QDoubleSpinBox*, kNumParamGroups> priors_{};
