@@ -47,6 +47,8 @@ add_library(rinscal_report STATIC
   src/allan_plot.cpp
   include/rinscal/report/unit_history_plot.h
   src/unit_history_plot.cpp
+  src/session_points.h
+  src/session_points.cpp
   include/rinscal/report/thermal_plot.h
   src/thermal_plot.cpp
   include/rinscal/report/thermal_report.h

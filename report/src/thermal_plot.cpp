@@ -11,6 +11,7 @@
 #include <algorithm>
 
 #include "report_text.h"
+#include "session_points.h"
 
 namespace rinscal::report {
 namespace {
@@ -20,28 +21,6 @@ namespace {
 // blindness).
 const QColor kHeating(0xc0, 0x39, 0x2b), kCooling(0x1f, 0x5f, 0xbf), kUnknown(0x6b, 0x6b, 0x6b),
     kModel(0x20, 0x20, 0x20);
-
-void attachSessions(QwtPlot* plot, const QString& name, QwtSymbol::Style style, const QColor& colour,
-                    const QVector<QPointF>& points, const QVector<QwtIntervalSample>& bars) {
-  if (points.isEmpty()) return;
-  auto* curve = new QwtPlotCurve(name);
-  curve->setStyle(QwtPlotCurve::NoCurve);
-  curve->setSymbol(new QwtSymbol(style, QBrush(colour), QPen(colour), QSize(8, 8)));
-  curve->setSamples(points);
-  curve->setZ(3.0);
-  curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
-  curve->attach(plot);
-  auto* sigma = new QwtPlotIntervalCurve;
-  sigma->setStyle(QwtPlotIntervalCurve::NoCurve);
-  auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
-  bar->setWidth(5);
-  bar->setPen(QPen(colour, 1.0));
-  sigma->setSymbol(bar);
-  sigma->setSamples(bars);
-  sigma->setItemAttribute(QwtPlotItem::Legend, false);
-  sigma->setZ(2.0);
-  sigma->attach(plot);
-}
 
 }  // namespace
 
@@ -106,9 +85,10 @@ ThermalPlot::ThermalPlot(const db::ThermalCampaign& c, int p, QWidget* parent) :
     points[kind].append({t, x});
     bars[kind].append({t, x - sigma, x + sigma});
   }
-  attachSessions(this, Report::tr("heating"), QwtSymbol::UTriangle, kHeating, points[0], bars[0]);
-  attachSessions(this, Report::tr("cooling"), QwtSymbol::DTriangle, kCooling, points[1], bars[1]);
-  attachSessions(this, Report::tr("direction unknown"), QwtSymbol::Ellipse, kUnknown, points[2], bars[2]);
+  attachSessionPoints(this, Report::tr("heating"), QwtSymbol::UTriangle, 8, kHeating, points[0], bars[0]);
+  attachSessionPoints(this, Report::tr("cooling"), QwtSymbol::DTriangle, 8, kCooling, points[1], bars[1]);
+  attachSessionPoints(this, Report::tr("direction unknown"), QwtSymbol::Ellipse, 8, kUnknown, points[2],
+                      bars[2]);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
   setAutoReplot(false);
 }

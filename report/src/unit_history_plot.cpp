@@ -15,34 +15,12 @@
 #include <algorithm>
 
 #include "report_text.h"
+#include "session_points.h"
 
 namespace rinscal::report {
 namespace {
 
 const QColor kAccepted(0x1f, 0x5f, 0xbf), kRejected(0x9a, 0x9a, 0x9a), kOutlier(0xc0, 0x39, 0x2b);
-
-// Points and their bars of one kind of session, as a legend entry.
-void attachSessions(QwtPlot* plot, const QString& name, const QColor& colour, const QVector<QPointF>& points,
-                    const QVector<QwtIntervalSample>& bars) {
-  if (points.isEmpty()) return;
-  auto* curve = new QwtPlotCurve(name);
-  curve->setStyle(QwtPlotCurve::NoCurve);
-  curve->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(colour), QPen(colour), QSize(6, 6)));
-  curve->setSamples(points);
-  curve->setZ(3.0);
-  curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
-  curve->attach(plot);
-  auto* sigma = new QwtPlotIntervalCurve;
-  sigma->setStyle(QwtPlotIntervalCurve::NoCurve);
-  auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
-  bar->setWidth(5);
-  bar->setPen(QPen(colour, 1.0));
-  sigma->setSymbol(bar);
-  sigma->setSamples(bars);
-  sigma->setItemAttribute(QwtPlotItem::Legend, false);
-  sigma->setZ(2.0);
-  sigma->attach(plot);
-}
 
 }  // namespace
 
@@ -90,9 +68,10 @@ UnitHistoryPlot::UnitHistoryPlot(const UnitHistory& h, int p, QWidget* parent) :
     mean->setItemAttribute(QwtPlotItem::Legend, false);
     mean->attach(this);
   }
-  attachSessions(this, Report::tr("accepted ± 1σ"), kAccepted, points[0], bars[0]);
-  attachSessions(this, Report::tr("rejected"), kRejected, points[1], bars[1]);
-  attachSessions(this, Report::tr("outlier"), kOutlier, points[2], bars[2]);
+  attachSessionPoints(this, Report::tr("accepted ± 1σ"), QwtSymbol::Ellipse, 6, kAccepted, points[0],
+                      bars[0]);
+  attachSessionPoints(this, Report::tr("rejected"), QwtSymbol::Ellipse, 6, kRejected, points[1], bars[1]);
+  attachSessionPoints(this, Report::tr("outlier"), QwtSymbol::Ellipse, 6, kOutlier, points[2], bars[2]);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
   setAutoReplot(false);
 }
