@@ -3437,6 +3437,18 @@ Ended: %1</source>
         <source>No unit shown.</source>
         <translation>未显示任何产品。</translation>
     </message>
+    <message>
+        <source>The model&apos;s value of the parameter, with its 1σ, at this temperature.</source>
+        <translation>温度模型在此温度下给出的参数值及其 1σ。</translation>
+    </message>
+    <message>
+        <source>At %1 °C: %2 ± %3 %4.</source>
+        <translation>%1 °C 时为 %2 ± %3 %4。</translation>
+    </message>
+    <message>
+        <source>(extrapolated)</source>
+        <translation>（外推）</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::VerificationView</name>

@@ -10,6 +10,7 @@
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QProcess>
 #include <QPushButton>
@@ -142,6 +143,24 @@ class TestThermalView : public QObject {
              qPrintable(view->thermalSummary()->text()));
     QVERIFY(view->thermalSummary()->text().contains(
         QStringLiteral("1 accepted session(s) without a temperature left out.")));
+
+    // The parameter at a temperature the user names: the model's value and
+    // its sigma there, as ThermalModel gives them, in the parameter's unit.
+    QVERIFY(view->atTemperature()->isVisible());
+    view->parameterCombo()->setCurrentIndex(0);
+    view->atTemperature()->setValue(30.0);
+    const ThermalModel& model = view->campaign()->fit->model;
+    const double k = calib_param_units()[0].si_per_unit;
+    const QString at30 = QStringLiteral("At 30.0 °C: %1 ± %2 %3.")
+                             .arg(thermal_vector(model.at(30.0))[0] / k, 0, 'g', 6)
+                             .arg(thermal_vector(model.sigma_at(30.0))[0] / k, 0, 'g', 3)
+                             .arg(QString::fromLatin1(calib_param_units()[0].unit));
+    QVERIFY2(view->thermalSummary()->text().contains(at30), qPrintable(view->thermalSummary()->text()));
+    view->atTemperature()->setValue(70.0);
+    QVERIFY2(view->thermalSummary()->text().contains(QStringLiteral("At 70.0 °C:")) &&
+                 view->thermalSummary()->text().contains(QStringLiteral("(extrapolated)")),
+             qPrintable(view->thermalSummary()->text()));
+    view->atTemperature()->setValue(20.0);
 
     // Every parameter: the curve within 3 of its 1-sigma band of the truth
     // at every temperature it is drawn at (the model's error is Gaussian

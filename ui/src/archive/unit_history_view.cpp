@@ -4,6 +4,7 @@
 
 #include <QComboBox>
 #include <QDateTime>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -53,6 +54,13 @@ UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
   thermalReport_->setToolTip(
       tr("A PDF of the unit's thermal model: the campaign, the coefficients with "
          "their sigma, the outliers, the hysteresis and the main parameters' plots."));
+  atTemperature_ = new QDoubleSpinBox(this);
+  atTemperature_->setObjectName(QStringLiteral("thermalAtTemperature"));
+  atTemperature_->setRange(kMinTemperatureC, kMaxTemperatureC);
+  atTemperature_->setDecimals(1);
+  atTemperature_->setValue(20.0);
+  atTemperature_->setSuffix(QStringLiteral(" °C"));
+  atTemperature_->setToolTip(tr("The model's value of the parameter, with its 1σ, at this temperature."));
   thermalSummary_ = new QLabel(this);
   thermalSummary_->setObjectName(QStringLiteral("thermalSummary"));
   thermalSummary_->setWordWrap(true);
@@ -67,6 +75,7 @@ UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
   top->addRow(tr("Parameter"), parameter_);
   auto* against = new QHBoxLayout;
   against->addWidget(axis_, 1);
+  against->addWidget(atTemperature_);
   against->addWidget(thermalReport_);
   top->addRow(tr("Against", "what the history is plotted against: date or temperature"), against);
 
@@ -107,6 +116,8 @@ UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
           &UnitHistoryView::showParameter);
   connect(axis_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           [this] { showParameter(parameter_->currentIndex()); });
+  connect(atTemperature_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+          [this] { describeThermal(parameter_->currentIndex()); });
   connect(table_, &QTableWidget::cellClicked, this,
           [this](int row, int) { parameter_->setCurrentIndex(row); });
   connect(thermalReport_, &QPushButton::clicked, this, [this] {
@@ -171,6 +182,7 @@ void UnitHistoryView::showParameter(int p) {
   thermalPlot_ = nullptr;
   const bool temperature = axis_->currentIndex() == 1;
   thermalSummary_->setVisible(temperature);
+  atTemperature_->setVisible(temperature);
   // The repeatability is the scatter about one mean: across a campaign it
   // is the temperature's doing, and the plot needs the dock's height.
   table_->setVisible(!temperature);
@@ -243,6 +255,18 @@ void UnitHistoryView::describeThermal(int p) {
                      .arg(thermal_vector(m.coefficients.per_c2)[p] / k, 0, 'g', 4)
                      .arg(thermal_vector(m.sigma_per_c2)[p] / k, 0, 'g', 3)
                      .arg(unit);
+      // At the reference the sentence before says it.
+      const double t = atTemperature_->value();
+      if (t != m.coefficients.reference_c) {
+        QString at = tr("At %1 °C: %2 ± %3 %4.")
+                         .arg(t, 0, 'f', 1)
+                         .arg(thermal_vector(m.at(t))[p] / k, 0, 'g', 6)
+                         .arg(thermal_vector(m.sigma_at(t))[p] / k, 0, 'g', 3)
+                         .arg(unit);
+        // Beyond the sessions' temperatures the polynomial extrapolates.
+        if (t < m.min_c || t > m.max_c) at += QLatin1Char(' ') + tr("(extrapolated)");
+        parts << at;
+      }
     }
   }
   if (c.withoutTemperature > 0)

@@ -15,6 +15,7 @@
 #include "rinscal/db/unit_history.h"
 
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -47,6 +48,8 @@ class UnitHistoryView : public QWidget {
   // Against temperature: the model of the parameter shown, or why there is none.
   QLabel* thermalSummary() const { return thermalSummary_; }
   QPushButton* thermalReportButton() const { return thermalReport_; }
+  // The temperature at which the summary states the model's value and sigma.
+  QDoubleSpinBox* atTemperature() const { return atTemperature_; }
   // The one shown; the other is null.
   report::UnitHistoryPlot* plot() const { return plot_; }
   report::ThermalPlot* thermalPlot() const { return thermalPlot_; }
@@ -75,6 +78,7 @@ class UnitHistoryView : public QWidget {
   QLabel* summary_ = nullptr;
   QLabel* thermalSummary_ = nullptr;
   QPushButton* thermalReport_ = nullptr;
+  QDoubleSpinBox* atTemperature_ = nullptr;
   QTableWidget* table_ = nullptr;
   QVBoxLayout* plotArea_ = nullptr;
   report::UnitHistoryPlot* plot_ = nullptr;
