@@ -1594,20 +1594,20 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
         <translation>加速度计零偏漂移</translation>
     </message>
     <message>
-        <source>Off (biases independent of temperature)</source>
-        <translation>关闭（零偏与温度无关）</translation>
-    </message>
-    <message>
-        <source>Estimated (six more states)</source>
-        <translation>估计（另加六个状态）</translation>
-    </message>
-    <message>
         <source>The biases&apos; temperature coefficients, b(T) = b + k (T - T_mean), as six more states: for a session whose temperature changes by 2 degC or more (a warm-up). On a steadier session they are left out with a warning.</source>
         <translation>零偏的温度系数，b(T) = b + k (T - T_mean)，作为另外六个状态：用于温度变化 2 °C 或以上的会话（预热）。温度更稳定的会话不估计它们，并给出警告。</translation>
     </message>
     <message>
         <source>Bias vs temperature</source>
         <translation>零偏温度系数</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Estimated (6 states)</source>
+        <translation>估计（6 个状态）</translation>
     </message>
 </context>
 <context>

@@ -214,8 +214,8 @@ CalibrationPanel::CalibrationPanel(DialogProvider* dialogs, QWidget* parent) : Q
          "of the default strengths. The biases reported are those at the end of the session."));
   biasTemperature_ = new QComboBox(settingsBox);
   biasTemperature_->setObjectName(QStringLiteral("biasTemperature"));
-  biasTemperature_->addItem(tr("Off (biases independent of temperature)"), false);
-  biasTemperature_->addItem(tr("Estimated (six more states)"), true);
+  biasTemperature_->addItem(tr("Off"), false);
+  biasTemperature_->addItem(tr("Estimated (6 states)"), true);
   biasTemperature_->setToolTip(
       tr("The biases' temperature coefficients, b(T) = b + k (T - T_mean), as six more states: for a session "
          "whose temperature changes by 2 degC or more (a warm-up). On a steadier session they are left out "
