@@ -108,7 +108,7 @@ const QList<QStringList>& migrations() {
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
                       " VALUES ({now}, 'rinscal', 'migrate', 'schema 5',"
                       " 'sessions get a unique id and the station that recorded them')")},
-      // 6: the temperature of the session's log (issue 31), for the thermal
+      // 6: the temperature of the session's log, for the thermal
       // model fitted over a unit's sessions. NULL: the log had none, or the
       // session is older than this step.
       {QStringLiteral("ALTER TABLE sessions ADD COLUMN temperature_samples INTEGER NOT NULL DEFAULT 0"),

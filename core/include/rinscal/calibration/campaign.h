@@ -1,5 +1,5 @@
 #pragma once
-// A temperature campaign's chamber plan (issue 31; rinscal --batch
+// A temperature campaign's chamber plan (rinscal --batch
 // --design-campaign, docs/formats.md "rinscal-campaign/1"): the plateaus in
 // the order the chamber visits them, the soak at each, the calibration path
 // run there, and the chamber time.

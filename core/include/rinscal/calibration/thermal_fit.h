@@ -1,5 +1,5 @@
 #pragma once
-// The thermal fit over a campaign (issue 31; docs/filter.md "Thermal
+// The thermal fit over a campaign (docs/filter.md "Thermal
 // model"): a unit's accepted sessions at several temperatures, each
 // parameter fitted as a polynomial in (T - T_ref) by weighted least squares,
 // the order chosen per parameter, with each session's residual, the

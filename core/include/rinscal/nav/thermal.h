@@ -1,6 +1,6 @@
 #pragma once
 // The IMU's temperature and how the calibration parameters follow it
-// (issue 31; docs/filter.md, "Temperature").
+// (docs/filter.md, "Temperature").
 
 #include <cstddef>
 #include <limits>
