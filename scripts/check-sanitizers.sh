@@ -25,23 +25,31 @@ fuzz_targets=$(cd "$root/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# Every core and db test and fuzz corpus but two: the accelerometer delay's
-# and the bias drift's full calibrations (each with its model check) run the
-# filter code every calibrator test here runs (the delay state and the check
-# are on by default), two minutes of the stage.
+# Every core and db test and fuzz corpus but five whose code other tests here
+# run: the accelerometer delay's and the bias drift's full calibrations (each
+# with its model check; the delay state and the check are on by default in
+# every calibrator test), the online calibration (run under ThreadSanitizer
+# below), the shortest path search (the brute-force and determinism tests
+# score the same candidates) and the verification of a calibrated estimate
+# (the truth-compensated verification runs the same navigation): four
+# minutes of the stage.
 # shellcheck disable=SC2086
-run_suite asan "address;undefined" OFF -O2 "." "^Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData)" \
+run_suite asan "address;undefined" OFF -O2 "." \
+  "^(Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData|OnlineBacktrackingCatchesUpWithLiveData)|PathDesign\\.ShortestMeetsTheLimits|Verification\\.CalibratedEstimateDrifts)" \
   test_core test_db rinscal_crash_child rinscal_archive_writer $fuzz_targets
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp
 # The threaded tests: core's online calibration and random cancels, the path
 # designer's scoring on both cores (its determinism and cancel tests; the
 # brute-force and shortest searches run the same scoring longer, 8 minutes
 # under TSan), the GUI calibration run and cancel, the GUI verification, and
-# device recording (headless and from the dock). The GUI tests offscreen
-# only: their threads are the same under Xvfb, which renders the 3-D view
-# (the README stage runs both). -O1: TSan's instrumentation, not the
-# optimiser, sets these tests' pace, and the GUI stack compiles a quarter
-# faster.
+# device recording (headless and from the dock) but for the two 30-minute
+# Table 2 recordings (5 minutes here): the faults, hang-up and mid-recording
+# calibration tests run the same reader, recorder and calibrator threads.
+# The GUI tests offscreen only: their threads are the same under Xvfb, which
+# renders the 3-D view (the README stage runs both). -O1: TSan's
+# instrumentation, not the optimiser, sets these tests' pace, and the GUI
+# stack compiles a quarter faster.
 run_suite tsan "thread" ON -O1 \
   "Online|Cancel|^PathDesign\\.IsDeterministic|^test_calibration_gui\\.offscreen|^test_verification_view\\.offscreen|^device\\.|^test_device_panel\\.offscreen" \
-  "^$" test_core test_calibration_gui test_verification_view test_device_session test_device_panel rinscal rins-emulator
+  "^device\\.(tcpTable2Online|ptyTable2)$" \
+  test_core test_calibration_gui test_verification_view test_device_session test_device_panel rinscal rins-emulator
