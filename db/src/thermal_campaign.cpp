@@ -1,7 +1,4 @@
 #include "rinscal/db/thermal_campaign.h"
-
-#include <algorithm>
-
 #include "rinscal/db/unit_history.h"
 
 namespace rinscal::db {
@@ -25,10 +22,7 @@ std::optional<ThermalCampaign> loadThermalCampaign(const Archive& archive, const
     c.inputs.push_back(
         {std::to_string(a.session.id), a.session.temperature, a.estimate.value, *a.estimate.sigma});
   }
-  std::vector<double> t;
-  for (const ThermalSessionInput& s : c.inputs) t.push_back(s.temperature.mean_c);
-  std::sort(t.begin(), t.end());
-  for (std::size_t i = 0; i < t.size(); ++i) c.plateaus += i == 0 || t[i] - t[i - 1] > kThermalPlateauC;
+  c.plateaus = thermal_plateaus(c.inputs);
   try {
     c.fit = fit_thermal(c.inputs, options);
   } catch (const ThermalFitError& e) {

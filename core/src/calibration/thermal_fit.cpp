@@ -59,13 +59,6 @@ Polynomial fit_polynomial(const std::vector<double>& d, const std::vector<double
   return p;
 }
 
-int plateaus(std::vector<double> t) {
-  std::sort(t.begin(), t.end());
-  int n = t.empty() ? 0 : 1;
-  for (std::size_t i = 1; i < t.size(); ++i) n += t[i] - t[i - 1] > kThermalPlateauC;
-  return n;
-}
-
 std::vector<ThermalDirection> directions(const std::vector<ThermalSessionInput>& s) {
   std::vector<ThermalDirection> dir(s.size(), ThermalDirection::Unknown);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -153,7 +146,7 @@ ThermalFit fit_thermal(const std::vector<ThermalSessionInput>& sessions, const T
     temp[i] = sessions[i].temperature.mean_c;
     d[i] = temp[i] - options.reference_c;
   }
-  const int distinct = plateaus(temp);
+  const int distinct = thermal_plateaus(sessions);
   if (distinct < 2)
     throw ThermalFitError("the sessions are all at one temperature (within " +
                           std::to_string(kThermalPlateauC) + " degC): a thermal fit needs two");
@@ -254,6 +247,15 @@ ThermalFit fit_thermal(const std::vector<ThermalSessionInput>& sessions, const T
     }
   }
   return fit;
+}
+
+int thermal_plateaus(const std::vector<ThermalSessionInput>& sessions) {
+  std::vector<double> t;
+  for (const ThermalSessionInput& s : sessions) t.push_back(s.temperature.mean_c);
+  std::sort(t.begin(), t.end());
+  int n = t.empty() ? 0 : 1;
+  for (std::size_t i = 1; i < t.size(); ++i) n += t[i] - t[i - 1] > kThermalPlateauC;
+  return n;
 }
 
 }  // namespace rinscal

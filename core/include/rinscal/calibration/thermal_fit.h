@@ -111,4 +111,8 @@ class ThermalFitError : public std::runtime_error {
 ThermalFit fit_thermal(const std::vector<ThermalSessionInput>& sessions,
                        const ThermalFitOptions& options = {});
 
+// The number of plateaus among the sessions' mean temperatures (mean
+// temperatures within kThermalPlateauC of the next are one).
+int thermal_plateaus(const std::vector<ThermalSessionInput>& sessions);
+
 }  // namespace rinscal
