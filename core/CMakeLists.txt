@@ -64,7 +64,9 @@ add_library(rinscal_core STATIC
   src/calibration/model_check.cpp
   src/calibration/thermal_fit.cpp
   # verification/: free inertial navigation with a given calibration
+  src/verification/consistency.cpp
   src/verification/free_navigation.cpp
+  src/verification/parameter_influence.cpp
   src/verification/verifier.cpp
   # noise/: Allan deviation and the IEEE 952 noise terms
   src/noise/allan.cpp

@@ -37,6 +37,7 @@ rinscal_gtest(test_core
   io/test_sample_store.cpp
   noise/test_allan.cpp
   verification/test_verification.cpp
+  verification/test_verification_uncertainty.cpp
 )
 endif()
 target_link_libraries(test_core PRIVATE rinscal_core ZLIB::ZLIB)

@@ -40,7 +40,8 @@ std::optional<Mat3> declared_base_attitude(const LogHeader& header) {
 }
 
 FreeNavigation::FreeNavigation(const Site& site, double rate_hz, const ImuErrors& compensation,
-                               VerificationSettings settings, std::optional<Mat3> C_n_b)
+                               VerificationSettings settings, std::optional<Mat3> C_n_b,
+                               std::optional<ParameterCovariance> covariance)
     : site_(site),
       dt_(1.0 / rate_hz),
       compensation_errors_(compensation),
@@ -49,6 +50,7 @@ FreeNavigation::FreeNavigation(const Site& site, double rate_hz, const ImuErrors
       C_n_b_(C_n_b),
       dwell_(std::make_unique<SampleStore>()),
       window_(std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(0.1 * rate_hz)))),
+      covariance_(covariance),
       C_n_b_reference_(C_n_b) {
   result_.attitude_from_log = C_n_b.has_value();
 }
@@ -101,11 +103,14 @@ void FreeNavigation::align() {
   const DwellAlignment coarse = align_on_dwell(d, 0, end, dt_, site_, compensation_errors_, settings_.filter);
   filter_.emplace(settings_.filter, site_, coarse.nav, compensation_errors_, coarse.level_sigma_rad,
                   coarse.heading_sigma_rad, TimeDirection::Forward);
-  for (std::size_t k = 0; k < end; ++k)
+  if (covariance_) influence_.emplace(coarse.nav, compensation_errors_.outer_lever_arm);
+  for (std::size_t k = 0; k < end; ++k) {
     if (!filter_->process(d[k].dtheta_rad, d[k].dv_m_s, dt_)) {
       result_.error = "fine alignment failed at t = " + seconds(d[k].t_s) + " s: " + filter_->error();
       return;
     }
+    track(d[k], true);
+  }
   filter_->end_horizontal_measurements();
   result_.alignment_s = static_cast<double>(end) * dt_;
   const StateMatrix& P = filter_->covariance();
@@ -125,8 +130,19 @@ bool FreeNavigation::navigate(const ImuSample& s) {
     result_.error = "navigation failed at t = " + seconds(s.t_s) + " s: " + filter_->error();
     return false;
   }
+  track(s, false);
   if (s.t_s >= next_point_s_ - 0.5 * dt_) add_point(s);
   return true;
+}
+
+void FreeNavigation::track(const ImuSample& s, bool horizontal) {
+  if (!influence_) return;
+  // A measurement update shows in the filter's innovation statistics.
+  const bool updated = filter_->take_nis().count > 0;
+  Vec3 dtheta, dv;
+  compensation_.apply(s.dtheta_rad, s.dv_m_s, dt_, dtheta, dv);
+  influence_->add(dtheta, dv, dt_);
+  if (updated) influence_->update(*filter_, settings_.filter, horizontal);
 }
 
 void FreeNavigation::add_point(const ImuSample& s) {
@@ -154,10 +170,16 @@ void FreeNavigation::add_point(const ImuSample& s) {
   p.predicted_radial_rms_m = std::sqrt(P(idx::POS, idx::POS) * rm * rm +
                                        P(idx::POS + 1, idx::POS + 1) * std::pow(rn * std::cos(L), 2));
   p.predicted_heading_sigma_rad = std::sqrt(P(idx::ATT + 2, idx::ATT + 2));
+  if (influence_) {
+    const HorizontalSensitivity g = influence_->horizontal_centre(m, nav.position);
+    p.predicted_radial_rms_with_calibration_m = std::sqrt(
+        p.predicted_radial_rms_m * p.predicted_radial_rms_m + (g * *covariance_ * g.transpose()).trace());
+  }
 
   const double tau = s.t_s - nav_start_s_;
   sum_rt_ += p.radial_error_m * tau;
   sum_pt_ += p.predicted_radial_rms_m * tau;
+  sum_ct_ += p.predicted_radial_rms_with_calibration_m * tau;
   sum_tt_ += tau * tau;
   VerificationSummary& sum = result_.summary;
   sum.max_position_error_m = std::max(sum.max_position_error_m, p.radial_error_m);
@@ -186,6 +208,14 @@ VerificationResult FreeNavigation::finish() {
   sum.drift_m_s = sum_rt_ / sum_tt_;
   sum.predicted_drift_m_s = sum_pt_ / sum_tt_;
   sum.predicted_final_radial_rms_m = last.predicted_radial_rms_m;
+  if (influence_) {
+    RadialPrediction c;
+    c.final_radial_rms_m = last.predicted_radial_rms_with_calibration_m;
+    for (const VerificationPoint& p : result_.series)
+      c.max_radial_rms_m = std::max(c.max_radial_rms_m, p.predicted_radial_rms_with_calibration_m);
+    c.drift_m_s = sum_ct_ / sum_tt_;
+    sum.with_calibration = c;
+  }
   result_.ok = true;
   return result_;
 }

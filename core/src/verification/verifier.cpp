@@ -8,9 +8,10 @@
 
 namespace rinscal {
 
-Verifier::Verifier(const LogHeader& header, const ImuErrors& parameters, const VerificationSettings& settings)
+Verifier::Verifier(const LogHeader& header, const ImuErrors& parameters, const VerificationSettings& settings,
+                   std::optional<ParameterCovariance> covariance)
     : header_(header),
-      with_(header.site, header.rate_hz, parameters, settings, declared_base_attitude(header)),
+      with_(header.site, header.rate_hz, parameters, settings, declared_base_attitude(header), covariance),
       without_(header.site, header.rate_hz, ImuErrors{}, settings, declared_base_attitude(header)) {}
 
 Verifier::Verifier(const LogHeader& header, const ThermalModel& thermal, const VerificationSettings& settings)
@@ -56,6 +57,7 @@ Verification Verifier::finish() {
   v.duration_s = samples_ ? span_s() + 1.0 / header_.rate_hz : 0.0;
   v.temperature = temperature_.result();
   v.thermal = thermal_.has_value();
+  if (v.compensated.ok) v.consistency = evaluate_consistency(v.compensated);
   return v;
 }
 
@@ -77,6 +79,14 @@ json figures_json(const VerificationResult& r) {
           {"predicted_final_radial_rms_m", s.predicted_final_radial_rms_m}};
 }
 
+json with_calibration_json(const VerificationSummary& s) {
+  if (!s.with_calibration) return nullptr;
+  const RadialPrediction& c = *s.with_calibration;
+  return {{"final_radial_rms_m", c.final_radial_rms_m},
+          {"max_radial_rms_m", c.max_radial_rms_m},
+          {"drift_nmi_per_h", units::to_nmi_per_h(c.drift_m_s)}};
+}
+
 }  // namespace
 
 std::string verification_to_json(const Verification& v, const std::string& params_name,
@@ -94,7 +104,15 @@ std::string verification_to_json(const Verification& v, const std::string& param
              verdict.limit_m_s ? json(units::to_nmi_per_h(*verdict.limit_m_s)) : json(nullptr)},
             {"verdict", verdict.passed ? "pass" : "fail"},
             {"reason", verdict.reason},
+            {"consistency",
+             {{"verdict", consistency_name(v.consistency.state)},
+              {"confidence_sigma", v.consistency.sigma},
+              {"largest_ratio", v.consistency.state == VerificationConsistency::CannotJudge
+                                    ? json(nullptr)
+                                    : json(v.consistency.largest_ratio)},
+              {"reason", v.consistency.reason}}},
             {"thermal", v.thermal}};
+  j["compensated"]["predicted_with_calibration"] = with_calibration_json(v.compensated.summary);
   if (v.temperature.known())
     j["temperature"] = {{"samples", v.temperature.samples},
                         {"mean_c", v.temperature.mean_c},

@@ -8,7 +8,9 @@
 // would drag the horizontal solution with it). The errors of the rotation centre against the known site, and
 // of the base attitude, over time; the radial error growth in nmi/h; and,
 // beside them, what the sensor white noise alone lets one expect (the
-// navigation error covariance propagated from the alignment's).
+// navigation error covariance propagated from the alignment's) and, given
+// the parameters' covariance, what the calibration's own uncertainty adds
+// (parameter_influence.h).
 //
 // Pushed sample by sample: memory holds the initial dwell (to align on) and
 // the decimated error series, never the log.
@@ -23,6 +25,7 @@
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/io/log/imu_log.h"
 #include "rinscal/io/store/sample_store.h"
+#include "rinscal/verification/parameter_influence.h"
 
 namespace rinscal {
 
@@ -63,6 +66,18 @@ struct VerificationPoint {
   // error the sensor white noise and the alignment explain, and the heading 1-sigma.
   double predicted_radial_rms_m = 0.0;
   double predicted_heading_sigma_rad = 0.0;
+  // With the parameters' covariance: the same RMS with what their errors
+  // add, sqrt(predicted_radial_rms_m^2 + trace(G C G^T)) (G the centre's
+  // horizontal sensitivity, parameter_influence.h); 0 without one.
+  double predicted_radial_rms_with_calibration_m = 0.0;
+};
+
+// The RMS radial error a prediction gives: at the last sample, the largest,
+// and the slope through the origin as the measured drift's.
+struct RadialPrediction {
+  double final_radial_rms_m = 0.0;
+  double max_radial_rms_m = 0.0;
+  double drift_m_s = 0.0;
 };
 
 struct VerificationSummary {
@@ -81,6 +96,9 @@ struct VerificationSummary {
   // The same slope over the predicted RMS radial error: the noise-limited expectation.
   double predicted_drift_m_s = 0.0;
   double predicted_final_radial_rms_m = 0.0;
+  // The alignment, the white noise and the calibration's uncertainty
+  // together; only with the parameters' covariance.
+  std::optional<RadialPrediction> with_calibration;
 };
 
 struct VerificationResult {
@@ -108,9 +126,11 @@ std::optional<Mat3> declared_base_attitude(const LogHeader& header);
 class FreeNavigation {
  public:
   // rate_hz: the log's nominal rate (samples in rad and m/s, to_increments()).
-  // C_n_b: the true base attitude, when known.
+  // C_n_b: the true base attitude, when known. covariance: of the
+  // compensation's parameters, when known; the prediction then counts them.
   FreeNavigation(const Site& site, double rate_hz, const ImuErrors& compensation,
-                 VerificationSettings settings, std::optional<Mat3> C_n_b = std::nullopt);
+                 VerificationSettings settings, std::optional<Mat3> C_n_b = std::nullopt,
+                 std::optional<ParameterCovariance> covariance = std::nullopt);
 
   void push(const ImuSample& s);
   // After the last sample: the result (ok false with the reason when the log
@@ -127,14 +147,18 @@ class FreeNavigation {
   std::unique_ptr<SampleStore> dwell_;  // the samples up to the first motion, to align on; freed then
   std::size_t window_ = 1;
   std::optional<CalibrationFilter> filter_;
+  std::optional<ParameterCovariance> covariance_;
+  std::optional<ParameterInfluence> influence_;  // with covariance_, from the alignment on
   VerificationResult result_;
   std::optional<Mat3> C_n_b_reference_;  // C_n_b, or the attitude at the start of navigation
   double last_t_s_ = 0.0, nav_start_s_ = 0.0, next_point_s_ = 0.0;
   long samples_ = 0;
-  double sum_rt_ = 0.0, sum_pt_ = 0.0, sum_tt_ = 0.0;  // for the slopes
+  double sum_rt_ = 0.0, sum_pt_ = 0.0, sum_ct_ = 0.0, sum_tt_ = 0.0;  // for the slopes
 
   void align();
   bool navigate(const ImuSample& s);
+  // The parameters' influence through the sample the filter just took.
+  void track(const ImuSample& s, bool horizontal);
   void add_point(const ImuSample& s);
 };
 

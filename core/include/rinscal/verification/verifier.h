@@ -11,6 +11,7 @@
 
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/nav/thermal_model.h"
+#include "rinscal/verification/consistency.h"
 #include "rinscal/verification/free_navigation.h"
 
 namespace rinscal {
@@ -24,12 +25,18 @@ struct Verification {
   SessionTemperature temperature;  // of the samples with a plausible reading
   // The parameters followed the IMU temperature (a thermal model), sample by sample.
   bool thermal = false;
+  // The compensated navigation against the calibration's uncertainty
+  // (CannotJudge without the parameters' covariance, and for a thermal model).
+  ConsistencyVerdict consistency;
 };
 
 class Verifier {
  public:
   // header: the log's (site, rate, raw units, declared base attitude).
-  Verifier(const LogHeader& header, const ImuErrors& parameters, const VerificationSettings& settings);
+  // covariance: the parameters', when known (diagonal_covariance of their
+  // sigma); the compensated navigation's prediction then counts it.
+  Verifier(const LogHeader& header, const ImuErrors& parameters, const VerificationSettings& settings,
+           std::optional<ParameterCovariance> covariance = std::nullopt);
   // With the parameters of a thermal model at each sample's temperature: each
   // increment is compensated at its temperature and put back through the
   // error model at the reference (exact to the 1e-12 of Compensation, imu.h),
@@ -60,7 +67,7 @@ class Verifier {
 };
 
 // params_name says which parameters were verified ("session 3 of lab.sqlite");
-// verdict: evaluate_drift of the compensated drift.
+// verdict: evaluate_drift of the compensated drift. The consistency is v's.
 std::string verification_to_json(const Verification& v, const std::string& params_name,
                                  const DriftVerdict& verdict);
 
