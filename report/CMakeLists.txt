@@ -43,6 +43,8 @@ add_library(rinscal_report STATIC
   src/convergence_plot.cpp
   include/rinscal/report/verification_plot.h
   src/verification_plot.cpp
+  include/rinscal/report/verification_text.h
+  src/verification_text.cpp
   include/rinscal/report/allan_plot.h
   src/allan_plot.cpp
   include/rinscal/report/unit_history_plot.h

@@ -712,10 +712,6 @@ Warning: </source>
         <translation>最大航向误差 (arcsec)</translation>
     </message>
     <message>
-        <source>Growth: least-squares slope through the origin of the radial error of the rotation centre against time. Noise-limited: the same slope of the RMS radial error that the fine alignment and the sensor white noise predict (propagated covariance). Heading against %1.</source>
-        <translation>增长率：转动中心径向误差随时间变化的过原点最小二乘斜率。噪声极限：由精对准和传感器白噪声预测的 RMS 径向误差的同一斜率（传播协方差）。航向误差相对于%1。</translation>
-    </message>
-    <message>
         <source>the base attitude the log declares</source>
         <translation>日志声明的基座姿态</translation>
     </message>
@@ -770,10 +766,6 @@ Warning: </source>
     <message>
         <source>%1 s static; heading 1-sigma %2 arcsec, level %3 arcsec</source>
         <translation>静止 %1 s；航向 1σ %2 arcsec，水平 %3 arcsec</translation>
-    </message>
-    <message>
-        <source>Free navigation</source>
-        <translation>纯惯性导航</translation>
     </message>
     <message>
         <source>ARW %1 deg/√h (%2), VRW %3 ug/√Hz (%4), for the noise-limited expectation</source>
@@ -1109,6 +1101,42 @@ Warning: </source>
     <message>
         <source>mean %1 °C, span %2 °C, rate %3 °C/h</source>
         <translation>均值 %1 °C，温度范围 %2 °C，温变率 %3 °C/h</translation>
+    </message>
+    <message>
+        <source>With the calibration&apos;s uncertainty, RMS (nmi/h)</source>
+        <translation>计入标定不确定度的期望值，RMS (nmi/h)</translation>
+    </message>
+    <message>
+        <source>Largest RMS radial error with it (m)</source>
+        <translation>计入标定不确定度的最大 RMS 径向误差 (m)</translation>
+    </message>
+    <message>
+        <source>Growth: least-squares slope through the origin of the radial error of the rotation centre against time. Noise-limited: the same slope of the RMS radial error that the fine alignment and the sensor white noise predict (propagated covariance); with the calibration&apos;s uncertainty: with the parameters&apos; sigma propagated too. Heading against %1.</source>
+        <translation>增长率：转动中心径向误差随时间变化的过原点最小二乘斜率。噪声极限：由精对准和传感器白噪声预测的 RMS 径向误差的同一斜率（传播协方差）；计入标定不确定度：同时传播参数的 σ。航向误差相对于%1。</translation>
+    </message>
+    <message>
+        <source>Consistency</source>
+        <translation>与标定的一致性</translation>
+    </message>
+    <message>
+        <source>%1σ with the calibration</source>
+        <translation>计入标定的 %1σ</translation>
+    </message>
+    <message>
+        <source>consistency with the calibration not judged: the parameters have no sigma</source>
+        <translation>未判断与标定的一致性：参数没有 σ</translation>
+    </message>
+    <message>
+        <source>not consistent with the calibration: radial error %2σ of its prediction at %3 h, beyond %1σ</source>
+        <translation>与标定不一致：径向误差于 %3 h 达到其预测值的 %2σ，超出 %1σ</translation>
+    </message>
+    <message>
+        <source>; free navigation </source>
+        <translation>；纯惯性导航 </translation>
+    </message>
+    <message>
+        <source>consistent with the calibration: radial error within %1σ of its prediction (at most %2σ)</source>
+        <translation>与标定一致：径向误差在其预测值的 %1σ 以内（最大 %2σ）</translation>
     </message>
 </context>
 <context>
@@ -3627,6 +3655,10 @@ Ended: %1</source>
     <message>
         <source>no verification to report</source>
         <translation>无可报告的验证</translation>
+    </message>
+    <message>
+        <source>With the calibration&apos;s uncertainty (nmi/h)</source>
+        <translation>计入标定不确定度的期望值 (nmi/h)</translation>
     </message>
 </context>
 </TS>

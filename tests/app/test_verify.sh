@@ -4,7 +4,9 @@
 # scenario at 100 Hz simulated and written to a log, verified with the
 # simulated truth (drift within the noise-limited expectation, the nominal
 # model at least 10 times worse); all 4 hours at 200 Hz with the truth and
-# with a calibrated estimate (the same bounds); from the log with --params and a drift
+# with a calibrated estimate (the same bounds; the estimate, archived with its
+# sigma, consistent with its calibration, the truth without sigma not judged);
+# from the log with --params and a drift
 # limit (accepted, then rejected by a tighter one), from an archived session
 # (kept with it), the report page rendered; a device session running a
 # repeated modulation cycle on rins-emulator with the verification scenario,
@@ -40,6 +42,11 @@ u=$(jq .uncompensated.drift_nmi_per_h sim.json)
 # Within 3x the covariance-predicted RMS drift (test_verification.cpp says why 3), and 10x worse uncompensated.
 le "$c" "$(awk -v p="$p" 'BEGIN { print 3 * p }')" || fail "drift $c beyond 3 x $p"
 le "$(awk -v c="$c" 'BEGIN { print 10 * c }')" "$u" || fail "uncompensated $u not 10 x $c"
+# The truth has no sigma: nothing to judge the consistency with the calibration against.
+[ "$(jq -r .consistency.verdict sim.json)" = "cannot judge" ] || fail "consistency: $(jq -c .consistency sim.json)"
+jq -e '.compensated.predicted_with_calibration == null' sim.json > /dev/null || fail "prediction without sigma"
+grep -q "^consistency with the calibration: the parameters have no sigma: CANNOT JUDGE$" out.txt \
+  || fail "consistency line: $(grep '^consistency' out.txt)"
 [ "$(grep -vc '^#\|^t_s' v.csv)" -ge 2990 ] || fail "csv rows: $(wc -l < v.csv)"
 head -3 v.csv | tail -1 | grep -q "^t_s,comp_east_m,.*,nominal_predicted_radial_rms_m$" || fail "csv header"
 
@@ -59,6 +66,16 @@ for j in truth4h.json estimate4h.json; do
   le "$c" "$(awk -v p="$p" 'BEGIN { print 3 * p }')" || fail "$j: drift $c beyond 3 x $p"
   le "$(awk -v c="$c" 'BEGIN { print 10 * c }')" "$u" || fail "$j: uncompensated $u not 10 x $c"
 done
+# The archived estimate has its sigma: its largest radial error within 3 sigma
+# of the prediction with the calibration's uncertainty (test_verification_uncertainty.cpp).
+m=$(jq .compensated.max_position_error_m estimate4h.json)
+r=$(jq .compensated.predicted_with_calibration.max_radial_rms_m estimate4h.json)
+echo "estimate4h.json: largest radial error $m m, predicted RMS with the calibration $r m"
+le "$m" "$(awk -v r="$r" 'BEGIN { print 3 * r }')" || fail "largest error $m beyond 3 x $r"
+[ "$(jq -r .consistency.verdict estimate4h.json)" = consistent ] || fail "consistency: $(jq -c .consistency estimate4h.json)"
+jq -e '(.compensated.predicted_with_calibration.final_radial_rms_m | numbers) and
+       (.compensated.predicted_with_calibration.drift_nmi_per_h | numbers)' estimate4h.json > /dev/null \
+  || fail "prediction with the calibration: $(jq -c .compensated.predicted_with_calibration estimate4h.json)"
 
 # The same log from the file, with --params and the noise the simulated unit
 # declared (the defaults): the same figures.
@@ -85,7 +102,8 @@ grep -q "drift limit: drift .* > 0.01 nmi/h: REJECTED" out.txt || fail "tight ve
 # The report page: its text, and a picture of it for people.
 pdftotext v.pdf v.txt
 for w in "Verification by free inertial navigation" ACCEPTED "Radial error growth" "Noise-limited expectation" \
-  "Figure 1. Radial position error" "Figure 2. Heading error" "verification 1 nmi/h"; do
+  "Figure 1. Radial position error" "Figure 2. Heading error" "verification 1 nmi/h" \
+  "consistency with the calibration not judged"; do
   grep -q "$w" v.txt || fail "report lacks \"$w\""
 done
 pdftoppm -r 80 -png -singlefile v.pdf "$shots/report-verification"

@@ -1,7 +1,10 @@
 // The verification dock, offscreen: the log the window opens, the
 // parameters of a calibration run from the GUI and of a parameters file, a
 // run on the worker thread, its plots, figures, verdict, archive entry and
-// report page; cancel; inputs missing or unusable, each with its message.
+// report page; the band of the calibration's uncertainty and the verdict on
+// consistency with it where the parameters have a sigma (the session's
+// estimate), not judged where they have none (the file); cancel; inputs
+// missing or unusable, each with its message.
 //
 // The log: the shipped verification scenario (a 600 s dwell, then the
 // 16-position modulation) cut to its first hour at 50 Hz, about 1 s to
@@ -28,6 +31,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "gui_test_support.h"
@@ -148,6 +152,10 @@ class TestVerificationView : public QObject {
     QCOMPARE(view->figures()->item(2, 1)->text(), QString::number(u.max_position_error_m, 'f', 1));
     QVERIFY2(view->verdictLabel()->text().contains(QString::fromStdString(o.verdict.reason)),
              qPrintable(view->verdictLabel()->text()));
+    // A file without sigma: no band, and the consistency not judged.
+    QVERIFY(view->plot(0)->itemList(QwtPlotItem::Rtti_PlotIntervalCurve).isEmpty());
+    QVERIFY2(view->consistencyLabel()->text().contains(QStringLiteral("not judged")),
+             qPrintable(view->consistencyLabel()->text()));
     const auto j = nlohmann::json::parse(o.json.toStdString());
     QCOMPARE(QString::fromStdString(j.at("format").get<std::string>()), QStringLiteral("rinscal-verify/1"));
     QCOMPARE(j.at("compensated").at("drift_nmi_per_h").get<double>(), units::to_nmi_per_h(c.drift_m_s));
@@ -212,6 +220,27 @@ class TestVerificationView : public QObject {
         view->statusLabel()->text().contains(QStringLiteral("archived with session %1").arg(*run.sessionId)));
     // The estimate of a 10-minute calibration still beats the nominal model.
     QVERIFY(o.verification->compensated.summary.drift_m_s < o.verification->uncompensated.summary.drift_m_s);
+    // The session's estimate has its sigma: the band of its uncertainty,
+    // the figures with it, and the verdict on it.
+    const VerificationSummary& c = o.verification->compensated.summary;
+    QVERIFY(c.with_calibration);
+    QCOMPARE(view->plot(0)->itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size(), 1);
+    QCOMPARE(view->figures()->item(2, 0)->text(),
+             QString::number(units::to_nmi_per_h(c.with_calibration->drift_m_s), 'f', 4));
+    QCOMPARE(view->figures()->item(2, 1)->text(), QStringLiteral("\u2014"));
+    const QString judged = o.verification->consistency.state == VerificationConsistency::Consistent
+                               ? QStringLiteral("consistent with the calibration")
+                               : QStringLiteral("not consistent with the calibration");
+    QVERIFY2(view->consistencyLabel()->text().startsWith(judged),
+             qPrintable(view->consistencyLabel()->text()));
+    const auto j = nlohmann::json::parse(o.json.toStdString());
+    QCOMPARE(j.at("compensated").at("predicted_with_calibration").at("max_radial_rms_m").get<double>(),
+             c.with_calibration->max_radial_rms_m);
+    std::printf(
+        "session estimate: largest radial error %.0f m, predicted RMS with the calibration %.0f m: %s\n",
+        c.max_position_error_m, c.with_calibration->max_radial_rms_m,
+        o.verification->consistency.reason.c_str());
+    view->grab().save(screenshotPath(QStringLiteral("verification_view_band")));
 
     db::Archive archive;
     QCOMPARE(archive.open(db), QString());

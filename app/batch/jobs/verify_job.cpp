@@ -81,13 +81,17 @@ struct Parameters {
   std::string name;
   std::optional<qint64> sessionId;
   std::optional<ThermalModel> thermal;  // --thermal: value is its at_reference
+  std::optional<ImuErrors> sigma;       // of value, when the set has one: the consistency is judged
 };
 
 Parameters parametersToVerify(const Options& o, db::Archive& archive, const JobInput& input) {
-  if (o.isSet("params")) return {load_params(o.text("params")).value, o.text("params"), std::nullopt, {}};
+  if (o.isSet("params")) {
+    const ParameterSet p = load_params(o.text("params"));
+    return {p.value, o.text("params"), std::nullopt, {}, p.sigma};
+  }
   if (o.isSet("thermal")) {
     const ThermalModel model = load_thermal(o.text("thermal")).model;
-    return {model.at_reference, o.text("thermal") + " at the log's temperature", std::nullopt, model};
+    return {model.at_reference, o.text("thermal") + " at the log's temperature", std::nullopt, model, {}};
   }
   if (o.isSet("session")) {
     open_archive(archive, o, o.value("db"));
@@ -98,10 +102,10 @@ Parameters parametersToVerify(const Options& o, db::Archive& archive, const JobI
     if (!estimate)
       throw Failure{kBadInput,
                     o.text("db") + ": session " + o.text("session") + " has no parameter estimate"};
-    return {
-        estimate->parameters().value, "session " + o.text("session") + " of " + o.text("db"), sessionId, {}};
+    const ParameterSet p = estimate->parameters();
+    return {p.value, "session " + o.text("session") + " of " + o.text("db"), sessionId, {}, p.sigma};
   }
-  if (input.simulated()) return {input.scenario()->truth, "the simulated truth", std::nullopt, {}};
+  if (input.simulated()) return {input.scenario()->truth, "the simulated truth", std::nullopt, {}, {}};
   throw Failure{kBadInput, "--verify needs --params P.json, --thermal T.json or --db ARCHIVE --session N"};
 }
 
@@ -123,6 +127,16 @@ void printVerification(const Verification& v, const JobInput& input, const Param
       "drift: least-squares slope of the radial error through the origin; noise-limited: the same slope of "
       "the RMS radial error the alignment and the sensor white noise predict\n");
   print_noise(compensated.noise);
+  if (const auto& c = compensated.summary.with_calibration)
+    std::printf(
+        "with the calibration's uncertainty (the parameters' sigma, propagated with the alignment and the "
+        "noise): RMS radial error %.1f m largest, %.1f m final, drift %.4f nmi/h\n",
+        c->max_radial_rms_m, c->final_radial_rms_m, units::to_nmi_per_h(c->drift_m_s));
+  const ConsistencyVerdict& consistency = v.consistency;
+  std::printf("consistency with the calibration: %s: %s\n", consistency.reason.c_str(),
+              consistency.state == VerificationConsistency::Consistent      ? "CONSISTENT"
+              : consistency.state == VerificationConsistency::NotConsistent ? "NOT CONSISTENT"
+                                                                            : "CANNOT JUDGE");
   if (params.thermal) {
     const SessionTemperature& t = v.temperature;
     std::printf(
@@ -149,6 +163,7 @@ void writeVerificationReport(const Options& o, const JobInput& input, const Veri
   rd.compensated = &v.compensated;
   rd.uncompensated = &v.uncompensated;
   rd.verdict = verdict;
+  rd.consistency = v.consistency;
   rd.limitsName = QString::fromStdString(!limits.name.empty() ? limits.name
                                          : o.isSet("limits")  ? o.text("limits")
                                                               : std::string("the default limits"));
@@ -185,8 +200,11 @@ int runVerify(const Options& o) {
 
   if (params.thermal && !input.header().has_temperature)
     throw Failure{kBadInput, input.name() + ": no IMU temperature in the log: --thermal needs one"};
-  Verifier verifier = params.thermal ? Verifier(input.header(), *params.thermal, vs)
-                                     : Verifier(input.header(), params.value, vs);
+  Verifier verifier =
+      params.thermal
+          ? Verifier(input.header(), *params.thermal, vs)
+          : Verifier(input.header(), params.value, vs,
+                     params.sigma ? std::optional(diagonal_covariance(*params.sigma)) : std::nullopt);
   input.stream([&](const ImuSample& raw) { verifier.push(raw); });
   const Verification v = verifier.finish();
   if (params.thermal && !v.temperature.known())

@@ -1,5 +1,6 @@
 #include "rinscal/report/verification_report.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "page_document.h"
@@ -8,6 +9,7 @@
 #include "rinscal/report/convergence_plot.h"
 #include "rinscal/report/noise_text.h"
 #include "rinscal/report/verification_plot.h"
+#include "rinscal/report/verification_text.h"
 #include "value_text.h"
 
 namespace rinscal::report {
@@ -26,7 +28,7 @@ void verificationFigures(PageDocument& d, const VerificationReportData& r) {
   const std::vector<Column> cols = {{Report::tr("Figure"), 86.0, Qt::AlignLeft},
                                     {Report::tr("With the parameters"), 44.0, Qt::AlignRight},
                                     {Report::tr("Uncompensated"), 44.0, Qt::AlignRight}};
-  const double rowH = 4.8;
+  const double rowH = 4.4;
   d.tableHeader(cols, rowH);
   const VerificationSummary &c = r.compensated->summary, &u = r.uncompensated->summary;
   const auto row = [&](const QString& what, double a, double b, int decimals) {
@@ -36,6 +38,16 @@ void verificationFigures(PageDocument& d, const VerificationReportData& r) {
       units::to_nmi_per_h(u.drift_m_s), 4);
   row(Report::tr("Noise-limited expectation, RMS (nmi/h)"), units::to_nmi_per_h(c.predicted_drift_m_s),
       units::to_nmi_per_h(u.predicted_drift_m_s), 4);
+  if (c.with_calibration) {
+    // The uncompensated navigation has no parameters, so no uncertainty of them.
+    const auto withCalibration = [&](const QString& what, double a, int decimals) {
+      d.tableRow(cols, {what, number(a, decimals), QStringLiteral("\u2014")}, rowH, PageDocument::font(8));
+    };
+    withCalibration(Report::tr("With the calibration's uncertainty, RMS (nmi/h)"),
+                    units::to_nmi_per_h(c.with_calibration->drift_m_s), 4);
+    withCalibration(Report::tr("Largest RMS radial error with it (m)"), c.with_calibration->max_radial_rms_m,
+                    1);
+  }
   row(Report::tr("Largest radial error (m)"), c.max_position_error_m, u.max_position_error_m, 1);
   row(Report::tr("Largest radial error (nmi)"), units::to_nmi(c.max_position_error_m),
       units::to_nmi(u.max_position_error_m), 3);
@@ -52,7 +64,8 @@ void verificationFigures(PageDocument& d, const VerificationReportData& r) {
       d.text(kLeft, d.y, kContentW, 12.0,
              Report::tr("Growth: least-squares slope through the origin of the radial error of the rotation "
                         "centre against time. Noise-limited: the same slope of the RMS radial error that "
-                        "the fine alignment and the sensor white noise predict (propagated covariance). "
+                        "the fine alignment and the sensor white noise predict (propagated covariance); "
+                        "with the calibration's uncertainty: with the parameters' sigma propagated too. "
                         "Heading against %1.")
                  .arg(r.compensated->attitude_from_log ? Report::tr("the base attitude the log declares")
                                                        : Report::tr("the attitude after the alignment")),
@@ -93,14 +106,16 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
         {Report::tr("Site"), siteText(r.site)},
         {Report::tr("Log"), r.logName},
         {Report::tr("Parameters"), r.parametersName},
-        {Report::tr("Duration"),
-         hms(r.durationS) + Report::tr(" at ") + number(r.rateHz, 0) + Report::tr(" Hz")},
+        // With the free navigation on one line: the consistency's sentence may need two.
+        {Report::tr("Duration"), hms(r.durationS) + Report::tr(" at ") + number(r.rateHz, 0) +
+                                     Report::tr(" Hz") + Report::tr("; free navigation ") +
+                                     hms(r.compensated->summary.navigation_s)},
         {Report::tr("Alignment"),
          Report::tr("%1 s static; heading 1-sigma %2 arcsec, level %3 arcsec")
              .arg(number(r.compensated->alignment_s, 1))
              .arg(number(units::to_arcsec(r.compensated->alignment_heading_sigma_rad), 1))
              .arg(number(units::to_arcsec(r.compensated->alignment_level_sigma_rad), 2))},
-        {Report::tr("Free navigation"), hms(r.compensated->summary.navigation_s)},
+        {Report::tr("Consistency"), consistencyText(r.consistency, *r.compensated)},
         {Report::tr("Sensor noise"),
          Report::tr("ARW %1 deg/√h (%2), VRW %3 ug/√Hz (%4), for the noise-limited expectation")
              .arg(number(units::to_deg_per_sqrt_h(r.compensated->noise.gyro_arw_rad_sqrt_s), 5))
@@ -111,9 +126,9 @@ QString writeVerificationPdf(const VerificationReportData& r, const QString& fil
     const double rowH = 4.7;
     for (const auto& [k, v] : rows) {
       d.text(kLeft, d.y, 34.0, rowH, k, PageDocument::font(8.5, true), kGrey, Qt::AlignLeft | Qt::AlignTop);
-      d.text(kLeft + 36.0, d.y, kContentW - 36.0, rowH, v, PageDocument::font(8.5), kInk,
-             Qt::AlignLeft | Qt::AlignTop);
-      d.y += rowH;
+      const double used = d.text(kLeft + 36.0, d.y, kContentW - 36.0, 2.0 * rowH, v, PageDocument::font(8.5),
+                                 kInk, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+      d.y += std::max(rowH, used);
     }
     verificationFigures(d, r);
     // The rest of the page, shared by the two figures and their headings.

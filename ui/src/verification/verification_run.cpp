@@ -37,7 +37,8 @@ VerificationOutcome VerificationController::work(const VerificationJob& job) {
     std::unique_ptr<LogReader> reader =
         job.import ? std::make_unique<LogReader>(name, *job.import) : std::make_unique<LogReader>(name);
     o.header = reader->header();
-    Verifier verifier(o.header, job.parameters, job.settings);
+    Verifier verifier(o.header, job.parameters, job.settings,
+                      job.sigma ? std::optional(diagonal_covariance(*job.sigma)) : std::nullopt);
     std::vector<ImuSample> block;
     while (reader->next(block)) {
       if (stop_) {

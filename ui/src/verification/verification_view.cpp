@@ -14,6 +14,9 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 #include "rinscal/db/provenance.h"
 #include "rinscal/io/document/params_json.h"
@@ -21,6 +24,7 @@
 #include "rinscal/report/noise_text.h"
 #include "rinscal/report/verification_plot.h"
 #include "rinscal/report/verification_report.h"
+#include "rinscal/report/verification_text.h"
 #include "rinscal/ui/calibration/calibration_run.h"
 #include "rinscal/ui/calibration/limits_chooser.h"
 #include "rinscal/ui/window/dialog_provider.h"
@@ -71,6 +75,10 @@ VerificationView::VerificationView(DialogProvider* dialogs, VerificationControll
   verdict_ = new QLabel(this);
   verdict_->setObjectName(QStringLiteral("verificationVerdict"));
   verdict_->setTextFormat(Qt::PlainText);
+  consistency_ = new QLabel(this);
+  consistency_->setObjectName(QStringLiteral("verificationConsistency"));
+  consistency_->setTextFormat(Qt::PlainText);
+  consistency_->setWordWrap(true);
   figures_ = new QTableWidget(0, 2, this);
   figures_->setObjectName(QStringLiteral("verificationFigures"));
   figures_->setHorizontalHeaderLabels({tr("With the parameters"), tr("Uncompensated")});
@@ -100,6 +108,7 @@ VerificationView::VerificationView(DialogProvider* dialogs, VerificationControll
   v->addLayout(buttons);
   v->addWidget(status_);
   v->addWidget(verdict_);
+  v->addWidget(consistency_);
   v->addWidget(plots, 1);
   v->addWidget(figures_);
 
@@ -144,7 +153,7 @@ void VerificationView::setLog(const QString& fileName, const std::optional<LogIm
 
 void VerificationView::setResults(const CalibrationOutcome& o) {
   if (!o.result || o.state != db::SessionState::Complete) return;
-  fromResults_ = Parameters{o.result->estimate,
+  fromResults_ = Parameters{o.result->estimate, o.result->sigma,
                             o.sessionId ? tr("session %1").arg(*o.sessionId) : tr("the results shown"),
                             o.sessionId, o.unitSerial};
   rebuildParameters(FromResults);
@@ -153,7 +162,7 @@ void VerificationView::setResults(const CalibrationOutcome& o) {
 bool VerificationView::chooseParametersFile(const QString& fileName) {
   try {
     const ParameterSet p = load_params(QFile::encodeName(fileName).toStdString());
-    fromFile_ = Parameters{p.value, QFileInfo(fileName).fileName(), std::nullopt, QString()};
+    fromFile_ = Parameters{p.value, p.sigma, QFileInfo(fileName).fileName(), std::nullopt, QString()};
     rebuildParameters(FromFile);
     return true;
   } catch (const std::exception& e) {
@@ -200,6 +209,7 @@ std::optional<VerificationJob> VerificationView::job(QString* error) const {
   job.logFile = log_->text();
   job.import = import_;
   job.parameters = p->values;
+  job.sigma = p->sigma;
   job.parametersName = p->name;
   job.sessionId = p->sessionId;
   job.limits = limits_->limits();
@@ -256,11 +266,12 @@ void VerificationView::showOutcome(const VerificationOutcome& o) {
     plot->replot();
     plots_[static_cast<std::size_t>(i)] = plot;
   }
-  const struct {
+  struct Row {
     QString name;
-    double with, without;
+    double with, without;  // without: NaN where the nominal model has no such figure
     int decimals;
-  } rows[] = {
+  };
+  std::vector<Row> rows = {
       {tr("Radial error growth (nmi/h)"), units::to_nmi_per_h(c.drift_m_s), units::to_nmi_per_h(u.drift_m_s),
        4},
       {tr("Noise-limited expectation (nmi/h)"), units::to_nmi_per_h(c.predicted_drift_m_s),
@@ -272,11 +283,20 @@ void VerificationView::showOutcome(const VerificationOutcome& o) {
       {tr("Largest heading error (arcsec)"), units::to_arcsec(c.max_heading_error_rad),
        units::to_arcsec(u.max_heading_error_rad), 1},
   };
-  figures_->setRowCount(static_cast<int>(std::size(rows)));
+  if (c.with_calibration) {
+    // The nominal model has no parameters, so no uncertainty of them. The
+    // band of the radial error plot shows the RMS over time.
+    rows.insert(rows.begin() + 2, {tr("With the calibration's uncertainty (nmi/h)"),
+                                   units::to_nmi_per_h(c.with_calibration->drift_m_s),
+                                   std::numeric_limits<double>::quiet_NaN(), 4});
+  }
+  figures_->setRowCount(static_cast<int>(rows.size()));
   for (int r = 0; r < figures_->rowCount(); ++r) {
     figures_->setVerticalHeaderItem(r, new QTableWidgetItem(rows[r].name));
     for (int col = 0; col < 2; ++col) {
-      auto* item = new QTableWidgetItem(number(col == 0 ? rows[r].with : rows[r].without, rows[r].decimals));
+      const double x = col == 0 ? rows[r].with : rows[r].without;
+      auto* item =
+          new QTableWidgetItem(std::isnan(x) ? QStringLiteral("\u2014") : number(x, rows[r].decimals));
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       figures_->setItem(r, col, item);
     }
@@ -305,6 +325,12 @@ void VerificationView::showOutcome(const VerificationOutcome& o) {
                              o.verdict.passed ? tr("ACCEPTED") : tr("REJECTED")));
   verdict_->setStyleSheet(o.verdict.passed ? QStringLiteral("color: #1b6e20; font-weight: bold;")
                                            : QStringLiteral("color: #a31616; font-weight: bold;"));
+  consistency_->setText(report::consistencyText(v.consistency, v.compensated));
+  consistency_->setStyleSheet(v.consistency.state == VerificationConsistency::Consistent
+                                  ? QStringLiteral("color: #1b6e20;")
+                              : v.consistency.state == VerificationConsistency::NotConsistent
+                                  ? QStringLiteral("color: #a31616; font-weight: bold;")
+                                  : QStringLiteral("color: #606060;"));
   report_->setEnabled(true);
 }
 
@@ -325,6 +351,7 @@ QString VerificationView::exportReport(const QString& fileName) {
   rd.compensated = &v.compensated;
   rd.uncompensated = &v.uncompensated;
   rd.verdict = o.verdict;
+  rd.consistency = v.consistency;
   rd.limitsName = o.job.limits.name;
   return report::writeVerificationPdf(rd, fileName);
 }

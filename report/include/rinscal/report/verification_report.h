@@ -10,6 +10,7 @@
 
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/nav/earth.h"
+#include "rinscal/verification/consistency.h"
 #include "rinscal/verification/free_navigation.h"
 
 namespace rinscal::report {
@@ -24,6 +25,7 @@ struct VerificationReportData {
   const VerificationResult* compensated = nullptr;    // with the parameters
   const VerificationResult* uncompensated = nullptr;  // the nominal model
   DriftVerdict verdict;
+  ConsistencyVerdict consistency;  // against the calibration's uncertainty
   QString limitsName;
 };
 

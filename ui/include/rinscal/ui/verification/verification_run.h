@@ -28,6 +28,7 @@ struct VerificationJob {
   QString logFile;
   std::optional<LogImport> import;  // a log read through an import profile
   ImuErrors parameters;
+  std::optional<ImuErrors> sigma;   // of the parameters, when known: the consistency is judged
   QString parametersName;           // "session 3", "cal.json"
   std::optional<qint64> sessionId;  // the archive session whose estimate these are
   ChosenLimits limits;              // their drift limit judges the result

@@ -6,8 +6,9 @@
 // navigates on a worker thread (VerificationController) while the dock shows
 // how much of the log is done; then the radial position error and the
 // heading error over time with the parameters against uncompensated
-// (report::VerificationPlot), the figures, and the drift verdict. Report
-// writes the verification page.
+// (report::VerificationPlot, with the band of the calibration's uncertainty
+// where the parameters have a sigma), the figures, the drift verdict and the
+// consistency with the calibration. Report writes the verification page.
 
 #include <QWidget>
 #include <memory>
@@ -49,6 +50,7 @@ class VerificationView : public QWidget {
   QPushButton* reportButton() const { return report_; }
   QLabel* statusLabel() const { return status_; }
   QLabel* verdictLabel() const { return verdict_; }
+  QLabel* consistencyLabel() const { return consistency_; }
   QTableWidget* figures() const { return figures_; }
   // 0: radial position error, 1: heading error; null before a result.
   report::VerificationPlot* plot(int i) const { return plots_[static_cast<std::size_t>(i)]; }
@@ -69,6 +71,7 @@ class VerificationView : public QWidget {
  private:
   struct Parameters {
     ImuErrors values;
+    std::optional<ImuErrors> sigma;
     QString name;
     std::optional<qint64> sessionId;
     QString unitSerial;
@@ -87,7 +90,7 @@ class VerificationView : public QWidget {
   LimitsChooser* limits_ = nullptr;
   QPushButton *run_ = nullptr, *cancel_ = nullptr, *report_ = nullptr;
   QProgressBar* progress_ = nullptr;
-  QLabel *status_ = nullptr, *verdict_ = nullptr;
+  QLabel *status_ = nullptr, *verdict_ = nullptr, *consistency_ = nullptr;
   QTableWidget* figures_ = nullptr;
   QVBoxLayout* plotSlot_ = nullptr;
   std::array<report::VerificationPlot*, 2> plots_{};
