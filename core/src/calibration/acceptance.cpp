@@ -151,10 +151,14 @@ AcceptanceLimits limits_from_json(const std::string& text) {
       if (!value.is_number() || !std::isfinite(value.get<double>()) || !(value.get<double>() > 0.0))
         throw LimitsError(key + ": expected a number > 0 (degC)");
       limits.change_temperature_window_c = value.get<double>();
+    } else if (key == "guard_band_sigma") {
+      if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0)
+        throw LimitsError(key + ": expected a number >= 0 (multiples of the 1-sigma)");
+      limits.guard_band_sigma = value.get<double>();
     } else if (key != "comment") {
       throw LimitsError(key +
                         ": unknown field (expected format, name, comment, groups, parameters,"
-                        " max_drift_nmi_per_h or change_temperature_window_c)");
+                        " max_drift_nmi_per_h, change_temperature_window_c or guard_band_sigma)");
     }
   }
   return limits;
@@ -176,6 +180,12 @@ std::string limits_name(const AcceptanceLimits& limits, const std::string& filen
 int AcceptanceResult::failed_count() const {
   int n = 0;
   for (const ParamVerdict& v : parameters) n += !v.passed;
+  return n;
+}
+
+int AcceptanceResult::guard_decided_count() const {
+  int n = 0;
+  for (const ParamVerdict& v : parameters) n += v.guard_decided;
   return n;
 }
 
@@ -229,6 +239,7 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
 AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const ParameterSet& result,
                                      const ChangeReference& reference) {
   AcceptanceResult out;
+  out.guard_band_sigma = limits.guard_band_sigma;
   const std::optional<ImuErrors> previous = change_reference(limits, reference, out);
   out.has_previous = previous.has_value();
   const CalibVector est = result.value.to_vector();
@@ -247,15 +258,32 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
     }
     std::string failures, notes;
     auto add = [](std::string& to, const std::string& what) { to += (to.empty() ? "" : "; ") + what; };
-    if (v.limit.max_sigma && !(v.sigma <= *v.limit.max_sigma))  // a NaN sigma fails
+    v.sigma_failed = v.limit.max_sigma && !(v.sigma <= *v.limit.max_sigma);  // a NaN sigma fails
+    if (v.sigma_failed)
       add(failures,
           "1-sigma " + reason_number(v.sigma, g) + " > " + reason_number(*v.limit.max_sigma, g) + " " + unit);
     if (v.limit.max_change) {
-      if (!v.change)
+      if (!v.change) {
         add(notes, out.change_reason);
-      else if (!(std::abs(*v.change) <= *v.limit.max_change))
-        add(failures, "change " + reason_number(*v.change, g) + " exceeds " +
-                          reason_number(*v.limit.max_change, g) + " " + unit);
+      } else {
+        const double k = limits.guard_band_sigma;
+        // Without a guard band the sigma takes no part, not even a NaN one.
+        if (k > 0.0) v.guard = k * v.sigma;
+        const bool exceeds = !(std::abs(*v.change) <= *v.limit.max_change);
+        v.change_failed = exceeds || !(std::abs(*v.change) + v.guard.value_or(0.0) <= *v.limit.max_change);
+        if (exceeds) {
+          add(failures, "change " + reason_number(*v.change, g) + " exceeds " +
+                            reason_number(*v.limit.max_change, g) + " " + unit);
+        } else if (v.change_failed) {
+          char guard[64];
+          std::snprintf(guard, sizeof guard, " + %g x 1-sigma ", k);
+          add(failures, "|change| " + reason_number(std::abs(*v.change), g) + guard +
+                            reason_number(v.sigma, g) + " = " +
+                            reason_number(std::abs(*v.change) + *v.guard, g) + " exceeds " +
+                            reason_number(*v.limit.max_change, g) + " " + unit + " (guard band)");
+          v.guard_decided = !v.sigma_failed;
+        }
+      }
     }
     v.passed = failures.empty();
     v.reason = v.passed ? (notes.empty() ? "ok" : "ok (" + notes + ")") : failures;
@@ -373,21 +401,31 @@ std::string acceptance_to_json(const AcceptanceResult& a, const std::string& lim
                       {"max_change", optional_json(v.limit.max_change, g)},
                       {"verdict", v.passed ? "pass" : "fail"},
                       {"reason", v.reason}});
+    // Only with a guard band, so that documents judged without one stay as they were.
+    if (a.guard_band_sigma > 0.0) {
+      params.back()["guard_band"] = optional_json(v.guard, g);
+      params.back()["guard_band_decided"] = v.guard_decided;
+    }
   }
-  const json j = {
-      {"format", "rinscal-acceptance/1"},
-      {"limits", limits_name},
-      {"verdict", a.passed ? "pass" : "fail"},
-      {"failed", a.failed_count()},
-      {"compared_with_previous", a.has_previous},
-      {"change_reference",
-       {{"kind", a.change_reference == ChangeReferenceKind::Model      ? "model"
-                 : a.change_reference == ChangeReferenceKind::Previous ? "previous"
-                                                                       : "none"},
-        {"reason", a.change_reason}}},
-      {"parameters", params},
-      {"consistency", {{"ok", a.consistency_problems.empty()}, {"problems", a.consistency_problems}}},
-      {"model_check", model_check_json(a.model_check)}};
+  json j = {{"format", "rinscal-acceptance/1"},
+            {"limits", limits_name},
+            {"verdict", a.passed ? "pass" : "fail"},
+            {"failed", a.failed_count()},
+            {"compared_with_previous", a.has_previous},
+            {"change_reference",
+             {{"kind", a.change_reference == ChangeReferenceKind::Model      ? "model"
+                       : a.change_reference == ChangeReferenceKind::Previous ? "previous"
+                                                                             : "none"},
+              {"reason", a.change_reason}}},
+            {"parameters", params},
+            {"consistency", {{"ok", a.consistency_problems.empty()}, {"problems", a.consistency_problems}}},
+            {"model_check", model_check_json(a.model_check)}};
+  if (a.guard_band_sigma > 0.0) {
+    json decided = json::array();
+    for (int i = 0; i < kNumCalibParams; ++i)
+      if (a.parameters[i].guard_decided) decided.push_back(calib_param_names()[i]);
+    j["guard_band"] = {{"sigma", a.guard_band_sigma}, {"decided", decided}};
+  }
   return add_noise_report(j.dump(), noise);
 }
 

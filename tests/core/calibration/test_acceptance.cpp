@@ -73,8 +73,12 @@ TEST(Limits, ErrorsNameTheField) {
   EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "parameters": {"gyro.bias.w": {}}})"),
             "parameters.gyro.bias.w: unknown parameter (names as in gyro.bias.x)");
   EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "group": {}})"),
-            "group: unknown field (expected format, name, comment, groups, parameters, max_drift_nmi_per_h or"
-            " change_temperature_window_c)");
+            "group: unknown field (expected format, name, comment, groups, parameters, max_drift_nmi_per_h,"
+            " change_temperature_window_c or guard_band_sigma)");
+  EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "guard_band_sigma": -1})"),
+            "guard_band_sigma: expected a number >= 0 (multiples of the 1-sigma)");
+  EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "guard_band_sigma": "2"})"),
+            "guard_band_sigma: expected a number >= 0 (multiples of the 1-sigma)");
   EXPECT_EQ(error_of("[1]"), "expected a JSON object");
   EXPECT_EQ(error_of("{").rfind("invalid JSON: ", 0), 0u);
 }
@@ -187,6 +191,105 @@ TEST(Acceptance, AThermalModelsPredictionIsTheChangeReferenceWhenGiven) {
   ref.predicted = predicted;
   EXPECT_FALSE(evaluate_acceptance(default_limits(), r, ref).passed);
   EXPECT_EQ(json::parse(acceptance_to_json(a, "test", NoiseReport{}))["change_reference"]["kind"], "model");
+}
+
+namespace {
+
+AcceptanceLimits with_guard_band(double k) {
+  AcceptanceLimits l = default_limits();
+  l.guard_band_sigma = k;
+  return l;
+}
+
+}  // namespace
+
+// gyro.bias.x near its change limit (0.02 deg/h): a change of 0.0155 with a
+// 1-sigma of 0.004 meets it at k = 0 (0.0155) and k = 1 (0.0195), not at
+// k = 2 (0.0235), where the guard band alone decides the row. The margins
+// (0.0005 deg/h and more) are far above rounding.
+TEST(Acceptance, GuardBandWidensTheChangeByKSigma) {
+  ParameterSet r = result_at(0.5);
+  const int x = index_of("gyro.bias.x"), y = index_of("gyro.bias.y"), z = index_of("gyro.bias.z");
+  r.value.gyro_bias.x() = units::deg_per_h(0.0155);
+  r.sigma->gyro_bias.x() = units::deg_per_h(0.004);
+  r.value.gyro_bias.y() = units::deg_per_h(0.025);  // beyond the limit at any k
+  r.value.gyro_bias.z() = units::deg_per_h(0.0155);
+  r.sigma->gyro_bias.z() = units::deg_per_h(0.012);  // beyond its sigma limit, 0.01
+  const ImuErrors previous;
+  const AcceptanceResult k0 = evaluate_acceptance(with_guard_band(0), r, previous);
+  const AcceptanceResult k1 = evaluate_acceptance(with_guard_band(1), r, previous);
+  const AcceptanceResult k2 = evaluate_acceptance(with_guard_band(2), r, previous);
+  EXPECT_TRUE(k0.parameters[x].passed);
+  EXPECT_FALSE(k0.parameters[x].guard);
+  EXPECT_EQ(k0.parameters[x].reason, "ok");
+  EXPECT_TRUE(k1.parameters[x].passed);
+  EXPECT_NEAR(*k1.parameters[x].guard, units::deg_per_h(0.004), 1e-20);
+  EXPECT_EQ(k1.guard_decided_count(), 0);
+  const ParamVerdict& v = k2.parameters[x];
+  EXPECT_FALSE(v.passed);
+  EXPECT_TRUE(v.change_failed);
+  EXPECT_FALSE(v.sigma_failed);
+  EXPECT_TRUE(v.guard_decided);
+  EXPECT_NEAR(*v.guard, units::deg_per_h(0.008), 1e-20);
+  EXPECT_EQ(v.reason, "|change| 0.0155 + 2 x 1-sigma 0.004 = 0.0235 exceeds 0.02 deg/h (guard band)");
+  // Rows that fail at k = 0 as well are not the guard band's.
+  for (const AcceptanceResult* a : {&k0, &k1, &k2}) {
+    EXPECT_FALSE(a->parameters[y].passed);
+    EXPECT_FALSE(a->parameters[y].guard_decided);
+    EXPECT_EQ(a->parameters[y].reason, "change 0.025 exceeds 0.02 deg/h");
+    EXPECT_FALSE(a->parameters[z].passed);
+    EXPECT_FALSE(a->parameters[z].guard_decided);
+  }
+  EXPECT_EQ(k0.failed_count(), 2);
+  EXPECT_EQ(k1.failed_count(), 2);
+  EXPECT_EQ(k2.failed_count(), 3);
+  EXPECT_EQ(k2.guard_decided_count(), 1);
+  // The sigma limits are not guarded: z's 1-sigma alone fails it at every k.
+  EXPECT_EQ(
+      k2.parameters[z].reason,
+      "1-sigma 0.012 > 0.01 deg/h; |change| 0.0155 + 2 x 1-sigma 0.012 = 0.0395 exceeds 0.02 deg/h (guard "
+      "band)");
+}
+
+// k = 0 is the judgement without a guard band, down to the document: a
+// missing sigma does not reach the change limits, and the acceptance JSON
+// has no guard band members.
+TEST(Acceptance, GuardBandZeroIsNoGuardBand) {
+  ParameterSet r = result_at(0.5);
+  r.value.gyro_bias.x() = units::deg_per_h(0.0155);
+  const ImuErrors previous;
+  const AcceptanceLimits zero = limits_from_json(
+      R"({"format": "rinscal-limits/1", "guard_band_sigma": 0,
+          "groups": {"gyro_bias": {"max_change": 0.02}}})");
+  const AcceptanceLimits none =
+      limits_from_json(R"({"format": "rinscal-limits/1", "groups": {"gyro_bias": {"max_change": 0.02}}})");
+  EXPECT_EQ(acceptance_to_json(evaluate_acceptance(zero, r, previous), "l", NoiseReport{}),
+            acceptance_to_json(evaluate_acceptance(none, r, previous), "l", NoiseReport{}));
+  r.sigma.reset();
+  EXPECT_TRUE(evaluate_acceptance(zero, r, previous).passed);
+  // With a guard band a missing sigma cannot be guarded: the change limit fails.
+  AcceptanceLimits two = zero;
+  two.guard_band_sigma = 2;
+  EXPECT_FALSE(evaluate_acceptance(two, r, previous).parameters[index_of("gyro.bias.x")].passed);
+}
+
+TEST(Acceptance, JsonNamesTheGuardBandAndTheRowsItDecided) {
+  ParameterSet r = result_at(0.5);
+  r.value.gyro_bias.x() = units::deg_per_h(0.0155);
+  r.sigma->gyro_bias.x() = units::deg_per_h(0.004);
+  const AcceptanceResult a = evaluate_acceptance(with_guard_band(2), r, ImuErrors{});
+  const json j = json::parse(acceptance_to_json(a, "test", NoiseReport{}));
+  EXPECT_EQ(j["verdict"], "fail");
+  EXPECT_EQ(j["guard_band"]["sigma"].get<double>(), 2.0);
+  EXPECT_EQ(j["guard_band"]["decided"], json::array({"gyro.bias.x"}));
+  const json& p = j["parameters"][index_of("gyro.bias.x")];
+  EXPECT_EQ(p["guard_band"].get<double>(), 0.008);
+  EXPECT_EQ(p["guard_band_decided"], true);
+  EXPECT_EQ(j["parameters"][index_of("gyro.bias.y")]["guard_band_decided"], false);
+  // In a document written without a previous set no change was widened.
+  const json none = json::parse(
+      acceptance_to_json(evaluate_acceptance(with_guard_band(2), r, std::nullopt), "test", NoiseReport{}));
+  EXPECT_TRUE(none["parameters"][index_of("gyro.bias.x")]["guard_band"].is_null());
 }
 
 TEST(Acceptance, MissingSigmaFailsSigmaLimits) {

@@ -54,6 +54,11 @@ struct AcceptanceLimits {
   // session only when the two mean temperatures are within this window
   // (degC; "change_temperature_window_c" in the file). Empty: no window.
   std::optional<double> change_temperature_window_c;
+  // A change limit is met only where |change| + k * sigma is within it, k
+  // this guard band ("guard_band_sigma" in the file, >= 0): an estimate that
+  // passes only by less than its own uncertainty does not pass. 0 is no
+  // guard band. The sigma limits are not guarded (docs/formats.md).
+  double guard_band_sigma = 0.0;
   // The limit that applies to parameter i.
   ParamLimit limit_for(int i) const;
 };
@@ -98,9 +103,17 @@ struct ParamVerdict {
   std::optional<double> previous;      // the reference's value (previous set or model), SI
   std::optional<double> change;        // estimate - previous, SI
   ParamLimit limit;
+  // k * sigma, SI, where a guard band (k > 0) widened a change that was compared.
+  std::optional<double> guard;
+  // Which limit the row fails: the 1-sigma's, the change's (with the guard band).
+  bool sigma_failed = false, change_failed = false;
+  // The row fails only because of the guard band: it passes at k = 0.
+  bool guard_decided = false;
   bool passed = true;
-  // "ok", or why it failed in user units: "1-sigma 0.012 > 0.01 deg/h".
-  // A change limit without a previous value is noted but passes.
+  // "ok", or why it failed in user units: "1-sigma 0.012 > 0.01 deg/h",
+  // "change 0.018 + 2 x 1-sigma 0.0035 = 0.025 exceeds 0.02 deg/h (guard
+  // band)" where only the guard band fails it. A change limit without a
+  // previous value is noted but passes.
   std::string reason;
 };
 
@@ -118,7 +131,9 @@ struct AcceptanceResult {
   ModelCheck model_check;
   bool model_check_failed() const { return model_check.made && !model_check.passed; }
   std::array<ParamVerdict, kNumCalibParams> parameters;  // state order
+  double guard_band_sigma = 0.0;                         // the limits' k
   int failed_count() const;
+  int guard_decided_count() const;
 };
 
 // Checks every parameter of `result` (value and 1-sigma; a missing sigma
