@@ -3,7 +3,7 @@ add_executable(bench_core bench_core.cpp)
 target_link_libraries(bench_core PRIVATE rinscal_core benchmark::benchmark)
 rinscal_warnings(bench_core)
 
-add_executable(rinscal-bench rinscal_bench.cpp thermal_study.cpp)
+add_executable(rinscal-bench rinscal_bench.cpp thermal_study.cpp repeatability_study.cpp)
 target_link_libraries(rinscal-bench PRIVATE rinscal_core)
 rinscal_warnings(rinscal-bench)
 target_include_directories(bench_core PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -61,6 +61,11 @@
 // five plateaus fitted by the thermal fit, a prediction at an unseen
 // temperature and a verification there (thermal_study.cpp).
 //
+// rinscal-bench repeatability [--seeds N] [--rate HZ] [--meas-velocity-sigma
+// M_S] [--meas-position-sigma M]: N sessions (default 20) of one unit with
+// different noise, the sd of each parameter over them against its mean sigma
+// (repeatability_study.cpp).
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
@@ -82,6 +87,7 @@
 
 #include "default_calibration.h"
 #include "filter_step.h"
+#include "repeatability_study.h"
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/calibration/path_design.h"
@@ -106,6 +112,8 @@ int usage() {
                "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model defaults|both|off] "
                "[--drift-scale S]\n"
                "       rinscal-bench thermal [--seeds N] [--rate HZ]\n"
+               "       rinscal-bench repeatability [--seeds N] [--rate HZ] [--meas-velocity-sigma M_S] "
+               "[--meas-position-sigma M]\n"
                "       rinscal-bench verify\n");
   return 2;
 }
@@ -925,15 +933,17 @@ int main(int argc, char** argv) {
   if (command == "perf") return argc == 2 ? perf() : usage();
   if (command == "verify") return argc == 2 ? verify() : usage();
   if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds" &&
-      command != "design" && command != "model" && command != "thermal")
+      command != "design" && command != "model" && command != "thermal" && command != "repeatability")
     return usage();
   int seeds = command == "design" || command == "model" ? 10
               : command == "thermal"                    ? 4
+              : command == "repeatability"              ? 20
                                                         : 1,
       rounds = command == "rounds"   ? 4
                : command == "design" ? 5
                                      : CalibrationSettings{}.rounds;
-  double rate = command == "model" || command == "thermal" ? 200.0 : 1000.0, meas_v = 0.0, meas_p = 0.0;
+  double rate = command == "model" || command == "thermal" || command == "repeatability" ? 200.0 : 1000.0,
+         meas_v = 0.0, meas_p = 0.0;
   std::string only_case, only_variant;
   double drift_scale = 1.0;
   bool with_truth = false;
@@ -951,9 +961,11 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--rounds") == 0 &&
              (command == "noise" || command == "rounds" || command == "design"))
       rounds = std::atoi(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--meas-velocity-sigma") == 0 && (command == "noise" || command == "model"))
+    else if (std::strcmp(argv[i], "--meas-velocity-sigma") == 0 &&
+             (command == "noise" || command == "model" || command == "repeatability"))
       meas_v = std::atof(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--meas-position-sigma") == 0 && (command == "noise" || command == "model"))
+    else if (std::strcmp(argv[i], "--meas-position-sigma") == 0 &&
+             (command == "noise" || command == "model" || command == "repeatability"))
       meas_p = std::atof(argv[i + 1]);
     else if (std::strcmp(argv[i], "--case") == 0 && command == "model")
       only_case = argv[i + 1];
@@ -968,6 +980,8 @@ int main(int argc, char** argv) {
   if (command == "model")
     return model_study(seeds, rate, only_case, only_variant, drift_scale, meas_v, meas_p);
   if (command == "thermal") return thermal_study(seeds, rate);
+  if (command == "repeatability")
+    return seeds >= 2 ? repeatability_study(seeds, rate, meas_v, meas_p) : usage();
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
   if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);
