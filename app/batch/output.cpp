@@ -39,7 +39,7 @@ void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& tru
     const ParamVerdict& v = acceptance.parameters[i];
     char delta[32] = "";
     if (v.change) std::snprintf(delta, sizeof delta, "%+10.5f", *v.change / k);
-    const char* verdict = v.passed ? "PASS" : "FAIL";
+    const char* verdict = v.passed ? "PASS" : v.guard_decided ? "FAIL (guard band)" : "FAIL";
     if (truth) {
       const double z = (est[i] - tru[i]) / sig[i];
       sum_z2 += z * z;
@@ -73,6 +73,16 @@ void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& tru
 void print_acceptance(const AcceptanceResult& a, const std::string& limits_name) {
   std::printf("change limits against: %s\n", a.change_reason.c_str());
   if (!a.model_check_failed()) std::printf("model check: %s\n", model_check_summary(a.model_check).c_str());
+  if (a.guard_band_sigma > 0.0) {
+    std::string decided;
+    for (int i = 0; i < kNumCalibParams; ++i)
+      if (a.parameters[i].guard_decided)
+        decided += std::string(decided.empty() ? "" : ", ") + calib_param_names()[i];
+    std::printf(
+        "guard band: %g sigma (a change limit is met where |change| + %g x 1-sigma is within it); %s\n",
+        a.guard_band_sigma, a.guard_band_sigma,
+        decided.empty() ? "it decided no row" : ("it decided " + decided).c_str());
+  }
   if (a.passed) {
     std::printf("acceptance: ACCEPTED against %s\n", limits_name.c_str());
     return;

@@ -1110,6 +1110,18 @@ Warning: </source>
         <source>mean %1 °C, span %2 °C, rate %3 °C/h</source>
         <translation>均值 %1 °C，温度范围 %2 °C，温变率 %3 °C/h</translation>
     </message>
+    <message>
+        <source>, guard band %1σ on the change</source>
+        <translation>，变化量保护带 %1σ</translation>
+    </message>
+    <message>
+        <source>Guard band %1σ: a change limit is met only where |Δ| + %1 × 1-sigma is within it; FAIL Δ+%1σ: the change alone is within its limit, not with the guard band.</source>
+        <translation>保护带 %1σ：仅当 |Δ| + %1 × 1σ 在限值内时才满足变化量限值；不合格 Δ+%1σ：变化量本身在限值内，加上保护带后超出。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 parameters outside the limits, %3 only by the guard band (rows FAIL Δ+%4σ).</source>
+        <translation>%2 个参数中有 %1 个超出限值，其中 %3 个仅因保护带超出（“不合格 Δ+%4σ”行）。</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>
@@ -2204,6 +2216,10 @@ line %1: %2</source>
         <source>The shipped defaults</source>
         <translation>出厂默认值</translation>
     </message>
+    <message>
+        <source>Judged against: %1, guard band %2σ on the change limits</source>
+        <translation>判定依据：%1，变化量限值保护带 %2σ</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::MainWindow</name>
@@ -2989,6 +3005,18 @@ s</translation>
     <message>
         <source>Truth</source>
         <translation>真值</translation>
+    </message>
+    <message>
+        <source>FAIL (guard band)</source>
+        <translation>不合格（保护带）</translation>
+    </message>
+    <message>
+        <source>Guard band %1σ on the change limits: it decided no row</source>
+        <translation>变化量限值保护带 %1σ：没有由它判定的行</translation>
+    </message>
+    <message>
+        <source>Guard band %1σ on the change limits: it decided %2</source>
+        <translation>变化量限值保护带 %1σ：由它判定为不合格：%2</translation>
     </message>
 </context>
 <context>

@@ -32,6 +32,11 @@ add_test(NAME app.batch_simulate_calibrate_score
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/batch)
 set_tests_properties(app.batch_simulate_calibrate_score PROPERTIES TIMEOUT 300)
 
+# The guard band on an estimate near its change limit, k = 0, 1 and 2 (jq).
+add_test(NAME app.batch_guard_band
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_guard_band.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/guard_band)
+set_tests_properties(app.batch_guard_band PROPERTIES TIMEOUT 300)
+
 # The thermal fit over archived sessions at four temperatures (jq).
 find_program(JQ jq REQUIRED)
 add_test(NAME app.batch_thermal_fit

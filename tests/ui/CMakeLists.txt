@@ -85,6 +85,10 @@ endif()
 rinscal_qtest_nodisplay(test_import_dialog test_import_dialog.cpp)
 target_include_directories(test_import_dialog PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
+# The guard band in the Results verdict and the limits chooser, with a
+# screenshot of the verdict and the report as PDF. Offscreen only.
+rinscal_qtest_nodisplay(test_guard_band_view test_guard_band_view.cpp)
+
 # The font of the views that line up columns where fontconfig's "monospace" is
 # not fixed pitch (the test sets its own fonts.conf).
 rinscal_qtest(test_fixed_pitch_font test_fixed_pitch_font.cpp)

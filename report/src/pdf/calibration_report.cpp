@@ -26,9 +26,18 @@ void verdictBanner(PageDocument& d, const CalibrationReportData& r) {
         Report::tr("the data show an effect the error model leaves out (model check, Sensor noise page).");
   else if (!r.acceptance.consistency_problems.empty())
     onData = Report::tr("the sigma is not consistent with the data (Sensor noise page).");
+  const double k = r.acceptance.guard_band_sigma;
+  const int decided = r.acceptance.guard_decided_count();
   QString detail;
   if (ok)
     detail = Report::tr("All %1 parameters within the acceptance limits.").arg(kNumCalibParams);
+  else if (onData.isEmpty() && decided > 0)
+    detail =
+        Report::tr("%1 of %2 parameters outside the limits, %3 only by the guard band (rows FAIL Δ+%4σ).")
+            .arg(failed)
+            .arg(kNumCalibParams)
+            .arg(decided)
+            .arg(k);
   else if (onData.isEmpty())
     detail = Report::tr("%1 of %2 parameters outside the acceptance limits (rows marked FAIL).")
                  .arg(failed)
@@ -42,6 +51,7 @@ void verdictBanner(PageDocument& d, const CalibrationReportData& r) {
                  .arg(onData);
   d.banner(ok, detail,
            Report::tr("Limits: ") + r.limitsName +
+               (k > 0.0 ? Report::tr(", guard band %1σ on the change").arg(k) : QString()) +
                (r.acceptance.has_previous ? Report::tr("\nChange against the active set of session %1")
                                                 .arg(r.previousSession.value_or(0))
                                           : Report::tr("\nNo previous active parameter set to compare")));
@@ -247,12 +257,16 @@ void noiseBlock(PageDocument& d, const CalibrationReportData& r) {
   d.y += 7.0;
 }
 
-// "PASS", or "FAIL" with what failed: \u03c3 (1-sigma above its limit), \u0394 (change above its limit).
-QString verdictText(const ParamVerdict& v, bool sigmaFails, bool changeFails) {
+// "PASS", or "FAIL" with what failed: \u03c3 (1-sigma above its limit), \u0394 (change above its limit),
+// \u0394+k\u03c3 (the change within its limit, not with the guard band).
+QString verdictText(const ParamVerdict& v, double k) {
   if (v.passed) return Report::tr("PASS");
   QString s = Report::tr("FAIL");
-  if (sigmaFails) s += QStringLiteral(" \u03c3");
-  if (changeFails) s += QStringLiteral(" \u0394");
+  if (v.sigma_failed) s += QStringLiteral(" \u03c3");
+  if (v.guard_decided)
+    s += QStringLiteral(" \u0394+%1\u03c3").arg(k);
+  else if (v.change_failed)
+    s += QStringLiteral(" \u0394");
   return s;
 }
 
@@ -262,10 +276,10 @@ void parameterTable(PageDocument& d, const CalibrationReportData& r) {
                                     {Report::tr("Unit"), 13, Qt::AlignLeft},
                                     {Report::tr("Estimate"), 21, Qt::AlignRight},
                                     {Report::tr("1-sigma"), 17, Qt::AlignRight},
-                                    {Report::tr("Previous"), 21, Qt::AlignRight},
-                                    {Report::tr("Change"), 18, Qt::AlignRight},
+                                    {Report::tr("Previous"), 18, Qt::AlignRight},
+                                    {Report::tr("Change"), 17, Qt::AlignRight},
                                     {Report::tr("Limit"), 30, Qt::AlignLeft},
-                                    {Report::tr("Verdict"), kContentW - 157, Qt::AlignCenter}};
+                                    {Report::tr("Verdict"), kContentW - 153, Qt::AlignCenter}};
   const double rowH = 4.25;
   d.tableHeader(cols, rowH + 1.0);
   const QFont f = PageDocument::font(7.6), bold = PageDocument::font(7.6, true),
@@ -281,8 +295,7 @@ void parameterTable(PageDocument& d, const CalibrationReportData& r) {
       d.y += rowH;
     }
     // The cell whose limit is exceeded is red too, so the reason shows in the row.
-    const bool sigmaFails = v.limit.max_sigma && !(v.sigma <= *v.limit.max_sigma);
-    const bool changeFails = v.limit.max_change && v.change && !(std::abs(*v.change) <= *v.limit.max_change);
+    const bool sigmaFails = v.sigma_failed, changeFails = v.change_failed;
     const double k = u.si_per_unit;
     const QStringList cells = {QString::fromLatin1(calib_param_names()[i]),
                                QString::fromLatin1(u.unit),
@@ -291,7 +304,7 @@ void parameterTable(PageDocument& d, const CalibrationReportData& r) {
                                v.previous ? formatUserValue(*v.previous / k, u.group) : dash(),
                                v.change ? formatUserValue(*v.change / k, u.group) : dash(),
                                formatLimit(v.limit, u.group),
-                               verdictText(v, sigmaFails, changeFails)};
+                               verdictText(v, r.acceptance.guard_band_sigma)};
     double x = kLeft;
     for (std::size_t c = 0; c < cols.size(); ++c) {
       const bool verdict = c == 7;
@@ -309,13 +322,19 @@ void parameterTable(PageDocument& d, const CalibrationReportData& r) {
   }
   d.line(kLeft, d.y, kLeft + kContentW, d.y, kInk, 0.25);
   d.y += 1.5;
-  const QString note = Report::tr(
+  QString note = Report::tr(
       "1-sigma: the filter covariance after the first complete pass. Change: estimate minus the unit's "
       "active "
       "parameter set before this session. Limit: σ maximum 1-sigma, |Δ| maximum change (user units "
       "of the row). FAIL σ: the 1-sigma exceeds its limit; FAIL Δ: the change exceeds its limit; "
       "the "
       "exceeding value is printed in bold red.");
+  if (r.acceptance.guard_band_sigma > 0.0)
+    note += QLatin1Char(' ') +
+            Report::tr(
+                "Guard band %1σ: a change limit is met only where |Δ| + %1 × 1-sigma is within it; "
+                "FAIL Δ+%1σ: the change alone is within its limit, not with the guard band.")
+                .arg(r.acceptance.guard_band_sigma);
   d.y += d.text(kLeft, d.y, kContentW, 40.0, note, PageDocument::font(7), kGrey,
                 Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
   d.y += 2.0;

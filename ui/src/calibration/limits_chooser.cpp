@@ -120,7 +120,11 @@ void LimitsChooser::rebuild() {
   }
   combo_->addItem(tr("Choose file\u2026"));
   combo_->setCurrentIndex(chosen_.fileName.isEmpty() ? 0 : combo_->findData(chosen_.fileName));
-  name_->setText(tr("Judged against: %1").arg(chosen_.name));
+  name_->setText(chosen_.limits.guard_band_sigma > 0.0
+                     ? tr("Judged against: %1, guard band %2\u03c3 on the change limits")
+                           .arg(chosen_.name)
+                           .arg(chosen_.limits.guard_band_sigma)
+                     : tr("Judged against: %1").arg(chosen_.name));
   name_->setToolTip(chosen_.fileName.isEmpty() ? tr("The shipped defaults") : chosen_.fileName);
 }
 

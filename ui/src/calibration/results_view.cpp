@@ -112,7 +112,7 @@ QString ResultsTableModel::cell(int row, int column) const {
     case Verdict:
       if (!outcome_->hasAcceptance)
         return outcome_->state == db::SessionState::Aborted ? tr("aborted") : dash();
-      return v.passed ? tr("PASS") : tr("FAIL");
+      return v.passed ? tr("PASS") : v.guard_decided ? tr("FAIL (guard band)") : tr("FAIL");
     case Truth:
       return outcome_->truth ? report::formatUserValue(outcome_->truth->to_vector()[i] / k, u.group) : dash();
     case Error:
@@ -141,10 +141,7 @@ QVariant ResultsTableModel::data(const QModelIndex& index, int role) const {
       return {};
     case Qt::ForegroundRole: {
       if (index.column() == Verdict && judged) return v.passed ? kPassInk : kFailInk;
-      const bool sigmaFails = v.limit.max_sigma && !(v.sigma <= *v.limit.max_sigma);
-      const bool changeFails =
-          v.limit.max_change && v.change && !(std::abs(*v.change) <= *v.limit.max_change);
-      if ((index.column() == Sigma && sigmaFails) || (index.column() == Change && changeFails))
+      if ((index.column() == Sigma && v.sigma_failed) || (index.column() == Change && v.change_failed))
         return kFailInk;
       if (index.column() == Unit || index.column() == Limit) return kGroupInk;
       return {};
@@ -191,6 +188,17 @@ QVariant ResultsTableModel::headerData(int section, Qt::Orientation orientation,
   return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
 }
 
+QString ResultsTableModel::guardBandText(const AcceptanceResult& a) {
+  QStringList decided;
+  for (int i = 0; i < kNumCalibParams; ++i)
+    if (a.parameters[i].guard_decided) decided << QString::fromLatin1(calib_param_names()[i]);
+  return decided.isEmpty()
+             ? tr("Guard band %1\u03c3 on the change limits: it decided no row").arg(a.guard_band_sigma)
+             : tr("Guard band %1\u03c3 on the change limits: it decided %2")
+                   .arg(a.guard_band_sigma)
+                   .arg(decided.join(QStringLiteral(", ")));
+}
+
 QString ResultsTableModel::toText() const {
   if (!outcome_) return {};
   const int cols = columnCount(), rows = rowCount();
@@ -217,6 +225,8 @@ QString ResultsTableModel::toText() const {
   if (outcome_->hasAcceptance)
     out += tr("Verdict: %1 against %2\n")
                .arg(outcome_->acceptance.passed ? tr("ACCEPTED") : tr("REJECTED"), outcome_->limitsName);
+  if (outcome_->hasAcceptance && outcome_->acceptance.guard_band_sigma > 0.0)
+    out += guardBandText(outcome_->acceptance) + QLatin1Char('\n');
   out += line([&](int c) { return headerData(c, Qt::Horizontal).toString(); });
   for (int r = 0; r < rows; ++r) out += line([&](int c) { return cell(r, c); });
   return out;
@@ -375,6 +385,8 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
                .arg(kNumCalibParams);
     style = QStringLiteral("color: #a31616; background: #fbe4e4; border: 1px solid #d08080;");
   }
+  if (o.hasAcceptance && a.guard_band_sigma > 0.0)
+    text += QLatin1Char('\n') + ResultsTableModel::guardBandText(a);
   verdict_->setText(text);
   verdict_->setStyleSheet(QStringLiteral("QLabel { font-size: 13pt; font-weight: bold; %1 }").arg(style));
   QStringList h;

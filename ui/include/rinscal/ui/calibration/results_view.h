@@ -51,6 +51,10 @@ class ResultsTableModel : public QAbstractTableModel {
   // The table as aligned plain text (with a header block) and as CSV.
   QString toText() const;
   QString toCsv() const;
+  // A verdict's guard band (k > 0) and the rows it decided, for the verdict
+  // line and the text copy: "Guard band 2σ on the change limits: it decided
+  // gyro.bias.x".
+  static QString guardBandText(const AcceptanceResult& a);
 
  private:
   QString cell(int row, int column) const;
