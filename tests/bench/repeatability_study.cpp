@@ -67,6 +67,11 @@ int repeatability_study(int sessions, double rate_hz, double meas_velocity_sigma
   std::printf(
       "repeatability: %d sessions of one unit (the default scenario's truth), Table 2, 30 min, %.0f Hz\n",
       sessions, rate_hz);
+  const FilterSettings defaults;
+  std::printf("measurement noise: velocity %g m/s, position %g m%s\n",
+              meas_velocity_sigma_m_s > 0.0 ? meas_velocity_sigma_m_s : defaults.meas_velocity_sigma_m_s,
+              meas_position_sigma_m > 0.0 ? meas_position_sigma_m : defaults.meas_position_sigma_m,
+              meas_velocity_sigma_m_s > 0.0 || meas_position_sigma_m > 0.0 ? "" : " (the defaults)");
   CalibVector sum = CalibVector::Zero(), sum_sq = CalibVector::Zero(), sum_sigma = CalibVector::Zero();
   std::vector<CalibVector> estimates;
   const auto t0 = std::chrono::steady_clock::now();
