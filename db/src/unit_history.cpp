@@ -1,5 +1,6 @@
 #include "rinscal/db/unit_history.h"
 
+#include <QHash>
 #include <algorithm>
 
 namespace rinscal::db {
@@ -9,22 +10,28 @@ std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const
   QList<SessionRecord> list = archive.listSessions({unitSerial, {}});
   if (!archive.lastError().isEmpty()) return *why = archive.lastError(), std::nullopt;
   std::reverse(list.begin(), list.end());  // oldest first, as unit_history keeps them
+  // The sets and verdicts of all its sessions in a few queries, not two per
+  // session: on a server each query is a round trip.
+  QList<qint64> ids;
+  for (const SessionRecord& s : list)
+    if (s.state != SessionState::Recording) ids << s.id;
+  QHash<qint64, ParameterSetRecord> estimates;  // the last estimate of each session
+  for (const ParameterSetRecord& p : archive.parameterSets(ids))
+    if (p.kind == ParameterKind::Estimate) estimates.insert(p.sessionId, p);
+  if (!archive.lastError().isEmpty()) return *why = archive.lastError(), std::nullopt;
+  QHash<qint64, bool> passed;  // the last verdict of each session
+  for (const AcceptanceRecord& a : archive.acceptanceResults(ids)) passed.insert(a.sessionId, a.passed);
+  if (!archive.lastError().isEmpty()) return *why = archive.lastError(), std::nullopt;
   ArchivedUnitHistory out;
   std::vector<UnitSession> sessions;
   for (const SessionRecord& s : list) {
     if (s.state == SessionState::Recording) continue;
-    const QList<ParameterSetRecord> sets = archive.parameterSets(s.id);
-    if (!archive.lastError().isEmpty()) return *why = archive.lastError(), std::nullopt;
-    const auto estimate = std::find_if(sets.rbegin(), sets.rend(), [](const ParameterSetRecord& p) {
-      return p.kind == ParameterKind::Estimate;
-    });
-    if (estimate == sets.rend()) continue;
-    const QList<AcceptanceRecord> verdicts = archive.acceptanceResults(s.id);
-    if (!archive.lastError().isEmpty()) return *why = archive.lastError(), std::nullopt;
+    const auto estimate = estimates.constFind(s.id);
+    if (estimate == estimates.cend()) continue;
     UnitSession u;
     u.label = std::to_string(s.id);
     u.time_s = s.startedUtc.toMSecsSinceEpoch() / 1000.0;
-    u.accepted = !verdicts.isEmpty() && verdicts.back().passed;
+    u.accepted = passed.value(s.id, false);
     try {
       u.estimate = estimate->parameters();
     } catch (const ParamsError& e) {

@@ -61,6 +61,12 @@
 // five plateaus fitted by the thermal fit, a prediction at an unseen
 // temperature and a verification there (thermal_study.cpp).
 //
+// rinscal-bench archive [--sessions N ...] [--backend sqlite|pg|both]: the
+// session archive filled with N sessions (default 10,000 and 100,000) on an
+// SQLite file and a private PostgreSQL server; the archive browser, the unit
+// filter, --list-sessions --unit, --unit-history, --db-push and the size per
+// session, schema 6 against schema 7 (archive_study.cpp).
+//
 // rinscal-bench traditional-time [--seeds N] [--rate HZ]: how long a session
 // the traditional scheme needs to reach the accuracy backtracking reaches in
 // 30 minutes: Table 2 repeated 1, 2 and 3 times (30, 60, 90 minutes), RMS
@@ -80,6 +86,7 @@
 #include "rinscal/io/log/imu_csv.h"
 #include "rinscal/io/log/native_log.h"
 
+#include "archive_study.h"
 #include "default_calibration.h"
 #include "filter_step.h"
 #include "rinscal/calibration/acceptance.h"
@@ -106,6 +113,7 @@ int usage() {
                "       rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model defaults|both|off] "
                "[--drift-scale S]\n"
                "       rinscal-bench thermal [--seeds N] [--rate HZ]\n"
+               "       rinscal-bench archive [--sessions N ...] [--backend sqlite|pg|both]\n"
                "       rinscal-bench verify\n");
   return 2;
 }
@@ -924,6 +932,23 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "perf") return argc == 2 ? perf() : usage();
   if (command == "verify") return argc == 2 ? verify() : usage();
+  if (command == "archive") {
+    std::vector<int> sizes;
+    bool sqlite = true, postgresql = true;
+    for (int i = 2; i + 1 < argc; i += 2) {
+      if (std::strcmp(argv[i], "--sessions") == 0 && std::atoi(argv[i + 1]) >= 1000)
+        sizes.push_back(std::atoi(argv[i + 1]));
+      else if (std::strcmp(argv[i], "--backend") == 0) {
+        const std::string backend = argv[i + 1];
+        sqlite = backend == "sqlite" || backend == "both";
+        postgresql = backend == "pg" || backend == "both";
+      } else
+        return usage();
+    }
+    if (argc % 2 != 0 || (!sqlite && !postgresql)) return usage();
+    if (sizes.empty()) sizes = {10000, 100000};
+    return archive_study(sizes, sqlite, postgresql);
+  }
   if (command != "accuracy" && command != "traditional-time" && command != "noise" && command != "rounds" &&
       command != "design" && command != "model" && command != "thermal")
     return usage();

@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QSet>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -12,6 +13,7 @@
 #include <QSysInfo>
 #include <QTemporaryDir>
 #include <QVariant>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -119,10 +121,10 @@ TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchema) {
     EXPECT_EQ(raw.scalar(QStringLiteral(
                              "SELECT string_agg(version::text, ',' ORDER BY version) FROM schema_version"))
                   .toString(),
-              QStringLiteral("1,2,3,4,5,6"));
+              QStringLiteral("1,2,3,4,5,6,7"));
   } else {
     EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA journal_mode")).toString(), QStringLiteral("wal"));
-    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 6);
+    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 7);
   }
 }
 
@@ -133,13 +135,13 @@ TEST_F(ArchiveTest, ANewerSchemaIsRefused) {
   }
   {
     RawDb raw(path_);
-    raw.exec(test::pgServer().isEmpty() ? QStringLiteral("PRAGMA user_version = 7")
-                                        : QStringLiteral("INSERT INTO schema_version (version) VALUES (7)"));
+    raw.exec(test::pgServer().isEmpty() ? QStringLiteral("PRAGMA user_version = 8")
+                                        : QStringLiteral("INSERT INTO schema_version (version) VALUES (8)"));
   }
   Archive a;
   const QString error = a.open(path_);
   EXPECT_TRUE(
-      error.startsWith(path_ + QStringLiteral(": archive schema version 7 is newer than this program's (6)")))
+      error.startsWith(path_ + QStringLiteral(": archive schema version 8 is newer than this program's (7)")))
       << error.toStdString();
   EXPECT_FALSE(a.isOpen());
 }
@@ -441,9 +443,9 @@ TEST_F(ArchiveTest, DeleteCascadesAndIsAudited) {
   EXPECT_TRUE(audit[0].details.endsWith(QStringLiteral("1 parameter set(s) including the active one")))
       << audit[0].details.toStdString();
   EXPECT_LE(qAbs(audit[0].timeUtc.secsTo(QDateTime::currentDateTimeUtc())), 60);
-  // Every change before it is in the trail too: the schema 2 to 6 migrations
+  // Every change before it is in the trail too: the schema 2 to 7 migrations
   // of the new file, unit, 2 sessions, 2 sets, 1 activation, acceptance, history.
-  EXPECT_EQ(audit.size(), 14);
+  EXPECT_EQ(audit.size(), 15);
 
   RawDb raw(path_);
   for (const char* table : {"parameter_sets", "acceptance_results", "convergence_history"})
@@ -489,12 +491,12 @@ TEST_F(ArchiveFileTest, NewerSchemaIsRefusedAndLeftUnchanged) {
   {
     RawDb raw(path_);
     raw.exec(QStringLiteral("CREATE TABLE future (x)"));
-    raw.exec(QStringLiteral("PRAGMA user_version = 7"));
+    raw.exec(QStringLiteral("PRAGMA user_version = 8"));
   }
   const QByteArray before = fileBytes(path_);
   Archive a;
   EXPECT_EQ(a.open(path_),
-            path_ + QStringLiteral(": archive schema version 7 is newer than this program's (6); "
+            path_ + QStringLiteral(": archive schema version 8 is newer than this program's (7); "
                                    "open it with a newer RINScal. The file was left unchanged."));
   EXPECT_FALSE(a.isOpen());
   EXPECT_EQ(a.lastError(), a.open(path_));
@@ -579,7 +581,7 @@ TEST_F(ArchiveFileTest, Version1ArchiveIsMigratedWithItsData) {
   }
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.schemaVersion(), 6);
+  EXPECT_EQ(a.schemaVersion(), 7);
   EXPECT_TRUE(a.verifications(10).isEmpty());  // version 4 table, empty for old sessions
   const std::optional<SessionRecord> s = a.session(10);
   EXPECT_EQ(s->endReason, QString());  // version 3 column, empty for old sessions
@@ -607,16 +609,16 @@ TEST_F(ArchiveFileTest, Version1ArchiveIsMigratedWithItsData) {
   RawDb raw(path_);
   EXPECT_TRUE(raw.scalar(QStringLiteral("SELECT temperature_mean_c FROM sessions WHERE id = 10")).isNull());
   const QList<AuditEntry> audit = a.audit();
-  ASSERT_EQ(audit.size(), 6);
-  for (int i = 0; i < 5; ++i) {
-    EXPECT_EQ(audit[5 - i].action, QStringLiteral("migrate"));
-    EXPECT_EQ(audit[5 - i].object, QStringLiteral("schema %1").arg(i + 2));
+  ASSERT_EQ(audit.size(), 7);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(audit[6 - i].action, QStringLiteral("migrate"));
+    EXPECT_EQ(audit[6 - i].object, QStringLiteral("schema %1").arg(i + 2));
   }
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
   // A second open finds nothing to do.
   a.close();
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.audit().size(), 6);
+  EXPECT_EQ(a.audit().size(), 7);
 }
 
 TEST_F(ArchiveTest, ReaderThreadNeverSeesALockWhileAWriterCommits) {
@@ -754,4 +756,138 @@ TEST_F(ArchiveTest, PushCopiesEachFinishedSessionOnceWithAllItHolds) {
   ASSERT_EQ(third.copied.size(), 1);
   EXPECT_FALSE(third.copied[0].activated);
   EXPECT_EQ(lab.activeParameterSet(QStringLiteral("RINS-2"))->parameters(), params(0.07));
+}
+
+// The session list a page at a time, as the archive browser reads it: every
+// session once, in listSessions' order, for every filter. Start times are
+// shared by three sessions each (the id breaks the tie) and given in an order
+// unlike the ids', so neither alone would pass for the order.
+TEST_F(ArchiveTest, PagesListEverySessionOnceInOrder) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  constexpr int kSessions = 37;
+  std::vector<int> slot(kSessions);
+  for (int i = 0; i < kSessions; ++i) slot[i] = i;
+  std::shuffle(slot.begin(), slot.end(), std::mt19937(5));
+  const QDateTime base(QDate(2026, 3, 1), QTime(8, 0), Qt::UTC);
+  struct Made {
+    qint64 id;
+    QDateTime started;
+    QString unit, op;
+  };
+  std::vector<Made> made;
+  for (int i = 0; i < kSessions; ++i) {
+    NewSession s = newSession(i % 3 == 0 ? QStringLiteral("RINS-A") : QStringLiteral("RINS-B"),
+                              QStringLiteral("op-%1").arg(i % 4));
+    s.startedUtc = base.addSecs(60 * (slot[i] / 3));
+    const auto id = a.createSession(s);
+    ASSERT_TRUE(id) << a.lastError().toStdString();
+    if (i % 5 != 0) {
+      ASSERT_TRUE(a.storeAcceptance(*id, QStringLiteral("{}"), i % 2 == 0, QStringLiteral("{}")));
+    }
+    made.push_back({*id, s.startedUtc, s.unitSerial, s.operatorName});
+  }
+  // The order worked out here: newest start first, then the larger id.
+  std::sort(made.begin(), made.end(), [](const Made& x, const Made& y) {
+    return x.started != y.started ? x.started > y.started : x.id > y.id;
+  });
+  for (const SessionFilter& filter : {SessionFilter{}, SessionFilter{QStringLiteral("RINS-A"), {}},
+                                      SessionFilter{{}, QStringLiteral("op-1")},
+                                      SessionFilter{QStringLiteral("RINS-B"), QStringLiteral("op-2")}}) {
+    QList<qint64> want;
+    for (const Made& m : made)
+      if ((filter.unitSerial.isEmpty() || m.unit == filter.unitSerial) &&
+          (filter.text.isEmpty() || m.op == filter.text))
+        want << m.id;
+    ASSERT_FALSE(want.isEmpty());
+    for (const int limit : {1, 5, 100}) {
+      QList<qint64> paged;
+      std::optional<SessionCursor> after;
+      for (int pages = 0;; ++pages) {
+        ASSERT_LE(pages, kSessions + 1) << "the pages never end";
+        const QList<SessionRecord> page = a.listSessions(filter, after, limit);
+        ASSERT_EQ(a.lastError(), QString());
+        ASSERT_LE(page.size(), limit);
+        for (const SessionRecord& r : page) paged << r.id;
+        if (page.size() < limit) break;
+        after = SessionCursor{page.constLast().startedUtc, page.constLast().id};
+      }
+      EXPECT_EQ(paged, want) << "unit " << filter.unitSerial.toStdString() << ", text "
+                             << filter.text.toStdString() << ", pages of " << limit;
+      EXPECT_EQ(QSet<qint64>(paged.begin(), paged.end()).size(), paged.size());  // no session twice
+    }
+    QList<qint64> listed;
+    for (const SessionRecord& r : a.listSessions(filter)) listed << r.id;
+    EXPECT_EQ(listed, want);
+  }
+  // A page's verdicts in one read: the sessions that have one, each with the verdict stored.
+  QList<qint64> ids;
+  for (const SessionRecord& r : a.listSessions({}, std::nullopt, 20)) ids << r.id;
+  const QList<AcceptanceRecord> verdicts = a.acceptanceResults(ids);
+  int expected = 0;
+  for (int i = 0; i < kSessions; ++i) {
+    const qint64 id = i + 1;  // ids follow the order of creation in both databases
+    if (!ids.contains(id) || i % 5 == 0) continue;
+    ++expected;
+    const auto v = std::find_if(verdicts.begin(), verdicts.end(),
+                                [&](const AcceptanceRecord& r) { return r.sessionId == id; });
+    ASSERT_NE(v, verdicts.end()) << id;
+    EXPECT_EQ(v->passed, i % 2 == 0);
+  }
+  EXPECT_EQ(verdicts.size(), expected);
+  EXPECT_TRUE(a.acceptanceResults(QList<qint64>{}).isEmpty());
+  EXPECT_EQ(a.lastError(), QString());
+}
+
+// Schema 7 adds indexes only; an archive of schema 6 as released gets them on
+// its first open, with its sessions. The schema-6 archive is made from a new
+// one by undoing step 7 (steps 1 to 6 are unchanged since their release).
+TEST_F(ArchiveTest, Schema6ArchiveGetsTheIndexesOfSchema7) {
+  {
+    Archive a;
+    ASSERT_EQ(a.open(path_), QString());
+    for (int i = 0; i < 3; ++i) {
+      const auto id = a.createSession(newSession(QStringLiteral("RINS-6")));
+      ASSERT_TRUE(id);
+      ASSERT_TRUE(a.storeAcceptance(*id, QStringLiteral("{}"), true, QStringLiteral("{}")));
+    }
+  }
+  const bool server = !test::pgServer().isEmpty();
+  {
+    RawDb raw(path_);
+    for (const char* sql :
+         {"DROP INDEX sessions_by_time", "DROP INDEX acceptance_results_by_session",
+          "DROP INDEX sessions_by_unit", "CREATE INDEX sessions_by_unit ON sessions(unit_id, started_utc)",
+          "DELETE FROM audit WHERE object = 'schema 7'"})
+      raw.exec(QString::fromLatin1(sql));
+    raw.exec(server ? QStringLiteral("DELETE FROM schema_version WHERE version = 7")
+                    : QStringLiteral("PRAGMA user_version = 6"));
+  }
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  EXPECT_EQ(a.schemaVersion(), 7);
+  EXPECT_EQ(a.listSessions({QStringLiteral("RINS-6"), {}}).size(), 3);
+  EXPECT_EQ(a.acceptanceResults(a.listSessions().first().id).size(), 1);
+  const QList<AuditEntry> audit = a.audit(1);
+  ASSERT_EQ(audit.size(), 1);
+  EXPECT_EQ(audit[0].action, QStringLiteral("migrate"));
+  EXPECT_EQ(audit[0].object, QStringLiteral("schema 7"));
+  RawDb raw(path_);
+  const QString indexes =
+      server ? QStringLiteral(
+                   "SELECT string_agg(indexdef, '; ' ORDER BY indexname) FROM pg_indexes WHERE indexname"
+                   " IN ('sessions_by_time', 'sessions_by_unit', 'acceptance_results_by_session')")
+             : QStringLiteral(
+                   "SELECT group_concat(sql, '; ') FROM (SELECT sql FROM sqlite_master WHERE name"
+                   " IN ('sessions_by_time', 'sessions_by_unit', 'acceptance_results_by_session')"
+                   " ORDER BY name)");
+  // PostgreSQL words it "ON public.sessions USING btree (started_utc, id)".
+  const QString defs = raw.scalar(indexes)
+                           .toString()
+                           .remove(QLatin1Char(' '))
+                           .remove(QStringLiteral("public."))
+                           .remove(QStringLiteral("USINGbtree"));
+  EXPECT_TRUE(defs.contains(QStringLiteral("acceptance_results(session_id)"))) << defs.toStdString();
+  EXPECT_TRUE(defs.contains(QStringLiteral("sessions(started_utc,id)"))) << defs.toStdString();
+  EXPECT_TRUE(defs.contains(QStringLiteral("sessions(unit_id,started_utc,id)"))) << defs.toStdString();
 }

@@ -98,6 +98,10 @@ add_dependencies(test_unit_history rinscal_archive_writer)
 set_tests_properties(test_unit_history.offscreen PROPERTIES FIXTURES_REQUIRED pg_server
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RINSCAL_SCREENSHOT_DIR=${RINSCAL_SCREENSHOT_DIR};RINSCAL_SCREENSHOT_TAG=offscreen;RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}")
 
+# The archive browser over 450 sessions: the first page, more on scroll, the
+# unit filter, the unit history read when its tab is shown. Offscreen only.
+rinscal_qtest_nodisplay(test_archive_browser test_archive_browser.cpp)
+
 # The window in Simplified Chinese: every string of the window and
 # its docks, before and after a short calibration run, Chinese. Offscreen only.
 rinscal_qtest_nodisplay(test_chinese test_chinese.cpp)

@@ -118,10 +118,22 @@ const QList<QStringList>& migrations() {
        QStringLiteral("ALTER TABLE sessions ADD COLUMN temperature_rate_c_per_h DOUBLE PRECISION"),
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
                       " VALUES ({now}, 'rinscal', 'migrate', 'schema 6',"
-                      " 'sessions keep the temperature of their log')")}};
+                      " 'sessions keep the temperature of their log')")},
+      // 7: indexes for archives of 100,000 sessions. The browser reads the
+      // newest sessions a page at a time, all units or one (sessions_by_time,
+      // and sessions_by_unit now with the id that breaks ties of a start
+      // time), and each page's verdicts by session (acceptance_results had
+      // no index: every unit history scanned the whole table per session).
+      {QStringLiteral("CREATE INDEX sessions_by_time ON sessions(started_utc, id)"),
+       QStringLiteral("DROP INDEX sessions_by_unit"),
+       QStringLiteral("CREATE INDEX sessions_by_unit ON sessions(unit_id, started_utc, id)"),
+       QStringLiteral("CREATE INDEX acceptance_results_by_session ON acceptance_results(session_id)"),
+       QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
+                      " VALUES ({now}, 'rinscal', 'migrate', 'schema 7',"
+                      " 'indexes for paging the session list and reading verdicts by session')")}};
   return steps;
 }
-static_assert(Archive::kSchemaVersion == 6, "add the migration step to migrations()");
+static_assert(Archive::kSchemaVersion == 7, "add the migration step to migrations()");
 
 }  // namespace
 

@@ -40,6 +40,21 @@ QString likeLiteral(QString s) {
   return QLatin1Char('%') + s + QLatin1Char('%');
 }
 
+QString placeholders(int n) {
+  QString s = QStringLiteral("?, ").repeated(n);
+  s.chop(2);
+  return s;
+}
+
+// Runs read on the ids 500 at a time (SQLite binds at most 999 values per
+// statement in older builds); stops at the first that fails.
+template <class Read>
+void forEachChunk(const QList<qint64>& ids, const Read& read) {
+  constexpr int kChunk = 500;
+  for (int i = 0; i < ids.size(); i += kChunk)
+    if (!read(ids.mid(i, kChunk))) return;
+}
+
 }  // namespace
 
 QString toString(SessionSource s) { return name(s, kSources); }
@@ -260,19 +275,41 @@ std::optional<SessionRecord> Archive::session(qint64 id) const {
 }
 
 QList<SessionRecord> Archive::listSessions(const SessionFilter& f) const {
+  return listSessions(f, std::nullopt, -1);
+}
+
+QList<SessionRecord> Archive::listSessions(const SessionFilter& f, const std::optional<SessionCursor>& after,
+                                           int limit) const {
   QList<SessionRecord> out;
+  // Only the conditions that filter are in the statement: "? = '' OR ..."
+  // would keep the planner from the index of the unit's sessions.
+  QStringList where;
+  if (!f.unitSerial.isEmpty()) where << QStringLiteral("s.unit_id = (SELECT id FROM units WHERE serial = ?)");
+  if (!f.text.isEmpty()) {
+    QStringList any;
+    for (const char* column : {"s.operator", "s.notes", "u.serial", "s.log_path", "s.station"})
+      any << QStringLiteral("%1 %2 ? ESCAPE '\\'")
+                 .arg(QLatin1String(column), QLatin1String(dialect_ ? dialect_->like : "LIKE"));
+    where << QLatin1Char('(') + any.join(QStringLiteral(" OR ")) + QLatin1Char(')');
+  }
+  if (after) where << QStringLiteral("(s.started_utc < ? OR (s.started_utc = ? AND s.id < ?))");
+  QString sql = QStringLiteral("SELECT ") + QLatin1String(kSessionColumns);
+  if (!where.isEmpty()) sql += QStringLiteral(" WHERE ") + where.join(QStringLiteral(" AND "));
+  sql += QStringLiteral(" ORDER BY s.started_utc DESC, s.id DESC");
+  if (limit >= 0) sql += QStringLiteral(" LIMIT ?");
   QSqlQuery q(QSqlDatabase::database(connection_, false));
-  q.prepare(QStringLiteral("SELECT ") + QLatin1String(kSessionColumns) +
-            QStringLiteral(" WHERE (? = '' OR u.serial = ?) AND (? = '' OR s.operator %1 ? ESCAPE '\\'"
-                           " OR s.notes %1 ? ESCAPE '\\' OR u.serial %1 ? ESCAPE '\\'"
-                           " OR s.log_path %1 ? ESCAPE '\\' OR s.station %1 ? ESCAPE '\\')"
-                           " ORDER BY s.started_utc DESC, s.id DESC")
-                .arg(QLatin1String(dialect_ ? dialect_->like : "LIKE")));
+  q.setForwardOnly(true);
+  q.prepare(sql);
+  if (!f.unitSerial.isEmpty()) bind(q, f.unitSerial);
   const QString like = likeLiteral(f.text);
-  bind(q, f.unitSerial);
-  bind(q, f.unitSerial);
-  bind(q, f.text);
-  for (int i = 0; i < 5; ++i) bind(q, like);
+  if (!f.text.isEmpty())
+    for (int i = 0; i < 5; ++i) bind(q, like);
+  if (after) {
+    bind(q, isoUtc(after->startedUtc));
+    bind(q, isoUtc(after->startedUtc));
+    bind(q, after->id);
+  }
+  if (limit >= 0) bind(q, limit);
   if (!exec(q)) return out;
   while (q.next()) out.append(sessionFrom(q));
   return out;
@@ -365,13 +402,23 @@ std::optional<ParameterSetRecord> Archive::activeParameterSet(const QString& uni
 }
 
 QList<ParameterSetRecord> Archive::parameterSets(qint64 sessionId) const {
+  return parameterSets(QList<qint64>{sessionId});
+}
+
+QList<ParameterSetRecord> Archive::parameterSets(const QList<qint64>& sessionIds) const {
   QList<ParameterSetRecord> out;
-  QSqlQuery q(QSqlDatabase::database(connection_, false));
-  q.prepare(QStringLiteral("SELECT ") + QLatin1String(kParameterColumns) +
-            QStringLiteral(" WHERE p.session_id = ? ORDER BY p.id"));
-  bind(q, sessionId);
-  if (!exec(q)) return out;
-  while (q.next()) out.append(parameterSetFrom(q));
+  lastError_.clear();  // no ids, no statement
+  forEachChunk(sessionIds, [&](const QList<qint64>& ids) {
+    QSqlQuery q(QSqlDatabase::database(connection_, false));
+    q.setForwardOnly(true);
+    q.prepare(QStringLiteral("SELECT ") + QLatin1String(kParameterColumns) +
+              QStringLiteral(" WHERE p.session_id IN (%1) ORDER BY p.session_id, p.id")
+                  .arg(placeholders(ids.size())));
+    for (const qint64 id : ids) bind(q, id);
+    if (!exec(q)) return false;
+    while (q.next()) out.append(parameterSetFrom(q));
+    return true;
+  });
   return out;
 }
 
@@ -416,16 +463,26 @@ std::optional<qint64> Archive::storeAcceptance(qint64 sessionId, const QString& 
 }
 
 QList<AcceptanceRecord> Archive::acceptanceResults(qint64 sessionId) const {
+  return acceptanceResults(QList<qint64>{sessionId});
+}
+
+QList<AcceptanceRecord> Archive::acceptanceResults(const QList<qint64>& sessionIds) const {
   QList<AcceptanceRecord> out;
-  QSqlQuery q(QSqlDatabase::database(connection_, false));
-  q.prepare(
-      QStringLiteral("SELECT id, session_id, limits_json, verdict, parameters_json, created_utc"
-                     " FROM acceptance_results WHERE session_id = ? ORDER BY id"));
-  bind(q, sessionId);
-  if (!exec(q)) return out;
-  while (q.next())
-    out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toString(),
-                q.value(3).toString() == QLatin1String("pass"), q.value(4).toString(), fromIso(q.value(5))});
+  lastError_.clear();  // no ids, no statement
+  forEachChunk(sessionIds, [&](const QList<qint64>& ids) {
+    QSqlQuery q(QSqlDatabase::database(connection_, false));
+    q.setForwardOnly(true);
+    q.prepare(QStringLiteral("SELECT id, session_id, limits_json, verdict, parameters_json, created_utc"
+                             " FROM acceptance_results WHERE session_id IN (%1) ORDER BY session_id, id")
+                  .arg(placeholders(ids.size())));
+    for (const qint64 id : ids) bind(q, id);
+    if (!exec(q)) return false;
+    while (q.next())
+      out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toString(),
+                  q.value(3).toString() == QLatin1String("pass"), q.value(4).toString(),
+                  fromIso(q.value(5))});
+    return true;
+  });
   return out;
 }
 
@@ -437,17 +494,26 @@ std::optional<qint64> Archive::storeVerification(qint64 sessionId, const QString
 }
 
 QList<VerificationRecord> Archive::verifications(qint64 sessionId) const {
+  return verifications(QList<qint64>{sessionId});
+}
+
+QList<VerificationRecord> Archive::verifications(const QList<qint64>& sessionIds) const {
   QList<VerificationRecord> out;
-  QSqlQuery q(QSqlDatabase::database(connection_, false));
-  q.prepare(
-      QStringLiteral("SELECT id, session_id, log_path, log_sha256, result_json, verdict, created_utc"
-                     " FROM verifications WHERE session_id = ? ORDER BY id"));
-  bind(q, sessionId);
-  if (!exec(q)) return out;
-  while (q.next())
-    out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toString(),
-                q.value(3).toString(), q.value(4).toString(), q.value(5).toString() == QLatin1String("pass"),
-                fromIso(q.value(6))});
+  lastError_.clear();  // no ids, no statement
+  forEachChunk(sessionIds, [&](const QList<qint64>& ids) {
+    QSqlQuery q(QSqlDatabase::database(connection_, false));
+    q.setForwardOnly(true);
+    q.prepare(QStringLiteral("SELECT id, session_id, log_path, log_sha256, result_json, verdict, created_utc"
+                             " FROM verifications WHERE session_id IN (%1) ORDER BY session_id, id")
+                  .arg(placeholders(ids.size())));
+    for (const qint64 id : ids) bind(q, id);
+    if (!exec(q)) return false;
+    while (q.next())
+      out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toString(),
+                  q.value(3).toString(), q.value(4).toString(),
+                  q.value(5).toString() == QLatin1String("pass"), fromIso(q.value(6))});
+    return true;
+  });
   return out;
 }
 

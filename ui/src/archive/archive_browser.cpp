@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QHash>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QJsonDocument>
@@ -59,10 +60,51 @@ QDateTime SessionListModel::programStartUtc() {
 
 void SessionListModel::refresh(const db::Archive& archive, const db::SessionFilter& filter) {
   beginResetModel();
+  archive_ = &archive;
+  filter_ = filter;
   rows_.clear();
-  for (const db::SessionRecord& r : archive.listSessions(filter)) {
+  atEnd_ = false;
+  rows_ = readPage();
+  endResetModel();
+}
+
+void SessionListModel::clear() {
+  beginResetModel();
+  archive_ = nullptr;
+  atEnd_ = true;
+  rows_.clear();
+  endResetModel();
+}
+
+bool SessionListModel::canFetchMore(const QModelIndex& parent) const { return !parent.isValid() && !atEnd_; }
+
+void SessionListModel::fetchMore(const QModelIndex& parent) {
+  if (!canFetchMore(parent)) return;
+  const QList<Row> page = readPage();
+  if (page.isEmpty()) return;
+  beginInsertRows({}, rows_.size(), rows_.size() + page.size() - 1);
+  rows_.append(page);
+  endInsertRows();
+}
+
+QList<SessionListModel::Row> SessionListModel::readPage() {
+  QList<Row> page;
+  std::optional<db::SessionCursor> after;
+  if (!rows_.isEmpty())
+    after = db::SessionCursor{rows_.constLast().record.startedUtc, rows_.constLast().record.id};
+  const QList<db::SessionRecord> sessions = archive_->listSessions(filter_, after, kPageSize);
+  // A page shorter than asked for is the last; so is one the archive could not read.
+  atEnd_ = sessions.size() < kPageSize || !archive_->lastError().isEmpty();
+  QList<qint64> ids;
+  for (const db::SessionRecord& r : sessions) ids << r.id;
+  // The page's verdicts and verifications in two queries, not two per row.
+  QHash<qint64, bool> passed;
+  for (const db::AcceptanceRecord& a : archive_->acceptanceResults(ids)) passed.insert(a.sessionId, a.passed);
+  QHash<qint64, QList<db::VerificationRecord>> verifications;
+  for (const db::VerificationRecord& v : archive_->verifications(ids)) verifications[v.sessionId].append(v);
+  for (const db::SessionRecord& r : sessions) {
     Row row{r, std::nullopt, std::nullopt, false, QString(), QStringList()};
-    for (const db::VerificationRecord& v : archive.verifications(r.id)) {
+    for (const db::VerificationRecord& v : verifications.value(r.id)) {
       row.verifiedDrift = verifiedDrift(v);
       row.verifiedPassed = v.passed;
       row.verifiedText =
@@ -71,17 +113,10 @@ void SessionListModel::refresh(const db::Archive& archive, const db::SessionFilt
                                .arg(v.createdUtc.toString(QStringLiteral("yyyy-MM-dd HH:mm")),
                                     row.verifiedText, QFileInfo(v.logPath).fileName());
     }
-    const QList<db::AcceptanceRecord> a = archive.acceptanceResults(r.id);
-    if (!a.isEmpty()) row.passed = a.constLast().passed;
-    rows_.append(row);
+    if (passed.contains(r.id)) row.passed = passed.value(r.id);
+    page.append(row);
   }
-  endResetModel();
-}
-
-void SessionListModel::clear() {
-  beginResetModel();
-  rows_.clear();
-  endResetModel();
+  return page;
 }
 
 int SessionListModel::rowOf(qint64 sessionId) const {

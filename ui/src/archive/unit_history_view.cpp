@@ -136,13 +136,17 @@ void UnitHistoryView::setArchive(const db::Archive* archive) {
     for (const db::UnitRecord& u : archive_->units()) unit_->addItem(u.serial);
   const int keep = unit_->findText(current);
   if (keep >= 0) unit_->setCurrentIndex(keep);
-  if (unit_->count() > 0)
-    showUnit(unit_->currentText());
-  else
-    showUnit({});
+  stale_ = true;
+  if (isVisible()) showUnit(unit_->currentText());
+}
+
+void UnitHistoryView::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (stale_) showUnit(unit_->currentText());
 }
 
 bool UnitHistoryView::showUnit(const QString& serial) {
+  stale_ = false;
   history_.reset();
   campaign_.reset();
   serial_ = serial;

@@ -99,6 +99,13 @@ struct SessionFilter {
   QString text;        // literal substring of operator, notes, unit serial or log path; empty for all
 };
 
+// Where a page of the session list ends: its last session, whose start time
+// and id the next page continues after (listSessions' order).
+struct SessionCursor {
+  QDateTime startedUtc;
+  qint64 id = 0;
+};
+
 struct ParameterSetRecord {
   qint64 id = 0;
   qint64 sessionId = 0;
@@ -162,7 +169,7 @@ struct SessionBundle {
 
 class Archive {
  public:
-  static constexpr int kSchemaVersion = 6;
+  static constexpr int kSchemaVersion = 7;
 
   Archive();
   ~Archive();
@@ -214,8 +221,13 @@ class Archive {
   // one that is not known() stores NULL. Audited.
   bool storeTemperature(qint64 sessionId, const SessionTemperature& temperature);
   std::optional<SessionRecord> session(qint64 sessionId) const;
-  // Newest first.
+  // Newest first (start time, then id).
   QList<SessionRecord> listSessions(const SessionFilter& filter = {}) const;
+  // At most limit sessions of that order, those after `after` when given: a
+  // page costs the same at the end of 100,000 sessions as at the start
+  // (the next page continues from the cursor, not from an offset).
+  QList<SessionRecord> listSessions(const SessionFilter& filter, const std::optional<SessionCursor>& after,
+                                    int limit) const;
   // Deletes the session with its parameter sets, acceptance results and history.
   bool deleteSession(qint64 sessionId);
   std::optional<SessionBundle> bundle(qint64 sessionId) const;
@@ -236,14 +248,20 @@ class Archive {
   bool activateParameterSet(qint64 parameterSetId);
   std::optional<ParameterSetRecord> activeParameterSet(const QString& unitSerial) const;
   QList<ParameterSetRecord> parameterSets(qint64 sessionId) const;
+  // Those of several sessions, by session, then id (as acceptanceResults).
+  QList<ParameterSetRecord> parameterSets(const QList<qint64>& sessionIds) const;
 
   std::optional<qint64> storeAcceptance(qint64 sessionId, const QString& limitsJson, bool passed,
                                         const QString& perParameterJson);
   QList<AcceptanceRecord> acceptanceResults(qint64 sessionId) const;
+  // Those of several sessions in one query per 500 ids (a page of the
+  // session list), by session, then id.
+  QList<AcceptanceRecord> acceptanceResults(const QList<qint64>& sessionIds) const;
 
   std::optional<qint64> storeVerification(qint64 sessionId, const QString& logPath, bool passed,
                                           const QString& resultJson);
   QList<VerificationRecord> verifications(qint64 sessionId) const;
+  QList<VerificationRecord> verifications(const QList<qint64>& sessionIds) const;
 
   // One history per session; storing again replaces it.
   bool storeHistory(qint64 sessionId, const History& history);

@@ -52,9 +52,17 @@ class SessionListModel : public QAbstractTableModel {
   static constexpr int SortRole = Qt::UserRole + 1;
   explicit SessionListModel(QObject* parent = nullptr);
 
-  // Reads the sessions (and the verdict of each) from the archive.
+  // Sessions are read a page at a time, newest first: refresh reads the
+  // first page, and the view asks for the next (fetchMore) when it scrolls
+  // to the last row read, so an archive of 100,000 sessions opens as fast as
+  // one of a hundred.
+  static constexpr int kPageSize = 200;
+  // Reads the first page of sessions (and the verdicts of each) from the
+  // archive, which must outlive the model or its next refresh or clear.
   void refresh(const db::Archive& archive, const db::SessionFilter& filter = {});
   void clear();
+  bool canFetchMore(const QModelIndex& parent) const override;
+  void fetchMore(const QModelIndex& parent) override;
   qint64 sessionId(int row) const { return rows_[row].record.id; }
   // When this program started (first model made): older sessions still in
   // state "recording" are shown as interrupted.
@@ -78,6 +86,12 @@ class SessionListModel : public QAbstractTableModel {
     QString verifiedText;
     QStringList verifiedLines;
   };
+  // The rows of the next page of the list; sets atEnd_ at the last.
+  QList<Row> readPage();
+
+  const db::Archive* archive_ = nullptr;
+  db::SessionFilter filter_;
+  bool atEnd_ = true;  // the last page read was the archive's last
   QList<Row> rows_;
 };
 

@@ -37,7 +37,10 @@ class UnitHistoryView : public QWidget {
   // The dialogs ask where the thermal report goes.
   explicit UnitHistoryView(DialogProvider* dialogs, QWidget* parent = nullptr);
 
-  // Lists the archive's units; a closed or null archive shows nothing.
+  // Lists the archive's units; a closed or null archive shows nothing. The
+  // history of the unit chosen is read when the view is shown (or a unit
+  // asked for, showUnit), not here: a unit's thousands of sessions would
+  // hold up opening the archive browser, whose first tab is another.
   void setArchive(const db::Archive* archive);
   QComboBox* unitCombo() const { return unit_; }
   QComboBox* parameterCombo() const { return parameter_; }
@@ -63,6 +66,9 @@ class UnitHistoryView : public QWidget {
   bool showUnit(const QString& serial);
   void showParameter(int parameter);
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
   void fillTable();
   void describeThermal(int parameter);
@@ -72,6 +78,7 @@ class UnitHistoryView : public QWidget {
   std::optional<db::ArchivedUnitHistory> history_;
   std::optional<db::ThermalCampaign> campaign_;
   QString serial_;
+  bool stale_ = false;  // the archive changed since the unit shown was read
   QComboBox* unit_ = nullptr;
   QComboBox* parameter_ = nullptr;
   QComboBox* axis_ = nullptr;

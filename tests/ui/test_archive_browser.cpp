@@ -1,0 +1,125 @@
+// The archive browser over a station file of 450 sessions, offscreen: it
+// shows the first page of the list, reads the next when the table scrolls to
+// its end, and so on to the last session, each once and newest first; the
+// unit filter starts again from its first page; the unit history is read
+// when its tab is shown, not when the archive opens.
+#include <QComboBox>
+#include <QSet>
+#include <QSortFilterProxyModel>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "rinscal/ui/archive/archive_browser.h"
+#include "rinscal/ui/archive/unit_history_view.h"
+#include "rinscal/ui/window/dialog_provider.h"
+
+using namespace rinscal;
+using namespace rinscal::ui;
+
+class TestArchiveBrowser : public QObject {
+  Q_OBJECT
+
+  static constexpr int kSessions = 450;  // two full pages and a part
+  QTemporaryDir dir_;
+  db::Archive archive_;
+  QueuedDialogProvider dialogs_;
+
+  // The model's session ids, in its rows' order.
+  static QList<qint64> ids(const SessionListModel& m) {
+    QList<qint64> out;
+    for (int r = 0; r < m.rowCount(); ++r) out << m.sessionId(r);
+    return out;
+  }
+  // Scrolls the table to its last row and lets the view ask for more.
+  static void scrollToEnd(ArchiveBrowser& b) {
+    b.table()->scrollToBottom();
+    QCoreApplication::processEvents();
+  }
+
+ private Q_SLOTS:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QCOMPARE(archive_.open(dir_.filePath(QStringLiteral("station.sqlite"))), QString());
+    // Session i starts i minutes after the first; every third is RINS-B's,
+    // every seventh has been accepted.
+    const QDateTime first(QDate(2026, 5, 1), QTime(8, 0), Qt::UTC);
+    for (int i = 0; i < kSessions; ++i) {
+      db::NewSession s;
+      s.unitSerial = i % 3 == 0 ? QStringLiteral("RINS-B") : QStringLiteral("RINS-A");
+      s.operatorName = QStringLiteral("op");
+      s.startedUtc = first.addSecs(60 * i);
+      const std::optional<qint64> id = archive_.createSession(s);
+      QVERIFY(id);
+      if (i % 7 == 0)
+        QVERIFY(archive_.storeAcceptance(*id, QStringLiteral("{}"), true, QStringLiteral("{}")));
+    }
+  }
+
+  void showsTheFirstPageThenMoreOnScroll() {
+    ArchiveBrowser browser(&dialogs_);
+    browser.resize(900, 600);
+    browser.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&browser));
+    browser.setArchive(&archive_);
+    SessionListModel* model = browser.sessions();
+    QCOMPARE(model->rowCount(), SessionListModel::kPageSize);
+    QVERIFY(model->canFetchMore({}));
+    // Newest first: the last session created is the top row read.
+    QCOMPARE(model->sessionId(0), static_cast<qint64>(kSessions));
+    QCOMPARE(model->index(0, SessionListModel::Verdict).data().toString(), QStringLiteral("\u2014"));
+    const int accepted = model->rowOf(449);  // i = 448, a multiple of 7
+    QVERIFY(accepted >= 0);
+    QCOMPARE(model->index(accepted, SessionListModel::Verdict).data().toString(), QStringLiteral("accepted"));
+
+    scrollToEnd(browser);
+    QTRY_COMPARE(model->rowCount(), 2 * SessionListModel::kPageSize);
+    scrollToEnd(browser);
+    QTRY_COMPARE(model->rowCount(), kSessions);
+    QVERIFY(!model->canFetchMore({}));
+    scrollToEnd(browser);
+    QCOMPARE(model->rowCount(), kSessions);
+
+    // Every session once, newest first, as the archive lists them.
+    QList<qint64> listed;
+    for (const db::SessionRecord& r : archive_.listSessions()) listed << r.id;
+    const QList<qint64> shown = ids(*model);
+    QCOMPARE(shown, listed);
+    QCOMPARE(QSet<qint64>(shown.begin(), shown.end()).size(), kSessions);
+    QCOMPARE(browser.proxy()->rowCount(), kSessions);
+  }
+
+  void unitFilterStartsFromItsFirstPage() {
+    ArchiveBrowser browser(&dialogs_);
+    browser.resize(900, 600);
+    browser.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&browser));
+    browser.setArchive(&archive_);
+    scrollToEnd(browser);
+    QComboBox* unit = browser.unitFilter();
+    unit->setCurrentIndex(unit->findData(QStringLiteral("RINS-B")));
+    browser.refresh();
+    SessionListModel* model = browser.sessions();
+    QCOMPARE(model->rowCount(), 150);  // RINS-B has every third session: one page holds them all
+    QVERIFY(!model->canFetchMore({}));
+    for (int r = 0; r < model->rowCount(); ++r)
+      QCOMPARE(model->index(r, SessionListModel::Unit).data().toString(), QStringLiteral("RINS-B"));
+  }
+
+  void unitHistoryIsReadWhenItsTabIsShown() {
+    ArchiveBrowser browser(&dialogs_);
+    browser.resize(900, 600);
+    browser.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&browser));
+    browser.setArchive(&archive_);
+    QVERIFY(!browser.unitHistory()->history());
+    auto* tabs = browser.findChild<QTabWidget*>(QStringLiteral("archiveTabs"));
+    tabs->setCurrentWidget(browser.unitHistory());
+    QVERIFY(browser.unitHistory()->history());
+    QCOMPARE(browser.unitHistory()->unitCombo()->currentText(), QStringLiteral("RINS-A"));
+  }
+};
+
+QTEST_MAIN(TestArchiveBrowser)
+#include "test_archive_browser.moc"
