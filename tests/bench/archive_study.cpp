@@ -518,6 +518,10 @@ int archive_study(const std::vector<int>& sizes, bool sqlite, bool postgresql) {
     // A Unix socket path is at most 107 bytes: the cluster's folder is short.
     const QString dir = QStringLiteral("/tmp/rinscal-bench-pg-%1").arg(QCoreApplication::applicationPid());
     QProcess start;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("RINSCAL_PG_FSYNC"),
+               QStringLiteral("on"));  // the test cluster's default is off
+    start.setProcessEnvironment(env);
     start.start(QStringLiteral("bash"), {QStringLiteral(RINSCAL_PG_CLUSTER), QStringLiteral("start"), dir});
     start.waitForFinished(120000);
     const QString server = QString::fromUtf8(start.readAllStandardOutput()).trimmed();
@@ -526,10 +530,7 @@ int archive_study(const std::vector<int>& sizes, bool sqlite, bool postgresql) {
       return 1;
     }
     {
-      // The test cluster runs with fsync off; an archive server syncs its commits.
       Raw admin(server);
-      admin.exec(QStringLiteral("ALTER SYSTEM SET fsync = on"));
-      admin.exec(QStringLiteral("SELECT pg_reload_conf()"));
       std::printf("PostgreSQL %s at %s (fsync %s)\n",
                   qPrintable(admin.scalar(QStringLiteral("SHOW server_version")).toString()), qPrintable(dir),
                   qPrintable(admin.scalar(QStringLiteral("SHOW fsync")).toString()));

@@ -7,7 +7,9 @@
 # (with PASSWORD: SCRAM authentication, that password);
 # prints the server's URL (database "postgres"). As root, the server runs as
 # the unprivileged user postgres (initdb refuses root). A missing server is an
-# error, never a skip.
+# error, never a skip. The server runs with fsync off (the tests need no
+# durability) unless RINSCAL_PG_FSYNC=on (rinscal-bench archive: commits as
+# an archive server makes them).
 set -euo pipefail
 action=${1:?start or stop}
 dir=${2:?cluster folder}
@@ -19,7 +21,7 @@ if [ -z "$bindir" ] || [ ! -x "$bindir/initdb" ]; then
 fi
 server_start() {
   as_server "$bindir/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 \
-    -o "-c listen_addresses='' -c unix_socket_directories='$dir' -p $port -c fsync=off -c max_connections=50" \
+    -o "-c listen_addresses='' -c unix_socket_directories='$dir' -p $port -c fsync=${RINSCAL_PG_FSYNC:-off} -c max_connections=50" \
     start >/dev/null || { cat "$dir/server.log" >&2; exit 1; }
 }
 as_server() {
