@@ -277,10 +277,14 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
         } else if (v.change_failed) {
           char guard[64];
           std::snprintf(guard, sizeof guard, " + %g x 1-sigma ", k);
-          add(failures, "|change| " + reason_number(std::abs(*v.change), g) + guard +
-                            reason_number(v.sigma, g) + " = " +
-                            reason_number(std::abs(*v.change) + *v.guard, g) + " exceeds " +
-                            reason_number(*v.limit.max_change, g) + " " + unit + " (guard band)");
+          // A guard band cannot be met without the sigma it is made of.
+          add(failures, std::isnan(v.sigma)
+                            ? "change " + reason_number(*v.change, g) + " " + unit +
+                                  " within its limit, but no 1-sigma for the guard band"
+                            : "|change| " + reason_number(std::abs(*v.change), g) + guard +
+                                  reason_number(v.sigma, g) + " = " +
+                                  reason_number(std::abs(*v.change) + *v.guard, g) + " exceeds " +
+                                  reason_number(*v.limit.max_change, g) + " " + unit + " (guard band)");
           v.guard_decided = !v.sigma_failed;
         }
       }

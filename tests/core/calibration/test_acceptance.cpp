@@ -270,7 +270,10 @@ TEST(Acceptance, GuardBandZeroIsNoGuardBand) {
   // With a guard band a missing sigma cannot be guarded: the change limit fails.
   AcceptanceLimits two = zero;
   two.guard_band_sigma = 2;
-  EXPECT_FALSE(evaluate_acceptance(two, r, previous).parameters[index_of("gyro.bias.x")].passed);
+  const ParamVerdict unguarded = evaluate_acceptance(two, r, previous).parameters[index_of("gyro.bias.x")];
+  EXPECT_FALSE(unguarded.passed);
+  EXPECT_TRUE(unguarded.guard_decided);
+  EXPECT_EQ(unguarded.reason, "change 0.0155 deg/h within its limit, but no 1-sigma for the guard band");
 }
 
 TEST(Acceptance, JsonNamesTheGuardBandAndTheRowsItDecided) {
