@@ -1,9 +1,17 @@
 #include "rinscal/calibration/calibration_filter.h"
 
 #include <Eigen/Cholesky>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 #include "rinscal/math/units.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define RINSCAL_AVX2_KERNELS 1
+#include <immintrin.h>
+#endif
 
 namespace rinscal {
 
@@ -187,6 +195,108 @@ void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att
 
 namespace {
 
+bool detect_avx2_fma() {
+#ifdef RINSCAL_AVX2_KERNELS
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+CovarianceKernels initial_kernels() {
+  const char* forced = std::getenv("RINSCAL_COVARIANCE_KERNELS");
+  const bool portable = forced && std::strcmp(forced, "portable") == 0;
+  return detect_avx2_fma() && !portable ? CovarianceKernels::Avx2Fma : CovarianceKernels::Portable;
+}
+
+std::atomic<CovarianceKernels>& kernels() {
+  static std::atomic<CovarianceKernels> k{initial_kernels()};
+  return k;
+}
+
+}  // namespace
+
+bool avx2_fma_available() {
+  static const bool available = detect_avx2_fma();
+  return available;
+}
+
+CovarianceKernels covariance_kernels() { return kernels().load(std::memory_order_relaxed); }
+
+bool set_covariance_kernels(CovarianceKernels k) {
+  if (k == CovarianceKernels::Avx2Fma && !avx2_fma_available()) return false;
+  kernels().store(k, std::memory_order_relaxed);
+  return true;
+}
+
+namespace {
+
+#ifdef RINSCAL_AVX2_KERNELS
+// The AVX2/FMA kernels: column-major products on raw storage, C's rows in
+// registers of four (the navigation blocks padded to 12 rows, the 40 states
+// of the measurement update as they are). Compiled for AVX2 and FMA
+// whatever the build's flags and called only where the CPU has both.
+namespace avx2 {
+
+// C (m x n, column stride ldc) += alpha A B, A m x k (column stride lda), m
+// a multiple of 4, B(p, j) = b[p * bp + j * bj]: each of J columns of C in R
+// registers, accumulated over k in R x J independent chains (the FMA's
+// latency hidden), then added to C once.
+template <int R, int J>
+__attribute__((target("avx2,fma"))) inline void block(int k, const double* a, int lda, const double* b,
+                                                      int bp, int bj, double alpha, double* c, int ldc) {
+  __m256d acc[J][R];
+  for (int j = 0; j < J; ++j)
+    for (int r = 0; r < R; ++r) acc[j][r] = _mm256_setzero_pd();
+  for (int p = 0; p < k; ++p) {
+    __m256d col[R];
+    for (int r = 0; r < R; ++r) col[r] = _mm256_loadu_pd(a + p * lda + 4 * r);
+    for (int j = 0; j < J; ++j) {
+      const __m256d x = _mm256_broadcast_sd(b + p * bp + j * bj);
+      for (int r = 0; r < R; ++r) acc[j][r] = _mm256_fmadd_pd(col[r], x, acc[j][r]);
+    }
+  }
+  const __m256d s = _mm256_set1_pd(alpha);
+  for (int j = 0; j < J; ++j)
+    for (int r = 0; r < R; ++r) {
+      double* out = c + j * ldc + 4 * r;
+      _mm256_storeu_pd(out, _mm256_fmadd_pd(acc[j][r], s, _mm256_loadu_pd(out)));
+    }
+}
+
+// The columns of C in groups of J (R x J accumulators within the 16 registers), the rest one by one.
+template <int R, int J>
+__attribute__((target("avx2,fma"))) inline void rows(int n, int k, const double* a, int lda, const double* b,
+                                                     int bp, int bj, double alpha, double* c, int ldc) {
+  int j = 0;
+  for (; j + J <= n; j += J) block<R, J>(k, a, lda, b + j * bj, bp, bj, alpha, c + j * ldc, ldc);
+  for (; j < n; ++j) block<R, 1>(k, a, lda, b + j * bj, bp, bj, alpha, c + j * ldc, ldc);
+}
+
+__attribute__((target("avx2,fma"))) void multiply_add(int m, int n, int k, const double* a, int lda,
+                                                      const double* b, int bp, int bj, double alpha,
+                                                      double* c, int ldc) {
+  int i = 0;
+  for (; i + 16 <= m; i += 16) rows<4, 2>(n, k, a + i, lda, b, bp, bj, alpha, c + i, ldc);
+  switch ((m - i) / 4) {
+    case 3:
+      rows<3, 3>(n, k, a + i, lda, b, bp, bj, alpha, c + i, ldc);
+      break;
+    case 2:
+      rows<2, 4>(n, k, a + i, lda, b, bp, bj, alpha, c + i, ldc);
+      break;
+    case 1:
+      rows<1, 4>(n, k, a + i, lda, b, bp, bj, alpha, c + i, ldc);
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace avx2
+#endif
+
 // P <- [Phi Gamma; 0 I] P [Phi Gamma; 0 I]^T + Q on P's first N rows and
 // columns (N: all the states, or those without the temperature
 // coefficients, whose rows and columns are then zero and stay so). With the
@@ -214,6 +324,59 @@ bool temperature_left_out(const StateMatrix& P) {
   return (P.diagonal().segment<6>(idx::BIAS_TEMP).array() == 0.0).all();
 }
 
+#ifdef RINSCAL_AVX2_KERNELS
+namespace avx2 {
+
+// The composition of CovarianceInterval::apply on the 40 states without the
+// temperature coefficients, the same arithmetic on 12-row blocks: T = [Psi
+// Gamma] (12 x 36; rows 9-11 zero), the delay's column of Gamma and Q.
+constexpr int kRows = 12, kNav = idx::CALIB, kCoupled = kNav + kGyroStates + kAccelStates,
+              kActive = kStatesWithoutTemperature, kLd = kNumStates;
+static_assert(kActive % 4 == 0, "the measurement update's rows in registers of four");
+
+struct Interval {
+  double T[kRows * kCoupled] = {};
+  double delay[kRows] = {};
+  double Q[kRows * kNav] = {};
+  Interval() {
+    for (int i = 0; i < kNav; ++i) T[i + kRows * i] = 1.0;
+  }
+  // One step, backwards: A is the padded Fnn T (column stride a_ld).
+  __attribute__((target("avx2,fma"))) void step(const double* A, int a_ld, const double* gyro,
+                                                const double* accel, const double* dly, double q_att,
+                                                double q_vel) {
+    double Y[kRows * kNav] = {}, W[kRows * 6];
+    double* psi = T;
+    multiply_add(kRows, kNav, kNav, psi, kRows, A, 1, a_ld, 1.0, Y, kRows);
+    for (int i = 0; i < kRows * 6; ++i) W[i] = psi[i] + 0.5 * Y[i];
+    multiply_add(kRows, kGyroStates, 3, W, kRows, gyro, 1, 3, 1.0, T + kRows * kNav, kRows);
+    multiply_add(kRows, kAccelStates, 3, W + kRows * 3, kRows, accel, 1, 3, 1.0,
+                 T + kRows * (kNav + kGyroStates), kRows);
+    multiply_add(kRows, 1, 3, W + kRows * 3, kRows, dly, 1, 0, 1.0, delay, kRows);
+    multiply_add(kRows, kNav, 3, psi, kRows, psi, kRows, 1, q_att, Q, kRows);
+    multiply_add(kRows, kNav, 3, psi + kRows * 3, kRows, psi + kRows * 3, kRows, 1, q_vel, Q, kRows);
+    for (int i = 0; i < kRows * kNav; ++i) psi[i] += Y[i];
+    multiply_add(kRows, kNav, kNav, Y, kRows, A, 1, a_ld, 0.5, psi, kRows);
+  }
+  // compose<kActive> (below) with these blocks.
+  __attribute__((target("avx2,fma"))) void compose(double* P) const {
+    constexpr int d = idx::ACCEL_DELAY;
+    double X[kRows * kActive] = {}, Pnn[kRows * kNav];
+    multiply_add(kRows, kActive, kCoupled, T, kRows, P, 1, kLd, 1.0, X, kRows);
+    multiply_add(kRows, kActive, 1, delay, kRows, P + d, 1, kLd, 1.0, X, kRows);
+    std::memcpy(Pnn, Q, sizeof Pnn);
+    multiply_add(kRows, kNav, kCoupled, X, kRows, T, kRows, 1, 1.0, Pnn, kRows);
+    multiply_add(kRows, kNav, 1, X + kRows * d, kRows, delay, 1, 1, 1.0, Pnn, kRows);
+    for (int j = 0; j < kNav; ++j)
+      for (int i = 0; i < kNav; ++i) P[i + kLd * j] = Pnn[i + kRows * j];
+    for (int j = kNav; j < kActive; ++j)
+      for (int i = 0; i < kNav; ++i) P[i + kLd * j] = P[j + kLd * i] = X[i + kRows * j];
+  }
+};
+
+}  // namespace avx2
+#endif
+
 }  // namespace
 
 void CovarianceInterval::apply(StateMatrix& P) {
@@ -230,6 +393,18 @@ void CovarianceInterval::apply(StateMatrix& P) {
   // Q = sum Psi_k+1 Q_k Psi_k+1^T. Psi G and Psi phi share Y = Psi A. The
   // padding row stays zero in Y, W, Gamma and Q. A coefficient's column of
   // B_k is its bias's times the step's temperature offset.
+#ifdef RINSCAL_AVX2_KERNELS
+  if (covariance_kernels() == CovarianceKernels::Avx2Fma && temperature_left_out(P)) {
+    avx2::Interval interval;
+    for (auto s = steps_.rbegin(); s != steps_.rend(); ++s)
+      interval.step(s->A.data(), kPadded, s->gyro.data(), s->accel.data(), s->delay.data(), s->q_att,
+                    s->q_vel);
+    steps_.clear();
+    interval.compose(P.data());
+    add_bias_drift_to(P);
+    return;
+  }
+#endif
   Padded psi = Padded::Identity();
   Eigen::Matrix<double, np, m> gamma = Eigen::Matrix<double, np, m>::Zero();
   // The tail: the delay's column, then the gyro and accelerometer coefficients'.
@@ -257,6 +432,10 @@ void CovarianceInterval::apply(StateMatrix& P) {
         P.topLeftCorner<kStatesWithoutTemperature, kStatesWithoutTemperature>(), psi, gamma, gamma_t, Q);
   else
     compose<kNumStates>(P.topLeftCorner<kNumStates, kNumStates>(), psi, gamma, gamma_t, Q);
+  add_bias_drift_to(P);
+}
+
+void CovarianceInterval::add_bias_drift_to(StateMatrix& P) {
   P.diagonal().segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias_;
   P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias_;
   q_gyro_bias_ = q_accel_bias_ = 0.0;
@@ -286,9 +465,23 @@ bool structured_update(StateMatrix& P, const MeasurementMatrix& H, const Eigen::
   // lever arm; the structured products skip the 27 zero columns.
   constexpr int nav = idx::CALIB, lever = idx::OUTER_LEVER;
   auto Pn = P.topLeftCorner<N, N>();
-  const Eigen::Matrix<double, N, 6> PHt =
-      Pn.template leftCols<nav>() * H.leftCols<nav>().transpose() +
-      Pn.template middleCols<3>(lever) * H.middleCols<3>(lever).transpose();
+#ifdef RINSCAL_AVX2_KERNELS
+  const bool avx = N == avx2::kActive && covariance_kernels() == CovarianceKernels::Avx2Fma;
+#else
+  constexpr bool avx = false;
+#endif
+  Eigen::Matrix<double, N, 6> PHt;
+  if (avx) {
+#ifdef RINSCAL_AVX2_KERNELS
+    PHt.setZero();
+    avx2::multiply_add(N, 6, nav, P.data(), kNumStates, H.data(), 6, 1, 1.0, PHt.data(), N);
+    avx2::multiply_add(N, 6, 3, P.data() + kNumStates * lever, kNumStates, H.data() + 6 * lever, 6, 1, 1.0,
+                       PHt.data(), N);
+#endif
+  } else {
+    PHt = Pn.template leftCols<nav>() * H.leftCols<nav>().transpose() +
+          Pn.template middleCols<3>(lever) * H.middleCols<3>(lever).transpose();
+  }
   Eigen::Matrix<double, 6, 6> S = H.leftCols<nav>() * PHt.template topRows<nav>() +
                                   H.middleCols<3>(lever) * PHt.template middleRows<3>(lever);
   S.diagonal() += r;
@@ -304,11 +497,26 @@ bool structured_update(StateMatrix& P, const MeasurementMatrix& H, const Eigen::
   // product packs its operands, which costs more than it saves at this size).
   // D vanishes for the exact gain, and the first-order effect of an error
   // in K still cancels (K S = P H^T).
-  Eigen::Matrix<double, N, 12> U;
-  U << Kn, PHt;
-  Eigen::Matrix<double, 12, N> V;
-  V << S * Kn.transpose() - PHt.transpose(), -Kn.transpose();
-  for (int j = 0; j < N; ++j) Pn.col(j).tail(N - j).noalias() += U.bottomRows(N - j) * V.col(j);
+  if (avx) {
+#ifdef RINSCAL_AVX2_KERNELS
+    // The same as K D^T - (P H^T) K^T with D^T = K S^T - P H^T, four
+    // columns at a time from the first row of four that holds their lower
+    // triangle; the few upper entries it touches are overwritten below.
+    Eigen::Matrix<double, N, 6> Dt = -PHt;
+    avx2::multiply_add(N, 6, 6, Kn.data(), N, S.data(), 6, 1, 1.0, Dt.data(), N);
+    for (int j = 0; j < N; j += 4) {
+      double* c = P.data() + j + kNumStates * j;
+      avx2::multiply_add(N - j, 4, 6, Kn.data() + j, N, Dt.data() + j, N, 1, 1.0, c, kNumStates);
+      avx2::multiply_add(N - j, 4, 6, PHt.data() + j, N, Kn.data() + j, N, 1, -1.0, c, kNumStates);
+    }
+#endif
+  } else {
+    Eigen::Matrix<double, N, 12> U;
+    U << Kn, PHt;
+    Eigen::Matrix<double, 12, N> V;
+    V << S * Kn.transpose() - PHt.transpose(), -Kn.transpose();
+    for (int j = 0; j < N; ++j) Pn.col(j).tail(N - j).noalias() += U.bottomRows(N - j) * V.col(j);
+  }
   Pn = Pn.template selfadjointView<Eigen::Lower>();
   return true;
 }

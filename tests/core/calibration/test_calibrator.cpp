@@ -362,6 +362,77 @@ TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
   }
 }
 
+// The process-wide kernel choice for one scope, restored after.
+struct KernelsFor {
+  CovarianceKernels before = covariance_kernels();
+  explicit KernelsFor(CovarianceKernels k) { EXPECT_TRUE(set_covariance_kernels(k)); }
+  ~KernelsFor() { set_covariance_kernels(before); }
+};
+
+TEST(Calibrator, Avx2KernelsEqualThePortableOnesToRounding) {
+  // The interval and the measurement update of a turning gimbal through the
+  // portable SSE2 products and the AVX2/FMA ones: the same sums in another
+  // order, with fused multiply-adds, so equal to round-off, with the
+  // tolerances of the structured-against-dense test above. The portable
+  // path is the one a CPU without AVX2 runs (and what
+  // RINSCAL_COVARIANCE_KERNELS=portable forces).
+  if (!avx2_fma_available()) GTEST_SKIP() << "this CPU has no AVX2/FMA: only the portable kernels run";
+  const StepFixture f;
+  StateMatrix P[2] = {f.P, f.P}, predicted[2];
+  GainMatrix K[2];
+  for (int k = 0; k < 2; ++k) {
+    const KernelsFor use(k == 0 ? CovarianceKernels::Portable : CovarianceKernels::Avx2Fma);
+    CovarianceInterval interval;
+    for (int step = 0; step < 10; ++step) {
+      LinearisationPoint lp = f.lp;
+      lp.C_n_I = f.lp.C_n_I * dcm_from_rotvec(f.lp.w_I * 0.01 * step);
+      lp.f_I = lp.C_n_I.transpose() * Vec3(0, 0, 9.80);
+      interval.add_step(error_dynamics_blocks(lp), 0.01, 1e-14, 1e-8);
+    }
+    interval.add_bias_drift(1e-20, 1e-12);
+    interval.apply(P[k]);
+    predicted[k] = P[k];
+    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
+    ASSERT_TRUE(update_covariance(P[k], f.H, f.r, false, K[k], S));
+  }
+  EXPECT_LT(StepFixture::difference(predicted[0], predicted[1]), 1e-12);
+  EXPECT_LT(StepFixture::difference(P[0], P[1]), 1e-9);
+  EXPECT_LT((K[0] - K[1]).norm() / K[0].norm(), 1e-12);
+  // The left-out temperature coefficients stay exactly zero, and P symmetric.
+  EXPECT_EQ(P[1].middleRows<6>(idx::BIAS_TEMP).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(K[1].middleRows<6>(idx::BIAS_TEMP).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE(P[1] == P[1].transpose());
+}
+
+TEST(Calibrator, Avx2KernelsMatchThePortableOnesOverARun) {
+  // A closed-loop 600 s round with either kernels: rounding differences fed
+  // back through the measurement updates stay far below the 0.01 sigma that
+  // the fast-against-dense test allows (measured: about 1e-8 sigma).
+  if (!avx2_fma_available()) GTEST_SKIP() << "this CPU has no AVX2/FMA: only the portable kernels run";
+  Scenario sc = short_scenario();
+  sc.duration_s = 600.0;
+  sc.path.steps.resize(6);
+  sc.path.end_s = 600.0;
+  const std::vector<ImuSample> samples = simulate(sc);
+  CalibrationResult r[2];
+  for (int k = 0; k < 2; ++k) {
+    const KernelsFor use(k == 0 ? CovarianceKernels::Portable : CovarianceKernels::Avx2Fma);
+    Calibrator cal(sc.site, settings(Scheme::Backtracking, 1));
+    for (const auto& s : samples) cal.push(s);
+    r[k] = cal.run();
+    ASSERT_TRUE(r[k].ok) << r[k].error;
+  }
+  const CalibVector a = r[0].estimate.to_vector(), b = r[1].estimate.to_vector();
+  const CalibVector sa = r[0].sigma.to_vector(), sb = r[1].sigma.to_vector();
+  double worst = 0.0;
+  for (int i = 0; i < kNumCalibParams; ++i) {
+    worst = std::max({worst, std::abs(a[i] - b[i]) / sa[i], std::abs(sa[i] - sb[i]) / sa[i]});
+    EXPECT_LE(std::abs(a[i] - b[i]), 1e-6 * sa[i]) << calib_param_names()[i];
+    EXPECT_LE(std::abs(sa[i] - sb[i]), 1e-6 * sa[i]) << calib_param_names()[i];
+  }
+  std::printf("AVX2/FMA vs portable kernels: %.2g sigma at most\n", worst);
+}
+
 TEST(Calibrator, BiasTemperatureColumnsAreTheBiasColumnsTimesTheTemperatureOffset) {
   // b(T) = b + k (T - T_ref): a coefficient error dk acts as a bias error
   // dk (T - T_ref), so its columns of F are the bias's times the offset, in

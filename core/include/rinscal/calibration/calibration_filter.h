@@ -189,7 +189,22 @@ class CovarianceInterval {
   };
   std::vector<Step> steps_;
   double q_gyro_bias_ = 0.0, q_accel_bias_ = 0.0;
+  void add_bias_drift_to(StateMatrix& P);
 };
+
+// The instruction set of the fast covariance updates (CovarianceInterval,
+// update_covariance without `dense`) on the 40 states of a filter without
+// the temperature coefficients: AVX2 with FMA where the CPU has both
+// (x86-64, GCC or Clang; chosen at run time, so one binary runs on every
+// x86-64), else the portable SSE2 products. They differ in rounding only.
+// The environment variable RINSCAL_COVARIANCE_KERNELS=portable forces the
+// portable ones; set_covariance_kernels switches for tests and benches
+// (process-wide, not while a filter runs).
+enum class CovarianceKernels { Portable, Avx2Fma };
+bool avx2_fma_available();
+CovarianceKernels covariance_kernels();
+// Avx2Fma where it is not available: false, unchanged.
+bool set_covariance_kernels(CovarianceKernels k);
 
 // One step over T (no process noise): `dense` selects the plain 39x39
 // products, the reference; otherwise CovarianceInterval with that one step.
