@@ -14,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <cstddef>
+#include <future>
 #include <memory>
 
 #include "rinscal/nav/imu.h"
@@ -61,6 +62,11 @@ class SampleStore {
   struct Free {
     void operator()(Stored* p) const;
   };
+  static constexpr std::size_t kChunkBytes = kChunk * sizeof(Stored);
+  void allocate(std::size_t chunk);
+  // Allocates `chunk` and maps its pages in on another thread (Linux).
+  void prepare_next(std::size_t chunk);
+  std::future<void> populating_;  // the last chunk's mapping in
   std::array<std::unique_ptr<Stored[], Free>, kMaxChunks> chunks_;
   // Owned (freed by the destructor); atomic because a chunk's temperatures
   // may be allocated in its middle, while readers read its first samples.
