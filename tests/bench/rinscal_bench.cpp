@@ -166,23 +166,31 @@ int perf() {
   // Per measurement interval of the default filter (10 covariance steps of
   // 10 ms, one measurement update) and per sample of the mechanisation:
   // a covariance with the filter's scales, F and H of a turning gimbal.
-  double interval_us[2], update_us[2], mech_ns[2];
+  // Index 0: the fast updates with the kernels this CPU runs (AVX2/FMA
+  // where it has them), 1: the dense reference, 2: the fast updates with the
+  // portable kernels.
+  const CovarianceKernels kernels = covariance_kernels();
+  const bool avx2 = kernels == CovarianceKernels::Avx2Fma;
+  double interval_us[3], update_us[3], mech_ns[2];
   {
     const rinscal::testing::FilterStep step;
-    for (int dense = 0; dense < 2; ++dense) {
+    for (int run = 0; run < 3; ++run) {
+      const bool dense = run == 1;
+      set_covariance_kernels(run == 2 ? CovarianceKernels::Portable : kernels);
       StateMatrix P = step.P;
       CovarianceInterval interval;
-      interval_us[dense] = per_call_us(2000, [&] {
-        step.interval_time_updates(P, dense == 1, interval);
+      interval_us[run] = per_call_us(2000, [&] {
+        step.interval_time_updates(P, dense, interval);
         P = step.P;  // keep the numbers in range
       });
       GainMatrix K;
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
-      update_us[dense] = per_call_us(20000, [&] {
+      update_us[run] = per_call_us(20000, [&] {
         P = step.P;
-        update_covariance(P, step.H, step.r, dense == 1, K, S);
+        update_covariance(P, step.H, step.r, dense, K, S);
       });
     }
+    set_covariance_kernels(kernels);
     // The mechanisation of a turning gimbal at 1000 Hz, with the compensation:
     // each sample its own update (dense reference) or 10 per update.
     const Compensation comp(default_scenario().truth);
@@ -200,10 +208,13 @@ int perf() {
                        });
     }
     std::printf("per measurement interval (10 covariance steps of 10 ms, one update) and per sample:\n");
-    std::printf("  covariance time updates: dense %7.2f us, fast %7.2f us, %.1fx\n", interval_us[1],
-                interval_us[0], interval_us[1] / interval_us[0]);
-    std::printf("  measurement update:      dense %7.2f us, fast %7.2f us, %.1fx\n", update_us[1],
-                update_us[0], update_us[1] / update_us[0]);
+    std::printf("  (fast: %s kernels)\n", avx2 ? "AVX2/FMA" : "portable, this CPU has no AVX2/FMA");
+    std::printf(
+        "  covariance time updates: dense %7.2f us, fast %7.2f us, %.1fx; portable kernels %7.2f us\n",
+        interval_us[1], interval_us[0], interval_us[1] / interval_us[0], interval_us[2]);
+    std::printf(
+        "  measurement update:      dense %7.2f us, fast %7.2f us, %.1fx; portable kernels %7.2f us\n",
+        update_us[1], update_us[0], update_us[1] / update_us[0], update_us[2]);
     std::printf("  mechanisation:           one sample per update %5.0f ns, 10 per update %5.0f ns, %.1fx\n",
                 mech_ns[1], mech_ns[0], mech_ns[1] / mech_ns[0]);
   }
@@ -222,16 +233,21 @@ int perf() {
       Scheme scheme;
       int rounds;
       bool dense;
+      bool portable = false;  // the portable kernels where the CPU has AVX2/FMA: the figure before them
     };
     std::vector<Run> runs = {{"backtracking", Scheme::Backtracking, 3, false},
                              {"backtracking, 1 round", Scheme::Backtracking, 1, false},
                              {"traditional", Scheme::Traditional, 1, false}};
+    if (rate == 1000.0 && avx2)
+      runs.push_back({"backtracking, portable kernels", Scheme::Backtracking, 3, false, true});
     if (rate == 1000.0) runs.push_back({"backtracking, dense reference", Scheme::Backtracking, 3, true});
     for (const Run& run : runs) {
+      set_covariance_kernels(run.portable ? CovarianceKernels::Portable : kernels);
       const EndToEnd e = end_to_end(sc, run.scheme, run.rounds, run.dense);
+      set_covariance_kernels(kernels);
       std::printf("%5.0f Hz %-28s %9zu %8.2f %14.2f %10.0fx\n", rate, run.name, e.samples, e.calibrate_s,
                   e.passes * e.samples / e.calibrate_s / 1e6, sc.duration_s / e.calibrate_s);
-      if (rate == 1000.0 && run.rounds == 3 && !run.dense) {
+      if (rate == 1000.0 && run.rounds == 3 && !run.dense && !run.portable) {
         // Where the time goes: the per-call figures above times the calls.
         const double passes = e.passes, seconds = sc.duration_s;
         const double mech = passes * e.samples * mech_ns[0] * 1e-9;
