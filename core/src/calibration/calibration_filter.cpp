@@ -60,13 +60,14 @@ ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p) {
   const Vec3& w_I = p.w_I;
   const Vec3& f_I = p.f_I;
   const Vec3& w2 = p.w2_I;
-  const double L = p.position.latitude_rad, h = p.position.height_m;
-  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
+  const Latitude L(p.position.latitude_rad);
+  const double h = p.position.height_m;
+  const double rm = L.meridian_radius() + h, rn = L.prime_vertical_radius() + h;
   const double sign = p.direction == TimeDirection::Forward ? 1.0 : -1.0;
-  const double tl = std::tan(L), cl = std::cos(L), sl = std::sin(L);
+  const double cl = L.cos, sl = L.sin, tl = sl / cl;
   const Vec3& v = p.v_n;
-  const Vec3 w_ie = sign * earth_rate_n(L);
-  const Vec3 w_en = transport_rate_n(v, L, h);
+  const Vec3 w_ie = sign * L.earth_rate_n();
+  const Vec3 w_en = L.transport_rate_n(v, h);
   const Vec3 f_n = C * f_I;
 
   // Error dynamics in ENU (docs/filter.md; paper Eq. 9 with PSINS's blocks).
@@ -92,7 +93,7 @@ ErrorDynamics error_dynamics_blocks(const LinearisationPoint& p) {
   N.block<3, 3>(idx::VEL, idx::VEL) = skew(v) * Mav - skew(2.0 * w_ie + w_en);
   N.block<3, 3>(idx::VEL, idx::POS) = skew(v) * (2.0 * M1 + M2);
   // Gravity falls with height: an error dh feeds back as 2 g / R dh (vertical channel).
-  N(idx::VEL + 2, idx::POS + 2) += 2.0 * normal_gravity(L, h) / std::sqrt(rm * rn);
+  N(idx::VEL + 2, idx::POS + 2) += 2.0 * L.normal_gravity(h) / std::sqrt(rm * rn);
   N.block<3, 3>(idx::POS, idx::ATT).setZero();
   N.block<3, 3>(idx::POS, idx::VEL) = Mpv;
   N.block<3, 3>(idx::POS, idx::POS) = Mpp;

@@ -41,10 +41,13 @@ Vec3 rotvec_from_dcm(const Mat3& C) { return rotvec_from_quat(Quat(C)); }
 
 Quat quat_from_rotvec(const Vec3& phi) {
   const double a2 = phi.squaredNorm();
-  // Taylor series below 1e-4 rad keeps full precision where sin(a/2)/a cancels.
-  if (a2 < 1e-8) {
-    const double k = 0.5 - a2 / 48.0;
-    return Quat(1.0 - a2 / 8.0, k * phi.x(), k * phi.y(), k * phi.z()).normalized();
+  // Below 0.01 rad (every navigation update's turn) the series to a^8: its
+  // first term left out is below 1e-25, so it is sin and cos to rounding,
+  // without their cost, and full precision where sin(a/2)/a cancels.
+  if (a2 < 1e-4) {
+    const double c = 1.0 - a2 / 8.0 * (1.0 - a2 / 48.0 * (1.0 - a2 / 120.0 * (1.0 - a2 / 224.0)));
+    const double k = 0.5 * (1.0 - a2 / 24.0 * (1.0 - a2 / 80.0 * (1.0 - a2 / 168.0 * (1.0 - a2 / 288.0))));
+    return Quat(c, k * phi.x(), k * phi.y(), k * phi.z()).normalized();
   }
   const double a = std::sqrt(a2);
   const double k = std::sin(0.5 * a) / a;

@@ -4,20 +4,19 @@
 
 namespace rinscal {
 
-double meridian_radius(double L) {
-  const double s = std::sin(L);
-  const double d = 1.0 - wgs84::kE2 * s * s;
+Latitude::Latitude(double latitude_rad)
+    : rad(latitude_rad), sin(std::sin(latitude_rad)), cos(std::cos(latitude_rad)) {}
+
+double Latitude::meridian_radius() const {
+  const double d = 1.0 - wgs84::kE2 * sin * sin;
   return wgs84::kA * (1.0 - wgs84::kE2) / (d * std::sqrt(d));
 }
 
-double prime_vertical_radius(double L) {
-  const double s = std::sin(L);
-  return wgs84::kA / std::sqrt(1.0 - wgs84::kE2 * s * s);
-}
+double Latitude::prime_vertical_radius() const { return wgs84::kA / std::sqrt(1.0 - wgs84::kE2 * sin * sin); }
 
-double normal_gravity(double L, double h) {
+double Latitude::normal_gravity(double h) const {
   using namespace wgs84;
-  const double s2 = std::sin(L) * std::sin(L);
+  const double s2 = sin * sin;
   const double g0 = kGammaA * (1.0 + kSomigliana * s2) / std::sqrt(1.0 - kE2 * s2);
   // m = omega^2 a^2 b / GM; free-air series to second order in h/a.
   const double b = kA * (1.0 - kF);
@@ -25,14 +24,24 @@ double normal_gravity(double L, double h) {
   return g0 * (1.0 - 2.0 / kA * (1.0 + kF + m - 2.0 * kF * s2) * h + 3.0 / (kA * kA) * h * h);
 }
 
+Vec3 Latitude::earth_rate_n() const { return wgs84::kOmegaIe * Vec3(0.0, cos, sin); }
+
+Vec3 Latitude::transport_rate_n(const Vec3& v, double h) const {
+  const double rm = meridian_radius() + h, rn = prime_vertical_radius() + h;
+  return Vec3(-v.y() / rm, v.x() / rn, v.x() * (sin / cos) / rn);
+}
+
+double meridian_radius(double L) { return Latitude(L).meridian_radius(); }
+
+double prime_vertical_radius(double L) { return Latitude(L).prime_vertical_radius(); }
+
+double normal_gravity(double L, double h) { return Latitude(L).normal_gravity(h); }
+
 Vec3 gravity_n(double L, double h) { return Vec3(0.0, 0.0, -normal_gravity(L, h)); }
 
-Vec3 earth_rate_n(double L) { return wgs84::kOmegaIe * Vec3(0.0, std::cos(L), std::sin(L)); }
+Vec3 earth_rate_n(double L) { return Latitude(L).earth_rate_n(); }
 
-Vec3 transport_rate_n(const Vec3& v, double L, double h) {
-  const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
-  return Vec3(-v.y() / rm, v.x() / rn, v.x() * std::tan(L) / rn);
-}
+Vec3 transport_rate_n(const Vec3& v, double L, double h) { return Latitude(L).transport_rate_n(v, h); }
 
 Vec3 ecef_from_site(const Site& s) {
   const double rn = prime_vertical_radius(s.latitude_rad);

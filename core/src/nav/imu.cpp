@@ -106,9 +106,9 @@ void Compensation::apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt
   const Vec3 w = dtheta_out * per_s;
   const Vec3 linear = dv_meas - (errors.accel_bias + inner_lever_arm_force(w, errors.inner_lever_arm)) * dt;
   // Ka2 f^2 is a few 1e-4 m/s^2 and each fixed-point step shrinks the error
-  // by 2 Ka2 |f| (~1e-4): three steps leave < 1e-15 m/s^2.
+  // by 2 Ka2 |f| (~1e-4): two steps leave < 1e-12 m/s^2 (1e-7 ug).
   Vec3 dv = accel_inverse * linear;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 2; ++i) {
     const Vec3 f = dv * per_s;
     dv = accel_inverse * (linear - errors.accel_quadratic.cwiseProduct(f.cwiseProduct(f)) * dt);
   }

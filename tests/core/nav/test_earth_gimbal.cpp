@@ -113,9 +113,11 @@ TEST(Compensation, InvertsTheErrorModel) {
   Vec3 dth, dv;
   Compensation(e).apply(measured_rate(e, w) * dt, measured_force(e, f, w) * dt, dt, dth, dv);
   // Constant rate and force over the interval: the inverse is exact up to the
-  // fixed-point remainder of the quadratic term (< 1e-15 m/s^2).
+  // fixed-point remainder of the quadratic term: after two steps
+  // Ka2 f^2 (2 Ka2 |f|)^2, 1e-12 m/s^2 here (1e-7 ug, against accelerometer
+  // bias sigmas of about 1 ug).
   EXPECT_NEAR((dth / dt - w).norm(), 0.0, 1e-15);
-  EXPECT_NEAR((dv / dt - f).norm(), 0.0, 1e-13);
+  EXPECT_NEAR((dv / dt - f).norm(), 0.0, 2e-12);
 }
 
 TEST(ImuErrors, StateVectorOrderFollowsDesign) {

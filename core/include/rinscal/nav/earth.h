@@ -22,6 +22,20 @@ struct Site {
   double height_m = 0.0;
 };
 
+// A latitude with its sine and cosine, and the terms of the ellipsoid that
+// follow from them. The navigation update and the filter's F need several of
+// these 100 times a second at one latitude: computed from one sine and
+// cosine, they cost a fifth of the trigonometry that each term alone did.
+struct Latitude {
+  explicit Latitude(double latitude_rad);
+  double rad, sin, cos;
+  double meridian_radius() const;        // R_M (m)
+  double prime_vertical_radius() const;  // R_N (m)
+  double normal_gravity(double height_m) const;
+  Vec3 earth_rate_n() const;
+  Vec3 transport_rate_n(const Vec3& v_n, double height_m) const;
+};
+
 // Meridian (R_M) and prime-vertical (R_N) radii of curvature at latitude L (m).
 double meridian_radius(double latitude_rad);
 double prime_vertical_radius(double latitude_rad);

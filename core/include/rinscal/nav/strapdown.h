@@ -66,8 +66,10 @@ class Strapdown {
   double interval_s_ = 0.0;
 
   double earth_rate_sign() const { return direction_ == TimeDirection::Forward ? 1.0 : -1.0; }
-  Vec3 velocity_update(const Vec3& dv_I, double dt, const Vec3& w_n_ie, const Vec3& w_n_en) const;
-  void position_update(const Vec3& v_old, double dt);
+  Vec3 velocity_update(const Vec3& dv_I, double dt, const Vec3& w_n_ie, const Vec3& w_n_en,
+                       const Vec3& g_n) const;
+  // meridian_radius_m: R_M at the start's latitude, without the height.
+  void position_update(const Vec3& v_old, double dt, double meridian_radius_m);
   void attitude_update(const Vec3& phi, const Vec3& w_n_in, double dt);
 };
 
