@@ -82,11 +82,6 @@ const std::array<ParamUnit, kNumCalibParams>& calib_param_units() {
   return table;
 }
 
-Vec3 inner_lever_arm_force(const Vec3& w, const Vec3& r) {
-  const Vec3 w2 = w.cwiseProduct(w);
-  return -(Vec3::Constant(w2.sum()) - w2).cwiseProduct(r);
-}
-
 Vec3 measured_rate(const ImuErrors& e, const Vec3& w) { return w + e.gyro_matrix() * w + e.gyro_bias; }
 
 Vec3 measured_force(const ImuErrors& e, const Vec3& f, const Vec3& w) {
@@ -98,21 +93,5 @@ Compensation::Compensation(const ImuErrors& e)
     : errors(e),
       gyro_inverse((Mat3::Identity() + e.gyro_matrix()).inverse()),
       accel_inverse((Mat3::Identity() + e.accel_matrix()).inverse()) {}
-
-void Compensation::apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt, Vec3& dtheta_out,
-                         Vec3& dv_out) const {
-  const double per_s = 1.0 / dt;
-  dtheta_out = gyro_inverse * (dtheta_meas - errors.gyro_bias * dt);
-  const Vec3 w = dtheta_out * per_s;
-  const Vec3 linear = dv_meas - (errors.accel_bias + inner_lever_arm_force(w, errors.inner_lever_arm)) * dt;
-  // Ka2 f^2 is a few 1e-4 m/s^2 and each fixed-point step shrinks the error
-  // by 2 Ka2 |f| (~1e-4): two steps leave < 1e-12 m/s^2 (1e-7 ug).
-  Vec3 dv = accel_inverse * linear;
-  for (int i = 0; i < 2; ++i) {
-    const Vec3 f = dv * per_s;
-    dv = accel_inverse * (linear - errors.accel_quadratic.cwiseProduct(f.cwiseProduct(f)) * dt);
-  }
-  dv_out = dv + errors.accel_delay_s * per_s * dv.cross(dtheta_out);
-}
 
 }  // namespace rinscal

@@ -90,7 +90,10 @@ const std::array<ParamUnit, kNumCalibParams>& calib_param_units();
 
 // Inner-lever-arm (size effect) specific force, docs/design.md §4:
 // f_inner_j = -(|w|^2 - w_j^2) r_j with w = w_I_iI.
-Vec3 inner_lever_arm_force(const Vec3& w_I_iI, const Vec3& r_m);
+inline Vec3 inner_lever_arm_force(const Vec3& w, const Vec3& r) {
+  const Vec3 w2 = w.cwiseProduct(w);
+  return -(Vec3::Constant(w2.sum()) - w2).cwiseProduct(r);
+}
 
 // The error model: true rate and specific force in I to sensor output (noise-free).
 Vec3 measured_rate(const ImuErrors& e, const Vec3& w_I_iI);
@@ -106,7 +109,24 @@ Vec3 measured_force(const ImuErrors& e, const Vec3& f_I, const Vec3& w_I_iI);
 struct Compensation {
   Compensation() = default;
   explicit Compensation(const ImuErrors& e);
-  void apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt_s, Vec3& dtheta_out, Vec3& dv_out) const;
+  // Inline: it runs for every sample of every pass, a sixth of a
+  // calibration's time, and inlined into the filter's loop it costs less.
+  void apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt_s, Vec3& dtheta_out,
+             Vec3& dv_out) const {
+    const double per_s = 1.0 / dt_s;
+    dtheta_out = gyro_inverse * (dtheta_meas - errors.gyro_bias * dt_s);
+    const Vec3 w = dtheta_out * per_s;
+    const Vec3 linear =
+        dv_meas - (errors.accel_bias + inner_lever_arm_force(w, errors.inner_lever_arm)) * dt_s;
+    // Ka2 f^2 is a few 1e-4 m/s^2 and each fixed-point step shrinks the error
+    // by 2 Ka2 |f| (~1e-4): two steps leave < 1e-12 m/s^2 (1e-7 ug).
+    Vec3 dv = accel_inverse * linear;
+    for (int i = 0; i < 2; ++i) {
+      const Vec3 f = dv * per_s;
+      dv = accel_inverse * (linear - errors.accel_quadratic.cwiseProduct(f.cwiseProduct(f)) * dt_s);
+    }
+    dv_out = dv + errors.accel_delay_s * per_s * dv.cross(dtheta_out);
+  }
 
   ImuErrors errors;
   Mat3 gyro_inverse = Mat3::Identity();   // (I + Sg + Mg)^-1
