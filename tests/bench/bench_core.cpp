@@ -90,6 +90,14 @@ void BM_ObservabilityTable2(benchmark::State& state) {
   state.SetLabel("Table 2, 1800 s");
 }
 
+// The sigma prediction alone (analyse_observability's last part).
+void BM_SigmaPredictionTable2(benchmark::State& state) {
+  const RotationPath path = table2_path();
+  const Site site = default_scenario().site;
+  for (auto _ : state) benchmark::DoNotOptimize(predict_calibration_sigma(path, site));
+  state.SetLabel("Table 2, 1800 s");
+}
+
 // 30 min at 1000 Hz (1.8 M samples) of a static IMU: gravity, Earth rate
 // and the default scenario's white noise.
 std::vector<ImuSample> static_log() {
@@ -126,6 +134,7 @@ void BM_AllanDeviation30MinAt1000Hz(benchmark::State& state) {
 
 BENCHMARK(BM_AllanDeviation30MinAt1000Hz)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ObservabilityTable2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SigmaPredictionTable2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TimeUpdateDense);
 BENCHMARK(BM_TimeUpdateStructured);
 BENCHMARK(BM_MeasurementUpdateDense);

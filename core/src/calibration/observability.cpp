@@ -1,8 +1,13 @@
 #include "rinscal/calibration/observability.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <mutex>
 
 #include "rinscal/gimbal/gimbal.h"
 
@@ -142,102 +147,513 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   return res;
 }
 
-ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
-                                    const SigmaPredictionSettings& st) {
-  const CalibrationSettings& cs = st.calibration;
-  const FilterSettings& fs = cs.filter;
-  const GimbalTrajectory g(path);
-  const bool reverse = cs.scheme == Scheme::Backtracking;
-  const TimeDirection direction = reverse ? TimeDirection::Reverse : TimeDirection::Forward;
-  const double end = path.end_s;
-  // The gimbal's motion, [start, end) per step: outside them F is constant.
-  std::vector<std::pair<double, double>> motion;
-  for (const RotationStep& s : path.steps) motion.emplace_back(s.start_s, s.start_s + step_duration_s(s));
-  // Whether the data time interval [a, b] is free of motion.
-  const auto still = [&motion](double a, double b) {
-    return std::none_of(motion.begin(), motion.end(),
-                        [a, b](const std::pair<double, double>& m) { return m.first < b && m.second > a; });
-  };
+namespace {
 
-  // The filter starts from the alignment on the dwell of the pass's first
-  // data: the last dwell for backtracking, the first for the traditional
-  // scheme. The calibrator finds the dwell in the data with a 0.1 s window and
-  // a window of margin; 0.15 s is that on average (the alignment sigma hardly
-  // depends on it: the a-priori biases dominate).
-  const double dwell = motion.empty() ? end : reverse ? end - motion.back().second : motion.front().first;
-  double level_sigma = 0.0, heading_sigma = 0.0;
-  alignment_sigmas(fs, site, std::max(dwell - 0.15, 0.1), level_sigma, heading_sigma);
-  NavState nav;
-  nav.position = site;
-  StateMatrix P = CalibrationFilter(fs, site, nav, cs.initial_estimate, level_sigma, heading_sigma, direction)
-                      .covariance();
-  const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, site);
-  const double qa = fs.gyro_arw_rad_sqrt_s * fs.gyro_arw_rad_sqrt_s;
-  const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
-  const Vec3& l_I = cs.initial_estimate.outer_lever_arm;
-  // As the filter does: the time updates up to a measurement composed and
-  // applied together (CovarianceInterval), or dense steps for the reference.
-  CovarianceInterval interval;
-  const double qbg = fs.drifts() ? std::pow(fs.gyro_bias_drift_rad_s_sqrt_s, 2) : 0.0;
-  const double qba = fs.drifts() ? std::pow(fs.accel_bias_drift_m_s2_sqrt_s, 2) : 0.0;
-  const auto time_update = [&](const LinearisationPoint& p, double T) {
-    if (!fs.dense_reference) {
-      interval.add_step(error_dynamics_blocks(p), T, qa * T, qv * T);
-      interval.add_bias_drift(qbg * T, qba * T);
+// The calibrator's covariance recursion along the error-free motion of a
+// path: its stretches in processing order, each a dwell step (one time
+// update, the measurements over it lumped into one) or a measurement
+// interval of the gimbal's motion (time updates at the filter rate, then the
+// measurement).
+struct Stretch {
+  bool moving;
+  double u, span;  // from u along the pass (time from its start)
+};
+
+class PredictionWalk {
+ public:
+  PredictionWalk(const Site& site, const SigmaPredictionSettings& st)
+      : site_(site), st_(st), fs_(st_.calibration.filter) {
+    reverse_ = st.calibration.scheme == Scheme::Backtracking;
+    direction_ = reverse_ ? TimeDirection::Reverse : TimeDirection::Forward;
+    r_ = measurement_noise(fs_, site);
+    qa_ = fs_.gyro_arw_rad_sqrt_s * fs_.gyro_arw_rad_sqrt_s;
+    qv_ = fs_.accel_vrw_m_s_sqrt_s * fs_.accel_vrw_m_s_sqrt_s;
+    qbg_ = fs_.drifts() ? std::pow(fs_.gyro_bias_drift_rad_s_sqrt_s, 2) : 0.0;
+    qba_ = fs_.drifts() ? std::pow(fs_.accel_bias_drift_m_s2_sqrt_s, 2) : 0.0;
+    Tf_ = 1.0 / fs_.filter_rate_hz;
+    Tm_ = 1.0 / fs_.measurement_rate_hz;
+  }
+
+  // The filter's covariance where the pass starts: from the alignment on the
+  // dwell of the pass's first data, the last dwell for backtracking, the
+  // first for the traditional scheme. The calibrator finds the dwell in the
+  // data with a 0.1 s window and a window of margin; 0.15 s is that on
+  // average (the alignment sigma hardly depends on it: the a-priori biases
+  // dominate).
+  StateMatrix initial_covariance(const RotationPath& path) const {
+    const double end = path.end_s;
+    double dwell = end;
+    if (!path.steps.empty()) {
+      double first = kInf, last = -kInf;
+      for (const RotationStep& s : path.steps) {
+        first = std::min(first, s.start_s);
+        last = std::max(last, s.start_s + step_duration_s(s));
+      }
+      dwell = reverse_ ? end - last : first;
+    }
+    double level_sigma = 0.0, heading_sigma = 0.0;
+    alignment_sigmas(fs_, site_, std::max(dwell - 0.15, 0.1), level_sigma, heading_sigma);
+    NavState nav;
+    nav.position = site_;
+    return CalibrationFilter(fs_, site_, nav, st_.calibration.initial_estimate, level_sigma, heading_sigma,
+                             direction_)
+        .covariance();
+  }
+
+  double data_time(const RotationPath& path, double u) const { return reverse_ ? path.end_s - u : u; }
+
+  // The stretches of the pass: in a dwell as many whole measurement
+  // intervals as fit in dwell_step_s, while the gimbal turns one
+  // measurement interval each.
+  std::vector<Stretch> stretches(const RotationPath& path) const {
+    std::vector<std::pair<double, double>> motion;
+    for (const RotationStep& s : path.steps) motion.emplace_back(s.start_s, s.start_s + step_duration_s(s));
+    std::sort(motion.begin(), motion.end());
+    const auto still = [&motion](double a, double b) {
+      return std::none_of(motion.begin(), motion.end(),
+                          [a, b](const std::pair<double, double>& m) { return m.first < b && m.second > a; });
+    };
+    const double end = path.end_s;
+    const int n = std::max(1, static_cast<int>(std::floor(st_.dwell_step_s / Tm_ + 1e-9)));
+    std::vector<Stretch> out;
+    for (double u = 0.0; u < end - 1e-9;) {
+      double span = std::min(n * Tm_, end - u);
+      const auto range = [&](double w) {
+        return std::make_pair(std::min(data_time(path, u), data_time(path, u + w)),
+                              std::max(data_time(path, u), data_time(path, u + w)));
+      };
+      while (span > Tm_ && !still(range(span).first, range(span).second)) span = std::max(Tm_, span - Tm_);
+      const auto [a, b] = range(span);
+      out.push_back({!still(a, b), u, span});
+      u += span;
+    }
+    return out;
+  }
+
+  // The time update of a dwell stretch (F constant), or of a measurement
+  // interval of motion: linearised about the attitude at each filter
+  // interval's end (in processing order) and the mean rate over it, as the
+  // calibrator does. `last` is what the measurement is linearised about.
+  template <typename AddStep>
+  void time_updates(const GimbalTrajectory& g, const RotationPath& path, const Stretch& s, AddStep add_step,
+                    LinearisationPoint& last) const {
+    if (!s.moving) {
+      last = nominal_point(g, site_, st_.C_n_b, 0.5 * (data_time(path, s.u) + data_time(path, s.u + s.span)),
+                           direction_);
+      add_step(last, s.span);
       return;
     }
-    propagate_covariance(P, error_dynamics(p), T, true);
-    P.diagonal().segment<3>(idx::ATT).array() += qa * T;
-    P.diagonal().segment<3>(idx::VEL).array() += qv * T;
-    P.diagonal().segment<3>(idx::GYRO_BIAS).array() += qbg * T;
-    P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += qba * T;
-  };
-  GainMatrix K;
-  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
-  const auto measure = [&](const LinearisationPoint& p, double n) {
-    interval.apply(P);
-    update_covariance(P, centre_measurement(p, l_I).H, r / n, fs.dense_reference, K, ldlt);
-  };
-
-  // u: time along the pass from its start; the data time is end - u in reverse.
-  const double Tf = 1.0 / fs.filter_rate_hz, Tm = 1.0 / fs.measurement_rate_hz;
-  const auto data_time = [&](double u) { return reverse ? end - u : u; };
-  for (double u = 0.0; u < end - 1e-9;) {
-    // A dwell: as many whole measurement intervals as fit in dwell_step_s,
-    // one time update over them and their measurements lumped into one.
-    const int n = std::max(1, static_cast<int>(std::floor(st.dwell_step_s / Tm + 1e-9)));
-    double span = std::min(n * Tm, end - u);
-    while (span > Tm &&
-           !still(std::min(data_time(u), data_time(u + span)), std::max(data_time(u), data_time(u + span))))
-      span = std::max(Tm, span - Tm);
-    const double a = std::min(data_time(u), data_time(u + span)),
-                 b = std::max(data_time(u), data_time(u + span));
-    if (still(a, b)) {
-      const LinearisationPoint p = nominal_point(g, site, st.C_n_b, 0.5 * (a + b), direction);
-      time_update(p, span);
-      measure(p, std::max(1.0, std::round(span / Tm)));
-      u += span;
-      continue;
-    }
-    // Motion: the calibrator's cadence, a time update per filter interval
-    // linearised about the attitude at its end (in processing order) and the
-    // mean rate over it, then the measurement with that rate.
-    LinearisationPoint last;
-    for (double v = 0.0; v < span - 1e-9;) {
-      const double T = std::min(Tf, span - v);
-      const double t0 = data_time(u + v), t1 = data_time(u + v + T);
-      last = nominal_point(g, site, st.C_n_b, 0.5 * (t0 + t1), direction);
-      last.C_n_I = st.C_n_b * g.at(t1).C_b_I;
-      time_update(last, T);
+    for (double v = 0.0; v < s.span - 1e-9;) {
+      const double T = std::min(Tf_, s.span - v);
+      const double t0 = data_time(path, s.u + v), t1 = data_time(path, s.u + v + T);
+      last = nominal_point(g, site_, st_.C_n_b, 0.5 * (t0 + t1), direction_);
+      last.C_n_I = st_.C_n_b * g.at(t1).C_b_I;
+      add_step(last, T);
       v += T;
     }
-    measure(last, 1.0);
-    u += span;
   }
+  // The measurements over a stretch, lumped into one of noise R / n.
+  double measurements(const Stretch& s) const {
+    return s.moving ? 1.0 : std::max(1.0, std::round(s.span / Tm_));
+  }
+
+  const Site& site_;
+  SigmaPredictionSettings st_;
+  const FilterSettings& fs_;
+  bool reverse_ = true;
+  TimeDirection direction_ = TimeDirection::Reverse;
+  Eigen::Matrix<double, 6, 1> r_;
+  double qa_ = 0.0, qv_ = 0.0, qbg_ = 0.0, qba_ = 0.0, Tf_ = 0.01, Tm_ = 0.1;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+};
+
+ImuErrors calibration_sigma(const StateMatrix& P) {
   const StateVector sigma = P.diagonal().cwiseMax(0.0).cwiseSqrt();
   ImuErrors e = ImuErrors::from_vector(sigma.segment<kNumCalibParams>(idx::CALIB));
   e.accel_delay_s = sigma[idx::ACCEL_DELAY];
   return e;
+}
+
+// The direct recursion with the filter's dense products (dense_reference):
+// what the maps are tested against.
+ImuErrors predict_dense(const RotationPath& path, const Site& site, const SigmaPredictionSettings& st) {
+  const PredictionWalk w(site, st);
+  const GimbalTrajectory g(path);
+  StateMatrix P = w.initial_covariance(path);
+  const Vec3& l_I = st.calibration.initial_estimate.outer_lever_arm;
+  GainMatrix K;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+  for (const Stretch& s : w.stretches(path)) {
+    LinearisationPoint last;
+    w.time_updates(
+        g, path, s,
+        [&](const LinearisationPoint& p, double T) {
+          propagate_covariance(P, error_dynamics(p), T, true);
+          P.diagonal().segment<3>(idx::ATT).array() += w.qa_ * T;
+          P.diagonal().segment<3>(idx::VEL).array() += w.qv_ * T;
+          P.diagonal().segment<3>(idx::GYRO_BIAS).array() += w.qbg_ * T;
+          P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += w.qba_ * T;
+        },
+        last);
+    update_covariance(P, centre_measurement(last, l_I).H, w.r_ / w.measurements(s), true, K, ldlt);
+  }
+  return calibration_sigma(P);
+}
+
+constexpr int kNav = idx::CALIB;
+using NavRows = Eigen::Matrix<double, kNav, kNumStates>;
+using NavMatrix = Eigen::Matrix<double, kNav, kNav>;
+
+// The time updates of one stretch composed: P -> Phi P Phi^T + Q + D with
+// Phi = [top; 0 I] (the calibration states are constant), Q on the
+// navigation states and D the bias drift on the diagonal, added after the
+// transition as the filter does (CovarianceInterval).
+struct TimeUpdate {
+  NavRows top = NavRows::Identity();
+  NavMatrix Q = NavMatrix::Zero();
+  StateVector drift = StateVector::Zero();
+
+  // One step of the filter's second order: Phi_k = [phi G B; 0 I] with
+  // phi = I + A + A^2 / 2, G = I + A / 2, A = Fnn T, B = Fnc T.
+  void add(const ErrorDynamics& f, double T, double q_att, double q_vel, double q_gyro_bias,
+           double q_accel_bias) {
+    const NavMatrix A = f.nav * T;
+    const NavMatrix phi = NavMatrix::Identity() + A + 0.5 * A * A;
+    const NavMatrix G = NavMatrix::Identity() + 0.5 * A;
+    Eigen::Matrix<double, kNav, kNumStates - kNav> B = Eigen::Matrix<double, kNav, kNumStates - kNav>::Zero();
+    B.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX - kNav) = f.gyro * T;
+    B.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX - kNav) = f.accel * T;
+    B.block<3, 1>(idx::VEL, idx::ACCEL_DELAY - kNav) = f.delay * T;
+    top = (phi * top).eval();
+    top.rightCols<kNumStates - kNav>().noalias() += G * B;
+    Q = (phi * Q * phi.transpose()).eval();
+    Q.diagonal().segment<3>(idx::ATT).array() += q_att;
+    Q.diagonal().segment<3>(idx::VEL).array() += q_vel;
+    drift.segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias;
+    drift.segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias;
+  }
+  // P <- Phi P Phi^T + Q + D: Phi changes the navigation rows and columns only.
+  void propagate(StateMatrix& P) const {
+    const NavRows X = top * P;
+    const NavMatrix Pnn = X * top.transpose() + Q;
+    P.topRightCorner<kNav, kNumStates - kNav>() = X.rightCols<kNumStates - kNav>();
+    P.bottomLeftCorner<kNumStates - kNav, kNav>() = X.rightCols<kNumStates - kNav>().transpose();
+    P.topLeftCorner<kNav, kNav>() = Pnn;
+    P.diagonal() += drift;
+  }
+  // In states scaled by s (x = s x~).
+  void scale(const StateVector& s) {
+    top = s.head<kNav>().cwiseInverse().asDiagonal() * top * s.asDiagonal();
+    Q = s.head<kNav>().cwiseInverse().asDiagonal() * Q * s.head<kNav>().cwiseInverse().asDiagonal();
+    drift = drift.cwiseQuotient(s.cwiseAbs2());
+  }
+};
+
+// A stretch's recursion P -> A (I + P G)^-1 P A^T + W: A its transition, G
+// the information its measurements add (about the state at its start), W
+// the noise it adds. In states scaled by the prior sigmas, where the
+// covariance's entries are of order one.
+struct RiccatiMap {
+  StateMatrix A = StateMatrix::Identity();
+  StateMatrix G = StateMatrix::Zero();
+  StateMatrix W = StateMatrix::Zero();
+  // Without bias drift the noise enters the navigation states only: the
+  // calibration rows of A stay [0 I] and W is zero outside the navigation block.
+  bool navigation_noise_only = true;
+
+  void then_time_update(const TimeUpdate& u) {
+    const NavRows topA = u.top * A;
+    A.topRows<kNav>() = topA;
+    u.propagate(W);
+    navigation_noise_only = navigation_noise_only && u.drift.isZero();
+  }
+  // A measurement z = H x + v, v ~ N(0, diag(r)), after the stretch: the
+  // information filter's update of the map.
+  void then_measurement(const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r) {
+    // H has non-zero columns only for the navigation states and the outer lever arm.
+    constexpr int lever = idx::OUTER_LEVER;
+    const MeasurementMatrix HW =
+        H.leftCols<kNav>() * W.topRows<kNav>() + H.middleCols<3>(lever) * W.middleRows<3>(lever);
+    const MeasurementMatrix HA =
+        H.leftCols<kNav>() * A.topRows<kNav>() + H.middleCols<3>(lever) * A.middleRows<3>(lever);
+    Eigen::Matrix<double, 6, 6> S = HW * H.transpose();
+    S.diagonal() += r;
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(S);
+    const MeasurementMatrix SiHA = ldlt.solve(HA), SiHW = ldlt.solve(HW);
+    A.noalias() -= HW.transpose() * SiHA;
+    G.noalias() += HA.transpose() * SiHA;
+    W.noalias() -= HW.transpose() * SiHW;
+    symmetrise();
+  }
+  // This stretch, then `next`.
+  RiccatiMap then(const RiccatiMap& next) const {
+    const Eigen::PartialPivLU<StateMatrix> lu(StateMatrix::Identity() + W * next.G);
+    const StateMatrix Y = lu.solve(A), Z = lu.solve(W);
+    RiccatiMap m;
+    m.A.noalias() = next.A * Y;
+    m.G = G;
+    m.G.noalias() += A.transpose() * (next.G * Y);
+    m.W = next.W;
+    m.W.noalias() += next.A * Z * next.A.transpose();
+    m.navigation_noise_only = navigation_noise_only && next.navigation_noise_only;
+    m.symmetrise();
+    return m;
+  }
+  void apply(StateMatrix& P) const {
+    const Eigen::PartialPivLU<StateMatrix> lu(StateMatrix::Identity() + P * G);
+    // (I + P G)^-1 P is symmetric; the solve's is to rounding, and its
+    // symmetric part is the accurate one.
+    StateMatrix X = lu.solve(P);
+    X = 0.5 * (X + X.transpose()).eval();
+    if (!navigation_noise_only) {
+      StateMatrix out = W;
+      out.noalias() += A * X * A.transpose();
+      P = 0.5 * (out + out.transpose());
+      return;
+    }
+    // A = [top; 0 I], W on the navigation block: A X A^T changes X's navigation rows and columns.
+    const NavRows T = A.topRows<kNav>() * X;
+    const NavMatrix Pnn = T * A.topRows<kNav>().transpose() + W.topLeftCorner<kNav, kNav>();
+    X.topRightCorner<kNav, kNumStates - kNav>() = T.rightCols<kNumStates - kNav>();
+    X.bottomLeftCorner<kNumStates - kNav, kNav>() = T.rightCols<kNumStates - kNav>().transpose();
+    X.topLeftCorner<kNav, kNav>() = 0.5 * (Pnn + Pnn.transpose());
+    P = X;
+  }
+  void symmetrise() {
+    G = 0.5 * (G + G.transpose()).eval();
+    W = 0.5 * (W + W.transpose()).eval();
+  }
+};
+
+using MapKey = std::vector<long long>;
+
+long long angle_key(double rad) { return std::llround(std::remainder(rad, 2.0 * M_PI) * 1e7); }
+long long time_key(double s) { return std::llround(s * 1e6); }
+
+}  // namespace
+
+struct SigmaPredictor::Impl {
+  Impl(const Site& site, const SigmaPredictionSettings& st, bool kept)
+      : site(site), walk(this->site, st), kept(kept) {
+    const FilterSettings& fs = st.calibration.filter;
+    const double L = site.latitude_rad;
+    const double rm = meridian_radius(L) + site.height_m, rn = prime_vertical_radius(L) + site.height_m;
+    // The scale: the filter's prior sigmas with a generic alignment, 1 where a prior is zero.
+    scale.segment<3>(idx::ATT) << 1e-3, 1e-3, 5e-3;
+    scale.segment<3>(idx::VEL).setConstant(fs.initial_velocity_sigma_m_s);
+    scale.segment<3>(idx::POS) << fs.initial_position_sigma_m / rm,
+        fs.initial_position_sigma_m / (rn * std::cos(L)), fs.initial_position_sigma_m;
+    scale.segment<kNumCalibParams>(idx::CALIB) = fs.prior_sigma.to_vector().cwiseAbs();
+    scale[idx::ACCEL_DELAY] = default_filter_settings().prior_sigma.accel_delay_s;
+    for (double& x : scale) x = x > 0.0 && std::isfinite(x) ? x : 1.0;
+  }
+
+  // Consecutive stretches with one map: a dwell's steps of one length at
+  // one attitude (the map of one, raised to the count), or the measurement
+  // intervals of one motion (from the gimbal's angles where it starts and
+  // the rotations it takes in, relative to that time).
+  struct Run {
+    MapKey key;
+    std::size_t first = 0, count = 0;
+    bool moving = false;
+  };
+
+  std::vector<Run> runs(const RotationPath& path, const GimbalTrajectory& g,
+                        const std::vector<Stretch>& stretches) const {
+    std::vector<Run> out;
+    const auto angles = [&](MapKey& key, double t) {
+      key.push_back(angle_key(g.axis_at(GimbalAxis::Outer, t).angle_rad));
+      key.push_back(angle_key(g.axis_at(GimbalAxis::Inner, t).angle_rad));
+    };
+    for (std::size_t i = 0; i < stretches.size();) {
+      const Stretch& s = stretches[i];
+      Run run;
+      run.first = i;
+      run.moving = s.moving;
+      if (!s.moving) {
+        run.key = {0, time_key(s.span)};
+        angles(run.key, walk.data_time(path, s.u + 0.5 * s.span));
+        // Nothing moves between two still stretches: they are at one attitude.
+        while (i + run.count < stretches.size() && !stretches[i + run.count].moving &&
+               stretches[i + run.count].span == s.span)
+          ++run.count;
+      } else {
+        while (i + run.count < stretches.size() && stretches[i + run.count].moving) ++run.count;
+        const Stretch& last = stretches[i + run.count - 1];
+        const double ts = walk.data_time(path, s.u), te = walk.data_time(path, last.u + last.span);
+        const double a = std::min(ts, te), b = std::max(ts, te);
+        run.key = {1, static_cast<long long>(run.count), time_key(last.span)};
+        angles(run.key, ts);
+        for (const RotationStep& r : path.steps) {
+          if (r.start_s >= b || r.start_s + step_duration_s(r) <= a) continue;
+          run.key.insert(run.key.end(), {r.axis == GimbalAxis::Outer ? 0 : 1, std::llround(r.angle_deg * 1e6),
+                                         std::llround(r.rate_deg_s * 1e6), std::llround(r.accel_deg_s2 * 1e6),
+                                         time_key(r.start_s - ts)});
+        }
+      }
+      i += run.count;
+      out.push_back(std::move(run));
+    }
+    return out;
+  }
+
+  std::shared_ptr<const RiccatiMap> find(const MapKey& key) const {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = maps.find(key);
+    return it == maps.end() ? nullptr : it->second;
+  }
+  std::shared_ptr<const RiccatiMap> keep(const MapKey& key, RiccatiMap m) const {
+    const std::lock_guard<std::mutex> lock(mutex);
+    return maps.emplace(key, std::make_shared<const RiccatiMap>(std::move(m))).first->second;
+  }
+
+  // The time updates of a stretch composed and its measurement, in scaled states.
+  void stretch(const RotationPath& path, const GimbalTrajectory& g, const Stretch& s, TimeUpdate& u,
+               MeasurementMatrix& H, Eigen::Matrix<double, 6, 1>& r) const {
+    LinearisationPoint last;
+    walk.time_updates(
+        g, path, s,
+        [&](const LinearisationPoint& p, double T) {
+          u.add(error_dynamics_blocks(p), T, walk.qa_ * T, walk.qv_ * T, walk.qbg_ * T, walk.qba_ * T);
+        },
+        last);
+    u.scale(scale);
+    H = centre_measurement(last, walk.st_.calibration.initial_estimate.outer_lever_arm).H *
+        scale.asDiagonal();
+    r = walk.r_ / walk.measurements(s);
+  }
+
+  // The map of stretches [first, first + count) built along the path.
+  RiccatiMap build(const RotationPath& path, const GimbalTrajectory& g, const std::vector<Stretch>& stretches,
+                   std::size_t first, std::size_t count) const {
+    RiccatiMap m;
+    for (std::size_t i = first; i < first + count; ++i) {
+      TimeUpdate u;
+      MeasurementMatrix H;
+      Eigen::Matrix<double, 6, 1> r;
+      stretch(path, g, stretches[i], u, H, r);
+      m.then_time_update(u);
+      m.then_measurement(H, r);
+    }
+    return m;
+  }
+
+  std::shared_ptr<const RiccatiMap> map(const MapKey& key, const std::function<RiccatiMap()>& make) const {
+    std::shared_ptr<const RiccatiMap> m = find(key);
+    return m ? m : keep(key, make());
+  }
+  // 2^bit steps of a dwell run's.
+  std::shared_ptr<const RiccatiMap> power(const RotationPath& path, const GimbalTrajectory& g,
+                                          const std::vector<Stretch>& stretches, const Run& run,
+                                          int bit) const {
+    MapKey key = run.key;
+    key.push_back(bit);
+    return map(key, [&] {
+      if (bit == 0) return build(path, g, stretches, run.first, 1);
+      const std::shared_ptr<const RiccatiMap> half = power(path, g, stretches, run, bit - 1);
+      return half->then(*half);
+    });
+  }
+
+  // For one path (not kept) a motion's recursion costs less than its map
+  // and a dwell's squares are applied one by one. Kept, a motion and a whole
+  // dwell have a map each, and so has a motion with the dwell after it (in
+  // processing order): what a designer's plans are made of, one map
+  // application each.
+  void apply_once(const RotationPath& path, const GimbalTrajectory& g, const std::vector<Stretch>& stretches,
+                  const Run& run, StateMatrix& P) const {
+    if (run.moving) {
+      GainMatrix K;
+      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+      for (std::size_t i = run.first; i < run.first + run.count; ++i) {
+        TimeUpdate u;
+        MeasurementMatrix H;
+        Eigen::Matrix<double, 6, 1> r;
+        stretch(path, g, stretches[i], u, H, r);
+        u.propagate(P);
+        update_covariance(P, H, r, false, K, ldlt);
+      }
+      return;
+    }
+    int bit = 0;
+    for (std::size_t bits = run.count; bits; bits >>= 1, ++bit)
+      if (bits & 1) power(path, g, stretches, run, bit)->apply(P);
+  }
+
+  MapKey whole_key(const Run& run) const {
+    MapKey key = run.key;
+    if (!run.moving) key.push_back(-static_cast<long long>(run.count));
+    return key;
+  }
+  std::shared_ptr<const RiccatiMap> kept_map(const RotationPath& path, const GimbalTrajectory& g,
+                                             const std::vector<Stretch>& stretches, const Run& run) const {
+    if (run.moving) return map(run.key, [&] { return build(path, g, stretches, run.first, run.count); });
+    return map(whole_key(run), [&] {
+      std::shared_ptr<const RiccatiMap> sum;
+      int bit = 0;
+      for (std::size_t bits = run.count; bits; bits >>= 1, ++bit)
+        if (bits & 1) {
+          const auto p = power(path, g, stretches, run, bit);
+          sum = sum ? std::make_shared<const RiccatiMap>(sum->then(*p)) : p;
+        }
+      return *sum;
+    });
+  }
+
+  ImuErrors predict(const RotationPath& path, bool apply) const {
+    const GimbalTrajectory g(path);
+    const std::vector<Stretch> stretches = walk.stretches(path);
+    const std::vector<Run> all = runs(path, g, stretches);
+    StateMatrix P;
+    if (apply)
+      P = scale.cwiseInverse().asDiagonal() * walk.initial_covariance(path) *
+          scale.cwiseInverse().asDiagonal();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (!kept) {
+        apply_once(path, g, stretches, all[i], P);
+        continue;
+      }
+      std::shared_ptr<const RiccatiMap> m;
+      if (all[i].moving && i + 1 < all.size()) {
+        MapKey key = whole_key(all[i]);
+        const MapKey next = whole_key(all[i + 1]);
+        key.push_back(2);  // a motion and a dwell
+        key.insert(key.end(), next.begin(), next.end());
+        m = map(key, [&] {
+          return kept_map(path, g, stretches, all[i])->then(*kept_map(path, g, stretches, all[i + 1]));
+        });
+        ++i;
+      } else {
+        m = kept_map(path, g, stretches, all[i]);
+      }
+      if (apply) m->apply(P);
+    }
+    if (!apply) return {};
+    return calibration_sigma(scale.asDiagonal() * P * scale.asDiagonal());
+  }
+
+  Site site;
+  PredictionWalk walk;
+  bool kept;  // maps kept for many paths
+  StateVector scale;
+  mutable std::mutex mutex;
+  mutable std::map<MapKey, std::shared_ptr<const RiccatiMap>> maps;
+};
+
+ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
+                                    const SigmaPredictionSettings& st) {
+  if (st.calibration.filter.dense_reference) return predict_dense(path, site, st);
+  return SigmaPredictor::Impl(site, st, false).predict(path, true);
+}
+
+SigmaPredictor::SigmaPredictor(const Site& site, const SigmaPredictionSettings& settings)
+    : impl_(std::make_unique<Impl>(site, settings, true)) {}
+SigmaPredictor::~SigmaPredictor() = default;
+
+ImuErrors SigmaPredictor::predict(const RotationPath& path) const { return impl_->predict(path, true); }
+
+void SigmaPredictor::prepare(const std::vector<RotationPath>& paths) const {
+  for (const RotationPath& p : paths) impl_->predict(p, false);
 }
 
 }  // namespace rinscal

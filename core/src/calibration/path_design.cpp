@@ -43,16 +43,14 @@ struct Candidate {
 // The local search for one session length.
 class Search {
  public:
-  Search(const Site& site, const DesignSettings& st, double duration_s, const std::atomic<bool>* stop,
-         long& evaluations)
-      : site_(site),
+  Search(const SigmaPredictor& predictor, const DesignSettings& st, double duration_s,
+         const std::atomic<bool>* stop, long& evaluations)
+      : predictor_(predictor),
         st_(st),
         c_(st.constraints),
         duration_s_(duration_s),
         stop_(stop),
         evaluations_(evaluations) {
-    prediction_ = st.prediction;
-    prediction_.dwell_step_s = st.search_dwell_step_s;
     for (GimbalAxis axis : {GimbalAxis::Outer, GimbalAxis::Inner})
       for (double a : c_.angles_deg) choices_.push_back({axis, a});
     threads_ =
@@ -81,19 +79,19 @@ class Search {
     return plan;
   }
 
-  double score(const Candidate& cand) const {
-    const RotationPath path = plan_path(plan_of(cand), c_, std::string());
-    return worst_sigma_ratio(st_.limits, predict_calibration_sigma(path, site_, prediction_));
-  }
-
-  // The scores of many candidates, on all threads; each is a pure function
-  // of its candidate, so the result does not depend on the thread count.
+  // The scores of many candidates, on all threads. The maps they need and
+  // the predictor does not keep yet are built first, on this thread and in
+  // the candidates' order, so each score is a pure function of the
+  // candidates scored so far and the result does not depend on the thread count.
   std::vector<double> score_all(const std::vector<Candidate>& cands) {
+    std::vector<RotationPath> paths;
+    for (const Candidate& c : cands) paths.push_back(plan_path(plan_of(c), c_, std::string()));
+    predictor_.prepare(paths);
     std::vector<double> out(cands.size(), kInfinity);
     std::atomic<std::size_t> next{0};
     const auto work = [&] {
       for (std::size_t i; (i = next.fetch_add(1)) < cands.size();)
-        if (!stopped()) out[i] = score(cands[i]);
+        if (!stopped()) out[i] = worst_sigma_ratio(st_.limits, predictor_.predict(paths[i]));
     };
     std::vector<std::thread> pool;
     const int extra = std::min(threads_, static_cast<int>(cands.size())) - 1;
@@ -246,13 +244,12 @@ class Search {
     return r;
   }
 
-  const Site& site_;
+  const SigmaPredictor& predictor_;
   const DesignSettings& st_;
   const DesignConstraints& c_;
   double duration_s_;
   const std::atomic<bool>* stop_;
   long& evaluations_;
-  SigmaPredictionSettings prediction_;
   std::vector<PlannedRotation> choices_;
   int threads_ = 1;
 };
@@ -342,10 +339,14 @@ PathDesign design_path(const Site& site, const DesignSettings& st,
                    : 1 + 2 * static_cast<int>(std::ceil(std::log2(last / static_cast<double>(first) + 1.0)));
   int search_index = 0;
   std::optional<PathPlan> warm;
+  // The search's prediction, kept over all lengths: their paths share dwells and rotations.
+  SigmaPredictionSettings search_prediction = st.prediction;
+  search_prediction.dwell_step_s = st.search_dwell_step_s;
+  const SigmaPredictor predictor(site, search_prediction);
   // One session length: the search, then its best plan scored at the prediction's own step.
   const auto design_for = [&](long units) {
     const double duration = c.duration_s ? *c.duration_s : static_cast<double>(units) * c.duration_step_s;
-    Search search(site, st, duration, stop, out.evaluations);
+    Search search(predictor, st, duration, stop, out.evaluations);
     const std::uint64_t seed =
         st.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(duration * 1000.0);
     const auto best = search.run(seed, warm, [&](double f, double cost) {

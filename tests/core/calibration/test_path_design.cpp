@@ -74,6 +74,39 @@ TEST(SigmaPrediction, IsWhatTheCalibratorReports) {
     }
 }
 
+// The maps (SigmaPredictor) against the direct recursion with the filter's
+// dense products: the same equations, so they agree to rounding (measured
+// within 6e-9 relative after the thousands of updates and the squarings of a
+// long dwell; 1e-7 bounds it). A predictor that kept the maps of other paths
+// gives the same figures.
+TEST(SigmaPrediction, MapsAreTheDirectRecursion) {
+  PathPlan plan;
+  plan.rotations = {{GimbalAxis::Inner, 90}, {GimbalAxis::Outer, -180}, {GimbalAxis::Inner, 90}};
+  plan.dwells_s = {15, 10, 35, 12.5};
+  const RotationPath designed = plan_path(plan, DesignConstraints{}, "designed");
+  for (Scheme scheme : {Scheme::Backtracking, Scheme::Traditional})
+    for (double step : {0.1, 1.0}) {
+      SigmaPredictionSettings st;
+      st.calibration.scheme = scheme;
+      st.dwell_step_s = step;
+      SigmaPredictionSettings dense = st;
+      dense.calibration.filter.dense_reference = true;
+      const SigmaPredictor shared(kSite, st);
+      for (const RotationPath& path : {table2_path(), fast_path(), designed}) {
+        const CalibVector ref = predict_calibration_sigma(path, kSite, dense).to_vector();
+        const CalibVector maps = predict_calibration_sigma(path, kSite, st).to_vector();
+        const CalibVector kept = shared.predict(path).to_vector();
+        const double worst = (maps - ref).cwiseQuotient(ref).cwiseAbs().maxCoeff();
+        std::printf("%s, %s, %.1f s steps: maps / direct - 1 at most %.2g\n", path.name.c_str(),
+                    scheme == Scheme::Backtracking ? "backtracking" : "traditional", step, worst);
+        for (int i = 0; i < kNumCalibParams; ++i) {
+          EXPECT_NEAR(maps[i] / ref[i], 1.0, 1e-7) << path.name << " " << calib_param_names()[i];
+          EXPECT_NEAR(kept[i] / ref[i], 1.0, 1e-7) << path.name << " " << calib_param_names()[i];
+        }
+      }
+    }
+}
+
 namespace {
 
 // A search space small enough to enumerate: 50 s sessions of minimum dwells

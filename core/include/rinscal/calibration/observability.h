@@ -3,6 +3,7 @@
 // alone (paper Section 3.3, Table 3): a piecewise-constant-system SVD and a
 // noise-only covariance study.
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -79,5 +80,38 @@ struct SigmaPredictionSettings {
 };
 ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
                                     const SigmaPredictionSettings& settings = {});
+
+// The same prediction for many paths of one site and settings. The
+// calibrator's covariance recursion over a stretch of the path, from any
+// covariance, is a map P -> A (I + P G)^-1 P A^T + W (G: the information the
+// stretch's measurements add, W: the noise it adds, A: its transition), and
+// two stretches' maps compose into one of the same form. A dwell's steps are
+// all alike, so its map comes from repeated squaring; a rotation's map
+// depends only on the gimbal's angles where it starts and on the rotation.
+// The predictor keeps the maps it built: paths that share dwells and
+// rotations (a designer's candidates) are scored from a few map
+// applications each.
+class SigmaPredictor {
+ public:
+  SigmaPredictor(const Site& site, const SigmaPredictionSettings& settings);
+  ~SigmaPredictor();
+  SigmaPredictor(const SigmaPredictor&) = delete;
+  SigmaPredictor& operator=(const SigmaPredictor&) = delete;
+
+  // Safe to call from several threads. A map is built from the first path
+  // that needs it, and other paths' stretches of the same key differ from it
+  // by rounding only; for results that do not depend on which thread came
+  // first, prepare() the paths on one thread before scoring them on many.
+  ImuErrors predict(const RotationPath& path) const;
+  // Builds, in the order given, the maps the paths need that are not kept yet.
+  void prepare(const std::vector<RotationPath>& paths) const;
+
+ private:
+  struct Impl;
+  // One path: its motion's recursion without the maps.
+  friend ImuErrors predict_calibration_sigma(const RotationPath&, const Site&,
+                                             const SigmaPredictionSettings&);
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace rinscal
