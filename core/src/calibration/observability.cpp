@@ -40,113 +40,6 @@ bool moving(const GimbalTrajectory& g, double t) {
 
 }  // namespace
 
-ObservabilityResult analyse_observability(const RotationPath& path, const Site& site,
-                                          const ObservabilitySettings& st) {
-  const GimbalTrajectory g(path, st.initial_outer_rad, st.initial_inner_rad);
-  const FilterSettings& fs = st.filter;
-  const double L = site.latitude_rad;
-  const double rm = meridian_radius(L) + site.height_m, rn = prime_vertical_radius(L) + site.height_m;
-
-  // Prior sigmas: the filter's, with a generic alignment (1 mrad level, 5 mrad heading).
-  StateVector prior;
-  prior.segment<3>(idx::ATT) << 1e-3, 1e-3, 5e-3;
-  prior.segment<3>(idx::VEL).setConstant(fs.initial_velocity_sigma_m_s);
-  prior.segment<3>(idx::POS) << fs.initial_position_sigma_m / rm,
-      fs.initial_position_sigma_m / (rn * std::cos(L)), fs.initial_position_sigma_m;
-  prior.segment<kNumCalibParams>(idx::CALIB) = fs.prior_sigma.to_vector().cwiseAbs();
-  // The delay is studied even where the filter leaves it out: whether the
-  // path could tell it is what decides to estimate it.
-  prior[idx::ACCEL_DELAY] = fs.prior_sigma.accel_delay_s > 0.0
-                                ? fs.prior_sigma.accel_delay_s
-                                : default_filter_settings().prior_sigma.accel_delay_s;
-  // The bias-temperature coefficients are studied where the temperature is
-  // said to change over the path (settings.temperature_span_c), with the
-  // filter's priors or the defaults.
-  const int studied = st.temperature_span_c > 0.0 ? kNumStates : kStatesWithoutTemperature;
-  const FilterSettings defaults = default_filter_settings();
-  prior.segment<3>(idx::GYRO_BIAS_TEMP)
-      .setConstant(fs.gyro_bias_per_c_prior_rad_s > 0.0 ? fs.gyro_bias_per_c_prior_rad_s
-                                                        : defaults.gyro_bias_per_c_prior_rad_s);
-  prior.segment<3>(idx::ACCEL_BIAS_TEMP)
-      .setConstant(fs.accel_bias_per_c_prior_m_s2 > 0.0 ? fs.accel_bias_per_c_prior_m_s2
-                                                        : defaults.accel_bias_per_c_prior_m_s2);
-  const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, site);
-  const StateMatrix S = prior.asDiagonal();
-
-  ObservabilityResult res;
-  res.temperature_studied = studied == kNumStates;
-  // One walk along the path in piecewise-constant steps (PWCS: F frozen at
-  // the step's midpoint), finer while the gimbal turns. Two studies share it:
-  // - SVD of the total observability matrix Q = R^-1/2 [H_1 Phi_1; H_2 Phi_2; ...] S,
-  //   states scaled by their prior sigma S and measurement rows weighted by the
-  //   number of filter measurements each step stands for; its right singular
-  //   vectors come from the Gram matrix Q^T Q. A singular value of 1 means the
-  //   path tells as much about that direction as the prior did.
-  // - the filter's own covariance equations, noise-only.
-  StateMatrix gram = StateMatrix::Zero();
-  StateMatrix phi_total = StateMatrix::Identity();
-  StateMatrix P = prior.cwiseAbs2().asDiagonal();
-  const double qa = fs.gyro_arw_rad_sqrt_s * fs.gyro_arw_rad_sqrt_s;
-  const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
-  for (double t = 0.0; t < path.end_s;) {
-    const double dt = std::min(moving(g, t) ? st.moving_step_s : st.static_step_s, path.end_s - t);
-    // A steady warm-up over the path: the offset from its mean, linear in time.
-    const double mid = t + 0.5 * dt;
-    const LinearisationPoint p = nominal_point(g, site, st.C_n_b, mid, TimeDirection::Forward,
-                                               st.temperature_span_c * (mid / path.end_s - 0.5));
-    const StateMatrix FT = error_dynamics(p) * dt;
-    // Fourth order: the model's chains are at most four integrations deep and
-    // |F dt| stays below 0.1 apart from the nilpotent couplings.
-    const StateMatrix FT2 = FT * FT;
-    const StateMatrix Phi = StateMatrix::Identity() + FT + FT2 / 2.0 + FT2 * FT / 6.0 + FT2 * FT2 / 24.0;
-    phi_total = (Phi * phi_total).eval();
-    P = Phi * P * Phi.transpose();
-    P.diagonal().segment<3>(idx::ATT).array() += qa * dt;
-    P.diagonal().segment<3>(idx::VEL).array() += qv * dt;
-    t += dt;
-
-    // The filter's measurements over this step, lumped into one with R / n.
-    const double n_meas = dt * fs.measurement_rate_hz;
-    const MeasurementMatrix H = centre_measurement(p, Vec3::Zero()).H;
-    const MeasurementMatrix rows = (r / n_meas).cwiseSqrt().cwiseInverse().asDiagonal() * H * phi_total * S;
-    gram.noalias() += rows.transpose() * rows;
-    GainMatrix K;
-    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
-    update_covariance(P, H, r / n_meas, false, K, ldlt);
-  }
-  const Eigen::SelfAdjointEigenSolver<StateMatrix> eig(gram);
-  const StateVector sv = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-  for (int k = 0; k < kNumStates; ++k) {
-    Eigen::Index i;
-    eig.eigenvectors().row(k).cwiseAbs().maxCoeff(&i);
-    res.degree[k] = sv[i];
-  }
-  for (int i = 0; i < kNumStates; ++i) {
-    if (sv[i] >= st.unobservable_below) continue;
-    Eigen::Index dominant;
-    eig.eigenvectors().col(i).cwiseAbs().maxCoeff(&dominant);
-    if (dominant >= studied) continue;  // a coefficient not studied
-    std::vector<std::pair<int, double>> dir;
-    for (int k = 0; k < kNumStates; ++k)
-      if (std::abs(eig.eigenvectors()(k, i)) > 0.2) dir.emplace_back(k, eig.eigenvectors()(k, i));
-    res.unobservable.push_back(dir);
-  }
-  const StateVector sigma = P.diagonal().cwiseMax(0.0).cwiseSqrt();
-  res.sigma_ratio = sigma.cwiseQuotient(prior);
-  res.correlation = sigma.cwiseInverse().asDiagonal() * P * sigma.cwiseInverse().asDiagonal();
-  for (int i = idx::CALIB; i < studied; ++i) {
-    if (res.sigma_ratio[i] > 0.5) res.not_excited.push_back(i);
-    for (int j = i + 1; j < studied; ++j)
-      if (std::abs(res.correlation(i, j)) > 0.99 && res.sigma_ratio[i] > 0.1 && res.sigma_ratio[j] > 0.1)
-        res.coupled.emplace_back(i, j);
-  }
-  SigmaPredictionSettings prediction;
-  prediction.calibration.filter = fs;
-  prediction.C_n_b = st.C_n_b;
-  res.predicted_sigma = predict_calibration_sigma(path, site, prediction);
-  return res;
-}
-
 namespace {
 
 // The calibrator's covariance recursion along the error-free motion of a
@@ -304,6 +197,21 @@ constexpr int kNav = idx::CALIB;
 using NavRows = Eigen::Matrix<double, kNav, kNumStates>;
 using NavMatrix = Eigen::Matrix<double, kNav, kNav>;
 
+// B = Fnc T: the calibration states' columns of F T.
+using Coupling = Eigen::Matrix<double, kNav, kNumStates - kNav>;
+Coupling calibration_coupling(const ErrorDynamics& f, double T) {
+  Coupling B = Coupling::Zero();
+  B.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX - kNav) = f.gyro * T;
+  B.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX - kNav) = f.accel * T;
+  B.block<3, 1>(idx::VEL, idx::ACCEL_DELAY - kNav) = f.delay * T;
+  // b(T) = b + k (T - T_ref): a coefficient's column is its bias's times the offset.
+  B.block<3, 3>(idx::ATT, idx::GYRO_BIAS_TEMP - kNav) =
+      B.block<3, 3>(idx::ATT, idx::GYRO_BIAS - kNav) * f.temperature_offset_c;
+  B.block<3, 3>(idx::VEL, idx::ACCEL_BIAS_TEMP - kNav) =
+      B.block<3, 3>(idx::VEL, idx::ACCEL_BIAS - kNav) * f.temperature_offset_c;
+  return B;
+}
+
 // The time updates of one stretch composed: P -> Phi P Phi^T + Q + D with
 // Phi = [top; 0 I] (the calibration states are constant), Q on the
 // navigation states and D the bias drift on the diagonal, added after the
@@ -320,10 +228,7 @@ struct TimeUpdate {
     const NavMatrix A = f.nav * T;
     const NavMatrix phi = NavMatrix::Identity() + A + 0.5 * A * A;
     const NavMatrix G = NavMatrix::Identity() + 0.5 * A;
-    Eigen::Matrix<double, kNav, kNumStates - kNav> B = Eigen::Matrix<double, kNav, kNumStates - kNav>::Zero();
-    B.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX - kNav) = f.gyro * T;
-    B.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX - kNav) = f.accel * T;
-    B.block<3, 1>(idx::VEL, idx::ACCEL_DELAY - kNav) = f.delay * T;
+    const Coupling B = calibration_coupling(f, T);
     top = (phi * top).eval();
     top.rightCols<kNumStates - kNav>().noalias() += G * B;
     Q = (phi * Q * phi.transpose()).eval();
@@ -445,6 +350,8 @@ struct SigmaPredictor::Impl {
         fs.initial_position_sigma_m / (rn * std::cos(L)), fs.initial_position_sigma_m;
     scale.segment<kNumCalibParams>(idx::CALIB) = fs.prior_sigma.to_vector().cwiseAbs();
     scale[idx::ACCEL_DELAY] = default_filter_settings().prior_sigma.accel_delay_s;
+    scale.segment<3>(idx::GYRO_BIAS_TEMP).setConstant(fs.gyro_bias_per_c_prior_rad_s);
+    scale.segment<3>(idx::ACCEL_BIAS_TEMP).setConstant(fs.accel_bias_per_c_prior_m_s2);
     for (double& x : scale) x = x > 0.0 && std::isfinite(x) ? x : 1.0;
   }
 
@@ -654,6 +561,123 @@ ImuErrors SigmaPredictor::predict(const RotationPath& path) const { return impl_
 
 void SigmaPredictor::prepare(const std::vector<RotationPath>& paths) const {
   for (const RotationPath& p : paths) impl_->predict(p, false);
+}
+
+ObservabilityResult analyse_observability(const RotationPath& path, const Site& site,
+                                          const ObservabilitySettings& st) {
+  const GimbalTrajectory g(path, st.initial_outer_rad, st.initial_inner_rad);
+  const FilterSettings& fs = st.filter;
+  const double L = site.latitude_rad;
+  const double rm = meridian_radius(L) + site.height_m, rn = prime_vertical_radius(L) + site.height_m;
+
+  // Prior sigmas: the filter's, with a generic alignment (1 mrad level, 5 mrad heading).
+  StateVector prior;
+  prior.segment<3>(idx::ATT) << 1e-3, 1e-3, 5e-3;
+  prior.segment<3>(idx::VEL).setConstant(fs.initial_velocity_sigma_m_s);
+  prior.segment<3>(idx::POS) << fs.initial_position_sigma_m / rm,
+      fs.initial_position_sigma_m / (rn * std::cos(L)), fs.initial_position_sigma_m;
+  prior.segment<kNumCalibParams>(idx::CALIB) = fs.prior_sigma.to_vector().cwiseAbs();
+  // The delay is studied even where the filter leaves it out: whether the
+  // path could tell it is what decides to estimate it.
+  prior[idx::ACCEL_DELAY] = fs.prior_sigma.accel_delay_s > 0.0
+                                ? fs.prior_sigma.accel_delay_s
+                                : default_filter_settings().prior_sigma.accel_delay_s;
+  // The bias-temperature coefficients are studied where the temperature is
+  // said to change over the path (settings.temperature_span_c), with the
+  // filter's priors or the defaults.
+  const int studied = st.temperature_span_c > 0.0 ? kNumStates : kStatesWithoutTemperature;
+  const FilterSettings defaults = default_filter_settings();
+  prior.segment<3>(idx::GYRO_BIAS_TEMP)
+      .setConstant(fs.gyro_bias_per_c_prior_rad_s > 0.0 ? fs.gyro_bias_per_c_prior_rad_s
+                                                        : defaults.gyro_bias_per_c_prior_rad_s);
+  prior.segment<3>(idx::ACCEL_BIAS_TEMP)
+      .setConstant(fs.accel_bias_per_c_prior_m_s2 > 0.0 ? fs.accel_bias_per_c_prior_m_s2
+                                                        : defaults.accel_bias_per_c_prior_m_s2);
+  const Eigen::Matrix<double, 6, 1> r = measurement_noise(fs, site);
+  const StateMatrix S = prior.asDiagonal();
+
+  ObservabilityResult res;
+  res.temperature_studied = studied == kNumStates;
+  // One walk along the path in piecewise-constant steps (PWCS: F frozen at
+  // the step's midpoint), finer while the gimbal turns. Two studies share it:
+  // - SVD of the total observability matrix Q = R^-1/2 [H_1 Phi_1; H_2 Phi_2; ...] S,
+  //   states scaled by their prior sigma S and measurement rows weighted by the
+  //   number of filter measurements each step stands for; its right singular
+  //   vectors come from the Gram matrix Q^T Q. A singular value of 1 means the
+  //   path tells as much about that direction as the prior did.
+  // - the filter's own covariance equations, noise-only.
+  StateMatrix gram = StateMatrix::Zero();
+  NavRows phi_top = NavRows::Identity();
+  StateMatrix P = prior.cwiseAbs2().asDiagonal();
+  const double qa = fs.gyro_arw_rad_sqrt_s * fs.gyro_arw_rad_sqrt_s;
+  const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
+  for (double t = 0.0; t < path.end_s;) {
+    const double dt = std::min(moving(g, t) ? st.moving_step_s : st.static_step_s, path.end_s - t);
+    // A steady warm-up over the path: the offset from its mean, linear in time.
+    const double mid = t + 0.5 * dt;
+    const LinearisationPoint p = nominal_point(g, site, st.C_n_b, mid, TimeDirection::Forward,
+                                               st.temperature_span_c * (mid / path.end_s - 0.5));
+    // Fourth order: the model's chains are at most four integrations deep and
+    // |F dt| stays below 0.1 apart from the nilpotent couplings. With
+    // F = [A B; 0 0] / dt, (F dt)^k = [A^k A^(k-1) B; 0 0]: Phi = [e g B; 0 I].
+    const ErrorDynamics f = error_dynamics_blocks(p);
+    const NavMatrix A = f.nav * dt, A2 = A * A, A3 = A2 * A;
+    const NavMatrix e = NavMatrix::Identity() + A + A2 / 2.0 + A3 / 6.0 + A2 * A2 / 24.0;
+    const NavMatrix gB = NavMatrix::Identity() + A / 2.0 + A2 / 6.0 + A3 / 24.0;
+    TimeUpdate step;
+    step.top.leftCols<kNav>() = e;
+    step.top.rightCols<kNumStates - kNav>() = gB * calibration_coupling(f, dt);
+    step.Q.diagonal().segment<3>(idx::ATT).setConstant(qa * dt);
+    step.Q.diagonal().segment<3>(idx::VEL).setConstant(qv * dt);
+    phi_top = (e * phi_top).eval();
+    phi_top.rightCols<kNumStates - kNav>() += step.top.rightCols<kNumStates - kNav>();
+    step.propagate(P);
+    t += dt;
+
+    // The filter's measurements over this step, lumped into one with R / n.
+    // H phi_total, phi_total = [phi_top; 0 I].
+    const double n_meas = dt * fs.measurement_rate_hz;
+    const MeasurementMatrix H = centre_measurement(p, Vec3::Zero()).H;
+    MeasurementMatrix Hphi = H.leftCols<kNav>() * phi_top;
+    Hphi.rightCols<kNumStates - kNav>() += H.rightCols<kNumStates - kNav>();
+    const MeasurementMatrix rows = (r / n_meas).cwiseSqrt().cwiseInverse().asDiagonal() * Hphi * S;
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
+    GainMatrix K;
+    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+    update_covariance(P, H, r / n_meas, false, K, ldlt);
+  }
+  gram = gram.selfadjointView<Eigen::Lower>();
+  const Eigen::SelfAdjointEigenSolver<StateMatrix> eig(gram);
+  const StateVector sv = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  for (int k = 0; k < kNumStates; ++k) {
+    Eigen::Index i;
+    eig.eigenvectors().row(k).cwiseAbs().maxCoeff(&i);
+    res.degree[k] = sv[i];
+  }
+  for (int i = 0; i < kNumStates; ++i) {
+    if (sv[i] >= st.unobservable_below) continue;
+    Eigen::Index dominant;
+    eig.eigenvectors().col(i).cwiseAbs().maxCoeff(&dominant);
+    if (dominant >= studied) continue;  // a coefficient not studied
+    std::vector<std::pair<int, double>> dir;
+    for (int k = 0; k < kNumStates; ++k)
+      if (std::abs(eig.eigenvectors()(k, i)) > 0.2) dir.emplace_back(k, eig.eigenvectors()(k, i));
+    res.unobservable.push_back(dir);
+  }
+  const StateVector sigma = P.diagonal().cwiseMax(0.0).cwiseSqrt();
+  res.sigma_ratio = sigma.cwiseQuotient(prior);
+  res.correlation = sigma.cwiseInverse().asDiagonal() * P * sigma.cwiseInverse().asDiagonal();
+  for (int i = idx::CALIB; i < studied; ++i) {
+    if (res.sigma_ratio[i] > 0.5) res.not_excited.push_back(i);
+    for (int j = i + 1; j < studied; ++j)
+      if (std::abs(res.correlation(i, j)) > 0.99 && res.sigma_ratio[i] > 0.1 && res.sigma_ratio[j] > 0.1)
+        res.coupled.emplace_back(i, j);
+  }
+  SigmaPredictionSettings prediction;
+  prediction.calibration.filter = fs;
+  prediction.C_n_b = st.C_n_b;
+  res.predicted_sigma = predict_calibration_sigma(path, site, prediction);
+  return res;
 }
 
 }  // namespace rinscal
