@@ -29,7 +29,7 @@ namespace {
 struct Effort {
   int starts, iterations;
 };
-constexpr std::array<Effort, 3> kEfforts = {{{1, 15}, {3, 40}, {6, 80}}};
+constexpr std::array<Effort, 3> kEfforts = {{{1, 15}, {3, 80}, {6, 160}}};
 
 // A spin box of whole numbers (seconds, deg/s), named for the tests.
 QDoubleSpinBox* wholeSpin(QWidget* parent, const char* name, double lo, double hi, double value,

@@ -76,12 +76,14 @@ struct DesignSettings {
   AcceptanceLimits limits = default_limits();
   std::uint64_t seed = 1;
   int starts = 3;       // hill climbs per session length
-  int iterations = 40;  // per climb
-  int candidates = 8;   // mutations scored per iteration
+  int iterations = 80;  // per climb
+  int candidates = 16;  // mutations scored per iteration
   // Scoring in the search lumps dwells into steps this long (about 3 %
   // optimistic at 1 s against the calibrator's cadence, tests); the result
-  // is scored at the prediction's own step.
-  double search_dwell_step_s = 1.0;
+  // is scored at the prediction's own step. The search's predictor keeps a
+  // whole dwell's map (SigmaPredictor), so the calibrator's cadence costs
+  // the search no more than a coarser step, and its scores are the result's.
+  double search_dwell_step_s = 0.1;
   int threads = 0;  // 0: one per core
 };
 
