@@ -3,14 +3,17 @@
 // run for the one whose calibration meets the acceptance limits' 1-sigma
 // best, in a given session length or in as short a session as possible.
 // Candidates are scored by the calibrator's own predicted covariance
-// (predict_calibration_sigma, observability.h), no sample simulation.
+// (SigmaPredictor, observability.h: one for the whole search, which keeps
+// the maps of the dwells and rotations its candidates share), no sample
+// simulation.
 //
 // A path here is a plan: a dwell, then rotations of one axis by +-90 or
 // +-180 degrees each followed by a dwell, every dwell at least the minimum.
 // The search is a randomized local search (hill climbing from a few
 // starts; moves: change, insert, delete or swap a rotation, shift dwell
 // time), deterministic for a seed whatever the number of threads: the
-// random numbers are drawn on one thread, only the scoring is parallel.
+// random numbers and the maps are made on one thread, only the scoring is
+// parallel.
 
 #include <atomic>
 #include <cstdint>
