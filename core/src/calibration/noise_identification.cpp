@@ -98,11 +98,15 @@ NoiseIdentification identify_noise(const SampleStore& s, std::size_t n, double s
   return id;
 }
 
+double white_noise_sigma(const NoiseTerms& terms) {
+  return terms.white.sigma * std::sqrt(std::max(1.0, terms.chi2_per_dof));
+}
+
 bool shows_more_noise(const NoiseIdentification& id, int axis, double filter_noise) {
   if (id.dwells.empty()) return false;
   const NoiseTerms& t = id.terms[axis];
   const double excess = t.chi2_per_dof <= kMaxFitChi2 ? kMaxNoiseExcess : kMaxNoiseExcessPoorFit;
-  return t.white.value - 2.0 * t.white.sigma > excess * filter_noise;
+  return t.white.value - 2.0 * white_noise_sigma(t) > excess * filter_noise;
 }
 
 Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad_sqrt_s,
@@ -110,7 +114,7 @@ Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad
   Consistency c;
   char text[240];
   for (int axis = 0; axis < kNumNoiseAxes; ++axis) {
-    const NoiseTerm& white = id.terms[axis].white;
+    const double white = id.terms[axis].white.value, sigma = white_noise_sigma(id.terms[axis]);
     const bool gyro = axis < 3;
     const double filter = gyro ? gyro_arw_rad_sqrt_s : accel_vrw_m_s_sqrt_s;
     if (!shows_more_noise(id, axis, filter)) continue;
@@ -118,7 +122,7 @@ Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad
     std::snprintf(
         text, sizeof text,
         "%s %c: the data show white noise %.3g +- %.2g %s, above the filter's %.3g: the sigma is optimistic",
-        gyro ? "gyro" : "accelerometer", "xyz"[axis % 3], white.value * k, white.sigma * k,
+        gyro ? "gyro" : "accelerometer", "xyz"[axis % 3], white * k, sigma * k,
         gyro ? "deg/sqrt(h)" : "ug/sqrt(Hz)", filter * k);
     c.problems.push_back(text);
   }

@@ -105,6 +105,36 @@ TEST(NoiseIdentification, ConsistencyFailsOnNoiseTheFilterUnderstatesAndOnLargeI
   EXPECT_EQ(nis.problems[0].rfind("pass 2: the innovations are 1.4 times larger", 0), 0u) << nis.problems[0];
 }
 
+TEST(NoiseIdentification, AFitThatMissesTheCurveKnowsItsWhiteNoiseByTheRootOfItsMisfitLess) {
+  NoiseIdentification id;
+  id.dwells = {{0.0, 100.0}};
+  const double f = units::deg_per_sqrt_h(0.0005);
+  NoiseTerms& t = id.terms[0];
+  t.white.value = 4.0 * f;
+  t.white.sigma = 0.2 * f;
+  // A fit that describes the curve: 4 f - 2 (0.2 f) = 3.6 f above 1.25 f.
+  t.chi2_per_dof = 1.0;
+  EXPECT_DOUBLE_EQ(white_noise_sigma(t), 0.2 * f);
+  EXPECT_TRUE(shows_more_noise(id, 0, f));
+  // Misfit 9: the sigma 3 times the fit's, 4 f - 2 (0.6 f) = 2.8 f, still above 2 f.
+  t.chi2_per_dof = 9.0;
+  EXPECT_NEAR(white_noise_sigma(t), 0.6 * f, 1e-15 * f);
+  EXPECT_TRUE(shows_more_noise(id, 0, f));
+  // Misfit 36: 4 f - 2 (1.2 f) = 1.6 f, not beyond doubt above 2 f.
+  t.chi2_per_dof = 36.0;
+  EXPECT_FALSE(shows_more_noise(id, 0, f));
+  const Consistency c = check_consistency(id, f, 1.0, {}, 6);
+  EXPECT_TRUE(c.ok);
+  t.chi2_per_dof = 9.0;
+  const Consistency poor = check_consistency(id, f, 1.0, {}, 6);
+  ASSERT_EQ(poor.problems.size(), 1u);
+  EXPECT_EQ(
+      poor.problems[0].rfind(
+          "gyro x: the data show white noise 0.002 +- 0.0003 deg/sqrt(h), above the filter's 0.0005", 0),
+      0u)
+      << poor.problems[0];
+}
+
 TEST(NoiseIdentification, ResolveNoiseFollowsThePrecedence) {
   std::mt19937_64 rng(10);
   SampleStore s;

@@ -46,11 +46,20 @@ inline constexpr double kMinDwellS = 10.0;
 inline constexpr double kMaxWhiteRelativeSigma = 0.1;
 inline constexpr double kMaxFitChi2 = 3.0;
 
-// Whether axis (0-5) shows, beyond 2 sigma of its identification, more white
-// noise than filter_noise: by over kMaxNoiseExcess where the fit describes the
-// curve, by over kMaxNoiseExcessPoorFit where it does not (undithered pulse
-// output biases the white noise of such a fit upwards, by 1.6 times seen at
-// 100 Hz with 0.2-arcsec quanta).
+// The 1-sigma of axis's identified white noise: the fit's, scaled by the
+// square root of its misfit (chi2 per degree of freedom) where that is above
+// 1. A fit whose residuals are k times the Allan deviation's own error knows
+// its terms k times less well than its covariance says (the Birge ratio):
+// undithered pulse output leaves each attitude's rate a pattern of its own,
+// and a few dwells' curve fitted with it gives a white noise several times
+// the truth with a fit sigma of 10 % (docs/accuracy.md, "Path design").
+double white_noise_sigma(const NoiseTerms& terms);
+
+// Whether axis (0-5) shows, beyond 2 white_noise_sigma, more white noise than
+// filter_noise: by over kMaxNoiseExcess where the fit describes the curve,
+// by over kMaxNoiseExcessPoorFit where it does not (undithered pulse output
+// biases the white noise of such a fit upwards, by 1.6 times seen at 100 Hz
+// with 0.2-arcsec quanta on Table 2, 3.8-5.5 times at 1000 Hz on two dwells).
 bool shows_more_noise(const NoiseIdentification& id, int axis, double filter_noise);
 
 // The still parts of samples [0, n): 0.1-s windows whose mean rate stays
