@@ -71,7 +71,7 @@ grep -q "bad.json" err.txt && grep -q "gyro_bias.max_sigma" err.txt || fail "bad
 expect_exit 2 "$rinscal" --batch --design-path --limits missing.json --save-path x.json
 grep -q "missing.json" err.txt || fail "missing limits: $(cat err.txt)"
 expect_exit 2 "$rinscal" --batch --design-path --duration 15 --save-path x.json
-grep -q "a session of 15 s is too short: a path needs at least 26 s" err.txt || fail "too short: $(cat err.txt)"
+grep -q "a session of 15 s is too short: a path needs at least 31 s" err.txt || fail "too short: $(cat err.txt)"
 expect_exit 2 "$rinscal" --batch --design-path --duration abc --save-path x.json
 grep -q -- "--duration: expected a number" err.txt || fail "duration: $(cat err.txt)"
 [ ! -e x.json ] || fail "a failed design wrote its file"

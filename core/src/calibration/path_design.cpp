@@ -256,7 +256,7 @@ class Search {
 
 std::string format_s(double s) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f", s);
+  std::snprintf(buf, sizeof buf, "%g", s);
   return buf;
 }
 

@@ -249,8 +249,9 @@ TEST(PathDesign, SaysWhyItCannotDesign) {
   st.constraints.duration_s = 15.0;
   PathDesign d = design_path(kSite, st);
   EXPECT_FALSE(d.ok);
-  EXPECT_EQ(d.error,
-            "a session of 15 s is too short: a path needs at least 26 s (two dwells of 10 s and a rotation)");
+  EXPECT_EQ(
+      d.error,
+      "a session of 15 s is too short: a path needs at least 31 s (two dwells of 12.5 s and a rotation)");
   st.constraints.duration_s = 60.0;
   st.constraints.rate_deg_s = st.constraints.gimbal.max_rate_deg_s + 1.0;
   d = design_path(kSite, st);

@@ -59,6 +59,9 @@ PathDesignDialog::PathDesignDialog(const Site& site, DialogProvider* dialogs, QW
   duration_ = wholeSpin(this, "designDuration", std::ceil(shortest_plan_s(defaults)), defaults.longest_s,
                         600.0, tr(" s"));
   minDwell_ = wholeSpin(this, "designMinDwell", 1.0, 300.0, defaults.min_dwell_s, tr(" s"));
+  // The default's half second (the noise identification's margin) shown, not rounded away.
+  minDwell_->setDecimals(1);
+  minDwell_->setValue(defaults.min_dwell_s);
   rate_ =
       wholeSpin(this, "designRate", 1.0, defaults.gimbal.max_rate_deg_s, defaults.rate_deg_s, tr(" deg/s"));
   rate_->setToolTip(

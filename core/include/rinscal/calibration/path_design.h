@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "rinscal/calibration/acceptance.h"
+#include "rinscal/calibration/noise_identification.h"
 #include "rinscal/calibration/observability.h"
 
 namespace rinscal {
@@ -38,7 +39,14 @@ struct DesignConstraints {
   // prediction, would be optimistic (docs/accuracy.md, "Path design").
   double rate_deg_s = 20.0;
   double accel_deg_s2 = 20.0;
-  double min_dwell_s = 10.0;  // every dwell, the first and the last included
+  // Every dwell, the first and the last included: long enough that the
+  // calibration's noise identification takes it (kMinDwellS after its 1 s of
+  // settling at each end, and half a second for its 0.1-s windows' edges).
+  // Of a path of 10-s dwells it takes only the one or two longer ones, whose
+  // undithered pulse pattern shows several times the gyros' white noise and
+  // made the consistency check reject honest calibrations (docs/accuracy.md,
+  // "Path design").
+  double min_dwell_s = kMinDwellS + 2.5;
   double dwell_grid_s = 5.0;  // dwells are the minimum plus multiples of this
   int max_rotations = 40;     // in one path
   std::vector<double> angles_deg = {90.0, -90.0, 180.0, -180.0};  // per rotation, either axis
