@@ -40,7 +40,10 @@
 // the default scenario's truth and calibrated by the real Calibrator
 // (default settings, noise identified, MAX rounds, default 5: the estimate
 // after each round is shown), per group RMS(error / predicted sigma) after
-// each round and RMS(error / reported sigma) after the default 3.
+// each round and RMS(error / reported sigma) after the default 3; Table 2
+// calibrated with the same seeds beside it (the default rounds), and of
+// each how many seeds the default limits accept and the gyro noise the
+// filter took.
 //
 // rinscal-bench model [--seeds N] [--rate HZ] [--case NAME] [--model NAME] [--drift-scale S]: real units'
 // effects beyond the error model (simulation/simulator.h: SensorTiming,
@@ -768,79 +771,113 @@ int design_study(int seeds, double rate_hz, int max_rounds) {
   std::printf(" end %.1f\n", d.path.end_s);
   std::fflush(stdout);
 
-  // Monte Carlo of the designed path: one calibration of max_rounds rounds
-  // per seed gives the estimate after each round (its forward pass); the
-  // default is CalibrationSettings{}.rounds.
+  // Monte Carlo of the designed path and of Table 2, the same seeds: one
+  // calibration of max_rounds rounds per seed gives the estimate after each
+  // round (its forward pass); the default is CalibrationSettings{}.rounds.
   constexpr int kGroups = kNumParamGroups;
   const int default_round = CalibrationSettings{}.rounds;
   int count[kGroups] = {};
   for (int i = 0; i < kNumCalibParams; ++i) ++count[group_of_parameter(i)];
-  std::vector<std::array<double, kGroups>> sq_round(static_cast<std::size_t>(max_rounds));
-  std::array<double, kGroups> sq_rep{}, sq_err{};
+  struct Carlo {
+    std::vector<std::array<double, kGroups>> sq_round;  // (error / predicted sigma)^2 per round
+    std::array<double, kGroups> sq_rep{}, sq_err{}, rep_over_pred{};
+    double calibrate_s = 0.0, identified_arw = 0.0;
+    int accepted = 0, noise_identified = 0;
+  };
   const CalibVector truth = base.truth.to_vector();
-  Scenario designed = base;
-  designed.path = d.path;
-  designed.duration_s = d.path.end_s;
-  double calibrate_s = 0.0;
-  CalibVector reported_sigma = CalibVector::Zero();
-  for (int seed = 0; seed < seeds; ++seed) {
-    const Scenario sc = seeded(designed, seed, rate_hz);
-    Simulator sim(sc);
-    CalibrationSettings cs;
-    cs.rounds = max_rounds;
-    Calibrator cal(sc.site, cs);
-    ImuSample smp;
-    while (sim.next(smp)) cal.push(smp);
-    const auto t1 = std::chrono::steady_clock::now();
-    const CalibrationResult r = cal.run();
-    calibrate_s += seconds_since(t1);
-    if (!r.ok) {
-      std::fprintf(stderr, "%s\n", r.error.c_str());
-      return 3;
-    }
-    const CalibVector sg = r.sigma.to_vector();
-    reported_sigma += sg / seeds;
-    for (int k = 0; k < max_rounds; ++k) {
-      const CalibVector e = r.passes[static_cast<std::size_t>(2 * k + 1)].estimate.to_vector() - truth;
-      for (int i = 0; i < kNumCalibParams; ++i) {
-        const int g = group_of_parameter(i);
-        sq_round[static_cast<std::size_t>(k)][g] += std::pow(e[i] / predicted[i], 2);
-        if (k + 1 != default_round) continue;
-        sq_rep[g] += std::pow(e[i] / sg[i], 2);
-        sq_err[g] += std::pow(e[i] / calib_param_units()[i].si_per_unit, 2);
+  const auto monte_carlo = [&](const RotationPath& path, const CalibVector& pred, int rounds, Carlo& mc) {
+    Scenario sc_path = base;
+    sc_path.path = path;
+    sc_path.duration_s = path.end_s;
+    mc.sq_round.assign(static_cast<std::size_t>(rounds), {});
+    for (int seed = 0; seed < seeds; ++seed) {
+      const Scenario sc = seeded(sc_path, seed, rate_hz);
+      Simulator sim(sc);
+      CalibrationSettings cs;
+      cs.rounds = rounds;
+      Calibrator cal(sc.site, cs);
+      ImuSample smp;
+      while (sim.next(smp)) cal.push(smp);
+      const auto t1 = std::chrono::steady_clock::now();
+      const CalibrationResult r = cal.run();
+      mc.calibrate_s += seconds_since(t1);
+      if (!r.ok) {
+        std::fprintf(stderr, "%s\n", r.error.c_str());
+        std::exit(3);
       }
+      mc.identified_arw += r.noise.gyro_arw_rad_sqrt_s / seeds;
+      mc.noise_identified += r.noise.gyro_origin == NoiseOrigin::Identified;
+      mc.accepted += judge_calibration(limits, r, std::nullopt).passed;
+      const CalibVector sg = r.sigma.to_vector();
+      for (int k = 0; k < rounds; ++k) {
+        const CalibVector e = r.passes[static_cast<std::size_t>(2 * k + 1)].estimate.to_vector() - truth;
+        for (int i = 0; i < kNumCalibParams; ++i) {
+          const int g = group_of_parameter(i);
+          mc.sq_round[static_cast<std::size_t>(k)][g] += std::pow(e[i] / pred[i], 2);
+          if (k + 1 != default_round) continue;
+          mc.sq_rep[g] += std::pow(e[i] / sg[i], 2);
+          mc.sq_err[g] += std::pow(e[i] / calib_param_units()[i].si_per_unit, 2);
+          mc.rep_over_pred[g] += sg[i] / pred[i] / (count[g] * seeds);
+        }
+      }
+      std::fprintf(stderr, "%s seed %d done\n", path.name.c_str(), seed);
     }
-    std::fprintf(stderr, "seed %d done\n", seed);
+  };
+  // The design with the previous default's 10-s minimum dwell, where the
+  // noise identification takes only the longer dwells.
+  DesignSettings previous_st = st;
+  previous_st.constraints.min_dwell_s = 10.0;
+  const PathDesign previous = design_path(base.site, previous_st);
+  if (!previous.ok || !previous.meets_limits) {
+    std::fprintf(stderr, "no 10-s-dwell design meets the limits: %s\n", previous.error.c_str());
+    return 1;
   }
+  std::printf("with the previous 10 s minimum dwell: %.0f s, worst predicted sigma / limit %.3f\n",
+              previous.path.end_s, previous.worst_ratio);
+  Carlo mc_designed, mc_previous, mc_table2;
+  monte_carlo(d.path, predicted, max_rounds, mc_designed);
+  monte_carlo(previous.path, previous.sigma.to_vector(), default_round, mc_previous);
+  monte_carlo(t2, table2, default_round, mc_table2);
   std::printf(
       "\nper group (user units): largest predicted 1-sigma, designed and Table 2, the limit;\n"
       "Monte Carlo of the designed path, %d seeds at %.0f Hz: after %d rounds (the default) the RMS error,\n"
       "RMS(error / reported sigma) and the reported sigma over the predicted (mean); RMS(error / predicted\n"
-      "sigma) after each round\n",
-      seeds, rate_hz, default_round);
+      "sigma) after each round; the same seeds after %d rounds: RMS(error / predicted sigma) and rep/pred\n"
+      "of the 10-s-dwell design (10s_) and of Table 2 (t2_)\n",
+      seeds, rate_hz, default_round, default_round);
   std::printf("%-28s %10s %10s %8s %10s %7s %8s", "group", "designed", "table2", "limit", "rms_err", "z_rep",
               "rep/pred");
   for (int k = 0; k < max_rounds; ++k) std::printf("   z_r%d", k + 1);
-  std::printf("\n");
+  std::printf(" 10s_z_r%d 10s_rep/pred t2_z_r%d t2_rep/pred\n", default_round, default_round);
   for (int g = 0; g < kGroups; ++g) {
-    double designed_max = 0.0, table2_max = 0.0, rep_over_pred = 0.0, k = 1.0;
+    double designed_max = 0.0, table2_max = 0.0, k = 1.0;
     for (int i = 0; i < kNumCalibParams; ++i) {
       if (group_of_parameter(i) != g) continue;
       k = calib_param_units()[i].si_per_unit;
       designed_max = std::max(designed_max, predicted[i] / k);
       table2_max = std::max(table2_max, table2[i] / k);
-      rep_over_pred += reported_sigma[i] / predicted[i] / count[g];
     }
     const auto limit = limits.groups[g].max_sigma;
     const double n = count[g] * seeds;
     std::printf("%-28s %10.4g %10.4g %8.4g %10.4g %7.2f %8.3f", group_name(static_cast<ParamGroup>(g)),
-                designed_max, table2_max, limit ? *limit / k : 0.0, std::sqrt(sq_err[g] / n),
-                std::sqrt(sq_rep[g] / n), rep_over_pred);
+                designed_max, table2_max, limit ? *limit / k : 0.0, std::sqrt(mc_designed.sq_err[g] / n),
+                std::sqrt(mc_designed.sq_rep[g] / n), mc_designed.rep_over_pred[g]);
     for (int r = 0; r < max_rounds; ++r)
-      std::printf(" %6.2f", std::sqrt(sq_round[static_cast<std::size_t>(r)][g] / n));
+      std::printf(" %6.2f", std::sqrt(mc_designed.sq_round[static_cast<std::size_t>(r)][g] / n));
+    for (const Carlo* mc : {&mc_previous, &mc_table2})
+      std::printf(" %8.2f %11.3f",
+                  std::sqrt(mc->sq_round[static_cast<std::size_t>(default_round - 1)][g] / n),
+                  mc->rep_over_pred[g]);
     std::printf("\n");
   }
-  std::printf("\ncalibration time per seed (%d rounds): %.2f s\n", max_rounds, calibrate_s / seeds);
+  for (const auto& [name, mc] : {std::pair<const char*, const Carlo&>{"designed", mc_designed},
+                                 std::pair<const char*, const Carlo&>{"10-s dwells", mc_previous},
+                                 std::pair<const char*, const Carlo&>{"Table 2", mc_table2}})
+    std::printf(
+        "%-11s: %d of %d seeds accepted by the default limits; the gyro noise identified in %d (mean ARW the "
+        "filter used %.5f deg/sqrt(h)); calibration time per seed %.2f s\n",
+        name, mc.accepted, seeds, mc.noise_identified, units::to_deg_per_sqrt_h(mc.identified_arw),
+        mc.calibrate_s / seeds);
   return 0;
 }
 
