@@ -194,21 +194,35 @@ ImuErrors predict_dense(const RotationPath& path, const Site& site, const SigmaP
 }
 
 constexpr int kNav = idx::CALIB;
-using NavRows = Eigen::Matrix<double, kNav, kNumStates>;
 using NavMatrix = Eigen::Matrix<double, kNav, kNav>;
 
+// The arithmetic below is on the first N states: all of them
+// (kNumStates), or those without the temperature coefficients
+// (kStatesWithoutTemperature) where the filter leaves the coefficients out
+// and their rows and columns of the covariance stay zero.
+template <int N>
+using Matrix = Eigen::Matrix<double, N, N>;
+template <int N>
+using Vector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using NavRows = Eigen::Matrix<double, kNav, N>;
+template <int N>
+using Measurement = Eigen::Matrix<double, 6, N>;
+
 // B = Fnc T: the calibration states' columns of F T.
-using Coupling = Eigen::Matrix<double, kNav, kNumStates - kNav>;
-Coupling calibration_coupling(const ErrorDynamics& f, double T) {
-  Coupling B = Coupling::Zero();
-  B.block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX - kNav) = f.gyro * T;
-  B.block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX - kNav) = f.accel * T;
-  B.block<3, 1>(idx::VEL, idx::ACCEL_DELAY - kNav) = f.delay * T;
-  // b(T) = b + k (T - T_ref): a coefficient's column is its bias's times the offset.
-  B.block<3, 3>(idx::ATT, idx::GYRO_BIAS_TEMP - kNav) =
-      B.block<3, 3>(idx::ATT, idx::GYRO_BIAS - kNav) * f.temperature_offset_c;
-  B.block<3, 3>(idx::VEL, idx::ACCEL_BIAS_TEMP - kNav) =
-      B.block<3, 3>(idx::VEL, idx::ACCEL_BIAS - kNav) * f.temperature_offset_c;
+template <int N>
+Eigen::Matrix<double, kNav, N - kNav> calibration_coupling(const ErrorDynamics& f, double T) {
+  Eigen::Matrix<double, kNav, N - kNav> B = Eigen::Matrix<double, kNav, N - kNav>::Zero();
+  B.template block<3, kGyroStates>(idx::ATT, idx::GYRO_MATRIX - kNav) = f.gyro * T;
+  B.template block<3, kAccelStates>(idx::VEL, idx::ACCEL_MATRIX - kNav) = f.accel * T;
+  B.template block<3, 1>(idx::VEL, idx::ACCEL_DELAY - kNav) = f.delay * T;
+  if constexpr (N == kNumStates) {
+    // b(T) = b + k (T - T_ref): a coefficient's column is its bias's times the offset.
+    B.template block<3, 3>(idx::ATT, idx::GYRO_BIAS_TEMP - kNav) =
+        B.template block<3, 3>(idx::ATT, idx::GYRO_BIAS - kNav) * f.temperature_offset_c;
+    B.template block<3, 3>(idx::VEL, idx::ACCEL_BIAS_TEMP - kNav) =
+        B.template block<3, 3>(idx::VEL, idx::ACCEL_BIAS - kNav) * f.temperature_offset_c;
+  }
   return B;
 }
 
@@ -216,10 +230,12 @@ Coupling calibration_coupling(const ErrorDynamics& f, double T) {
 // Phi = [top; 0 I] (the calibration states are constant), Q on the
 // navigation states and D the bias drift on the diagonal, added after the
 // transition as the filter does (CovarianceInterval).
+template <int N>
 struct TimeUpdate {
-  NavRows top = NavRows::Identity();
+  static constexpr int kCalib = N - kNav;
+  NavRows<N> top = NavRows<N>::Identity();
   NavMatrix Q = NavMatrix::Zero();
-  StateVector drift = StateVector::Zero();
+  Vector<N> drift = Vector<N>::Zero();
 
   // One step of the filter's second order: Phi_k = [phi G B; 0 I] with
   // phi = I + A + A^2 / 2, G = I + A / 2, A = Fnn T, B = Fnc T.
@@ -228,28 +244,29 @@ struct TimeUpdate {
     const NavMatrix A = f.nav * T;
     const NavMatrix phi = NavMatrix::Identity() + A + 0.5 * A * A;
     const NavMatrix G = NavMatrix::Identity() + 0.5 * A;
-    const Coupling B = calibration_coupling(f, T);
+    const Eigen::Matrix<double, kNav, kCalib> B = calibration_coupling<N>(f, T);
     top = (phi * top).eval();
-    top.rightCols<kNumStates - kNav>().noalias() += G * B;
+    top.template rightCols<kCalib>().noalias() += G * B;
     Q = (phi * Q * phi.transpose()).eval();
     Q.diagonal().segment<3>(idx::ATT).array() += q_att;
     Q.diagonal().segment<3>(idx::VEL).array() += q_vel;
-    drift.segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias;
-    drift.segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias;
+    drift.template segment<3>(idx::GYRO_BIAS).array() += q_gyro_bias;
+    drift.template segment<3>(idx::ACCEL_BIAS).array() += q_accel_bias;
   }
   // P <- Phi P Phi^T + Q + D: Phi changes the navigation rows and columns only.
-  void propagate(StateMatrix& P) const {
-    const NavRows X = top * P;
+  void propagate(Matrix<N>& P) const {
+    const NavRows<N> X = top * P;
     const NavMatrix Pnn = X * top.transpose() + Q;
-    P.topRightCorner<kNav, kNumStates - kNav>() = X.rightCols<kNumStates - kNav>();
-    P.bottomLeftCorner<kNumStates - kNav, kNav>() = X.rightCols<kNumStates - kNav>().transpose();
-    P.topLeftCorner<kNav, kNav>() = Pnn;
+    P.template topRightCorner<kNav, kCalib>() = X.template rightCols<kCalib>();
+    P.template bottomLeftCorner<kCalib, kNav>() = X.template rightCols<kCalib>().transpose();
+    P.template topLeftCorner<kNav, kNav>() = Pnn;
     P.diagonal() += drift;
   }
   // In states scaled by s (x = s x~).
-  void scale(const StateVector& s) {
-    top = s.head<kNav>().cwiseInverse().asDiagonal() * top * s.asDiagonal();
-    Q = s.head<kNav>().cwiseInverse().asDiagonal() * Q * s.head<kNav>().cwiseInverse().asDiagonal();
+  void scale(const Vector<N>& s) {
+    top = s.template head<kNav>().cwiseInverse().asDiagonal() * top * s.asDiagonal();
+    Q = s.template head<kNav>().cwiseInverse().asDiagonal() * Q *
+        s.template head<kNav>().cwiseInverse().asDiagonal();
     drift = drift.cwiseQuotient(s.cwiseAbs2());
   }
 };
@@ -258,33 +275,35 @@ struct TimeUpdate {
 // the information its measurements add (about the state at its start), W
 // the noise it adds. In states scaled by the prior sigmas, where the
 // covariance's entries are of order one.
+template <int N>
 struct RiccatiMap {
-  StateMatrix A = StateMatrix::Identity();
-  StateMatrix G = StateMatrix::Zero();
-  StateMatrix W = StateMatrix::Zero();
+  static constexpr int kCalib = N - kNav;
+  Matrix<N> A = Matrix<N>::Identity();
+  Matrix<N> G = Matrix<N>::Zero();
+  Matrix<N> W = Matrix<N>::Zero();
   // Without bias drift the noise enters the navigation states only: the
   // calibration rows of A stay [0 I] and W is zero outside the navigation block.
   bool navigation_noise_only = true;
 
-  void then_time_update(const TimeUpdate& u) {
-    const NavRows topA = u.top * A;
-    A.topRows<kNav>() = topA;
+  void then_time_update(const TimeUpdate<N>& u) {
+    const NavRows<N> topA = u.top * A;
+    A.template topRows<kNav>() = topA;
     u.propagate(W);
     navigation_noise_only = navigation_noise_only && u.drift.isZero();
   }
   // A measurement z = H x + v, v ~ N(0, diag(r)), after the stretch: the
   // information filter's update of the map.
-  void then_measurement(const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r) {
+  void then_measurement(const Measurement<N>& H, const Eigen::Matrix<double, 6, 1>& r) {
     // H has non-zero columns only for the navigation states and the outer lever arm.
     constexpr int lever = idx::OUTER_LEVER;
-    const MeasurementMatrix HW =
-        H.leftCols<kNav>() * W.topRows<kNav>() + H.middleCols<3>(lever) * W.middleRows<3>(lever);
-    const MeasurementMatrix HA =
-        H.leftCols<kNav>() * A.topRows<kNav>() + H.middleCols<3>(lever) * A.middleRows<3>(lever);
+    const Measurement<N> HW = H.template leftCols<kNav>() * W.template topRows<kNav>() +
+                              H.template middleCols<3>(lever) * W.template middleRows<3>(lever);
+    const Measurement<N> HA = H.template leftCols<kNav>() * A.template topRows<kNav>() +
+                              H.template middleCols<3>(lever) * A.template middleRows<3>(lever);
     Eigen::Matrix<double, 6, 6> S = HW * H.transpose();
     S.diagonal() += r;
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(S);
-    const MeasurementMatrix SiHA = ldlt.solve(HA), SiHW = ldlt.solve(HW);
+    const Measurement<N> SiHA = ldlt.solve(HA), SiHW = ldlt.solve(HW);
     A.noalias() -= HW.transpose() * SiHA;
     G.noalias() += HA.transpose() * SiHA;
     W.noalias() -= HW.transpose() * SiHW;
@@ -292,8 +311,8 @@ struct RiccatiMap {
   }
   // This stretch, then `next`.
   RiccatiMap then(const RiccatiMap& next) const {
-    const Eigen::PartialPivLU<StateMatrix> lu(StateMatrix::Identity() + W * next.G);
-    const StateMatrix Y = lu.solve(A), Z = lu.solve(W);
+    const Eigen::PartialPivLU<Matrix<N>> lu(Matrix<N>::Identity() + W * next.G);
+    const Matrix<N> Y = lu.solve(A), Z = lu.solve(W);
     RiccatiMap m;
     m.A.noalias() = next.A * Y;
     m.G = G;
@@ -304,24 +323,24 @@ struct RiccatiMap {
     m.symmetrise();
     return m;
   }
-  void apply(StateMatrix& P) const {
-    const Eigen::PartialPivLU<StateMatrix> lu(StateMatrix::Identity() + P * G);
+  void apply(Matrix<N>& P) const {
+    const Eigen::PartialPivLU<Matrix<N>> lu(Matrix<N>::Identity() + P * G);
     // (I + P G)^-1 P is symmetric; the solve's is to rounding, and its
     // symmetric part is the accurate one.
-    StateMatrix X = lu.solve(P);
+    Matrix<N> X = lu.solve(P);
     X = 0.5 * (X + X.transpose()).eval();
     if (!navigation_noise_only) {
-      StateMatrix out = W;
+      Matrix<N> out = W;
       out.noalias() += A * X * A.transpose();
       P = 0.5 * (out + out.transpose());
       return;
     }
     // A = [top; 0 I], W on the navigation block: A X A^T changes X's navigation rows and columns.
-    const NavRows T = A.topRows<kNav>() * X;
-    const NavMatrix Pnn = T * A.topRows<kNav>().transpose() + W.topLeftCorner<kNav, kNav>();
-    X.topRightCorner<kNav, kNumStates - kNav>() = T.rightCols<kNumStates - kNav>();
-    X.bottomLeftCorner<kNumStates - kNav, kNav>() = T.rightCols<kNumStates - kNav>().transpose();
-    X.topLeftCorner<kNav, kNav>() = 0.5 * (Pnn + Pnn.transpose());
+    const NavRows<N> T = A.template topRows<kNav>() * X;
+    const NavMatrix Pnn = T * A.template topRows<kNav>().transpose() + W.template topLeftCorner<kNav, kNav>();
+    X.template topRightCorner<kNav, kCalib>() = T.template rightCols<kCalib>();
+    X.template bottomLeftCorner<kCalib, kNav>() = T.template rightCols<kCalib>().transpose();
+    X.template topLeftCorner<kNav, kNav>() = 0.5 * (Pnn + Pnn.transpose());
     P = X;
   }
   void symmetrise() {
@@ -337,9 +356,22 @@ long long time_key(double s) { return std::llround(s * 1e6); }
 
 }  // namespace
 
-struct SigmaPredictor::Impl {
-  Impl(const Site& site, const SigmaPredictionSettings& st, bool kept)
+namespace {
+
+class Prediction {
+ public:
+  virtual ~Prediction() = default;
+  // Without `apply`, only builds the maps the path needs.
+  virtual ImuErrors predict(const RotationPath& path, bool apply) const = 0;
+};
+
+// The prediction on the first N states.
+template <int N>
+class MapPrediction final : public Prediction {
+ public:
+  MapPrediction(const Site& site, const SigmaPredictionSettings& st, bool kept)
       : site(site), walk(this->site, st), kept(kept) {
+    StateVector scale;
     const FilterSettings& fs = st.calibration.filter;
     const double L = site.latitude_rad;
     const double rm = meridian_radius(L) + site.height_m, rn = prime_vertical_radius(L) + site.height_m;
@@ -353,6 +385,7 @@ struct SigmaPredictor::Impl {
     scale.segment<3>(idx::GYRO_BIAS_TEMP).setConstant(fs.gyro_bias_per_c_prior_rad_s);
     scale.segment<3>(idx::ACCEL_BIAS_TEMP).setConstant(fs.accel_bias_per_c_prior_m_s2);
     for (double& x : scale) x = x > 0.0 && std::isfinite(x) ? x : 1.0;
+    this->scale = scale.head<N>();
   }
 
   // Consecutive stretches with one map: a dwell's steps of one length at
@@ -404,19 +437,19 @@ struct SigmaPredictor::Impl {
     return out;
   }
 
-  std::shared_ptr<const RiccatiMap> find(const MapKey& key) const {
+  std::shared_ptr<const RiccatiMap<N>> find(const MapKey& key) const {
     const std::lock_guard<std::mutex> lock(mutex);
     const auto it = maps.find(key);
     return it == maps.end() ? nullptr : it->second;
   }
-  std::shared_ptr<const RiccatiMap> keep(const MapKey& key, RiccatiMap m) const {
+  std::shared_ptr<const RiccatiMap<N>> keep(const MapKey& key, RiccatiMap<N> m) const {
     const std::lock_guard<std::mutex> lock(mutex);
-    return maps.emplace(key, std::make_shared<const RiccatiMap>(std::move(m))).first->second;
+    return maps.emplace(key, std::make_shared<const RiccatiMap<N>>(std::move(m))).first->second;
   }
 
   // The time updates of a stretch composed and its measurement, in scaled states.
-  void stretch(const RotationPath& path, const GimbalTrajectory& g, const Stretch& s, TimeUpdate& u,
-               MeasurementMatrix& H, Eigen::Matrix<double, 6, 1>& r) const {
+  void stretch(const RotationPath& path, const GimbalTrajectory& g, const Stretch& s, TimeUpdate<N>& u,
+               Measurement<N>& H, Eigen::Matrix<double, 6, 1>& r) const {
     LinearisationPoint last;
     walk.time_updates(
         g, path, s,
@@ -425,18 +458,18 @@ struct SigmaPredictor::Impl {
         },
         last);
     u.scale(scale);
-    H = centre_measurement(last, walk.st_.calibration.initial_estimate.outer_lever_arm).H *
+    H = centre_measurement(last, walk.st_.calibration.initial_estimate.outer_lever_arm).H.leftCols<N>() *
         scale.asDiagonal();
     r = walk.r_ / walk.measurements(s);
   }
 
   // The map of stretches [first, first + count) built along the path.
-  RiccatiMap build(const RotationPath& path, const GimbalTrajectory& g, const std::vector<Stretch>& stretches,
-                   std::size_t first, std::size_t count) const {
-    RiccatiMap m;
+  RiccatiMap<N> build(const RotationPath& path, const GimbalTrajectory& g,
+                      const std::vector<Stretch>& stretches, std::size_t first, std::size_t count) const {
+    RiccatiMap<N> m;
     for (std::size_t i = first; i < first + count; ++i) {
-      TimeUpdate u;
-      MeasurementMatrix H;
+      TimeUpdate<N> u;
+      Measurement<N> H;
       Eigen::Matrix<double, 6, 1> r;
       stretch(path, g, stretches[i], u, H, r);
       m.then_time_update(u);
@@ -445,19 +478,20 @@ struct SigmaPredictor::Impl {
     return m;
   }
 
-  std::shared_ptr<const RiccatiMap> map(const MapKey& key, const std::function<RiccatiMap()>& make) const {
-    std::shared_ptr<const RiccatiMap> m = find(key);
+  std::shared_ptr<const RiccatiMap<N>> map(const MapKey& key,
+                                           const std::function<RiccatiMap<N>()>& make) const {
+    std::shared_ptr<const RiccatiMap<N>> m = find(key);
     return m ? m : keep(key, make());
   }
   // 2^bit steps of a dwell run's.
-  std::shared_ptr<const RiccatiMap> power(const RotationPath& path, const GimbalTrajectory& g,
-                                          const std::vector<Stretch>& stretches, const Run& run,
-                                          int bit) const {
+  std::shared_ptr<const RiccatiMap<N>> power(const RotationPath& path, const GimbalTrajectory& g,
+                                             const std::vector<Stretch>& stretches, const Run& run,
+                                             int bit) const {
     MapKey key = run.key;
     key.push_back(bit);
     return map(key, [&] {
       if (bit == 0) return build(path, g, stretches, run.first, 1);
-      const std::shared_ptr<const RiccatiMap> half = power(path, g, stretches, run, bit - 1);
+      const std::shared_ptr<const RiccatiMap<N>> half = power(path, g, stretches, run, bit - 1);
       return half->then(*half);
     });
   }
@@ -468,17 +502,24 @@ struct SigmaPredictor::Impl {
   // processing order): what a designer's plans are made of, one map
   // application each.
   void apply_once(const RotationPath& path, const GimbalTrajectory& g, const std::vector<Stretch>& stretches,
-                  const Run& run, StateMatrix& P) const {
+                  const Run& run, Matrix<N>& P) const {
     if (run.moving) {
       GainMatrix K;
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+      // The filter's update on all its states: it runs on the first N
+      // where the others' covariance is zero.
+      StateMatrix full = StateMatrix::Zero();
+      MeasurementMatrix H_full = MeasurementMatrix::Zero();
       for (std::size_t i = run.first; i < run.first + run.count; ++i) {
-        TimeUpdate u;
-        MeasurementMatrix H;
+        TimeUpdate<N> u;
+        Measurement<N> H;
         Eigen::Matrix<double, 6, 1> r;
         stretch(path, g, stretches[i], u, H, r);
         u.propagate(P);
-        update_covariance(P, H, r, false, K, ldlt);
+        full.topLeftCorner<N, N>() = P;
+        H_full.leftCols<N>() = H;
+        update_covariance(full, H_full, r, false, K, ldlt);
+        P = full.topLeftCorner<N, N>();
       }
       return;
     }
@@ -492,35 +533,35 @@ struct SigmaPredictor::Impl {
     if (!run.moving) key.push_back(-static_cast<long long>(run.count));
     return key;
   }
-  std::shared_ptr<const RiccatiMap> kept_map(const RotationPath& path, const GimbalTrajectory& g,
-                                             const std::vector<Stretch>& stretches, const Run& run) const {
+  std::shared_ptr<const RiccatiMap<N>> kept_map(const RotationPath& path, const GimbalTrajectory& g,
+                                                const std::vector<Stretch>& stretches, const Run& run) const {
     if (run.moving) return map(run.key, [&] { return build(path, g, stretches, run.first, run.count); });
     return map(whole_key(run), [&] {
-      std::shared_ptr<const RiccatiMap> sum;
+      std::shared_ptr<const RiccatiMap<N>> sum;
       int bit = 0;
       for (std::size_t bits = run.count; bits; bits >>= 1, ++bit)
         if (bits & 1) {
           const auto p = power(path, g, stretches, run, bit);
-          sum = sum ? std::make_shared<const RiccatiMap>(sum->then(*p)) : p;
+          sum = sum ? std::make_shared<const RiccatiMap<N>>(sum->then(*p)) : p;
         }
       return *sum;
     });
   }
 
-  ImuErrors predict(const RotationPath& path, bool apply) const {
+  ImuErrors predict(const RotationPath& path, bool apply) const override {
     const GimbalTrajectory g(path);
     const std::vector<Stretch> stretches = walk.stretches(path);
     const std::vector<Run> all = runs(path, g, stretches);
-    StateMatrix P;
+    Matrix<N> P;
     if (apply)
-      P = scale.cwiseInverse().asDiagonal() * walk.initial_covariance(path) *
+      P = scale.cwiseInverse().asDiagonal() * walk.initial_covariance(path).topLeftCorner<N, N>() *
           scale.cwiseInverse().asDiagonal();
     for (std::size_t i = 0; i < all.size(); ++i) {
       if (!kept) {
         apply_once(path, g, stretches, all[i], P);
         continue;
       }
-      std::shared_ptr<const RiccatiMap> m;
+      std::shared_ptr<const RiccatiMap<N>> m;
       if (all[i].moving && i + 1 < all.size()) {
         MapKey key = whole_key(all[i]);
         const MapKey next = whole_key(all[i + 1]);
@@ -536,31 +577,52 @@ struct SigmaPredictor::Impl {
       if (apply) m->apply(P);
     }
     if (!apply) return {};
-    return calibration_sigma(scale.asDiagonal() * P * scale.asDiagonal());
+    StateMatrix full = StateMatrix::Zero();
+    full.topLeftCorner<N, N>() = scale.asDiagonal() * P * scale.asDiagonal();
+    return calibration_sigma(full);
   }
 
+ private:
   Site site;
   PredictionWalk walk;
   bool kept;  // maps kept for many paths
-  StateVector scale;
+  Vector<N> scale;
   mutable std::mutex mutex;
-  mutable std::map<MapKey, std::shared_ptr<const RiccatiMap>> maps;
+  mutable std::map<MapKey, std::shared_ptr<const RiccatiMap<N>>> maps;
+};
+
+// On the filter's active states: without the temperature coefficients where
+// it leaves them out, a third less arithmetic in the maps ((46 / 40)^3).
+std::unique_ptr<const Prediction> make_prediction(const Site& site, const SigmaPredictionSettings& st,
+                                                  bool kept) {
+  const FilterSettings& fs = st.calibration.filter;
+  if (fs.estimate_bias_temperature && !fs.hold_calibration)
+    return std::make_unique<const MapPrediction<kNumStates>>(site, st, kept);
+  return std::make_unique<const MapPrediction<kStatesWithoutTemperature>>(site, st, kept);
+}
+
+}  // namespace
+
+struct SigmaPredictor::Impl {
+  std::unique_ptr<const Prediction> prediction;
 };
 
 ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
                                     const SigmaPredictionSettings& st) {
   if (st.calibration.filter.dense_reference) return predict_dense(path, site, st);
-  return SigmaPredictor::Impl(site, st, false).predict(path, true);
+  return make_prediction(site, st, false)->predict(path, true);
 }
 
 SigmaPredictor::SigmaPredictor(const Site& site, const SigmaPredictionSettings& settings)
-    : impl_(std::make_unique<Impl>(site, settings, true)) {}
+    : impl_(new Impl{make_prediction(site, settings, true)}) {}
 SigmaPredictor::~SigmaPredictor() = default;
 
-ImuErrors SigmaPredictor::predict(const RotationPath& path) const { return impl_->predict(path, true); }
+ImuErrors SigmaPredictor::predict(const RotationPath& path) const {
+  return impl_->prediction->predict(path, true);
+}
 
 void SigmaPredictor::prepare(const std::vector<RotationPath>& paths) const {
-  for (const RotationPath& p : paths) impl_->predict(p, false);
+  for (const RotationPath& p : paths) impl_->prediction->predict(p, false);
 }
 
 ObservabilityResult analyse_observability(const RotationPath& path, const Site& site,
@@ -607,7 +669,7 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   //   path tells as much about that direction as the prior did.
   // - the filter's own covariance equations, noise-only.
   StateMatrix gram = StateMatrix::Zero();
-  NavRows phi_top = NavRows::Identity();
+  NavRows<kNumStates> phi_top = NavRows<kNumStates>::Identity();
   StateMatrix P = prior.cwiseAbs2().asDiagonal();
   const double qa = fs.gyro_arw_rad_sqrt_s * fs.gyro_arw_rad_sqrt_s;
   const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
@@ -624,9 +686,9 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
     const NavMatrix A = f.nav * dt, A2 = A * A, A3 = A2 * A;
     const NavMatrix e = NavMatrix::Identity() + A + A2 / 2.0 + A3 / 6.0 + A2 * A2 / 24.0;
     const NavMatrix gB = NavMatrix::Identity() + A / 2.0 + A2 / 6.0 + A3 / 24.0;
-    TimeUpdate step;
+    TimeUpdate<kNumStates> step;
     step.top.leftCols<kNav>() = e;
-    step.top.rightCols<kNumStates - kNav>() = gB * calibration_coupling(f, dt);
+    step.top.rightCols<kNumStates - kNav>() = gB * calibration_coupling<kNumStates>(f, dt);
     step.Q.diagonal().segment<3>(idx::ATT).setConstant(qa * dt);
     step.Q.diagonal().segment<3>(idx::VEL).setConstant(qv * dt);
     phi_top = (e * phi_top).eval();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 
@@ -105,6 +106,45 @@ TEST(SigmaPrediction, MapsAreTheDirectRecursion) {
         }
       }
     }
+}
+
+// The filter leaves the temperature coefficients out by default, and the
+// prediction then runs on the other 40 states. On all 46 with the
+// coefficients' prior zero (what leaving them out is) the equations are the
+// same, so the figures agree to rounding (measured within 1.3e-10 relative;
+// 1e-9 bounds it). With their priors the coefficients stay apart too: the
+// prediction's path keeps one temperature, so F's coefficient columns (the
+// biases' times the offset) are zero.
+TEST(SigmaPrediction, OnTheFortyStatesIsTheFortySixWithTheCoefficientsOff) {
+  for (Scheme scheme : {Scheme::Backtracking, Scheme::Traditional}) {
+    SigmaPredictionSettings off;
+    off.calibration.scheme = scheme;
+    ASSERT_FALSE(off.calibration.filter.estimate_bias_temperature);
+    SigmaPredictionSettings zero_prior = off;
+    zero_prior.calibration.filter.estimate_bias_temperature = true;
+    zero_prior.calibration.filter.gyro_bias_per_c_prior_rad_s = 0.0;
+    zero_prior.calibration.filter.accel_bias_per_c_prior_m_s2 = 0.0;
+    SigmaPredictionSettings on = off;
+    on.calibration.filter.estimate_bias_temperature = true;
+    ASSERT_GT(on.calibration.filter.gyro_bias_per_c_prior_rad_s, 0.0);
+    const SigmaPredictor kept40(kSite, off), kept46(kSite, zero_prior);
+    for (const RotationPath& path : {table2_path(), fast_path()}) {
+      const CalibVector s40 = predict_calibration_sigma(path, kSite, off).to_vector();
+      const CalibVector s46 = predict_calibration_sigma(path, kSite, zero_prior).to_vector();
+      const CalibVector with_prior = predict_calibration_sigma(path, kSite, on).to_vector();
+      const CalibVector k40 = kept40.predict(path).to_vector(), k46 = kept46.predict(path).to_vector();
+      std::printf("%s, %s: 40 / 46 states - 1 at most %.2g, with the coefficients' priors %.2g\n",
+                  path.name.c_str(), scheme == Scheme::Backtracking ? "backtracking" : "traditional",
+                  std::max((s40 - s46).cwiseQuotient(s46).cwiseAbs().maxCoeff(),
+                           (k40 - k46).cwiseQuotient(k46).cwiseAbs().maxCoeff()),
+                  (with_prior - s46).cwiseQuotient(s46).cwiseAbs().maxCoeff());
+      for (int i = 0; i < kNumCalibParams; ++i) {
+        EXPECT_NEAR(s40[i] / s46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
+        EXPECT_NEAR(with_prior[i] / s46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
+        EXPECT_NEAR(k40[i] / k46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
+      }
+    }
+  }
 }
 
 namespace {

@@ -108,9 +108,6 @@ class SigmaPredictor {
 
  private:
   struct Impl;
-  // One path: its motion's recursion without the maps.
-  friend ImuErrors predict_calibration_sigma(const RotationPath&, const Site&,
-                                             const SigmaPredictionSettings&);
   std::unique_ptr<Impl> impl_;
 };
 
