@@ -102,9 +102,18 @@ class PredictionWalk {
     std::vector<std::pair<double, double>> motion;
     for (const RotationStep& s : path.steps) motion.emplace_back(s.start_s, s.start_s + step_duration_s(s));
     std::sort(motion.begin(), motion.end());
-    const auto still = [&motion](double a, double b) {
-      return std::none_of(motion.begin(), motion.end(),
-                          [a, b](const std::pair<double, double>& m) { return m.first < b && m.second > a; });
+    // The latest end of the motions up to each: [a, b] is still when none
+    // that starts before b ends after a (a search per test, as a designer
+    // scores thousands of stretches per path).
+    std::vector<double> latest_end(motion.size());
+    for (std::size_t i = 0; i < motion.size(); ++i)
+      latest_end[i] = i ? std::max(latest_end[i - 1], motion[i].second) : motion[i].second;
+    const auto still = [&motion, &latest_end](double a, double b) {
+      const std::size_t k =
+          std::lower_bound(motion.begin(), motion.end(), b,
+                           [](const std::pair<double, double>& m, double t) { return m.first < t; }) -
+          motion.begin();
+      return k == 0 || latest_end[k - 1] <= a;
     };
     const double end = path.end_s;
     const int n = std::max(1, static_cast<int>(std::floor(st_.dwell_step_s / Tm_ + 1e-9)));
