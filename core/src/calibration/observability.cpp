@@ -3,11 +3,14 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <thread>
 
 #include "rinscal/gimbal/gimbal.h"
 
@@ -74,23 +77,24 @@ class PredictionWalk {
   // average (the alignment sigma hardly depends on it: the a-priori biases
   // dominate).
   StateMatrix initial_covariance(const RotationPath& path) const {
-    const double end = path.end_s;
-    double dwell = end;
-    if (!path.steps.empty()) {
-      double first = kInf, last = -kInf;
-      for (const RotationStep& s : path.steps) {
-        first = std::min(first, s.start_s);
-        last = std::max(last, s.start_s + step_duration_s(s));
-      }
-      dwell = reverse_ ? end - last : first;
-    }
     double level_sigma = 0.0, heading_sigma = 0.0;
-    alignment_sigmas(fs_, site_, std::max(dwell - 0.15, 0.1), level_sigma, heading_sigma);
+    alignment_sigmas(fs_, site_, std::max(alignment_dwell(path) - 0.15, 0.1), level_sigma, heading_sigma);
     NavState nav;
     nav.position = site_;
     return CalibrationFilter(fs_, site_, nav, st_.calibration.initial_estimate, level_sigma, heading_sigma,
                              direction_)
         .covariance();
+  }
+
+  // What the initial covariance depends on: the length of the dwell aligned on.
+  double alignment_dwell(const RotationPath& path) const {
+    if (path.steps.empty()) return path.end_s;
+    double first = kInf, last = -kInf;
+    for (const RotationStep& s : path.steps) {
+      first = std::min(first, s.start_s);
+      last = std::max(last, s.start_s + step_duration_s(s));
+    }
+    return reverse_ ? path.end_s - last : first;
   }
 
   double data_time(const RotationPath& path, double u) const { return reverse_ ? path.end_s - u : u; }
@@ -370,8 +374,9 @@ namespace {
 class Prediction {
  public:
   virtual ~Prediction() = default;
-  // Without `apply`, only builds the maps the path needs.
-  virtual ImuErrors predict(const RotationPath& path, bool apply) const = 0;
+  virtual ImuErrors predict(const RotationPath& path) const = 0;
+  // SigmaPredictor::prepare.
+  virtual void prepare(const std::vector<RotationPath>& paths, int threads) const = 0;
 };
 
 // The prediction on the first N states.
@@ -557,19 +562,78 @@ class MapPrediction final : public Prediction {
     });
   }
 
-  ImuErrors predict(const RotationPath& path, bool apply) const override {
-    const GimbalTrajectory g(path);
-    const std::vector<Stretch> stretches = walk.stretches(path);
-    const std::vector<Run> all = runs(path, g, stretches);
-    Matrix<N> P;
-    if (apply)
-      P = scale.cwiseInverse().asDiagonal() * walk.initial_covariance(path).topLeftCorner<N, N>() *
-          scale.cwiseInverse().asDiagonal();
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      if (!kept) {
-        apply_once(path, g, stretches, all[i], P);
+  Matrix<N> initial_covariance(const RotationPath& path) const {
+    return scale.cwiseInverse().asDiagonal() * walk.initial_covariance(path).topLeftCorner<N, N>() *
+           scale.cwiseInverse().asDiagonal();
+  }
+  ImuErrors sigma(const Matrix<N>& P) const {
+    StateMatrix full = StateMatrix::Zero();
+    full.topLeftCorner<N, N>() = scale.asDiagonal() * P * scale.asDiagonal();
+    return calibration_sigma(full);
+  }
+
+  // The maps in the order applied, from the covariance after the longest
+  // sequence of them kept (a designer's candidates differ from the path
+  // they were made from in one place: what comes before it in processing
+  // order is shared). The covariance after a sequence is a function of its
+  // maps only, so what is kept changes no figure.
+  ImuErrors apply_kept(const RotationPath& path,
+                       const std::vector<std::shared_ptr<const RiccatiMap<N>>>& seq) const {
+    const long long root = time_key(walk.alignment_dwell(path));
+    std::uint64_t node = 0;  // 0: no root yet
+    std::shared_ptr<const Matrix<N>> from;
+    std::size_t done = 0;
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      const auto r = roots.find(root);
+      if (r != roots.end()) {
+        node = r->second;
+        for (; done < seq.size(); ++done) {
+          const auto it = after.find({node, seq[done].get()});
+          if (it == after.end()) break;
+          node = it->second.first;
+          from = it->second.second;
+        }
+      }
+    }
+    Matrix<N> P = from ? *from : initial_covariance(path);
+    bool keep = true;  // false once the sequences kept were cleared under this one
+    for (std::size_t i = done; i < seq.size(); ++i) {
+      seq[i]->apply(P);
+      if (!keep) continue;
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (after.size() >= kKeptCovariances) {
+        after.clear();
+        roots.clear();
+        keep = false;
         continue;
       }
+      if (node == 0) node = roots.emplace(root, ++last_node).first->second;
+      node = after
+                 .emplace(std::make_pair(node, seq[i].get()),
+                          std::make_pair(++last_node, std::make_shared<const Matrix<N>>(P)))
+                 .first->second.first;
+    }
+    return sigma(P);
+  }
+
+  // A path's stretches and their runs: what the maps it needs are found from.
+  struct Walk {
+    GimbalTrajectory g;
+    std::vector<Stretch> stretches;
+    std::vector<Run> runs;
+  };
+  Walk walk_of(const RotationPath& path) const {
+    Walk w{GimbalTrajectory(path), walk.stretches(path), {}};
+    w.runs = runs(path, w.g, w.stretches);
+    return w;
+  }
+
+  // The kept maps of a path in the order applied, built where missing.
+  std::vector<std::shared_ptr<const RiccatiMap<N>>> sequence(const RotationPath& path, const Walk& w) const {
+    const std::vector<Run>& all = w.runs;
+    std::vector<std::shared_ptr<const RiccatiMap<N>>> seq;
+    for (std::size_t i = 0; i < all.size(); ++i) {
       std::shared_ptr<const RiccatiMap<N>> m;
       if (all[i].moving && i + 1 < all.size()) {
         MapKey key = whole_key(all[i]);
@@ -577,18 +641,37 @@ class MapPrediction final : public Prediction {
         key.push_back(2);  // a motion and a dwell
         key.insert(key.end(), next.begin(), next.end());
         m = map(key, [&] {
-          return kept_map(path, g, stretches, all[i])->then(*kept_map(path, g, stretches, all[i + 1]));
+          return kept_map(path, w.g, w.stretches, all[i])
+              ->then(*kept_map(path, w.g, w.stretches, all[i + 1]));
         });
         ++i;
       } else {
-        m = kept_map(path, g, stretches, all[i]);
+        m = kept_map(path, w.g, w.stretches, all[i]);
       }
-      if (apply) m->apply(P);
+      seq.push_back(std::move(m));
     }
-    if (!apply) return {};
-    StateMatrix full = StateMatrix::Zero();
-    full.topLeftCorner<N, N>() = scale.asDiagonal() * P * scale.asDiagonal();
-    return calibration_sigma(full);
+    return seq;
+  }
+
+  ImuErrors predict(const RotationPath& path) const override {
+    const Walk w = walk_of(path);
+    if (kept) return apply_kept(path, sequence(path, w));
+    Matrix<N> P = initial_covariance(path);
+    for (const Run& run : w.runs) apply_once(path, w.g, w.stretches, run, P);
+    return sigma(P);
+  }
+
+  void prepare(const std::vector<RotationPath>& paths, int threads) const override {
+    std::vector<Walk> walks(paths.size());
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < paths.size();) walks[i] = walk_of(paths[i]);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(threads, static_cast<int>(paths.size())); ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    for (std::size_t i = 0; i < paths.size(); ++i) sequence(paths[i], walks[i]);
   }
 
  private:
@@ -598,6 +681,16 @@ class MapPrediction final : public Prediction {
   Vector<N> scale;
   mutable std::mutex mutex;
   mutable std::map<MapKey, std::shared_ptr<const RiccatiMap<N>>> maps;
+  // Covariances after sequences of maps: a sequence is a node, numbered,
+  // from a root (the initial covariance's key) through the maps applied.
+  // Bounded (cleared when full: about 50 MB), as only the sequences of the
+  // paths the candidates come from are met again.
+  static constexpr std::size_t kKeptCovariances = 4096;
+  mutable std::map<long long, std::uint64_t> roots;
+  mutable std::map<std::pair<std::uint64_t, const RiccatiMap<N>*>,
+                   std::pair<std::uint64_t, std::shared_ptr<const Matrix<N>>>>
+      after;
+  mutable std::uint64_t last_node = 0;
 };
 
 // On the filter's active states: without the temperature coefficients where
@@ -619,19 +712,17 @@ struct SigmaPredictor::Impl {
 ImuErrors predict_calibration_sigma(const RotationPath& path, const Site& site,
                                     const SigmaPredictionSettings& st) {
   if (st.calibration.filter.dense_reference) return predict_dense(path, site, st);
-  return make_prediction(site, st, false)->predict(path, true);
+  return make_prediction(site, st, false)->predict(path);
 }
 
 SigmaPredictor::SigmaPredictor(const Site& site, const SigmaPredictionSettings& settings)
     : impl_(new Impl{make_prediction(site, settings, true)}) {}
 SigmaPredictor::~SigmaPredictor() = default;
 
-ImuErrors SigmaPredictor::predict(const RotationPath& path) const {
-  return impl_->prediction->predict(path, true);
-}
+ImuErrors SigmaPredictor::predict(const RotationPath& path) const { return impl_->prediction->predict(path); }
 
-void SigmaPredictor::prepare(const std::vector<RotationPath>& paths) const {
-  for (const RotationPath& p : paths) impl_->prediction->predict(p, false);
+void SigmaPredictor::prepare(const std::vector<RotationPath>& paths, int threads) const {
+  impl_->prediction->prepare(paths, threads);
 }
 
 ObservabilityResult analyse_observability(const RotationPath& path, const Site& site,

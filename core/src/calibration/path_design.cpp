@@ -86,7 +86,7 @@ class Search {
   std::vector<double> score_all(const std::vector<Candidate>& cands) {
     std::vector<RotationPath> paths;
     for (const Candidate& c : cands) paths.push_back(plan_path(plan_of(c), c_, std::string()));
-    predictor_.prepare(paths);
+    predictor_.prepare(paths, threads_);
     std::vector<double> out(cands.size(), kInfinity);
     std::atomic<std::size_t> next{0};
     const auto work = [&] {

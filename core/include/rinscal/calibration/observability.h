@@ -103,8 +103,10 @@ class SigmaPredictor {
   // by rounding only; for results that do not depend on which thread came
   // first, prepare() the paths on one thread before scoring them on many.
   ImuErrors predict(const RotationPath& path) const;
-  // Builds, in the order given, the maps the paths need that are not kept yet.
-  void prepare(const std::vector<RotationPath>& paths) const;
+  // Builds, in the order given, the maps the paths need that are not kept
+  // yet. What each path needs is found on `threads` threads; the maps are
+  // built on this one.
+  void prepare(const std::vector<RotationPath>& paths, int threads = 1) const;
 
  private:
   struct Impl;
