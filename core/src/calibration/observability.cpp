@@ -771,6 +771,10 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
   StateMatrix gram = StateMatrix::Zero();
   NavRows<kNumStates> phi_top = NavRows<kNumStates>::Identity();
   StateMatrix P = prior.cwiseAbs2().asDiagonal();
+  // Not studied, the coefficients keep their prior and no correlation (their
+  // columns of F are zero): left out of the walk's covariance as the filter
+  // leaves them out, its measurement updates run on the other states.
+  if (studied < kNumStates) P.diagonal().tail<kNumStates - kStatesWithoutTemperature>().setZero();
   const double qa = fs.gyro_arw_rad_sqrt_s * fs.gyro_arw_rad_sqrt_s;
   const double qv = fs.accel_vrw_m_s_sqrt_s * fs.accel_vrw_m_s_sqrt_s;
   for (double t = 0.0; t < path.end_s;) {
@@ -826,6 +830,9 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
       if (std::abs(eig.eigenvectors()(k, i)) > 0.2) dir.emplace_back(k, eig.eigenvectors()(k, i));
     res.unobservable.push_back(dir);
   }
+  if (studied < kNumStates)
+    P.diagonal().tail<kNumStates - kStatesWithoutTemperature>() =
+        prior.tail<kNumStates - kStatesWithoutTemperature>().cwiseAbs2();
   const StateVector sigma = P.diagonal().cwiseMax(0.0).cwiseSqrt();
   res.sigma_ratio = sigma.cwiseQuotient(prior);
   res.correlation = sigma.cwiseInverse().asDiagonal() * P * sigma.cwiseInverse().asDiagonal();

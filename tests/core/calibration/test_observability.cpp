@@ -117,3 +117,28 @@ TEST(Observability, RotationAboutYLeavesTheTable1PairsCoupled) {
   EXPECT_LT(t.sigma_ratio[gzy], 0.01);
   EXPECT_LT(t.sigma_ratio[ayz], 0.01);
 }
+
+// Not studied, the coefficients are left out of the covariance study's walk
+// (its measurement updates on the other 40 states). Studied over a rise too
+// small to tell them (1e-9 degC), the walk carries all 46 and the other
+// states' figures are the same: to rounding and the coefficients'
+// couplings, of order 1e-9 relative (measured 7e-11; 1e-8 bounds it).
+TEST(Observability, LeavingTheCoefficientsOutChangesNoOtherState) {
+  const ObservabilityResult out = analyse_observability(table2_path(), kBeijing);
+  ObservabilitySettings st;
+  st.temperature_span_c = 1e-9;
+  const ObservabilityResult in = analyse_observability(table2_path(), kBeijing, st);
+  ASSERT_TRUE(in.temperature_studied);
+  double worst = 0.0;
+  for (int i = 0; i < kStatesWithoutTemperature; ++i) {
+    worst = std::max(worst, std::abs(out.sigma_ratio[i] / in.sigma_ratio[i] - 1.0));
+    EXPECT_NEAR(out.sigma_ratio[i] / in.sigma_ratio[i], 1.0, 1e-8) << state_name(i);
+    for (int j = 0; j < kStatesWithoutTemperature; ++j)
+      EXPECT_NEAR(out.correlation(i, j), in.correlation(i, j), 1e-8) << state_name(i) << " " << state_name(j);
+  }
+  std::printf("sigma ratio without / with the coefficients - 1 at most %.2g\n", worst);
+  for (int k = idx::BIAS_TEMP; k < kNumStates; ++k) {
+    EXPECT_EQ(out.sigma_ratio[k], 1.0) << state_name(k);
+    for (int j = 0; j < kNumStates; ++j) EXPECT_EQ(out.correlation(k, j), j == k ? 1.0 : 0.0);
+  }
+}
