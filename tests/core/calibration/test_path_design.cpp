@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 
@@ -72,6 +73,78 @@ TEST(SigmaPrediction, IsWhatTheCalibratorReports) {
         EXPECT_LT(k[i], 1.02) << calib_param_names()[i];
       }
     }
+}
+
+// The maps (SigmaPredictor) against the direct recursion with the filter's
+// dense products: the same equations, so they agree to rounding (measured
+// within 6e-9 relative after the thousands of updates and the squarings of a
+// long dwell; 1e-7 bounds it). A predictor that kept the maps of other paths
+// gives the same figures.
+TEST(SigmaPrediction, MapsAreTheDirectRecursion) {
+  PathPlan plan;
+  plan.rotations = {{GimbalAxis::Inner, 90}, {GimbalAxis::Outer, -180}, {GimbalAxis::Inner, 90}};
+  plan.dwells_s = {15, 10, 35, 12.5};
+  const RotationPath designed = plan_path(plan, DesignConstraints{}, "designed");
+  for (Scheme scheme : {Scheme::Backtracking, Scheme::Traditional})
+    for (double step : {0.1, 1.0}) {
+      SigmaPredictionSettings st;
+      st.calibration.scheme = scheme;
+      st.dwell_step_s = step;
+      SigmaPredictionSettings dense = st;
+      dense.calibration.filter.dense_reference = true;
+      const SigmaPredictor shared(kSite, st);
+      for (const RotationPath& path : {table2_path(), fast_path(), designed}) {
+        const CalibVector ref = predict_calibration_sigma(path, kSite, dense).to_vector();
+        const CalibVector maps = predict_calibration_sigma(path, kSite, st).to_vector();
+        const CalibVector kept = shared.predict(path).to_vector();
+        const double worst = (maps - ref).cwiseQuotient(ref).cwiseAbs().maxCoeff();
+        std::printf("%s, %s, %.1f s steps: maps / direct - 1 at most %.2g\n", path.name.c_str(),
+                    scheme == Scheme::Backtracking ? "backtracking" : "traditional", step, worst);
+        for (int i = 0; i < kNumCalibParams; ++i) {
+          EXPECT_NEAR(maps[i] / ref[i], 1.0, 1e-7) << path.name << " " << calib_param_names()[i];
+          EXPECT_NEAR(kept[i] / ref[i], 1.0, 1e-7) << path.name << " " << calib_param_names()[i];
+        }
+      }
+    }
+}
+
+// The filter leaves the temperature coefficients out by default, and the
+// prediction then runs on the other 40 states. On all 46 with the
+// coefficients' prior zero (what leaving them out is) the equations are the
+// same, so the figures agree to rounding (measured within 1.3e-10 relative;
+// 1e-9 bounds it). With their priors the coefficients stay apart too: the
+// prediction's path keeps one temperature, so F's coefficient columns (the
+// biases' times the offset) are zero.
+TEST(SigmaPrediction, OnTheFortyStatesIsTheFortySixWithTheCoefficientsOff) {
+  for (Scheme scheme : {Scheme::Backtracking, Scheme::Traditional}) {
+    SigmaPredictionSettings off;
+    off.calibration.scheme = scheme;
+    ASSERT_FALSE(off.calibration.filter.estimate_bias_temperature);
+    SigmaPredictionSettings zero_prior = off;
+    zero_prior.calibration.filter.estimate_bias_temperature = true;
+    zero_prior.calibration.filter.gyro_bias_per_c_prior_rad_s = 0.0;
+    zero_prior.calibration.filter.accel_bias_per_c_prior_m_s2 = 0.0;
+    SigmaPredictionSettings on = off;
+    on.calibration.filter.estimate_bias_temperature = true;
+    ASSERT_GT(on.calibration.filter.gyro_bias_per_c_prior_rad_s, 0.0);
+    const SigmaPredictor kept40(kSite, off), kept46(kSite, zero_prior);
+    for (const RotationPath& path : {table2_path(), fast_path()}) {
+      const CalibVector s40 = predict_calibration_sigma(path, kSite, off).to_vector();
+      const CalibVector s46 = predict_calibration_sigma(path, kSite, zero_prior).to_vector();
+      const CalibVector with_prior = predict_calibration_sigma(path, kSite, on).to_vector();
+      const CalibVector k40 = kept40.predict(path).to_vector(), k46 = kept46.predict(path).to_vector();
+      std::printf("%s, %s: 40 / 46 states - 1 at most %.2g, with the coefficients' priors %.2g\n",
+                  path.name.c_str(), scheme == Scheme::Backtracking ? "backtracking" : "traditional",
+                  std::max((s40 - s46).cwiseQuotient(s46).cwiseAbs().maxCoeff(),
+                           (k40 - k46).cwiseQuotient(k46).cwiseAbs().maxCoeff()),
+                  (with_prior - s46).cwiseQuotient(s46).cwiseAbs().maxCoeff());
+      for (int i = 0; i < kNumCalibParams; ++i) {
+        EXPECT_NEAR(s40[i] / s46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
+        EXPECT_NEAR(with_prior[i] / s46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
+        EXPECT_NEAR(k40[i] / k46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
+      }
+    }
+  }
 }
 
 namespace {
@@ -216,8 +289,9 @@ TEST(PathDesign, SaysWhyItCannotDesign) {
   st.constraints.duration_s = 15.0;
   PathDesign d = design_path(kSite, st);
   EXPECT_FALSE(d.ok);
-  EXPECT_EQ(d.error,
-            "a session of 15 s is too short: a path needs at least 26 s (two dwells of 10 s and a rotation)");
+  EXPECT_EQ(
+      d.error,
+      "a session of 15 s is too short: a path needs at least 31 s (two dwells of 12.5 s and a rotation)");
   st.constraints.duration_s = 60.0;
   st.constraints.rate_deg_s = st.constraints.gimbal.max_rate_deg_s + 1.0;
   d = design_path(kSite, st);

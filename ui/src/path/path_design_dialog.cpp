@@ -29,7 +29,7 @@ namespace {
 struct Effort {
   int starts, iterations;
 };
-constexpr std::array<Effort, 3> kEfforts = {{{1, 15}, {3, 40}, {6, 80}}};
+constexpr std::array<Effort, 3> kEfforts = {{{1, 15}, {3, 80}, {6, 160}}};
 
 // A spin box of whole numbers (seconds, deg/s), named for the tests.
 QDoubleSpinBox* wholeSpin(QWidget* parent, const char* name, double lo, double hi, double value,
@@ -59,6 +59,9 @@ PathDesignDialog::PathDesignDialog(const Site& site, DialogProvider* dialogs, QW
   duration_ = wholeSpin(this, "designDuration", std::ceil(shortest_plan_s(defaults)), defaults.longest_s,
                         600.0, tr(" s"));
   minDwell_ = wholeSpin(this, "designMinDwell", 1.0, 300.0, defaults.min_dwell_s, tr(" s"));
+  // The default's half second (the noise identification's margin) shown, not rounded away.
+  minDwell_->setDecimals(1);
+  minDwell_->setValue(defaults.min_dwell_s);
   rate_ =
       wholeSpin(this, "designRate", 1.0, defaults.gimbal.max_rate_deg_s, defaults.rate_deg_s, tr(" deg/s"));
   rate_->setToolTip(

@@ -3,14 +3,17 @@
 // run for the one whose calibration meets the acceptance limits' 1-sigma
 // best, in a given session length or in as short a session as possible.
 // Candidates are scored by the calibrator's own predicted covariance
-// (predict_calibration_sigma, observability.h), no sample simulation.
+// (SigmaPredictor, observability.h: one for the whole search, which keeps
+// the maps of the dwells and rotations its candidates share), no sample
+// simulation.
 //
 // A path here is a plan: a dwell, then rotations of one axis by +-90 or
 // +-180 degrees each followed by a dwell, every dwell at least the minimum.
 // The search is a randomized local search (hill climbing from a few
 // starts; moves: change, insert, delete or swap a rotation, shift dwell
 // time), deterministic for a seed whatever the number of threads: the
-// random numbers are drawn on one thread, only the scoring is parallel.
+// random numbers and the maps are made on one thread, only the scoring is
+// parallel.
 
 #include <atomic>
 #include <cstdint>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "rinscal/calibration/acceptance.h"
+#include "rinscal/calibration/noise_identification.h"
 #include "rinscal/calibration/observability.h"
 
 namespace rinscal {
@@ -35,7 +39,14 @@ struct DesignConstraints {
   // prediction, would be optimistic (docs/accuracy.md, "Path design").
   double rate_deg_s = 20.0;
   double accel_deg_s2 = 20.0;
-  double min_dwell_s = 10.0;  // every dwell, the first and the last included
+  // Every dwell, the first and the last included: long enough that the
+  // calibration's noise identification takes it (kMinDwellS after its 1 s of
+  // settling at each end, and half a second for its 0.1-s windows' edges).
+  // Of a path of 10-s dwells it takes only the one or two longer ones, whose
+  // undithered pulse pattern shows several times the gyros' white noise and
+  // made the consistency check reject honest calibrations (docs/accuracy.md,
+  // "Path design").
+  double min_dwell_s = kMinDwellS + 2.5;
   double dwell_grid_s = 5.0;  // dwells are the minimum plus multiples of this
   int max_rotations = 40;     // in one path
   std::vector<double> angles_deg = {90.0, -90.0, 180.0, -180.0};  // per rotation, either axis
@@ -76,12 +87,14 @@ struct DesignSettings {
   AcceptanceLimits limits = default_limits();
   std::uint64_t seed = 1;
   int starts = 3;       // hill climbs per session length
-  int iterations = 40;  // per climb
-  int candidates = 8;   // mutations scored per iteration
+  int iterations = 80;  // per climb
+  int candidates = 16;  // mutations scored per iteration
   // Scoring in the search lumps dwells into steps this long (about 3 %
   // optimistic at 1 s against the calibrator's cadence, tests); the result
-  // is scored at the prediction's own step.
-  double search_dwell_step_s = 1.0;
+  // is scored at the prediction's own step. The search's predictor keeps a
+  // whole dwell's map (SigmaPredictor), so the calibrator's cadence costs
+  // the search no more than a coarser step, and its scores are the result's.
+  double search_dwell_step_s = 0.1;
   int threads = 0;  // 0: one per core
 };
 
