@@ -24,15 +24,6 @@ Scenario one_hour_verification() {
   return sc;
 }
 
-// The noise the simulated unit declares, as rinscal --batch --verify --simulate takes it.
-VerificationSettings declared(const Scenario& sc) {
-  VerificationSettings vs;
-  vs.filter.gyro_arw_rad_sqrt_s = sc.sensors.gyro_arw_rad_sqrt_s;
-  vs.filter.accel_vrw_m_s_sqrt_s = sc.sensors.accel_vrw_m_s_sqrt_s;
-  vs.noise_origin = NoiseOrigin::Unit;
-  return vs;
-}
-
 // Both navigations over one stream of the simulation, as the batch job runs them.
 Verification verify(const Scenario& sc, const ImuErrors& params, const VerificationSettings& settings) {
   Verifier verifier(simulated_header(sc), params, settings);
@@ -73,7 +64,7 @@ TEST(Verification, RepeatedCycleExpandsToTheModulationSequence) {
 
 TEST(Verification, TruthCompensationDriftsWithinTheNoiseAndUncompensatedIsTenTimesWorse) {
   const Scenario sc = one_hour_verification();
-  const Verification r = verify(sc, sc.truth, declared(sc));
+  const Verification r = verify(sc, sc.truth, test::declared(sc));
   ASSERT_TRUE(r.compensated.ok) << r.compensated.error;
   ASSERT_TRUE(r.uncompensated.ok) << r.uncompensated.error;
   EXPECT_EQ(r.samples, 360000u);  // 1 h at 100 Hz
@@ -100,7 +91,7 @@ TEST(Verification, CalibratedEstimateDriftsWithinTheNoise) {
   ASSERT_TRUE(calibration.ok) << calibration.error;
 
   const Scenario sc = one_hour_verification();
-  const Verification r = verify(sc, calibration.estimate, declared(sc));
+  const Verification r = verify(sc, calibration.estimate, test::declared(sc));
   ASSERT_TRUE(r.compensated.ok) << r.compensated.error;
   print("calibrated", r.compensated);
   EXPECT_LE(r.compensated.summary.drift_m_s, kNoiseBound * r.compensated.summary.predicted_drift_m_s);
@@ -221,7 +212,7 @@ TEST(Verification, ThermalModelFollowsTheTemperatureSampleBySample) {
   Scenario sc = one_hour_verification();
   sc.duration_s = 1200.0;
   sc.path = truncated(sc.path, sc.duration_s);
-  const VerificationSettings vs = declared(sc);
+  const VerificationSettings vs = test::declared(sc);
   const ThermalModel unit = thermal_truth(sc.truth);
   const Verification reference = verify(sc, sc.truth, vs);
   const Verification thermal =
@@ -256,7 +247,7 @@ TEST(Verification, ThermalModelOfALogWithoutTemperatureStaysAtTheReference) {
   Scenario sc = one_hour_verification();
   sc.duration_s = 700.0;
   sc.path = truncated(sc.path, sc.duration_s);
-  const VerificationSettings vs = declared(sc);
+  const VerificationSettings vs = test::declared(sc);
   const ThermalModel unit = thermal_truth(sc.truth);
   Verifier thermal(simulated_header(sc), unit, vs);  // no temperature in the simulated samples
   Verifier reference(simulated_header(sc), unit.at_reference, vs);

@@ -29,15 +29,6 @@ Scenario verification_log(double duration_s, double rate_hz) {
   return sc;
 }
 
-// The noise the simulated unit declares, as rinscal --batch --verify --simulate takes it.
-VerificationSettings declared(const Scenario& sc) {
-  VerificationSettings vs;
-  vs.filter.gyro_arw_rad_sqrt_s = sc.sensors.gyro_arw_rad_sqrt_s;
-  vs.filter.accel_vrw_m_s_sqrt_s = sc.sensors.accel_vrw_m_s_sqrt_s;
-  vs.noise_origin = NoiseOrigin::Unit;
-  return vs;
-}
-
 ImuErrors from_parameter_vector(const ParameterVector& x) {
   ImuErrors e = ImuErrors::from_vector(x.head<kNumCalibParams>());
   e.accel_delay_s = x[kVerifiedParams - 1];
@@ -46,7 +37,7 @@ ImuErrors from_parameter_vector(const ParameterVector& x) {
 
 std::unique_ptr<FreeNavigation> navigation(const Scenario& sc, const ImuErrors& p,
                                            std::optional<ParameterCovariance> covariance) {
-  return std::make_unique<FreeNavigation>(sc.site, sc.rate_hz, p, declared(sc),
+  return std::make_unique<FreeNavigation>(sc.site, sc.rate_hz, p, test::declared(sc),
                                           declared_base_attitude(simulated_header(sc)), covariance);
 }
 
@@ -93,7 +84,7 @@ TEST(VerificationUncertainty, TwoHourLogJudgedAgainstTheCalibrationsUncertainty)
     }
   const ParameterCovariance C = diagonal_covariance(calibration.sigma);
 
-  Verifier honest(simulated_header(sc), calibration.estimate, declared(sc), C);
+  Verifier honest(simulated_header(sc), calibration.estimate, test::declared(sc), C);
   const auto truth = navigation(sc, sc.truth, std::nullopt);
   constexpr int kOffset = idx::GYRO_BIAS - idx::CALIB;  // gyro.bias.x
   ParameterVector offset_value = parameter_vector(calibration.estimate);
@@ -224,7 +215,7 @@ TEST(VerificationUncertainty, PredictionMatchesAMonteCarloOfTheParameterErrors) 
 // nothing to judge against.
 TEST(VerificationUncertainty, ParametersWithoutSigmaCannotBeJudged) {
   const Scenario sc = verification_log(1200.0, 100.0);
-  Verifier verifier(simulated_header(sc), sc.truth, declared(sc));
+  Verifier verifier(simulated_header(sc), sc.truth, test::declared(sc));
   Simulator sim(sc);
   ImuSample s;
   while (sim.next(s)) verifier.push(s);
