@@ -25,17 +25,20 @@ fuzz_targets=$(cd "$root/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# Every core and db test and fuzz corpus but five whose code other tests here
-# run: the accelerometer delay's and the bias drift's full calibrations (each
-# with its model check; the delay state and the check are on by default in
-# every calibrator test), the online calibration (run under ThreadSanitizer
-# below), the shortest path search (the brute-force and determinism tests
-# score the same candidates) and the verification of a calibrated estimate
-# (the truth-compensated verification runs the same navigation): four
-# minutes of the stage.
+# Every core and db test and fuzz corpus but seven whose code other tests
+# here run: the accelerometer delay's and the bias drift's full calibrations
+# (each with its model check; the delay state and the check are on by default
+# in every calibrator test), the online calibration (run under
+# ThreadSanitizer below), the shortest path search (the brute-force and
+# determinism tests score the same candidates), the verification of a
+# calibrated estimate (the truth-compensated verification runs the same
+# navigation), the sigma prediction's maps against the direct recursion (the
+# prediction against the calibrator composes the same maps) and the 2-hour
+# verification against the calibration's uncertainty (the Monte Carlo test
+# propagates the same way): six minutes of the stage.
 # shellcheck disable=SC2086
 run_suite asan "address;undefined" OFF -O2 "." \
-  "^(Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData|OnlineBacktrackingCatchesUpWithLiveData)|PathDesign\\.ShortestMeetsTheLimits|Verification\\.CalibratedEstimateDrifts)" \
+  "^(Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData|OnlineBacktrackingCatchesUpWithLiveData)|PathDesign\\.ShortestMeetsTheLimits|Verification\\.CalibratedEstimateDrifts|SigmaPrediction\\.MapsAreTheDirectRecursion|VerificationUncertainty\\.TwoHourLog)" \
   test_core test_db rinscal_crash_child rinscal_archive_writer $fuzz_targets
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp
 # The threaded tests: core's online calibration and random cancels, the path
