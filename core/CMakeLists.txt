@@ -47,6 +47,7 @@ add_library(rinscal_core STATIC
   # simulation/: the RINS simulator and scenarios
   src/simulation/simulator.cpp
   src/simulation/warm_up_drift.cpp
+  src/simulation/base_vibration.cpp
   src/simulation/temperature_profile.cpp
   src/simulation/gimbal_errors.cpp
   src/simulation/scenario.cpp

@@ -109,11 +109,12 @@ done
 pdftoppm -r 80 -png -singlefile v.pdf "$shots/report-verification"
 
 # From an archived session: a 10-minute calibration archived, then its estimate
-# verified and kept with it. Ten minutes of a short path leave about 1 nmi/h
-# (the gyro biases to ~0.01 deg/h): the 1 nmi/h limit rejects it.
+# verified and kept with it. Ten minutes of a short path leave about 0.8 nmi/h
+# (the gyro biases to ~0.01 deg/h): a 0.5 nmi/h limit rejects it.
 rc=0; "$rinscal" --batch --simulate --path "$root/tests/app/short_path.json" --duration 600 --rate 100 --db archive.sqlite --quiet || rc=$?
 [ "$rc" -le 1 ] || fail "calibration exit $rc"
-expect_exit 1 "$rinscal" --batch --verify --log v.rlog --db archive.sqlite --session 1 --limits loose.json
+echo '{"format": "rinscal-limits/1", "max_drift_nmi_per_h": 0.5}' > half.json
+expect_exit 1 "$rinscal" --batch --verify --log v.rlog --db archive.sqlite --session 1 --limits half.json
 grep -q "archived with session 1" out.txt || fail "not archived: $(cat out.txt)"
 [ "$(sqlite3 archive.sqlite "SELECT session_id || ' ' || verdict || ' ' || json_extract(result_json, '\$.format') FROM verifications")" = "1 fail rinscal-verify/1" ] \
   || fail "archive row: $(sqlite3 archive.sqlite 'SELECT * FROM verifications')"

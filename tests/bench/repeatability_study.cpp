@@ -58,11 +58,12 @@ CalibrationResult calibrate(const Scenario& sc, double meas_v, double meas_p) {
 }  // namespace rinscal
 
 int repeatability_study(int sessions, double rate_hz, double meas_velocity_sigma_m_s,
-                        double meas_position_sigma_m) {
+                        double meas_position_sigma_m, double base_vibration_m_s) {
   using namespace rinscal;
   constexpr double kZ95 = 1.959964;
   Scenario unit = default_scenario();
   unit.rate_hz = rate_hz;
+  unit.base_vibration.velocity_rms_m_s = base_vibration_m_s;
   const CalibVector truth = unit.truth.to_vector();
   std::printf(
       "repeatability: %d sessions of one unit (the default scenario's truth), Table 2, 30 min, %.0f Hz\n",
@@ -72,6 +73,7 @@ int repeatability_study(int sessions, double rate_hz, double meas_velocity_sigma
               meas_velocity_sigma_m_s > 0.0 ? meas_velocity_sigma_m_s : defaults.meas_velocity_sigma_m_s,
               meas_position_sigma_m > 0.0 ? meas_position_sigma_m : defaults.meas_position_sigma_m,
               meas_velocity_sigma_m_s > 0.0 || meas_position_sigma_m > 0.0 ? "" : " (the defaults)");
+  std::printf("base vibration: %g m/s per axis%s\n", base_vibration_m_s, base_vibration_m_s > 0.0 ? "" : " (still)");
   CalibVector sum = CalibVector::Zero(), sum_sq = CalibVector::Zero(), sum_sigma = CalibVector::Zero();
   std::vector<CalibVector> estimates;
   const auto t0 = std::chrono::steady_clock::now();

@@ -5,4 +5,4 @@
 // calibration against its own sigma (repeatability_study.cpp); the
 // measurement noise, when given (> 0), replaces the default's.
 int repeatability_study(int sessions, double rate_hz, double meas_velocity_sigma_m_s,
-                        double meas_position_sigma_m);
+                        double meas_position_sigma_m, double base_vibration_m_s);

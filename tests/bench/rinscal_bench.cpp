@@ -122,7 +122,7 @@ int usage() {
                "[--drift-scale S]\n"
                "       rinscal-bench thermal [--seeds N] [--rate HZ]\n"
                "       rinscal-bench repeatability [--seeds N] [--rate HZ] [--meas-velocity-sigma M_S] "
-               "[--meas-position-sigma M]\n"
+               "[--meas-position-sigma M] [--base-vibration M_S]\n"
                "       rinscal-bench archive [--sessions N ...] [--backend sqlite|pg|both]\n"
                "       rinscal-bench verify\n");
   return 2;
@@ -1020,7 +1020,7 @@ int main(int argc, char** argv) {
                : command == "design" ? 5
                                      : CalibrationSettings{}.rounds;
   double rate = command == "model" || command == "thermal" || command == "repeatability" ? 200.0 : 1000.0,
-         meas_v = 0.0, meas_p = 0.0;
+         meas_v = 0.0, meas_p = 0.0, base_vibration = 0.0;
   std::string only_case, only_variant;
   double drift_scale = 1.0;
   bool with_truth = false;
@@ -1044,6 +1044,8 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--meas-position-sigma") == 0 &&
              (command == "noise" || command == "model" || command == "repeatability"))
       meas_p = std::atof(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--base-vibration") == 0 && command == "repeatability")
+      base_vibration = std::atof(argv[i + 1]);
     else if (std::strcmp(argv[i], "--case") == 0 && command == "model")
       only_case = argv[i + 1];
     else if (std::strcmp(argv[i], "--model") == 0 && command == "model")
@@ -1058,7 +1060,7 @@ int main(int argc, char** argv) {
     return model_study(seeds, rate, only_case, only_variant, drift_scale, meas_v, meas_p);
   if (command == "thermal") return thermal_study(seeds, rate);
   if (command == "repeatability")
-    return seeds >= 2 ? repeatability_study(seeds, rate, meas_v, meas_p) : usage();
+    return seeds >= 2 ? repeatability_study(seeds, rate, meas_v, meas_p, base_vibration) : usage();
   if (command == "rounds") return rounds_study(seeds, rate, rounds);
   if (command == "design") return design_study(seeds, rate, std::max(rounds, CalibrationSettings{}.rounds));
   if (command == "noise") return noise_study(seeds, rate, rounds, meas_v, meas_p, with_truth);

@@ -492,11 +492,12 @@ CalibrationResult Calibrator::Run::finish(End end) {
                                    " above half its prior): it is not a measurement");
   }
   report_arrivals();
-  std::vector<double> mean_nis;
-  for (const PassSummary& p : result_.passes) mean_nis.push_back(p.mean_nis);
+  std::vector<PassNis> nis;
+  for (const PassSummary& p : result_.passes) nis.push_back({p.velocity_nis(), p.position_nis()});
   const NoiseReport& noise = result_.noise;
-  result_.consistency = check_consistency(noise.identified, noise.gyro_arw_rad_sqrt_s,
-                                          noise.accel_vrw_m_s_sqrt_s, mean_nis, kMeasurementRows);
+  result_.consistency =
+      check_consistency(noise.identified, noise.gyro_arw_rad_sqrt_s, noise.accel_vrw_m_s_sqrt_s, nis,
+                        settings_.filter.meas_velocity_sigma_m_s, settings_.filter.meas_position_sigma_m);
   if (result_.ok) {
     progress_.fraction = 1.0;
     if (observer_) observer_->on_progress(progress_);

@@ -110,9 +110,10 @@ bool shows_more_noise(const NoiseIdentification& id, int axis, double filter_noi
 }
 
 Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad_sqrt_s,
-                              double accel_vrw_m_s_sqrt_s, const std::vector<double>& mean_nis, int rows) {
+                              double accel_vrw_m_s_sqrt_s, const std::vector<PassNis>& passes,
+                              double meas_velocity_sigma_m_s, double meas_position_sigma_m) {
   Consistency c;
-  char text[240];
+  char text[400];
   for (int axis = 0; axis < kNumNoiseAxes; ++axis) {
     const double white = id.terms[axis].white.value, sigma = white_noise_sigma(id.terms[axis]);
     const bool gyro = axis < 3;
@@ -126,15 +127,25 @@ Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad
         gyro ? "deg/sqrt(h)" : "ug/sqrt(Hz)", filter * k);
     c.problems.push_back(text);
   }
-  for (std::size_t p = 0; p < mean_nis.size(); ++p) {
-    const double per_row = mean_nis[p] / rows;
-    if (per_row <= kMaxNisPerRow) continue;
-    std::snprintf(
-        text, sizeof text,
-        "pass %zu: the innovations are %.1f times larger than the filter predicts (NIS %.2f per row, at most "
-        "%.1f)",
-        p + 1, std::sqrt(per_row), per_row, kMaxNisPerRow);
-    c.problems.push_back(text);
+  struct Rows {
+    const char* name;
+    double nis, sigma;
+    const char *unit, *field;
+  };
+  for (std::size_t p = 0; p < passes.size(); ++p) {
+    for (const Rows& r : {Rows{"velocity", passes[p].velocity, meas_velocity_sigma_m_s, "m/s", "velocity_sigma_m_s"},
+                          Rows{"position", passes[p].position, meas_position_sigma_m, "m", "position_sigma_m"}}) {
+      if (r.nis <= kMaxNisPerRow) continue;
+      // The measurement noise dominates a row's predicted innovation when
+      // the base moves: its sigma times the ratio is about what the rows hold.
+      std::snprintf(text, sizeof text,
+                    "pass %zu: the %s innovations are %.1f times larger than the filter predicts (NIS %.2f per "
+                    "row, at most %.1f): the base moves more than measurement.%s (%.2g %s) allows; it needs at "
+                    "least %.2g %s",
+                    p + 1, r.name, std::sqrt(r.nis), r.nis, kMaxNisPerRow, r.field, r.sigma, r.unit,
+                    r.sigma * std::sqrt(r.nis), r.unit);
+      c.problems.push_back(text);
+    }
   }
   c.ok = c.problems.empty();
   return c;

@@ -280,6 +280,19 @@ Scenario scenario_from_json(const std::string& text) {
     sc.accel_warm_up = warm_up_drift(warm_up, "accel", "rate_ug_per_h", "amplitude_ug", units::ug(1.0));
   }
   sc.gimbal_errors = gimbal_errors(j);
+  if (j.contains("base_vibration")) {
+    const json& b = section(j, "base_vibration", "scenario", {"velocity_rms_mm_s", "band_hz"});
+    sc.base_vibration.velocity_rms_m_s = 1e-3 * optional_non_negative(b, "velocity_rms_mm_s", "base_vibration");
+    if (b.contains("band_hz")) {
+      const json& band = b["band_hz"];
+      const bool ok = band.is_array() && band.size() == 2 && band[0].is_number() && band[1].is_number() &&
+                      band[0].get<double>() > 0.0 && band[1].get<double>() >= band[0].get<double>() &&
+                      std::isfinite(band[1].get<double>());
+      if (!ok) throw ScenarioError("base_vibration.band_hz: expected [low, high] with 0 < low <= high");
+      sc.base_vibration.low_hz = band[0].get<double>();
+      sc.base_vibration.high_hz = band[1].get<double>();
+    }
+  }
   if (j.contains("temperature")) sc.temperature = temperature_profile(j);
   if (j.contains("thermal")) {
     if (!sc.temperature.known())
@@ -297,6 +310,7 @@ Scenario scenario_from_json(const std::string& text) {
     sc.seeds = {seed("gyro_white"), seed("accel_white"), seed("gyro_bias"), seed("accel_bias")};
     if (seeds.contains("gyro_rrw")) sc.seeds.gyro_rrw = seed("gyro_rrw");
     if (seeds.contains("accel_rrw")) sc.seeds.accel_rrw = seed("accel_rrw");
+    if (seeds.contains("base_vibration")) sc.seeds.base_vibration = seed("base_vibration");
   }
   if (j.contains("unit_serial")) {
     if (!j["unit_serial"].is_string()) throw ScenarioError("unit_serial: expected a string");

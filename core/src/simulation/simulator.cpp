@@ -60,6 +60,7 @@ Simulator::Simulator(Scenario scenario)
                    sc_.seeds.accel_bias, sc_.seeds.accel_rrw) {
   const Mat3 C_e_n0 = dcm_e_n(sc_.site.latitude_rad, sc_.site.longitude_rad);
   C_n0_e_ = C_e_n0.transpose();
+  base_ = BaseVibrationPath(sc_.base_vibration, sc_.seeds.base_vibration);
   C_e_b_ = C_e_n0 * sc_.C_n_b();
   r_e_centre_ = ecef_from_site(sc_.site);
   count_ = static_cast<std::size_t>(std::llround(sc_.duration_s * sc_.rate_hz));
@@ -96,10 +97,17 @@ TruthState Simulator::truth_at(double t) const {
   const Vec3 w_e_ie(0.0, 0.0, wgs84::kOmegaIe);
   s.w_I_iI = C_e_I.transpose() * w_e_ie + w;
   // IMU centre r = r_centre + C_e_I l; the base is fixed in e, so
-  // dr/dt = C_e_I (w x l), d2r/dt2 = C_e_I (w x (w x l) + dw x l).
-  const Vec3 r_e = r_e_centre_ + C_e_I * l;
-  const Vec3 v_e = C_e_I * w.cross(l);
-  const Vec3 a_e = C_e_I * (w.cross(w.cross(l)) + dw.cross(l));
+  // dr/dt = C_e_I (w x l), d2r/dt2 = C_e_I (w x (w x l) + dw x l), plus
+  // the centre's own vibration about the site.
+  Vec3 r_e = r_e_centre_ + C_e_I * l;
+  Vec3 v_e = C_e_I * w.cross(l);
+  Vec3 a_e = C_e_I * (w.cross(w.cross(l)) + dw.cross(l));
+  if (!base_.still()) {
+    const BaseMotion m = base_.at(t);
+    r_e += C_n0_e_.transpose() * m.offset;
+    v_e += C_n0_e_.transpose() * m.velocity;
+    a_e += C_n0_e_.transpose() * m.acceleration;
+  }
   // The IMU moves by centimetres: its geodetic position to first order in
   // the offset is exact to (0.1 m)^2 / R = 2e-9 m.
   const Vec3 d_n = C_n0_e_ * (r_e - r_e_centre_);

@@ -93,16 +93,29 @@ TEST(NoiseIdentification, ConsistencyFailsOnNoiseTheFilterUnderstatesAndOnLargeI
     id.terms[a].white.value = a < 3 ? arw : 3.0 * vrw;  // accelerometers three times the filter's
     id.terms[a].white.sigma = 0.01 * id.terms[a].white.value;
   }
-  const Consistency c = check_consistency(id, arw, vrw, {5.0, 6.0}, 6);
+  const std::vector<PassNis> consistent = {{0.9, 0.05}, {1.0, 0.01}};
+  const Consistency c = check_consistency(id, arw, vrw, consistent, 1e-4, 1e-3);
   ASSERT_EQ(c.problems.size(), 3u);
   EXPECT_FALSE(c.ok);
   EXPECT_EQ(c.problems[0].rfind("accelerometer x: the data show white noise 60", 0), 0u) << c.problems[0];
   // The same noise in the filter, and innovations of a consistent filter: no problem.
-  EXPECT_TRUE(check_consistency(id, arw, 3.0 * vrw, {5.0, 6.0}, 6).ok);
-  // 12 per pass on 6 rows: innovations sqrt(2) times larger than predicted.
-  const Consistency nis = check_consistency(id, arw, 3.0 * vrw, {5.0, 12.0}, 6);
+  EXPECT_TRUE(check_consistency(id, arw, 3.0 * vrw, consistent, 1e-4, 1e-3).ok);
+  // 2 per velocity row: innovations sqrt(2) times larger than predicted,
+  // though the mean over all six rows (1.0) would pass; the measurement
+  // noise that would hold them, 1e-4 sqrt(2) m/s.
+  const Consistency nis = check_consistency(id, arw, 3.0 * vrw, {{0.9, 0.05}, {2.0, 0.0}}, 1e-4, 1e-3);
   ASSERT_EQ(nis.problems.size(), 1u);
-  EXPECT_EQ(nis.problems[0].rfind("pass 2: the innovations are 1.4 times larger", 0), 0u) << nis.problems[0];
+  EXPECT_EQ(nis.problems[0],
+            "pass 2: the velocity innovations are 1.4 times larger than the filter predicts (NIS 2.00 per row, at "
+            "most 1.5): the base moves more than measurement.velocity_sigma_m_s (0.0001 m/s) allows; it needs at "
+            "least 0.00014 m/s");
+  const Consistency position = check_consistency(id, arw, 3.0 * vrw, {{0.5, 4.0}}, 1e-4, 1e-3);
+  ASSERT_EQ(position.problems.size(), 1u);
+  EXPECT_EQ(position.problems[0].rfind("pass 1: the position innovations are 2.0 times larger", 0), 0u)
+      << position.problems[0];
+  EXPECT_NE(position.problems[0].find("measurement.position_sigma_m (0.001 m) allows; it needs at least 0.002 m"),
+            std::string::npos)
+      << position.problems[0];
 }
 
 TEST(NoiseIdentification, AFitThatMissesTheCurveKnowsItsWhiteNoiseByTheRootOfItsMisfitLess) {
@@ -123,10 +136,10 @@ TEST(NoiseIdentification, AFitThatMissesTheCurveKnowsItsWhiteNoiseByTheRootOfIts
   // Misfit 36: 4 f - 2 (1.2 f) = 1.6 f, not beyond doubt above 2 f.
   t.chi2_per_dof = 36.0;
   EXPECT_FALSE(shows_more_noise(id, 0, f));
-  const Consistency c = check_consistency(id, f, 1.0, {}, 6);
+  const Consistency c = check_consistency(id, f, 1.0, {}, 1e-4, 1e-3);
   EXPECT_TRUE(c.ok);
   t.chi2_per_dof = 9.0;
-  const Consistency poor = check_consistency(id, f, 1.0, {}, 6);
+  const Consistency poor = check_consistency(id, f, 1.0, {}, 1e-4, 1e-3);
   ASSERT_EQ(poor.problems.size(), 1u);
   EXPECT_EQ(
       poor.problems[0].rfind(

@@ -98,11 +98,14 @@ TEST(Observability, RotationAboutYLeavesTheTable1PairsCoupled) {
   const ObservabilityResult r = y_axis_only();
   print(r);
   // Table 1: rotating about y, gyro zy with accel yz and accel xz with accel zx
-  // propagate alike; nothing else is coupled, though much is not excited.
+  // propagate alike. Beyond the paper's model, the x size effect with the x
+  // accelerometer bias: at a constant rate w about y the centripetal
+  // w^2 l_x along x is constant, a bias but for the start and the stop.
+  // Nothing else is coupled, though much is not excited.
   const int gzy = idx::GYRO_MATRIX + 4, ayz = idx::ACCEL_MATRIX + 7, axz = idx::ACCEL_MATRIX + 6,
-            azx = idx::ACCEL_MATRIX + 2;
+            azx = idx::ACCEL_MATRIX + 2, lx = idx::INNER_LEVER, bx = idx::ACCEL_BIAS;
   const std::set<std::pair<int, int>> coupled(r.coupled.begin(), r.coupled.end());
-  const std::set<std::pair<int, int>> expected = {{gzy, ayz}, {azx, axz}};
+  const std::set<std::pair<int, int>> expected = {{gzy, ayz}, {azx, axz}, {lx, bx}};
   EXPECT_EQ(coupled, expected);
   EXPECT_NEAR(r.correlation(gzy, ayz), -1.0, 1e-3);
   EXPECT_NEAR(r.correlation(axz, azx), -1.0, 1e-3);

@@ -68,8 +68,12 @@ TEST(SigmaPrediction, IsWhatTheCalibratorReports) {
         // motion, with the dwell found in the data: measured within 0.6 %.
         EXPECT_NEAR(e[i], 1.0, 0.01) << calib_param_names()[i];
         // Lumping 10 measurements into one is optimistic (DesignSettings::
-        // search_dwell_step_s): up to 4 % measured; 8 % and never 2 % pessimistic bound it.
-        EXPECT_GT(k[i], 0.92) << calib_param_names()[i];
+        // search_dwell_step_s): one update of R / 10 a second holds the
+        // velocity as ten of R only while the velocity random walk over the
+        // second (0.2 mm/s at 20 ug/sqrt(Hz)) is small against sqrt(R), 0.3
+        // mm/s by default. Measured 0.73 at worst (0.96 at 1 mm/s); 0.65 and
+        // never 2 % pessimistic bound it.
+        EXPECT_GT(k[i], 0.65) << calib_param_names()[i];
         EXPECT_LT(k[i], 1.02) << calib_param_names()[i];
       }
     }
@@ -138,10 +142,14 @@ TEST(SigmaPrediction, OnTheFortyStatesIsTheFortySixWithTheCoefficientsOff) {
                   std::max((s40 - s46).cwiseQuotient(s46).cwiseAbs().maxCoeff(),
                            (k40 - k46).cwiseQuotient(k46).cwiseAbs().maxCoeff()),
                   (with_prior - s46).cwiseQuotient(s46).cwiseAbs().maxCoeff());
+      // The same equations on 40 and 46 states: rounding, summed in another
+      // order and grown over thousands of updates by the covariance's
+      // conditioning (measured up to 1.2e-9 at the default measurement
+      // noise, 3e-10 at ten times its variance).
       for (int i = 0; i < kNumCalibParams; ++i) {
-        EXPECT_NEAR(s40[i] / s46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
-        EXPECT_NEAR(with_prior[i] / s46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
-        EXPECT_NEAR(k40[i] / k46[i], 1.0, 1e-9) << path.name << " " << calib_param_names()[i];
+        EXPECT_NEAR(s40[i] / s46[i], 1.0, 5e-9) << path.name << " " << calib_param_names()[i];
+        EXPECT_NEAR(with_prior[i] / s46[i], 1.0, 5e-9) << path.name << " " << calib_param_names()[i];
+        EXPECT_NEAR(k40[i] / k46[i], 1.0, 5e-9) << path.name << " " << calib_param_names()[i];
       }
     }
   }

@@ -790,3 +790,63 @@ TEST(Scenario, UnitEffectSectionsAreReadInTheirUnitsAndRefuseBadFields) {
               "truth.timing: give the accelerometer delay as the scenario's timing.accel_delay_us");
   }
 }
+
+// The base vibration's velocity, offset and acceleration are one motion: the
+// accelerometers on a still gimbal feel its acceleration, so the velocity
+// increments of a vibrating base less those of a still one sum to the
+// change of its velocity (to the Coriolis term 2 w_ie x v, below 1e-4 of
+// it), and its samples have the 1-sigma asked.
+TEST(Simulator, BaseVibrationIsFeltAsTheAccelerationOfItsVelocity) {
+  Scenario still = base_scenario(20.0);
+  still.path.steps.clear();
+  still.path.end_s = 20.0;
+  Scenario shaking = still;
+  shaking.base_vibration.velocity_rms_m_s = 1e-4;
+  const std::vector<ImuSample> a = run(still), b = run(shaking);
+  const BaseVibrationPath base(shaking.base_vibration, shaking.seeds.base_vibration);
+  Vec3 felt = Vec3::Zero();
+  double sum_square = 0.0;
+  int points = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    felt += b[i].dv_m_s - a[i].dv_m_s;  // I = n on the static ENU base
+    if ((i + 1) % 50 != 0) continue;
+    const Vec3 expected = base.at(b[i].t_s).velocity - base.at(0.0).velocity;
+    EXPECT_NEAR((felt - expected).norm(), 0.0, 1e-4 * 1e-4 + 1e-12) << "at t = " << b[i].t_s;
+    sum_square += base.at(b[i].t_s).velocity.squaredNorm();
+    ++points;
+  }
+  // 1200 samples of three axes, 20 s over tones of 1 Hz and up: the
+  // mean square is within 25 % of 3 sigma^2 (the tones' few cycles at the
+  // low end are what spread it).
+  EXPECT_NEAR(std::sqrt(sum_square / points / 3.0) / 1e-4, 1.0, 0.25);
+  // The offset's and the velocity's central differences over 2 us (their
+  // error h^2 w^2 / 6 relative, 1e-9 at 30 Hz).
+  const BaseMotion m = base.at(1.0), before = base.at(1.0 - 1e-6), after = base.at(1.0 + 1e-6);
+  EXPECT_NEAR(((after.offset - before.offset) / 2e-6 - m.velocity).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(((after.velocity - before.velocity) / 2e-6 - m.acceleration).norm(), 0.0, 1e-10);
+}
+
+TEST(Scenario, BaseVibrationIsReadInMmPerSecondAndRefusesBadFields) {
+  nlohmann::json j = nlohmann::json::parse(std::string(embedded_resource("scenarios/default.json")));
+  j["base_vibration"] = {{"velocity_rms_mm_s", 0.05}, {"band_hz", {2.0, 40.0}}};
+  j["seeds"]["base_vibration"] = 77u;
+  const Scenario sc = scenario_from_json(j.dump());
+  EXPECT_DOUBLE_EQ(sc.base_vibration.velocity_rms_m_s, 5e-5);
+  EXPECT_EQ(sc.base_vibration.low_hz, 2.0);
+  EXPECT_EQ(sc.base_vibration.high_hz, 40.0);
+  EXPECT_EQ(sc.seeds.base_vibration, 77u);
+  auto error_of = [&](const nlohmann::json& value) {
+    nlohmann::json bad = j;
+    bad["base_vibration"] = value;
+    try {
+      scenario_from_json(bad.dump());
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of({{"velocity_rms_mm_s", -1}}), "base_vibration.velocity_rms_mm_s: must not be negative");
+  EXPECT_EQ(error_of({{"band_hz", {30, 1}}}), "base_vibration.band_hz: expected [low, high] with 0 < low <= high");
+  EXPECT_EQ(error_of({{"velocity_rms_m_s", 1e-4}}),
+            "base_vibration.velocity_rms_m_s: unknown field (expected velocity_rms_mm_s, band_hz)");
+}

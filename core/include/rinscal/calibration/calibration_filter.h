@@ -39,8 +39,13 @@ const char* calibration_state_name(int state);
 struct FilterSettings {
   double filter_rate_hz = 100.0;      // covariance time updates
   double measurement_rate_hz = 10.0;  // zero-velocity + known-position updates
-  double meas_velocity_sigma_m_s = 1e-3;
-  double meas_position_sigma_m = 1e-2;
+  // The rotation centre at rest at the site, to what a stand's base moves
+  // by: sized for a base vibrating by up to 0.3 mm/s per axis (a lab floor
+  // of VC-A, 50 um/s, is well inside it). A base moving more shows in the
+  // velocity rows' NIS, which the consistency check bounds (docs/filter.md,
+  // "Measurement noise").
+  double meas_velocity_sigma_m_s = 3e-4;
+  double meas_position_sigma_m = 3e-3;
   // Process noise: white rate and specific-force noise of the sensors.
   double gyro_arw_rad_sqrt_s = 0.0;
   double accel_vrw_m_s_sqrt_s = 0.0;

@@ -82,18 +82,28 @@ struct Consistency {
 
 // The innovations of a consistent filter are no larger than it predicts: the
 // mean normalised innovation squared per measurement row is at most 1 (less
-// when the measurement noise is sized above the base's, as the defaults are,
-// docs/filter.md). Above this a pass is inconsistent.
+// when the measurement noise is sized above the base's motion,
+// docs/filter.md). Above this a pass is inconsistent, checked on the
+// velocity rows and on the position rows apart: the zero-velocity rows are
+// what a vibrating base shows in, and averaged with the position rows (which
+// read near 0) they would hide it.
 inline constexpr double kMaxNisPerRow = 1.5;
 // The white noise the data show must not exceed the filter's by more than
 // this factor at 2 sigma of the identification.
 inline constexpr double kMaxNoiseExcess = 1.25;
 inline constexpr double kMaxNoiseExcessPoorFit = 2.0;
 
+// One pass's mean NIS per row: of the three velocity rows, of the three position rows.
+struct PassNis {
+  double velocity = 0.0, position = 0.0;
+};
+
 // Checks, per triad, the filter's white noise against what the data show
-// (where the fit describes the curve), and every pass's NIS per row.
-// rows: measurement rows (6); mean_nis: one per pass.
+// (where the fit describes the curve), and every pass's NIS per row against
+// the measurement noise the filter assumed (named in the problem, with the
+// size the innovations ask for).
 Consistency check_consistency(const NoiseIdentification& identified, double gyro_arw_rad_sqrt_s,
-                              double accel_vrw_m_s_sqrt_s, const std::vector<double>& mean_nis, int rows);
+                              double accel_vrw_m_s_sqrt_s, const std::vector<PassNis>& passes,
+                              double meas_velocity_sigma_m_s, double meas_position_sigma_m);
 
 }  // namespace rinscal

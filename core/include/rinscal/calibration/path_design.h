@@ -89,8 +89,10 @@ struct DesignSettings {
   int starts = 3;       // hill climbs per session length
   int iterations = 80;  // per climb
   int candidates = 16;  // mutations scored per iteration
-  // Scoring in the search lumps dwells into steps this long (about 3 %
-  // optimistic at 1 s against the calibrator's cadence, tests); the result
+  // Scoring in the search lumps dwells into steps this long (up to 27 %
+  // optimistic at 1 s against the calibrator's cadence with the default
+  // measurement noise, tests: the velocity random walk over a second is not
+  // small against it; 0.1 s is the calibrator's own cadence); the result
   // is scored at the prediction's own step. The search's predictor keeps a
   // whole dwell's map (SigmaPredictor), so the calibrator's cadence costs
   // the search no more than a coarser step, and its scores are the result's.

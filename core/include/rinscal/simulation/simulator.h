@@ -17,6 +17,7 @@
 #include "rinscal/nav/earth.h"
 #include "rinscal/nav/imu.h"
 #include "rinscal/nav/thermal.h"
+#include "rinscal/simulation/base_vibration.h"
 #include "rinscal/simulation/gimbal_errors.h"
 #include "rinscal/simulation/temperature_profile.h"
 #include "rinscal/simulation/warm_up_drift.h"
@@ -68,6 +69,7 @@ std::vector<GaussMarkovTerm> bias_instability_terms(BiasModel model, double inst
 
 // One seed per noise source, so changing one leaves the others as they were.
 // The random-walk seeds default to the white seeds with the top bit flipped,
+// the base vibration's to the gyro bias seed with it flipped,
 // so that four-seed initialisations ({w, a, g, b}, seeds_from_base(),
 // scenario files without them) still give every source a seed of its own.
 struct NoiseSeeds {
@@ -75,6 +77,7 @@ struct NoiseSeeds {
   std::uint64_t gyro_white = 1, accel_white = 2, gyro_bias = 3, accel_bias = 4;
   std::uint64_t gyro_rrw = gyro_white ^ kRandomWalkSeedBit;
   std::uint64_t accel_rrw = accel_white ^ kRandomWalkSeedBit;
+  std::uint64_t base_vibration = gyro_bias ^ kRandomWalkSeedBit;
 };
 
 // When the accelerometers sample against the gyros: the velocity increment
@@ -94,6 +97,7 @@ struct Scenario {
   SensorTiming timing;
   WarmUpDrift gyro_warm_up, accel_warm_up;
   GimbalErrors gimbal_errors;
+  BaseVibration base_vibration;
   // The true parameters; with a thermal truth, those at thermal.reference_c.
   ImuErrors truth;
   // The unit's temperature, which the samples carry (None: they carry none).
@@ -160,6 +164,7 @@ class Simulator {
   Mat3 C_e_b_;
   Vec3 r_e_centre_;
   Mat3 C_n0_e_;
+  BaseVibrationPath base_;
   std::size_t count_ = 0, index_ = 0;
   // at_node(weight, x, truth_at(x)) at each node x of the quadrature over [t0, t1].
   template <typename AtNode>
