@@ -60,6 +60,7 @@ add_library(rinscal_core STATIC
   src/calibration/campaign.cpp
   src/calibration/acceptance.cpp
   src/calibration/unit_history.cpp
+  src/calibration/fleet.cpp
   src/calibration/noise_identification.cpp
   src/calibration/model_check.cpp
   src/calibration/thermal_fit.cpp

@@ -23,6 +23,7 @@ rinscal_gtest(test_core
   calibration/test_faults.cpp
   calibration/test_acceptance.cpp
   calibration/test_unit_history.cpp
+  calibration/test_fleet.cpp
   calibration/test_thermal_fit.cpp
   calibration/test_noise_identification.cpp
   io/test_imu_csv.cpp
