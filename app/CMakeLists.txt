@@ -21,6 +21,7 @@ add_library(rinscal_batch STATIC
   batch/jobs/list_sessions_job.cpp
   batch/jobs/push_job.cpp
   batch/jobs/unit_history_job.cpp
+  batch/jobs/fleet_job.cpp
   batch/jobs/thermal_fit_job.cpp
   batch/jobs/path_job.cpp
   batch/jobs/design_job.cpp

@@ -13,6 +13,7 @@ add_library(rinscal_db STATIC
   src/sha256.cpp
   src/sqlite_info.cpp
   src/unit_history.cpp
+  src/fleet.cpp
   src/thermal_campaign.cpp
 )
 target_include_directories(rinscal_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

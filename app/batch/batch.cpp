@@ -106,10 +106,11 @@ std::vector<QCommandLineOption> optionTable() {
       {"quiet", QStringLiteral("Print only errors."), nullptr},
       // Archive
       {"db",
-       QStringLiteral("Archive the run in this SQLite file, or the shared archive"
-                      " postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE] (the password from"
-                      " PGPASSWORD or ~/.pgpass, never the URL); default for --list-sessions, --unit-history "
-                      "and --thermal-fit: %1.")
+       QStringLiteral(
+           "Archive the run in this SQLite file, or the shared archive"
+           " postgresql://USER@HOST:PORT/DBNAME[?host=/socket/dir&sslmode=MODE] (the password from"
+           " PGPASSWORD or ~/.pgpass, never the URL); default for --list-sessions, --unit-history, "
+           "--fleet and --thermal-fit: %1.")
            .arg(db::Archive::defaultPath()),
        "FILE|URL"},
       {"station", QStringLiteral("The station the archive records new sessions by (default: the host name)."),
@@ -172,6 +173,13 @@ std::vector<QCommandLineOption> optionTable() {
        QStringLiteral("Print every parameter of this unit over its archived sessions and its repeatability"
                       " (--db; --csv writes the table, --report the PDF), then exit."),
        "SERIAL"},
+      {"fleet",
+       QStringLiteral("Print each parameter over the units of --db, each unit by its latest accepted session:"
+                      " the median, the robust sd and the units that stand out (beyond 3.5 robust sd);"
+                      " --model M for one model's units, --json writes rinscal-fleet/1; then exit."),
+       nullptr},
+      {"model", QStringLiteral("--fleet: only the units of this model (as the archive's units record it)."),
+       "M"},
       {"thermal-fit",
        QStringLiteral("Fit the --unit's thermal model over its accepted sessions in --db (each parameter a"
                       " polynomial in temperature, weighted by each session's sigma), print it, write"
@@ -241,6 +249,7 @@ const Job kJobs[] = {
     {"thermal", runThermal},
     {"db-push", runDbPush},
     {"unit-history", runUnitHistory},
+    {"fleet", runFleet},
     {"design-path", runDesignPath},
     {"design-campaign", runDesignCampaign},
     {"thermal-fit", runThermalFit},
@@ -307,6 +316,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "Archive:      rinscal --batch --db-push STATION.sqlite --db postgresql://USER@HOST:PORT/DBNAME\n"
           "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
           "OUT.pdf]\n"
+          "              rinscal --batch --fleet [--db FILE|URL] [--model M] [--json OUT.json]\n"
           "Thermal fit:  rinscal --batch --thermal-fit --unit SERIAL [--db FILE|URL] [--order auto|1|2]\n"
           "                [--reference-c C] [--save-thermal OUT.json] [--report OUT.pdf]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"

@@ -18,6 +18,7 @@ int runThermal(const Options& options);         // --thermal           (thermal_
 int runDeviceJob(const Options& options);       // --device            (device_job.cpp)
 int runDbPush(const Options& options);          // --db-push           (push_job.cpp)
 int runUnitHistory(const Options& options);     // --unit-history      (unit_history_job.cpp)
+int runFleet(const Options& options);           // --fleet             (fleet_job.cpp)
 int runDesignPath(const Options& options);      // --design-path       (design_job.cpp)
 int runDesignCampaign(const Options& options);  // --design-campaign   (campaign_job.cpp)
 int runThermalFit(const Options& options);      // --thermal-fit       (thermal_fit_job.cpp)

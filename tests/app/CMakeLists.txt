@@ -169,3 +169,8 @@ set_tests_properties(app.thermal_use PROPERTIES TIMEOUT 120)
 # The emulator's timed faults: which fires at which emulated time.
 rinscal_gtest(test_fault_schedule test_fault_schedule.cpp)
 target_link_libraries(test_fault_schedule PRIVATE rinscal_emulator)
+
+# The fleet view: a lot of simulated units with one planted outlier, named by --fleet (jq, sqlite3).
+add_test(NAME app.batch_fleet
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fleet.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/fleet)
+set_tests_properties(app.batch_fleet PROPERTIES TIMEOUT 300)
