@@ -72,6 +72,8 @@ add_library(rinscal_ui STATIC
   src/archive/archive_browser.cpp
   include/rinscal/ui/archive/unit_history_view.h
   src/archive/unit_history_view.cpp
+  include/rinscal/ui/archive/fleet_view.h
+  src/archive/fleet_view.cpp
   ${PROJECT_SOURCE_DIR}/resources/rinscal.qrc
 )
 target_include_directories(rinscal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1292,6 +1292,11 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
         <source>Comparison</source>
         <translation>比较</translation>
     </message>
+    <message>
+        <source>Fleet</source>
+        <comment>the archive&apos;s units as a production lot</comment>
+        <translation>批次</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AxisDelegate</name>
@@ -1919,6 +1924,88 @@ This cannot be undone; the deletion is recorded in the audit trail.</source>
     <message>
         <source>stopped by the operator</source>
         <translation>已被操作员停止</translation>
+    </message>
+</context>
+<context>
+    <name>rinscal::ui::FleetView</name>
+    <message>
+        <source>Refresh</source>
+        <translation>刷新</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <comment>the model of RINS unit</comment>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <comment>of measure</comment>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Median</source>
+        <translation>中位数</translation>
+    </message>
+    <message>
+        <source>Robust sd</source>
+        <translation>稳健标准差</translation>
+    </message>
+    <message>
+        <source>Typical 1σ</source>
+        <translation>典型 1σ</translation>
+    </message>
+    <message>
+        <source>Stand out (z)</source>
+        <translation>离群产品（z）</translation>
+    </message>
+    <message>
+        <source>Each unit by its latest accepted session. A unit stands out where it lies more than %1 robust standard deviations from the median (the modified z-score of Iglewicz and Hoaglin); the robust sd is 1.4826 × the median absolute deviation, never less than the typical unit 1σ.</source>
+        <translation>每台产品取其最近一次验收合格的会话。偏离中位数超过 %1 个稳健标准差的产品即为离群（Iglewicz 与 Hoaglin 的修正 z 分数）；稳健标准差为 1.4826 × 中位数绝对偏差，且不小于产品的典型 1σ。</translation>
+    </message>
+    <message>
+        <source>All models</source>
+        <translation>全部型号</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <comment>a unit without a model</comment>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <source>No archive open.</source>
+        <translation>未打开档案。</translation>
+    </message>
+    <message>
+        <source>The fleet cannot be read: %1</source>
+        <translation>无法读取批次：%1</translation>
+    </message>
+    <message>
+        <source>No unit has an accepted session with a sigma.</source>
+        <translation>没有产品具有带 σ 的验收合格会话。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n unit(s), each by its latest accepted session.</source>
+        <translation>
+            <numerusform>%n 台产品，每台取其最近一次验收合格的会话。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No unit stands out.</source>
+        <translation>没有离群产品。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n unit(s) stand out: %1</source>
+        <translation>
+            <numerusform>%n 台产品离群：%1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not counted, no accepted session with a sigma: %1</source>
+        <translation>未计入（无带 σ 的验收合格会话）：%1</translation>
     </message>
 </context>
 <context>

@@ -2,16 +2,23 @@
 // shows the first page of the list, reads the next when the table scrolls to
 // its end, and so on to the last session, each once and newest first; the
 // unit filter starts again from its first page; the unit history is read
-// when its tab is shown, not when the archive opens.
+// when its tab is shown, not when the archive opens. The Fleet tab over a lot
+// of nine units, one with a planted gyro bias, names that unit.
 #include <QComboBox>
+#include <QLabel>
 #include <QSet>
 #include <QSortFilterProxyModel>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <random>
+
+#include "gui_test_support.h"
 
 #include "rinscal/ui/archive/archive_browser.h"
+#include "rinscal/ui/archive/fleet_view.h"
 #include "rinscal/ui/archive/unit_history_view.h"
 #include "rinscal/ui/window/dialog_provider.h"
 
@@ -118,6 +125,62 @@ class TestArchiveBrowser : public QObject {
     tabs->setCurrentWidget(browser.unitHistory());
     QVERIFY(browser.unitHistory()->history());
     QCOMPARE(browser.unitHistory()->unitCombo()->currentText(), QStringLiteral("RINS-A"));
+  }
+
+  // LOT-1..LOT-9 of model RINS-A, each an accepted session whose every
+  // parameter is N(0, sigma), sigma 1 user unit; LOT-7's gyro x bias 10 sigma
+  // off; LOT-10 of model RINS-B.
+  void fleetNamesThePlantedOutlier() {
+    db::Archive lot;
+    QCOMPARE(lot.open(dir_.filePath(QStringLiteral("lot.sqlite"))), QString());
+    std::mt19937_64 rng(33);
+    std::normal_distribution<double> noise;
+    const int gx = 6;  // gyro.bias.x in state order
+    QCOMPARE(QString::fromLatin1(calib_param_names()[gx]), QStringLiteral("gyro.bias.x"));
+    for (int u = 1; u <= 10; ++u) {
+      const QString serial = QStringLiteral("LOT-%1").arg(u);
+      QVERIFY(lot.ensureUnit(serial, u == 10 ? QStringLiteral("RINS-B") : QStringLiteral("RINS-A")));
+      db::NewSession s;
+      s.unitSerial = serial;
+      const std::optional<qint64> id = lot.createSession(s);
+      QVERIFY(id);
+      CalibVector value, sigma;
+      for (int p = 0; p < kNumCalibParams; ++p) {
+        sigma[p] = calib_param_units()[p].si_per_unit;
+        value[p] = noise(rng) * sigma[p];
+      }
+      if (u == 7) value[gx] += 10.0 * sigma[gx];
+      QVERIFY(lot.addParameterSet(*id, db::ParameterKind::Estimate,
+                                  {ImuErrors::from_vector(value), ImuErrors::from_vector(sigma)}, true));
+      QVERIFY(lot.storeAcceptance(*id, QStringLiteral("{}"), true, QStringLiteral("{}")));
+      QVERIFY(lot.finishSession(*id, db::SessionState::Complete));
+    }
+    ArchiveBrowser browser(&dialogs_);
+    browser.resize(900, 700);
+    browser.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&browser));
+    browser.setArchive(&lot);
+    FleetView* fleet = browser.fleet();
+    QVERIFY(!fleet->fleet());  // read when its tab is shown
+    auto* tabs = browser.findChild<QTabWidget*>(QStringLiteral("archiveTabs"));
+    tabs->setCurrentWidget(fleet);
+    QVERIFY(fleet->fleet());
+    QCOMPARE(fleet->fleet()->units.size(), 10);
+    const QString row = fleet->table()->item(gx, FleetView::StandOut)->text();
+    QVERIFY2(row.startsWith(QStringLiteral("LOT-7 (+")), qPrintable(row));
+    QVERIFY2(fleet->summary()->text().contains(QStringLiteral("1 unit(s) stand out: LOT-7 (gyro.bias.x)")),
+             qPrintable(fleet->summary()->text()));
+    for (int p = 0; p < kNumCalibParams; ++p)
+      if (p != gx) QCOMPARE(fleet->table()->item(p, FleetView::StandOut)->text(), QString());
+    browser.grab().save(test::screenshotPath(QStringLiteral("archive_fleet")));
+
+    QComboBox* model = fleet->modelCombo();
+    QCOMPARE(model->count(), 3);  // all, RINS-A, RINS-B
+    model->setCurrentIndex(model->findData(QStringLiteral("RINS-B")));
+    QVERIFY(fleet->showFleet());
+    QCOMPARE(fleet->fleet()->units.size(), 1);
+    QVERIFY2(fleet->summary()->text().contains(QStringLiteral("No unit stands out.")),
+             qPrintable(fleet->summary()->text()));
   }
 };
 

@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "rinscal/report/calibration_text.h"
+#include "rinscal/ui/archive/fleet_view.h"
 #include "rinscal/ui/archive/unit_history_view.h"
 #include "rinscal/ui/calibration/results_view.h"
 #include "rinscal/ui/common/fixed_pitch_font.h"
@@ -402,6 +403,8 @@ ArchiveBrowser::ArchiveBrowser(DialogProvider* dialogs, QWidget* parent)
   tabs_->setObjectName(QStringLiteral("archiveTabs"));
   tabs_->addTab(lower, tr("Comparison"));
   tabs_->addTab(history_, tr("Unit history"));
+  fleet_ = new FleetView(this);
+  tabs_->addTab(fleet_, tr("Fleet", "the archive's units as a production lot"));
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(upper);
   split->addWidget(tabs_);
@@ -436,6 +439,7 @@ void ArchiveBrowser::refresh() {
   location_->setText(open ? archive_->path() : QString());
   for (QPushButton* b : {open_, compare_, delete_, historyButton_}) b->setEnabled(open);
   history_->setArchive(archive_);
+  fleet_->setArchive(archive_);
   if (!open) {
     model_->clear();
     return;

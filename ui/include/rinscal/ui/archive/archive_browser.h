@@ -6,6 +6,7 @@
 // plots from the stored history; two sessions' parameter sets compare side by
 // side (difference per parameter in user units, highlighted beyond the change
 // limit); deleting asks first and is recorded in the audit trail by the archive.
+// Below, a unit's history, and the fleet: the units that stand out of the lot.
 
 #include <QAbstractTableModel>
 #include <QList>
@@ -28,6 +29,7 @@ class QTabWidget;
 namespace rinscal::ui {
 
 class DialogProvider;
+class FleetView;
 class UnitHistoryView;
 
 class SessionListModel : public QAbstractTableModel {
@@ -142,6 +144,7 @@ class ArchiveBrowser : public QWidget {
   // The archive's file or URL; editing it and pressing Open asks for another (archiveRequested).
   QLineEdit* archiveLocation() const { return location_; }
   UnitHistoryView* unitHistory() const { return history_; }
+  FleetView* fleet() const { return fleet_; }
   QComboBox* unitFilter() const { return unit_; }
 
  public Q_SLOTS:
@@ -175,6 +178,7 @@ class ArchiveBrowser : public QWidget {
   QLineEdit* location_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   UnitHistoryView* history_ = nullptr;
+  FleetView* fleet_ = nullptr;
   QPushButton* historyButton_ = nullptr;
   QComboBox* unit_ = nullptr;
   QLineEdit* text_ = nullptr;
