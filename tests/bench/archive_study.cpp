@@ -16,7 +16,9 @@
 // widget offscreen (setArchive until its first rows, a scroll to the end of
 // what it has read, the unit filter), Archive::listSessions of one unit
 // (--list-sessions --unit), loadUnitHistory of the 500-session unit
-// (--unit-history), pushSessions of a station file of 1,000 new sessions
+// (--unit-history), loadFleet (--fleet; every unit found on the first pages,
+// and with a unit of no session added, which reads every page), pushSessions of a station file of 1,000 new
+// sessions
 // (--db-push), and the bytes per session. "Before": the statements of schema
 // 6 as released, on the schema-6 indexes, in a transaction rolled back at
 // the end (both databases undo DDL), so the archive is the same for both.
@@ -51,6 +53,7 @@
 #include "rinscal/db/archive.h"
 #include "rinscal/db/archive_push.h"
 #include "rinscal/db/calibration_history.h"
+#include "rinscal/db/fleet.h"
 #include "rinscal/db/history_blob.h"
 #include "rinscal/db/unit_history.h"
 #include "rinscal/gimbal/path.h"
@@ -344,6 +347,8 @@ struct Figures {
   double apiMsPerSession = 0, fillS = 0;
   double openMs = 0, scrollMs = 0, unitFilterMs = 0, listUnitMs = 0, historyMs = 0, pushS = 0;
   int firstRows = 0, rowsAfterScroll = 0, unitRows = 0, historySessions = 0, pushed = 0;
+  double fleetMs = 0, fleetAllPagesMs = 0;
+  int fleetUnits = 0;
   double oldOpenMs = 0, oldUnitFilterMs = 0, oldListUnitMs = 0, oldHistoryMs = 0;
   double bytesPerSession = 0, historyBytesPerSession = 0;
 };
@@ -431,6 +436,14 @@ Figures measure(const QString& location, int n, const QString& scratch) {
   const auto h = db::loadUnitHistory(a, kBusyUnit, &why);
   f.historyMs = ms_since(t0);
   f.historySessions = h ? static_cast<int>(h->sessions.size()) : -1;
+  t0 = Clock::now();
+  const auto fleet = db::loadFleet(a, std::nullopt, &why);
+  f.fleetMs = ms_since(t0);
+  f.fleetUnits = fleet ? static_cast<int>(fleet->units.size()) : -1;
+  a.ensureUnit(QStringLiteral("RINS-NONE"));  // never found: the fleet reads every page
+  t0 = Clock::now();
+  db::loadFleet(a, std::nullopt, &why);
+  f.fleetAllPagesMs = ms_since(t0);
   {
     Raw raw(location);
     if (raw.server()) {
@@ -484,6 +497,10 @@ void print(const char* backend, int n, const Figures& f) {
               f.oldListUnitMs, f.listUnitMs, f.unitRows);
   std::printf("  %-44s %9.1f ms  %9.1f ms   (%d sessions)\n", "--unit-history (500 sessions)", f.oldHistoryMs,
               f.historyMs, f.historySessions);
+  std::printf("  %-44s %12s %9.1f ms   (%d units, each found on the first pages)\n", "--fleet", "-",
+              f.fleetMs, f.fleetUnits);
+  std::printf("  %-44s %12s %9.1f ms   (a unit without a session: all %d pages of 500)\n",
+              "--fleet, every page read", "-", f.fleetAllPagesMs, (n + 499) / 500);
   std::printf("  %-44s %12s %9.1f s    (%d copied, %.2f ms each)\n", "--db-push of 1,000 new sessions", "-",
               f.pushS, f.pushed, f.pushS * 1000.0 / std::max(1, f.pushed));
   std::printf("  %-44s %12s %9.0f B    (history blobs of %d points: %.0f B of it)\n", "size per session", "-",

@@ -9,6 +9,7 @@ add_executable(test_db
   test_archive_faults.cpp
   test_history_blob.cpp
   test_provenance.cpp
+  test_fleet.cpp
 )
 find_package(SQLite3 REQUIRED)  # the lock test's second program uses SQLite directly
 target_link_libraries(test_db PRIVATE rinscal_db GTest::gtest SQLite::SQLite3)
@@ -42,5 +43,5 @@ add_test(NAME db.pg_server_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pg_clus
 set_tests_properties(db.pg_server_start PROPERTIES FIXTURES_SETUP pg_server)
 set_tests_properties(db.pg_server_stop PROPERTIES FIXTURES_CLEANUP pg_server)
 set(RINSCAL_TEST_PG_URL "postgresql://rinscal@localhost:5433/postgres?host=${pg_dir}" CACHE INTERNAL "")
-gtest_discover_tests(test_db DISCOVERY_TIMEOUT 60 TEST_PREFIX "pg." TEST_FILTER "ArchiveTest.*:CrashSafety.*:ArchiveServer.*"
+gtest_discover_tests(test_db DISCOVERY_TIMEOUT 60 TEST_PREFIX "pg." TEST_FILTER "ArchiveTest.*:FleetTest.*:CrashSafety.*:ArchiveServer.*"
   PROPERTIES TIMEOUT 600 ENVIRONMENT "RINSCAL_TEST_PG=${RINSCAL_TEST_PG_URL}" FIXTURES_REQUIRED pg_server)
