@@ -49,6 +49,8 @@ add_library(rinscal_report STATIC
   src/allan_plot.cpp
   include/rinscal/report/unit_history_plot.h
   src/unit_history_plot.cpp
+  include/rinscal/report/fleet_plot.h
+  src/fleet_plot.cpp
   src/session_points.h
   src/session_points.cpp
   include/rinscal/report/thermal_plot.h

@@ -1150,6 +1150,26 @@ Warning: </source>
         <source>%1 of %2 parameters outside the limits, %3 only by the guard band (rows FAIL Δ+%4σ).</source>
         <translation>%2 个参数中有 %1 个超出限值，其中 %3 个仅因保护带超出（“不合格 Δ+%4σ”行）。</translation>
     </message>
+    <message>
+        <source>median ± %1 × robust sd</source>
+        <translation>中位数 ± %1 × 稳健标准差</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>中位数</translation>
+    </message>
+    <message>
+        <source>unit ± 1σ</source>
+        <translation>产品 ± 1σ</translation>
+    </message>
+    <message>
+        <source>stands out</source>
+        <translation>离群</translation>
+    </message>
+    <message>
+        <source>Each unit&apos;s value with its 1σ bar; dashed, the median; shaded, the median ± %1 × the robust sd, beyond which a unit stands out (red).</source>
+        <translation>各产品的值及其 1σ 误差棒；虚线为中位数；阴影为中位数 ± %1 × 稳健标准差，超出者为离群产品（红色）。</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>

@@ -3,7 +3,10 @@
 // its end, and so on to the last session, each once and newest first; the
 // unit filter starts again from its first page; the unit history is read
 // when its tab is shown, not when the archive opens. The Fleet tab over a lot
-// of nine units, one with a planted gyro bias, names that unit.
+// of nine units, one with a planted gyro bias, names that unit and plots it
+// apart.
+#include <qwt_plot_curve.h>
+
 #include <QComboBox>
 #include <QLabel>
 #include <QSet>
@@ -17,6 +20,7 @@
 
 #include "gui_test_support.h"
 
+#include "rinscal/report/fleet_plot.h"
 #include "rinscal/ui/archive/archive_browser.h"
 #include "rinscal/ui/archive/fleet_view.h"
 #include "rinscal/ui/archive/unit_history_view.h"
@@ -156,7 +160,7 @@ class TestArchiveBrowser : public QObject {
       QVERIFY(lot.finishSession(*id, db::SessionState::Complete));
     }
     ArchiveBrowser browser(&dialogs_);
-    browser.resize(900, 700);
+    browser.resize(900, 1000);
     browser.show();
     QVERIFY(QTest::qWaitForWindowExposed(&browser));
     browser.setArchive(&lot);
@@ -172,6 +176,18 @@ class TestArchiveBrowser : public QObject {
              qPrintable(fleet->summary()->text()));
     for (int p = 0; p < kNumCalibParams; ++p)
       if (p != gx) QCOMPARE(fleet->table()->item(p, FleetView::StandOut)->text(), QString());
+    QCOMPARE(fleet->parameter(), gx);  // the first row where a unit stands out is plotted
+    QVERIFY(fleet->plot());
+    // The plot: LOT-7 apart (red), the other nine within the band.
+    const auto points = [&](const QString& title) {
+      for (QwtPlotItem* item : fleet->plot()->itemList(QwtPlotItem::Rtti_PlotCurve))
+        if (item->title().text() == title)
+          return static_cast<int>(static_cast<QwtPlotCurve*>(item)->dataSize());
+      return 0;
+    };
+    QCOMPARE(points(QStringLiteral("stands out")), 1);
+    QCOMPARE(points(QStringLiteral("unit \u00b1 1\u03c3")), 9);
+    QTest::qWait(50);  // the plot laid out before the screenshot
     browser.grab().save(test::screenshotPath(QStringLiteral("archive_fleet")));
 
     QComboBox* model = fleet->modelCombo();

@@ -5,9 +5,13 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QSplitter>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+
+#include "rinscal/report/fleet_plot.h"
 
 namespace rinscal::ui {
 namespace {
@@ -49,14 +53,26 @@ FleetView::FleetView(QWidget* parent) : QWidget(parent) {
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setAlternatingRowColors(true);
 
+  auto* plotHolder = new QWidget(this);
+  plotArea_ = new QVBoxLayout(plotHolder);
+  plotArea_->setContentsMargins(0, 0, 0, 0);
+  // The splitter lays out before the first plot exists: without a height of
+  // its own the plot's pane would start closed.
+  plotHolder->setMinimumHeight(220);
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->addWidget(plotHolder);
+  split->addWidget(table_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
   auto* v = new QVBoxLayout(this);
   v->setContentsMargins(0, 0, 0, 0);
   v->addLayout(top);
   v->addWidget(summary_);
-  v->addWidget(table_, 1);
+  v->addWidget(split, 1);
 
   connect(model_, QOverload<int>::of(&QComboBox::activated), this, [this] { showFleet(); });
   connect(reload, &QPushButton::clicked, this, &FleetView::showFleet);
+  connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) { showParameter(row); });
 }
 
 void FleetView::setArchive(const db::Archive* archive) {
@@ -120,11 +136,29 @@ bool FleetView::showFleet() {
       summary_->setText(text);
     }
   }
-  fillTable();
+  const int first = fillTable();
+  showParameter(first >= 0 ? first : parameter_);
   return ok;
 }
 
-void FleetView::fillTable() {
+void FleetView::showParameter(int p) {
+  delete plot_;
+  plot_ = nullptr;
+  if (p < 0 || p >= kNumCalibParams) return;
+  parameter_ = p;
+  if (!fleet_ || fleet_->units.isEmpty()) return;
+  QStringList serials;
+  for (const db::UnitRecord& u : fleet_->units) serials << u.serial;
+  plot_ = new report::FleetPlot(fleet_->fleet, serials, p, this);
+  plot_->setObjectName(QStringLiteral("fleetPlot"));
+  plotArea_->addWidget(plot_);
+  plot_->replot();
+  // Again once the layout has given it its size: drawn before, the canvas
+  // keeps the scale maps of its first size (as the unit history's plot).
+  QTimer::singleShot(0, plot_, &QwtPlot::replot);
+}
+
+int FleetView::fillTable() {
   table_->clearContents();
   int first = -1;  // the first row where a unit stands out, scrolled to: the dock shows a few rows
   for (int p = 0; p < kNumCalibParams; ++p) {
@@ -153,6 +187,7 @@ void FleetView::fillTable() {
   }
   table_->resizeColumnsToContents();
   if (first >= 0) table_->scrollToItem(table_->item(first, Parameter), QAbstractItemView::PositionAtTop);
+  return first;
 }
 
 }  // namespace rinscal::ui

@@ -1,7 +1,9 @@
 #pragma once
 // The archive's units as a production lot (db's loadFleet): per parameter
 // the median over the units, the robust sd and the units that stand out,
-// each unit by its latest accepted session; of every model or one.
+// each unit by its latest accepted session; of every model or one. Above
+// the table, the parameter chosen (a row clicked; at first the first where a
+// unit stands out) over the units (report's FleetPlot).
 
 #include <QWidget>
 #include <optional>
@@ -11,6 +13,11 @@
 class QComboBox;
 class QLabel;
 class QTableWidget;
+class QVBoxLayout;
+
+namespace rinscal::report {
+class FleetPlot;
+}
 
 namespace rinscal::ui {
 
@@ -31,17 +38,22 @@ class FleetView : public QWidget {
   QTableWidget* table() const { return table_; }
   QLabel* summary() const { return summary_; }
   const std::optional<db::ArchivedFleet>& fleet() const { return fleet_; }
+  // The parameter plotted (state order), and its plot; null without a fleet.
+  int parameter() const { return parameter_; }
+  report::FleetPlot* plot() const { return plot_; }
 
  public Q_SLOTS:
   // Reads the fleet of the model chosen again; false (the reason in
   // summary()) when the archive cannot.
   bool showFleet();
+  void showParameter(int parameter);
 
  protected:
   void showEvent(QShowEvent* event) override;
 
  private:
-  void fillTable();
+  // Fills the table; the first row where a unit stands out, else -1.
+  int fillTable();
 
   const db::Archive* archive_ = nullptr;
   std::optional<db::ArchivedFleet> fleet_;
@@ -49,6 +61,9 @@ class FleetView : public QWidget {
   QComboBox* model_ = nullptr;
   QLabel* summary_ = nullptr;
   QTableWidget* table_ = nullptr;
+  QVBoxLayout* plotArea_ = nullptr;
+  report::FleetPlot* plot_ = nullptr;
+  int parameter_ = 0;
 };
 
 }  // namespace rinscal::ui
