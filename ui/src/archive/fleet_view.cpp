@@ -1,7 +1,7 @@
 #include "rinscal/ui/archive/fleet_view.h"
 
 #include <QComboBox>
-#include <QFormLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
