@@ -73,7 +73,8 @@ int repeatability_study(int sessions, double rate_hz, double meas_velocity_sigma
               meas_velocity_sigma_m_s > 0.0 ? meas_velocity_sigma_m_s : defaults.meas_velocity_sigma_m_s,
               meas_position_sigma_m > 0.0 ? meas_position_sigma_m : defaults.meas_position_sigma_m,
               meas_velocity_sigma_m_s > 0.0 || meas_position_sigma_m > 0.0 ? "" : " (the defaults)");
-  std::printf("base vibration: %g m/s per axis%s\n", base_vibration_m_s, base_vibration_m_s > 0.0 ? "" : " (still)");
+  std::printf("base vibration: %g m/s per axis%s\n", base_vibration_m_s,
+              base_vibration_m_s > 0.0 ? "" : " (still)");
   CalibVector sum = CalibVector::Zero(), sum_sq = CalibVector::Zero(), sum_sigma = CalibVector::Zero();
   std::vector<CalibVector> estimates;
   const auto t0 = std::chrono::steady_clock::now();

@@ -133,17 +133,19 @@ Consistency check_consistency(const NoiseIdentification& id, double gyro_arw_rad
     const char *unit, *field;
   };
   for (std::size_t p = 0; p < passes.size(); ++p) {
-    for (const Rows& r : {Rows{"velocity", passes[p].velocity, meas_velocity_sigma_m_s, "m/s", "velocity_sigma_m_s"},
-                          Rows{"position", passes[p].position, meas_position_sigma_m, "m", "position_sigma_m"}}) {
+    for (const Rows& r :
+         {Rows{"velocity", passes[p].velocity, meas_velocity_sigma_m_s, "m/s", "velocity_sigma_m_s"},
+          Rows{"position", passes[p].position, meas_position_sigma_m, "m", "position_sigma_m"}}) {
       if (r.nis <= kMaxNisPerRow) continue;
       // The measurement noise dominates a row's predicted innovation when
       // the base moves: its sigma times the ratio is about what the rows hold.
-      std::snprintf(text, sizeof text,
-                    "pass %zu: the %s innovations are %.1f times larger than the filter predicts (NIS %.2f per "
-                    "row, at most %.1f): the base moves more than measurement.%s (%.2g %s) allows; it needs at "
-                    "least %.2g %s",
-                    p + 1, r.name, std::sqrt(r.nis), r.nis, kMaxNisPerRow, r.field, r.sigma, r.unit,
-                    r.sigma * std::sqrt(r.nis), r.unit);
+      std::snprintf(
+          text, sizeof text,
+          "pass %zu: the %s innovations are %.1f times larger than the filter predicts (NIS %.2f per "
+          "row, at most %.1f): the base moves more than measurement.%s (%.2g %s) allows; it needs at "
+          "least %.2g %s",
+          p + 1, r.name, std::sqrt(r.nis), r.nis, kMaxNisPerRow, r.field, r.sigma, r.unit,
+          r.sigma * std::sqrt(r.nis), r.unit);
       c.problems.push_back(text);
     }
   }

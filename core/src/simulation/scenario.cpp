@@ -282,7 +282,8 @@ Scenario scenario_from_json(const std::string& text) {
   sc.gimbal_errors = gimbal_errors(j);
   if (j.contains("base_vibration")) {
     const json& b = section(j, "base_vibration", "scenario", {"velocity_rms_mm_s", "band_hz"});
-    sc.base_vibration.velocity_rms_m_s = 1e-3 * optional_non_negative(b, "velocity_rms_mm_s", "base_vibration");
+    sc.base_vibration.velocity_rms_m_s =
+        1e-3 * optional_non_negative(b, "velocity_rms_mm_s", "base_vibration");
     if (b.contains("band_hz")) {
       const json& band = b["band_hz"];
       const bool ok = band.is_array() && band.size() == 2 && band[0].is_number() && band[1].is_number() &&

@@ -105,16 +105,18 @@ TEST(NoiseIdentification, ConsistencyFailsOnNoiseTheFilterUnderstatesAndOnLargeI
   // noise that would hold them, 1e-4 sqrt(2) m/s.
   const Consistency nis = check_consistency(id, arw, 3.0 * vrw, {{0.9, 0.05}, {2.0, 0.0}}, 1e-4, 1e-3);
   ASSERT_EQ(nis.problems.size(), 1u);
-  EXPECT_EQ(nis.problems[0],
-            "pass 2: the velocity innovations are 1.4 times larger than the filter predicts (NIS 2.00 per row, at "
-            "most 1.5): the base moves more than measurement.velocity_sigma_m_s (0.0001 m/s) allows; it needs at "
-            "least 0.00014 m/s");
+  EXPECT_EQ(
+      nis.problems[0],
+      "pass 2: the velocity innovations are 1.4 times larger than the filter predicts (NIS 2.00 per row, at "
+      "most 1.5): the base moves more than measurement.velocity_sigma_m_s (0.0001 m/s) allows; it needs at "
+      "least 0.00014 m/s");
   const Consistency position = check_consistency(id, arw, 3.0 * vrw, {{0.5, 4.0}}, 1e-4, 1e-3);
   ASSERT_EQ(position.problems.size(), 1u);
   EXPECT_EQ(position.problems[0].rfind("pass 1: the position innovations are 2.0 times larger", 0), 0u)
       << position.problems[0];
-  EXPECT_NE(position.problems[0].find("measurement.position_sigma_m (0.001 m) allows; it needs at least 0.002 m"),
-            std::string::npos)
+  EXPECT_NE(
+      position.problems[0].find("measurement.position_sigma_m (0.001 m) allows; it needs at least 0.002 m"),
+      std::string::npos)
       << position.problems[0];
 }
 

@@ -846,7 +846,8 @@ TEST(Scenario, BaseVibrationIsReadInMmPerSecondAndRefusesBadFields) {
     return std::string("no error");
   };
   EXPECT_EQ(error_of({{"velocity_rms_mm_s", -1}}), "base_vibration.velocity_rms_mm_s: must not be negative");
-  EXPECT_EQ(error_of({{"band_hz", {30, 1}}}), "base_vibration.band_hz: expected [low, high] with 0 < low <= high");
+  EXPECT_EQ(error_of({{"band_hz", {30, 1}}}),
+            "base_vibration.band_hz: expected [low, high] with 0 < low <= high");
   EXPECT_EQ(error_of({{"velocity_rms_m_s", 1e-4}}),
             "base_vibration.velocity_rms_m_s: unknown field (expected velocity_rms_mm_s, band_hz)");
 }
