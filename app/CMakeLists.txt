@@ -19,6 +19,7 @@ add_library(rinscal_batch STATIC
   batch/jobs/device_job.cpp
   batch/jobs/export_csv_job.cpp
   batch/jobs/list_sessions_job.cpp
+  batch/jobs/audit_job.cpp
   batch/jobs/push_job.cpp
   batch/jobs/unit_history_job.cpp
   batch/jobs/thermal_fit_job.cpp

@@ -1,3 +1,8 @@
+# The build a session archives beside the version: compiler and build type.
+set(RINSCAL_BUILD "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}")
+if(NOT CMAKE_BUILD_TYPE)
+  set(RINSCAL_BUILD "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, no build type")
+endif()
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rinscal/version.h @ONLY)
 
 include(${PROJECT_SOURCE_DIR}/cmake/RinscalEmbed.cmake)
@@ -31,7 +36,7 @@ add_library(rinscal_core STATIC
   src/io/log/import_reader.cpp
   src/io/log/imr.cpp
   src/io/log/gimbal_log.cpp
-  # io/document/: the JSON and text documents (parameter sets, settings, compensation, noise, campaign)
+  # io/document/: the JSON and text documents (parameter sets, settings, compensation, noise, campaign, station)
   src/io/document/document_file.cpp
   src/io/document/params_json.cpp
   src/io/document/errors_object.cpp
@@ -40,6 +45,7 @@ add_library(rinscal_core STATIC
   src/io/document/noise_file.cpp
   src/io/document/campaign_file.cpp
   src/io/document/thermal_file.cpp
+  src/io/document/station_file.cpp
   # io/link/: the device link's wire protocol
   src/io/link/protocol.cpp
   # io/store/: the in-memory store of a session's samples

@@ -6,7 +6,7 @@ add_library(rinscal_ui STATIC
   src/common/fixed_pitch_font.cpp
   include/rinscal/ui/common/form_scroll_area.h
   src/common/form_scroll_area.cpp
-  # window/: the main window, its menus and docks, dialogs, library versions
+  # window/: the main window, its menus and docks, dialogs, the station settings, library versions
   include/rinscal/ui/window/main_window.h
   include/rinscal/ui/window/dialog_provider.h
   src/window/main_window.cpp
@@ -14,6 +14,8 @@ add_library(rinscal_ui STATIC
   src/window/prepare_application.cpp
   include/rinscal/ui/window/recent_files.h
   src/window/recent_files.cpp
+  include/rinscal/ui/window/station_dialog.h
+  src/window/station_dialog.cpp
   # path/: the rotation path editor and the observability of a path
   include/rinscal/ui/path/path_editor.h
   include/rinscal/ui/path/path_table_model.h

@@ -114,6 +114,11 @@ std::vector<QCommandLineOption> optionTable() {
        "FILE|URL"},
       {"station", QStringLiteral("The station the archive records new sessions by (default: the host name)."),
        "NAME"},
+      {"station-file",
+       QStringLiteral("The station's stand and its calibration certificate (rinscal-station/1 JSON): archived"
+                      " with the session; a certificate not valid on the session's date is flagged, and"
+                      " rejects when the limits say reject_overdue_certificate."),
+       "FILE"},
       {"unit", QStringLiteral("Unit serial (default: from the log or scenario)."), "SERIAL"},
       {"operator", QStringLiteral("Operator name (default: login name)."), "NAME"},
       // Other jobs
@@ -216,8 +221,13 @@ std::vector<QCommandLineOption> optionTable() {
        "C"},
       {"session",
        QStringLiteral("--verify: navigate with the estimate of this archived session (--db); the verification"
-                      " is archived with it."),
+                      " is archived with it. --audit: the session to trace."),
        "N"},
+      {"audit",
+       QStringLiteral("Print the traceability chain of --session N in --db: unit, operator, station, stand,"
+                      " certificate (valid on the session's date?), software, log (does the file still"
+                      " match?), limits and settings SHA-256, parameter sets and verdict, then exit."),
+       nullptr},
   };
   std::vector<QCommandLineOption> options;
   for (const Row& r : rows)
@@ -234,6 +244,7 @@ struct Job {
 const Job kJobs[] = {
     {"show-path", runShowPath},
     {"list-sessions", runListSessions},
+    {"audit", runAudit},
     {"device", runDeviceJob},
     {"export-csv", runExportCsv},
     {"allan", runAllan},
@@ -291,7 +302,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "Calibration:  rinscal --batch (--log FILE | --simulate [--scenario FILE]) [--path FILE]\n"
           "                [--import-profile PROFILE.json [--gimbal-log FILE]]\n"
           "                [--scheme NAME] [--rounds N] [--unit SERIAL] [--operator NAME]\n"
-          "                [--limits FILE] [--truth FILE] [--db FILE] [--json FILE]\n"
+          "                [--limits FILE] [--truth FILE] [--db FILE] [--station-file FILE] [--json FILE]\n"
           "                [--acceptance FILE] [--report FILE.pdf] [--compensation FILE]\n"
           "                [--history FILE.csv] [--language LANG] [--progress] [--quiet]\n"
           "Device:       rinscal --batch --device URL [--path FILE] [--tc S] [--save-log FILE]\n"
@@ -307,6 +318,7 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "Archive:      rinscal --batch --db-push STATION.sqlite --db postgresql://USER@HOST:PORT/DBNAME\n"
           "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
           "OUT.pdf]\n"
+          "Audit:        rinscal --batch --audit --db FILE|URL --session N\n"
           "Thermal fit:  rinscal --batch --thermal-fit --unit SERIAL [--db FILE|URL] [--order auto|1|2]\n"
           "                [--reference-c C] [--save-thermal OUT.json] [--report OUT.pdf]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"

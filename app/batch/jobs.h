@@ -11,6 +11,7 @@ namespace rinscal::app {
 
 int runShowPath(const Options& options);        // --show-path         (path_job.cpp)
 int runListSessions(const Options& options);    // --list-sessions     (list_sessions_job.cpp)
+int runAudit(const Options& options);           // --audit             (audit_job.cpp)
 int runExportCsv(const Options& options);       // --export-csv        (export_csv_job.cpp)
 int runAllan(const Options& options);           // --allan             (allan_job.cpp)
 int runVerify(const Options& options);          // --verify            (verify_job.cpp)

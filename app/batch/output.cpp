@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QDateTime>
 #include <QFileInfo>
+#include <QSysInfo>
 
 #include "batch.h"
 #include "options.h"
@@ -72,6 +73,7 @@ void print_table(const CalibrationResult& r, const std::optional<ImuErrors>& tru
 
 void print_acceptance(const AcceptanceResult& a, const std::string& limits_name) {
   std::printf("change limits against: %s\n", a.change_reason.c_str());
+  if (a.certificate.judged) std::printf("station: %s\n", a.certificate.reason.c_str());
   if (!a.model_check_failed()) std::printf("model check: %s\n", model_check_summary(a.model_check).c_str());
   if (a.guard_band_sigma > 0.0) {
     std::string decided;
@@ -87,10 +89,11 @@ void print_acceptance(const AcceptanceResult& a, const std::string& limits_name)
     std::printf("acceptance: ACCEPTED against %s\n", limits_name.c_str());
     return;
   }
-  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed%s%s\n", limits_name.c_str(),
-              a.failed_count(),
+  std::printf("acceptance: REJECTED against %s, %d parameter(s) failed%s%s%s\n", limits_name.c_str(),
+              a.failed_count(), a.certificate.rejects ? ", the stand's certificate is not valid" : "",
               a.consistency_problems.empty() ? "" : ", the sigma is not consistent with the data",
               a.model_check_failed() ? ", the data show an effect the error model leaves out:" : ":");
+  if (a.certificate.rejects) std::printf("  station: %s\n", a.certificate.reason.c_str());
   for (const std::string& p : a.consistency_problems) std::printf("  consistency: %s\n", p.c_str());
   if (a.model_check_failed()) std::printf("  model check: %s\n", a.model_check.reason.c_str());
   for (int i = 0; i < kNumCalibParams; ++i)
@@ -113,6 +116,11 @@ LimitsOption limits_option(const Options& o) {
                        : LimitsOption{default_limits(), default_limits_json(), {}};
   l.name = limits_name(l.limits, o.isSet("limits") ? o.text("limits") : std::string());
   return l;
+}
+
+std::optional<StationRecord> station_option(const Options& o) {
+  if (!o.isSet("station-file")) return std::nullopt;
+  return load_station(o.text("station-file"));
 }
 
 void check_report_folder(const Options& o) {
@@ -147,7 +155,10 @@ void write_pdf(const Options& o, bool verbose, const std::function<QString(const
 
 void write_report(report::CalibrationReportData data, const Options& o, bool verbose) {
   data.softwareVersion = QStringLiteral("rinscal ") + db::softwareVersion();
+  data.softwareBuild = db::softwareBuild();
   data.createdUtc = QDateTime::currentDateTimeUtc();
+  if (data.station.isEmpty())
+    data.station = o.isSet("station") ? o.value("station") : QSysInfo::machineHostName();
   write_pdf(o, verbose, [&](const QString& filename) { return report::writeCalibrationPdf(data, filename); });
 }
 

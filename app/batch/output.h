@@ -12,6 +12,7 @@
 #include "options.h"
 #include "rinscal/calibration/acceptance.h"
 #include "rinscal/calibration/calibrator.h"
+#include "rinscal/io/document/station_file.h"
 #include "rinscal/report/calibration_report.h"
 
 namespace rinscal::db {
@@ -59,6 +60,10 @@ struct LimitsOption {
   std::string text, name;
 };
 LimitsOption limits_option(const Options& o);
+// --station-file FILE (rinscal-station/1), read when the run starts so that a
+// bad file fails before the computation (exit 2, naming the file and the
+// field); empty without the option.
+std::optional<StationRecord> station_option(const Options& o);
 
 // The language of the report (--language, default English), checked when
 // the run starts: Failure (exit 2) for one the report does not speak.
@@ -70,7 +75,7 @@ void check_report_folder(const Options& o);
 // says so (verbose); Failure for a report that cannot be written.
 void write_pdf(const Options& o, bool verbose, const std::function<QString(const QString& filename)>& draw);
 // Writes the acceptance report as --report with the provenance (software
-// version, time) filled in.
+// version and build, time, the station: --station, else the host name) filled in.
 void write_report(report::CalibrationReportData data, const Options& o, bool verbose);
 
 // The progress line on stderr (--progress; on by default on a terminal): phase,

@@ -13,4 +13,6 @@ QString softwareVersion() {
   return QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision));
 }
 
+QString softwareBuild() { return QString::fromLatin1(kBuild); }
+
 }  // namespace rinscal::db

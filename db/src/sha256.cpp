@@ -15,4 +15,8 @@ QString sha256Of(const QString& filename) {
   return QString::fromLatin1(hash.result().toHex());
 }
 
+QString sha256OfText(const QString& text) {
+  return QString::fromLatin1(QCryptographicHash::hash(text.toUtf8(), QCryptographicHash::Sha256).toHex());
+}
+
 }  // namespace rinscal::db

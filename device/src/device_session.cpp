@@ -258,6 +258,7 @@ void DeviceSession::start() {
         previousTemperatureC_ = from->temperature.mean_c;
     }
   }
+  startedUtc_ = QDateTime::currentDateTimeUtc();
   if (settings_.logFile.isEmpty()) {
     const QString err = chooseRecording();
     if (!err.isEmpty()) {
@@ -282,6 +283,11 @@ void DeviceSession::start() {
     ns.rotationPathJson = QString::fromStdString(path_to_json(settings_.path));
     ns.settingsJson = QString::fromStdString(settings_file_json(cs));
     ns.softwareVersion = db::softwareVersion();
+    ns.softwareBuild = db::softwareBuild();
+    ns.limitsJson =
+        settings_.limitsJson.isEmpty() ? QString::fromStdString(default_limits_json()) : settings_.limitsJson;
+    if (settings_.station) ns.stationJson = QString::fromStdString(station_to_json(*settings_.station));
+    ns.startedUtc = startedUtc_;
     ns.notes = QStringLiteral("device %1, %2, firmware %3")
                    .arg(settings_.endpoint.toUrl(), QString::fromStdString(id.model),
                         QString::fromStdString(id.firmware));
@@ -441,6 +447,9 @@ void DeviceSession::finish(State final, const QString& reason) {
   if (final == State::Complete) {
     acceptance_ = judge_calibration(settings_.limits, result_,
                                     ChangeReference{previous_, previousTemperatureC_, {}, NAN});
+    if (settings_.station)
+      judge_certificate(acceptance_, settings_.limits, *settings_.station,
+                        startedUtc_.date().toString(Qt::ISODate).toStdString());
     limitsName_ =
         !settings_.limitsName.isEmpty() ? settings_.limitsName.toStdString() : limits_name(settings_.limits);
   }

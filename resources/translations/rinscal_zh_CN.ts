@@ -1150,6 +1150,82 @@ Warning: </source>
         <source>%1 of %2 parameters outside the limits, %3 only by the guard band (rows FAIL Δ+%4σ).</source>
         <translation>%2 个参数中有 %1 个超出限值，其中 %3 个仅因保护带超出（“不合格 Δ+%4σ”行）。</translation>
     </message>
+    <message>
+        <source>Stand certificate %1 not valid on %2 (due %3): rejected.</source>
+        <translation>转台校准证书 %1 在 %2 无效（有效期至 %3）：验收不合格。</translation>
+    </message>
+    <message>
+        <source>Stand certificate %1 not valid on %2 (due %3): flagged.</source>
+        <translation>转台校准证书 %1 在 %2 无效（有效期至 %3）：已标记。</translation>
+    </message>
+    <message>
+        <source>Traceability</source>
+        <translation>溯源信息</translation>
+    </message>
+    <message>
+        <source>no station record</source>
+        <translation>无工位记录</translation>
+    </message>
+    <message>
+        <source>serial %1</source>
+        <translation>编号 %1</translation>
+    </message>
+    <message>
+        <source>%1, issued %2, due %3</source>
+        <translation>%1，签发 %2，有效期至 %3</translation>
+    </message>
+    <message>
+        <source>valid on %1</source>
+        <translation>%1 有效</translation>
+    </message>
+    <message>
+        <source>OVERDUE on %1</source>
+        <translation>%1 已过期</translation>
+    </message>
+    <message>
+        <source>NOT YET ISSUED on %1</source>
+        <translation>%1 尚未签发</translation>
+    </message>
+    <message>
+        <source>: the session is rejected</source>
+        <translation>：本次会话验收不合格</translation>
+    </message>
+    <message>
+        <source>: flagged, not rejected by these limits</source>
+        <translation>：已标记，此限值不据此判为不合格</translation>
+    </message>
+    <message>
+        <source>Gimbal / turntable</source>
+        <translation>框架 / 转台</translation>
+    </message>
+    <message>
+        <source>Encoder resolution</source>
+        <translation>编码器分辨率</translation>
+    </message>
+    <message>
+        <source>Calibration certificate</source>
+        <translation>校准证书</translation>
+    </message>
+    <message>
+        <source>Certificate status</source>
+        <translation>证书状态</translation>
+    </message>
+    <message>
+        <source>Build</source>
+        <translation>构建</translation>
+    </message>
+    <message>
+        <source>Limits SHA-256</source>
+        <translation>限值 SHA-256</translation>
+    </message>
+    <message>
+        <source>Settings SHA-256</source>
+        <translation>设置 SHA-256</translation>
+    </message>
+    <message>
+        <source>The SHA-256 of the limits and the settings are of the texts the archive keeps with the session; rinscal --batch --audit --db ARCHIVE --session N checks them, and the log, again.</source>
+        <translation>限值与设置的 SHA-256 取自档案随会话保存的文本；rinscal --batch --audit --db ARCHIVE --session N 会重新核对它们和日志。</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>
@@ -2525,6 +2601,14 @@ line %1: %2</source>
         <source>Design path</source>
         <translation>设计转位方案</translation>
     </message>
+    <message>
+        <source>S&amp;tation settings...</source>
+        <translation>工位设置(&amp;T)...</translation>
+    </message>
+    <message>
+        <source>The gimbal or turntable of this station and its calibration certificate</source>
+        <translation>本工位的框架或转台及其校准证书</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::NoiseTermsModel</name>
@@ -3046,6 +3130,26 @@ s</translation>
         <source>Guard band %1σ on the change limits: it decided %2</source>
         <translation>变化量限值保护带 %1σ：由它判定为不合格：%2</translation>
     </message>
+    <message>
+        <source>Stand certificate %1 valid on %2 (due %3)</source>
+        <translation>转台校准证书 %1 在 %2 有效（有效期至 %3）</translation>
+    </message>
+    <message>
+        <source>Stand certificate %1 OVERDUE on %2 (due %3)</source>
+        <translation>转台校准证书 %1 在 %2 已过期（有效期至 %3）</translation>
+    </message>
+    <message>
+        <source>Stand certificate %1 not yet issued on %2</source>
+        <translation>转台校准证书 %1 在 %2 尚未签发</translation>
+    </message>
+    <message>
+        <source>: rejected</source>
+        <translation>：验收不合格</translation>
+    </message>
+    <message>
+        <source>: flagged, not rejected by these limits</source>
+        <translation>：已标记，此限值不据此判为不合格</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::ResultsView</name>
@@ -3245,6 +3349,10 @@ The navigation computer&apos;s compensation should then be updated; the change i
         <source>Temperature: %1.</source>
         <translation>温度：%1。</translation>
     </message>
+    <message>
+        <source>REJECTED against %1 — the stand&apos;s calibration certificate is not valid on the session&apos;s date</source>
+        <translation>验收不合格（依据 %1）— 转台校准证书在会话日期无效</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::SessionListModel</name>
@@ -3346,6 +3454,65 @@ Ended: %1</source>
     <message>
         <source>The column of the file, from 1; negative: that column negated (the axis points the other way)</source>
         <translation>文件中的列号，从 1 开始；负数：该列取反（轴指向相反）</translation>
+    </message>
+</context>
+<context>
+    <name>rinscal::ui::StationDialog</name>
+    <message>
+        <source>Station settings</source>
+        <translation>工位设置</translation>
+    </message>
+    <message>
+        <source>Record the stand with every session</source>
+        <translation>每次会话记录转台</translation>
+    </message>
+    <message>
+        <source>Gimbal or turntable make</source>
+        <translation>框架或转台厂商</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Serial number</source>
+        <translation>编号</translation>
+    </message>
+    <message>
+        <source>Encoder resolution</source>
+        <translation>编码器分辨率</translation>
+    </message>
+    <message>
+        <source>Calibration certificate</source>
+        <translation>校准证书</translation>
+    </message>
+    <message>
+        <source>Issued</source>
+        <translation>签发日期</translation>
+    </message>
+    <message>
+        <source>Due</source>
+        <translation>有效期至</translation>
+    </message>
+    <message>
+        <source>The stand this workstation calibrates on. Each session archives it; a session after the certificate&apos;s due date is flagged in its verdict, and rejected when the acceptance limits say reject_overdue_certificate.</source>
+        <translation>本工位标定所用的转台。每次会话都将其存入档案；证书过期后的会话会在结论中标记，验收限值设定 reject_overdue_certificate 时判为不合格。</translation>
+    </message>
+    <message>
+        <source>No stand is recorded: sessions carry no certificate to judge.</source>
+        <translation>不记录转台：会话没有可判定的证书。</translation>
+    </message>
+    <message>
+        <source>Certificate %1: valid on %2 (due %3)</source>
+        <translation>证书 %1：%2 有效（有效期至 %3）</translation>
+    </message>
+    <message>
+        <source>Certificate %1: overdue on %2 (due %3)</source>
+        <translation>证书 %1：%2 已过期（有效期至 %3）</translation>
+    </message>
+    <message>
+        <source>Certificate %1: not yet issued on %2 (issued %3)</source>
+        <translation>证书 %1：%2 尚未签发（签发日期 %3）</translation>
     </message>
 </context>
 <context>

@@ -37,6 +37,13 @@ add_test(NAME app.batch_guard_band
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_guard_band.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/guard_band)
 set_tests_properties(app.batch_guard_band PROPERTIES TIMEOUT 300)
 
+# Traceability: --station-file good and bad, an overdue certificate flagged and
+# rejected, the report's chain, --audit against the archive (jq, sqlite3, pdftotext).
+add_test(NAME app.batch_traceability
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_traceability.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/traceability
+          ${CMAKE_BINARY_DIR}/screenshots)
+set_tests_properties(app.batch_traceability PROPERTIES TIMEOUT 300)
+
 # The thermal fit over archived sessions at four temperatures (jq).
 find_program(JQ jq REQUIRED)
 add_test(NAME app.batch_thermal_fit

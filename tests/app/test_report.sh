@@ -39,7 +39,7 @@ head -1 r1.comp | grep -q "rinscal-compensation 1" || fail "compensation header:
 grep -q '"format": "rinscal-acceptance/1"' a1.json || fail "acceptance format"
 grep -q '"compared_with_previous": false' a1.json || fail "first run compared with something"
 pdftotext -layout r1.pdf r1.txt
-[ "$(pdfinfo r1.pdf | awk '/^Pages:/ {print $2}')" -eq 5 ] || fail "page count (header, table, figures 1-4, noise)"
+[ "$(pdfinfo r1.pdf | awk '/^Pages:/ {print $2}')" -eq 6 ] || fail "page count (header, table, figures 1-4, noise, traceability)"
 grep -q "Page size: *595.* x 842" <(pdfinfo r1.pdf) || fail "not A4"
 grep -qF "$unit" r1.txt || fail "serial not literal"
 grep -qF "$op" r1.txt || fail "operator not literal"

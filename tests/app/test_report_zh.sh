@@ -38,7 +38,7 @@ for text in "gyro.scale.x" "accel.misalignment.yz" "outer_lever.z" "deg/h" "arcs
   grep -qF "$text" zh.txt || fail "no \"$text\" in the report"
 done
 # 页 is in the CJK Radicals Supplement too (U+2EDA), which NFKC keeps.
-grep -Eq "第 1 .，共 5 .$" zh.txt || fail "no page footer"
+grep -Eq "第 1 .，共 6 .$" zh.txt || fail "no page footer"
 grep -Eq "[0-9]{4}年[0-9]{1,2}月[0-9]{1,2}日 [0-9:]{8} \(UTC\)" zh.txt || fail "date not in the Chinese form"
 # No English left where a heading or a verdict was.
 for text in "Session" "Sign-off" "Calibrated parameters" "ACCEPTED" "REJECTED" "PASS" "FAIL" "Figure"; do

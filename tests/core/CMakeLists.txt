@@ -33,6 +33,7 @@ rinscal_gtest(test_core
   io/test_settings_file.cpp
   io/test_compensation_file.cpp
   io/test_thermal_file.cpp
+  io/test_station_file.cpp
   io/test_protocol.cpp
   io/test_sample_store.cpp
   noise/test_allan.cpp

@@ -121,10 +121,10 @@ TEST_F(ArchiveTest, NewArchiveIsAtTheCurrentSchema) {
     EXPECT_EQ(raw.scalar(QStringLiteral(
                              "SELECT string_agg(version::text, ',' ORDER BY version) FROM schema_version"))
                   .toString(),
-              QStringLiteral("1,2,3,4,5,6,7"));
+              QStringLiteral("1,2,3,4,5,6,7,8"));
   } else {
     EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA journal_mode")).toString(), QStringLiteral("wal"));
-    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 7);
+    EXPECT_EQ(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 8);
   }
 }
 
@@ -135,13 +135,13 @@ TEST_F(ArchiveTest, ANewerSchemaIsRefused) {
   }
   {
     RawDb raw(path_);
-    raw.exec(test::pgServer().isEmpty() ? QStringLiteral("PRAGMA user_version = 8")
-                                        : QStringLiteral("INSERT INTO schema_version (version) VALUES (8)"));
+    raw.exec(test::pgServer().isEmpty() ? QStringLiteral("PRAGMA user_version = 9")
+                                        : QStringLiteral("INSERT INTO schema_version (version) VALUES (9)"));
   }
   Archive a;
   const QString error = a.open(path_);
   EXPECT_TRUE(
-      error.startsWith(path_ + QStringLiteral(": archive schema version 8 is newer than this program's (7)")))
+      error.startsWith(path_ + QStringLiteral(": archive schema version 9 is newer than this program's (8)")))
       << error.toStdString();
   EXPECT_FALSE(a.isOpen());
 }
@@ -443,9 +443,9 @@ TEST_F(ArchiveTest, DeleteCascadesAndIsAudited) {
   EXPECT_TRUE(audit[0].details.endsWith(QStringLiteral("1 parameter set(s) including the active one")))
       << audit[0].details.toStdString();
   EXPECT_LE(qAbs(audit[0].timeUtc.secsTo(QDateTime::currentDateTimeUtc())), 60);
-  // Every change before it is in the trail too: the schema 2 to 7 migrations
+  // Every change before it is in the trail too: the schema 2 to 8 migrations
   // of the new file, unit, 2 sessions, 2 sets, 1 activation, acceptance, history.
-  EXPECT_EQ(audit.size(), 15);
+  EXPECT_EQ(audit.size(), 16);
 
   RawDb raw(path_);
   for (const char* table : {"parameter_sets", "acceptance_results", "convergence_history"})
@@ -491,12 +491,12 @@ TEST_F(ArchiveFileTest, NewerSchemaIsRefusedAndLeftUnchanged) {
   {
     RawDb raw(path_);
     raw.exec(QStringLiteral("CREATE TABLE future (x)"));
-    raw.exec(QStringLiteral("PRAGMA user_version = 8"));
+    raw.exec(QStringLiteral("PRAGMA user_version = 9"));
   }
   const QByteArray before = fileBytes(path_);
   Archive a;
   EXPECT_EQ(a.open(path_),
-            path_ + QStringLiteral(": archive schema version 8 is newer than this program's (7); "
+            path_ + QStringLiteral(": archive schema version 9 is newer than this program's (8); "
                                    "open it with a newer RINScal. The file was left unchanged."));
   EXPECT_FALSE(a.isOpen());
   EXPECT_EQ(a.lastError(), a.open(path_));
@@ -581,7 +581,7 @@ TEST_F(ArchiveFileTest, Version1ArchiveIsMigratedWithItsData) {
   }
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.schemaVersion(), 7);
+  EXPECT_EQ(a.schemaVersion(), 8);
   EXPECT_TRUE(a.verifications(10).isEmpty());  // version 4 table, empty for old sessions
   const std::optional<SessionRecord> s = a.session(10);
   EXPECT_EQ(s->endReason, QString());  // version 3 column, empty for old sessions
@@ -608,17 +608,22 @@ TEST_F(ArchiveFileTest, Version1ArchiveIsMigratedWithItsData) {
   EXPECT_TRUE(std::isnan(s->temperature.mean_c) && std::isnan(s->temperature.rate_c_per_h));
   RawDb raw(path_);
   EXPECT_TRUE(raw.scalar(QStringLiteral("SELECT temperature_mean_c FROM sessions WHERE id = 10")).isNull());
+  // Schema 8: old sessions have no station record, build or hashes of limits and settings.
+  EXPECT_EQ(s->stationJson, QString());
+  EXPECT_EQ(s->softwareBuild, QString());
+  EXPECT_EQ(s->limitsSha256, QString());
+  EXPECT_EQ(s->settingsSha256, QString());
   const QList<AuditEntry> audit = a.audit();
-  ASSERT_EQ(audit.size(), 7);
-  for (int i = 0; i < 6; ++i) {
-    EXPECT_EQ(audit[6 - i].action, QStringLiteral("migrate"));
-    EXPECT_EQ(audit[6 - i].object, QStringLiteral("schema %1").arg(i + 2));
+  ASSERT_EQ(audit.size(), 8);
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(audit[7 - i].action, QStringLiteral("migrate"));
+    EXPECT_EQ(audit[7 - i].object, QStringLiteral("schema %1").arg(i + 2));
   }
   EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
   // A second open finds nothing to do.
   a.close();
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.audit().size(), 7);
+  EXPECT_EQ(a.audit().size(), 8);
 }
 
 TEST_F(ArchiveTest, ReaderThreadNeverSeesALockWhileAWriterCommits) {
@@ -839,9 +844,20 @@ TEST_F(ArchiveTest, PagesListEverySessionOnceInOrder) {
   EXPECT_EQ(a.lastError(), QString());
 }
 
+// An archive of schema 7 as released, made from a new one by undoing step 8
+// (steps 1 to 7 are unchanged since their release): its columns dropped, its
+// audit row deleted.
+void undoSchema8(RawDb& raw) {
+  for (const char* column : {"station_json", "software_build", "limits_sha256", "settings_sha256"})
+    raw.exec(QStringLiteral("ALTER TABLE sessions DROP COLUMN %1").arg(QLatin1String(column)));
+  raw.exec(QStringLiteral("DELETE FROM audit WHERE object = 'schema 8'"));
+  raw.exec(!test::pgServer().isEmpty() ? QStringLiteral("DELETE FROM schema_version WHERE version = 8")
+                                       : QStringLiteral("PRAGMA user_version = 7"));
+}
+
 // Schema 7 adds indexes only; an archive of schema 6 as released gets them on
 // its first open, with its sessions. The schema-6 archive is made from a new
-// one by undoing step 7 (steps 1 to 6 are unchanged since their release).
+// one by undoing steps 8 and 7 (steps 1 to 6 are unchanged since their release).
 TEST_F(ArchiveTest, Schema6ArchiveGetsTheIndexesOfSchema7) {
   {
     Archive a;
@@ -855,6 +871,7 @@ TEST_F(ArchiveTest, Schema6ArchiveGetsTheIndexesOfSchema7) {
   const bool server = !test::pgServer().isEmpty();
   {
     RawDb raw(path_);
+    undoSchema8(raw);
     for (const char* sql :
          {"DROP INDEX sessions_by_time", "DROP INDEX acceptance_results_by_session",
           "DROP INDEX sessions_by_unit", "CREATE INDEX sessions_by_unit ON sessions(unit_id, started_utc)",
@@ -865,13 +882,14 @@ TEST_F(ArchiveTest, Schema6ArchiveGetsTheIndexesOfSchema7) {
   }
   Archive a;
   ASSERT_EQ(a.open(path_), QString());
-  EXPECT_EQ(a.schemaVersion(), 7);
+  EXPECT_EQ(a.schemaVersion(), 8);
   EXPECT_EQ(a.listSessions({QStringLiteral("RINS-6"), {}}).size(), 3);
   EXPECT_EQ(a.acceptanceResults(a.listSessions().first().id).size(), 1);
-  const QList<AuditEntry> audit = a.audit(1);
-  ASSERT_EQ(audit.size(), 1);
-  EXPECT_EQ(audit[0].action, QStringLiteral("migrate"));
-  EXPECT_EQ(audit[0].object, QStringLiteral("schema 7"));
+  const QList<AuditEntry> audit = a.audit(2);
+  ASSERT_EQ(audit.size(), 2);
+  EXPECT_EQ(audit[1].action, QStringLiteral("migrate"));
+  EXPECT_EQ(audit[1].object, QStringLiteral("schema 7"));
+  EXPECT_EQ(audit[0].object, QStringLiteral("schema 8"));
   RawDb raw(path_);
   const QString indexes =
       server ? QStringLiteral(
@@ -890,4 +908,99 @@ TEST_F(ArchiveTest, Schema6ArchiveGetsTheIndexesOfSchema7) {
   EXPECT_TRUE(defs.contains(QStringLiteral("acceptance_results(session_id)"))) << defs.toStdString();
   EXPECT_TRUE(defs.contains(QStringLiteral("sessions(started_utc,id)"))) << defs.toStdString();
   EXPECT_TRUE(defs.contains(QStringLiteral("sessions(unit_id,started_utc,id)"))) << defs.toStdString();
+}
+
+namespace {
+
+const char* const kStationJson = R"({"format": "rinscal-station/1", "gimbal": {"make": "Acutronic"}})";
+
+QString sha256(const QByteArray& bytes) {
+  return QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+}
+
+// A session with its traceability (schema 8): the station record, the build,
+// the limits and the settings; the hashes are those of the texts' UTF-8.
+NewSession tracedSession(const QString& unit) {
+  NewSession ns = newSession(unit);
+  ns.stationJson = QString::fromLatin1(kStationJson);
+  ns.softwareBuild = QStringLiteral("GNU 12.2.0, Release");
+  ns.limitsJson = QStringLiteral(R"({"format": "rinscal-limits/1", "name": "lab \u00b5"})");
+  return ns;
+}
+
+}  // namespace
+
+TEST_F(ArchiveTest, SessionKeepsItsStationBuildAndHashes) {
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  const NewSession ns = tracedSession(QStringLiteral("RINS-8"));
+  const auto id = a.createSession(ns);
+  ASSERT_TRUE(id) << a.lastError().toStdString();
+  const std::optional<SessionRecord> s = a.session(*id);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->stationJson, QString::fromLatin1(kStationJson));
+  EXPECT_EQ(s->softwareBuild, QStringLiteral("GNU 12.2.0, Release"));
+  EXPECT_EQ(s->limitsSha256, sha256(ns.limitsJson.toUtf8()));
+  EXPECT_EQ(s->settingsSha256, sha256(QByteArrayLiteral(R"({"rounds": 2})")));
+  // The hash of "" is not recorded: no limits given is not the limits "".
+  const auto bare = a.createSession(newSession(QStringLiteral("RINS-8")));
+  ASSERT_TRUE(bare);
+  EXPECT_EQ(a.session(*bare)->limitsSha256, QString());
+  EXPECT_EQ(a.session(*bare)->stationJson, QString());
+  // Pushed to another archive with the session.
+  QTemporaryDir other;
+  Archive lab;
+  ASSERT_EQ(lab.open(other.filePath(QStringLiteral("lab.sqlite"))), QString());
+  ASSERT_TRUE(a.finishSession(*id, SessionState::Complete));
+  const std::optional<SessionBundle> b = a.bundle(*id);
+  ASSERT_TRUE(b);
+  const auto copied = lab.importSession(*b);
+  ASSERT_TRUE(copied && copied->copied) << lab.lastError().toStdString();
+  const std::optional<SessionRecord> there = lab.session(copied->id);
+  ASSERT_TRUE(there);
+  EXPECT_EQ(there->stationJson, s->stationJson);
+  EXPECT_EQ(there->softwareBuild, s->softwareBuild);
+  EXPECT_EQ(there->limitsSha256, s->limitsSha256);
+  EXPECT_EQ(there->settingsSha256, s->settingsSha256);
+}
+
+// An archive of schema 7 with sessions gets the columns of schema 8 on its
+// first open: its sessions whole, their new fields empty (not recorded), and
+// new sessions traced.
+TEST_F(ArchiveTest, Schema7ArchiveIsMigratedTo8WithItsSessions) {
+  qint64 old = 0;
+  {
+    Archive a;
+    ASSERT_EQ(a.open(path_), QString());
+    const auto id = a.createSession(tracedSession(QStringLiteral("RINS-7")));
+    ASSERT_TRUE(id);
+    ASSERT_TRUE(a.storeAcceptance(*id, QStringLiteral("{}"), true, QStringLiteral("{}")));
+    ASSERT_TRUE(a.finishSession(*id, SessionState::Complete));
+    old = *id;
+  }
+  {
+    RawDb raw(path_);
+    undoSchema8(raw);
+  }
+  Archive a;
+  ASSERT_EQ(a.open(path_), QString());
+  EXPECT_EQ(a.schemaVersion(), 8);
+  const std::optional<SessionRecord> s = a.session(old);
+  ASSERT_TRUE(s) << a.lastError().toStdString();
+  EXPECT_EQ(s->unitSerial, QStringLiteral("RINS-7"));
+  EXPECT_EQ(s->state, SessionState::Complete);
+  EXPECT_EQ(s->settingsJson, QStringLiteral(R"({"rounds": 2})"));
+  EXPECT_EQ(a.acceptanceResults(old).size(), 1);
+  EXPECT_EQ(s->stationJson, QString());
+  EXPECT_EQ(s->softwareBuild, QString());
+  EXPECT_EQ(s->limitsSha256, QString());
+  EXPECT_EQ(s->settingsSha256, QString());
+  const QList<AuditEntry> audit = a.audit(1);
+  ASSERT_EQ(audit.size(), 1);
+  EXPECT_EQ(audit[0].action, QStringLiteral("migrate"));
+  EXPECT_EQ(audit[0].object, QStringLiteral("schema 8"));
+  const auto traced = a.createSession(tracedSession(QStringLiteral("RINS-7")));
+  ASSERT_TRUE(traced);
+  EXPECT_EQ(a.session(*traced)->stationJson, QString::fromLatin1(kStationJson));
+  EXPECT_EQ(a.integrityCheck(), QStringLiteral("ok"));
 }

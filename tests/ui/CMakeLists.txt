@@ -114,3 +114,8 @@ rinscal_qtest_nodisplay(test_chinese test_chinese.cpp)
 # Chinese, over a campaign written into a station archive (no calibration).
 # Offscreen only.
 rinscal_qtest_nodisplay(test_thermal_view test_thermal_view.cpp)
+
+# Session > Station settings...: the dialog by its form, the saved record, a
+# run that archives the stand and flags an overdue certificate, the report's
+# traceability page. Offscreen only.
+rinscal_qtest_nodisplay(test_station_settings test_station_settings.cpp)

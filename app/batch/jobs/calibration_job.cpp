@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <QApplication>
+#include <QDateTime>
 #include <QFileInfo>
 #include <cmath>
 #include <cstdio>
@@ -44,6 +45,8 @@ struct Run {
   RotationPath path;  // the session's: the scenario's, else --path, else Table 2
   CalibrationSettings settings;
   LimitsOption limits;
+  std::optional<StationRecord> station;  // --station-file
+  QDateTime startedUtc;                  // the session's; its date is the one the certificate is judged on
 };
 
 // The run's session in the --db archive, opened before the long computation
@@ -80,6 +83,10 @@ void openSession(ArchiveSession& s, const Options& o, const JobInput& input, con
   ns.rotationPathJson = QString::fromStdString(path_to_json(run.path));
   ns.settingsJson = QString::fromStdString(settings_file_json(run.settings));
   ns.softwareVersion = db::softwareVersion();
+  ns.softwareBuild = db::softwareBuild();
+  ns.limitsJson = QString::fromStdString(run.limits.text);
+  if (run.station) ns.stationJson = QString::fromStdString(station_to_json(*run.station));
+  ns.startedUtc = run.startedUtc;
   s.id = s.archive.createSession(ns);
   if (!s.id) throw Failure{kBadInput, str(s.archive.lastError())};
 }
@@ -189,6 +196,9 @@ void writeCalibrationReport(const Options& o, const JobInput& input, const Run& 
   rd.limitsName = QString::fromStdString(run.limits.name);
   rd.previousSession = session.previousSession;
   rd.sessionId = session.id;
+  rd.stand = run.station;
+  rd.limitsSha256 = db::sha256OfText(QString::fromStdString(run.limits.text));
+  rd.settingsSha256 = db::sha256OfText(QString::fromStdString(settings_file_json(run.settings)));
   write_report(rd, o, !o.isSet("quiet"));
 }
 
@@ -217,6 +227,8 @@ int runCalibration(const Options& o) {
   if (o.isSet("scheme")) run.settings.scheme = scheme_named(o.value("scheme"));
   if (o.isSet("rounds")) run.settings.rounds = static_cast<int>(o.number("rounds", 1.0));
   run.limits = limits_option(o);
+  run.station = station_option(o);
+  run.startedUtc = QDateTime::currentDateTimeUtc();
   run.unitSerial = input.unitSerial();
   run.operatorName = operator_name(o);
   check_report_folder(o);  // before the long computation, as a bad --db fails
@@ -224,8 +236,11 @@ int runCalibration(const Options& o) {
   if (o.isSet("db")) openSession(session, o, input, run);
 
   const Calibrated c = calibrate(o, input, run, session);
-  const AcceptanceResult acceptance = judge_calibration(
+  AcceptanceResult acceptance = judge_calibration(
       run.limits.limits, c.result, ChangeReference{session.previous, session.previousTemperatureC, {}, NAN});
+  if (run.station)
+    judge_certificate(acceptance, run.limits.limits, *run.station,
+                      str(run.startedUtc.date().toString(Qt::ISODate)));
   const std::string acceptanceJson = acceptance_to_json(acceptance, run.limits.name, c.result.noise);
 
   if (verbose) printCalibration(run, c.result, truth, acceptance, session);

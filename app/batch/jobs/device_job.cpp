@@ -38,6 +38,7 @@ int runDeviceJob(const Options& options) {
   s.limits = limits.limits;
   s.limitsJson = QString::fromStdString(limits.text);
   s.limitsName = QString::fromStdString(limits.name);
+  s.station = station_option(options);
   check_report_folder(options);
   s.endpoint = *endpoint;
   s.unitSerial = options.value("unit");
@@ -141,6 +142,8 @@ int runDeviceJob(const Options& options) {
     rd.limitsName = QString::fromStdString(session.limitsName());
     rd.previousSession = session.previousSession();
     rd.sessionId = session.archiveSessionId();
+    rd.stand = session.settings().station;
+    rd.limitsSha256 = db::sha256OfText(session.settings().limitsJson);
     write_report(rd, options, verbose);
   }
   return acceptance.passed ? kAccepted : kRejected;

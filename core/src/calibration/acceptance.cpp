@@ -155,10 +155,14 @@ AcceptanceLimits limits_from_json(const std::string& text) {
       if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0)
         throw LimitsError(key + ": expected a number >= 0 (multiples of the 1-sigma)");
       limits.guard_band_sigma = value.get<double>();
+    } else if (key == "reject_overdue_certificate") {
+      if (!value.is_boolean()) throw LimitsError(key + ": expected true or false");
+      limits.reject_overdue_certificate = value.get<bool>();
     } else if (key != "comment") {
       throw LimitsError(key +
                         ": unknown field (expected format, name, comment, groups, parameters,"
-                        " max_drift_nmi_per_h, change_temperature_window_c or guard_band_sigma)");
+                        " max_drift_nmi_per_h, change_temperature_window_c, guard_band_sigma or"
+                        " reject_overdue_certificate)");
     }
   }
   return limits;
@@ -296,6 +300,22 @@ AcceptanceResult evaluate_acceptance(const AcceptanceLimits& limits, const Param
   return out;
 }
 
+void judge_certificate(AcceptanceResult& a, const AcceptanceLimits& limits, const StationRecord& station,
+                       const std::string& session_date) {
+  CertificateVerdict& c = a.certificate;
+  c.judged = true;
+  c.number = station.certificate.number;
+  c.due = station.certificate.due;
+  c.session_date = session_date;
+  c.state = certificate_state(station, session_date);
+  c.rejects = c.state != CertificateState::Valid && limits.reject_overdue_certificate;
+  c.reason = "certificate " + c.number + " " + certificate_state_text(station, session_date);
+  if (c.state != CertificateState::Valid)
+    c.reason += c.rejects ? ": rejected (reject_overdue_certificate)"
+                          : ": flagged, not rejected (reject_overdue_certificate is false)";
+  if (c.rejects) a.passed = false;
+}
+
 DriftVerdict evaluate_drift(const AcceptanceLimits& limits, double drift_m_s) {
   DriftVerdict v;
   v.limit_m_s = limits.max_drift_m_s;
@@ -369,6 +389,32 @@ ModelCheck model_check_from_json(const json& j) {
   return c;
 }
 
+const char* const kCertificateStates[] = {"valid", "overdue", "not_yet_issued"};
+
+json certificate_json(const CertificateVerdict& c) {
+  return {{"number", c.number},
+          {"due", c.due},
+          {"session_date", c.session_date},
+          {"state", kCertificateStates[static_cast<int>(c.state)]},
+          {"valid", c.state == CertificateState::Valid},
+          {"rejects", c.rejects},
+          {"reason", c.reason}};
+}
+
+CertificateVerdict certificate_from_json(const json& j) {
+  CertificateVerdict c;
+  c.judged = true;
+  c.number = member(j, "number", std::string());
+  c.due = member(j, "due", std::string());
+  c.session_date = member(j, "session_date", std::string());
+  const std::string state = member(j, "state", std::string("valid"));
+  for (int i = 0; i < 3; ++i)
+    if (state == kCertificateStates[i]) c.state = static_cast<CertificateState>(i);
+  c.rejects = member(j, "rejects", false);
+  c.reason = member(j, "reason", std::string());
+  return c;
+}
+
 }  // namespace
 
 AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
@@ -430,6 +476,7 @@ std::string acceptance_to_json(const AcceptanceResult& a, const std::string& lim
       if (a.parameters[i].guard_decided) decided.push_back(calib_param_names()[i]);
     j["guard_band"] = {{"sigma", a.guard_band_sigma}, {"decided", decided}};
   }
+  if (a.certificate.judged) j["certificate"] = certificate_json(a.certificate);
   return add_noise_report(j.dump(), noise);
 }
 
@@ -461,6 +508,9 @@ StoredAcceptance acceptance_from_json(const std::string& text) {
   }
   const auto check = j.find("model_check");
   if (check != j.end() && check->is_object()) stored.model_check = model_check_from_json(*check);
+  const auto certificate = j.find("certificate");
+  if (certificate != j.end() && certificate->is_object())
+    stored.certificate = certificate_from_json(*certificate);
   return stored;
 }
 

@@ -54,7 +54,8 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
       "INSERT INTO sessions (unit_id, operator, started_utc, ended_utc, source, log_path,"
       " log_sha256, path_json, settings_json, state, software_version, notes, end_reason, uid,"
       " station, temperature_samples, temperature_mean_c, temperature_min_c, temperature_max_c,"
-      " temperature_rate_c_per_h) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"
+      " temperature_rate_c_per_h, station_json, software_build, limits_sha256, settings_sha256)"
+      " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"
       " ON CONFLICT (uid) DO NOTHING"));
   bind(q, *unit);
   bind(q, s.operatorName);
@@ -75,6 +76,10 @@ std::optional<Archive::Imported> Archive::importSession(const SessionBundle& b) 
   for (const double v :
        {s.temperature.mean_c, s.temperature.min_c, s.temperature.max_c, s.temperature.rate_c_per_h})
     bind(q, orNull(v));
+  bind(q, s.stationJson);
+  bind(q, s.softwareBuild);
+  bind(q, s.limitsSha256);
+  bind(q, s.settingsSha256);
   if (!exec(q)) return std::nullopt;
   if (q.numRowsAffected() == 0) {
     q.prepare(QStringLiteral("SELECT id FROM sessions WHERE uid = ?"));

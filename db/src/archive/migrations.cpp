@@ -130,10 +130,22 @@ const QList<QStringList>& migrations() {
        QStringLiteral("CREATE INDEX acceptance_results_by_session ON acceptance_results(session_id)"),
        QStringLiteral("INSERT INTO audit (time_utc, who, action, object, details)"
                       " VALUES ({now}, 'rinscal', 'migrate', 'schema 7',"
-                      " 'indexes for paging the session list and reading verdicts by session')")}};
+                      " 'indexes for paging the session list and reading verdicts by session')")},
+      // 8: traceability. Each session keeps the stand it ran on and its
+      // certificate (rinscal-station/1), the build, and the SHA-256 of the
+      // limits and the settings it was judged and run by; older sessions
+      // keep empty texts (not recorded).
+      {QStringLiteral("ALTER TABLE sessions ADD COLUMN station_json TEXT NOT NULL DEFAULT ''"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN software_build TEXT NOT NULL DEFAULT ''"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN limits_sha256 TEXT NOT NULL DEFAULT ''"),
+       QStringLiteral("ALTER TABLE sessions ADD COLUMN settings_sha256 TEXT NOT NULL DEFAULT ''"),
+       QStringLiteral(
+           "INSERT INTO audit (time_utc, who, action, object, details)"
+           " VALUES ({now}, 'rinscal', 'migrate', 'schema 8',"
+           " 'sessions keep their station record, build and the SHA-256 of limits and settings')")}};
   return steps;
 }
-static_assert(Archive::kSchemaVersion == 7, "add the migration step to migrations()");
+static_assert(Archive::kSchemaVersion == 8, "add the migration step to migrations()");
 
 }  // namespace
 

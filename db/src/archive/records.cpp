@@ -132,8 +132,9 @@ std::optional<qint64> Archive::createSession(const NewSession& s) {
   QSqlQuery q(QSqlDatabase::database(connection_, false));
   q.prepare(
       QStringLiteral("INSERT INTO sessions (unit_id, operator, started_utc, source, log_path, log_sha256,"
-                     " path_json, settings_json, state, software_version, notes, uid, station)"
-                     " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+                     " path_json, settings_json, state, software_version, notes, uid, station,"
+                     " station_json, software_build, limits_sha256, settings_sha256)"
+                     " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
   bind(q, *unit);
   bind(q, s.operatorName);
   bind(q, isoUtc(started));
@@ -147,6 +148,10 @@ std::optional<qint64> Archive::createSession(const NewSession& s) {
   bind(q, s.notes);
   bind(q, QUuid::createUuid().toString(QUuid::Id128));
   bind(q, station_);
+  bind(q, s.stationJson);
+  bind(q, s.softwareBuild);
+  bind(q, s.limitsJson.isEmpty() ? QString() : sha256OfText(s.limitsJson));
+  bind(q, s.settingsJson.isEmpty() ? QString() : sha256OfText(s.settingsJson));
   if (!exec(q)) return std::nullopt;
   const qint64 id = q.lastInsertId().toLongLong();
   if (!addAudit(QStringLiteral("create"), QStringLiteral("session %1").arg(id),
@@ -219,7 +224,7 @@ const char* const kSessionColumns =
     "s.id, u.serial, s.operator, s.started_utc, s.ended_utc, s.source, s.log_path, s.log_sha256, s.path_json,"
     " s.settings_json, s.state, s.software_version, s.notes, s.end_reason, s.uid, s.station,"
     " s.temperature_samples, s.temperature_mean_c, s.temperature_min_c, s.temperature_max_c,"
-    " s.temperature_rate_c_per_h"
+    " s.temperature_rate_c_per_h, s.station_json, s.software_build, s.limits_sha256, s.settings_sha256"
     " FROM sessions s JOIN units u ON u.id = s.unit_id";
 
 SessionRecord sessionFrom(const QSqlQuery& q) {
@@ -245,6 +250,10 @@ SessionRecord sessionFrom(const QSqlQuery& q) {
   r.temperature.min_c = orNaN(q.value(18));
   r.temperature.max_c = orNaN(q.value(19));
   r.temperature.rate_c_per_h = orNaN(q.value(20));
+  r.stationJson = q.value(21).toString();
+  r.softwareBuild = q.value(22).toString();
+  r.limitsSha256 = q.value(23).toString();
+  r.settingsSha256 = q.value(24).toString();
   return r;
 }
 

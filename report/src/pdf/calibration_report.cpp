@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <vector>
 
 #include "page_document.h"
@@ -49,6 +50,13 @@ void verdictBanner(PageDocument& d, const CalibrationReportData& r) {
                  .arg(failed)
                  .arg(kNumCalibParams)
                  .arg(onData);
+  const CertificateVerdict& c = r.acceptance.certificate;
+  if (c.judged && c.state != CertificateState::Valid)
+    detail += QLatin1Char('\n') +
+              (c.rejects ? Report::tr("Stand certificate %1 not valid on %2 (due %3): rejected.")
+                         : Report::tr("Stand certificate %1 not valid on %2 (due %3): flagged."))
+                  .arg(QString::fromStdString(c.number), QString::fromStdString(c.session_date),
+                       QString::fromStdString(c.due));
   d.banner(ok, detail,
            Report::tr("Limits: ") + r.limitsName +
                (k > 0.0 ? Report::tr(", guard band %1σ on the change").arg(k) : QString()) +
@@ -361,6 +369,67 @@ void signatureBlock(PageDocument& d, const CalibrationReportData& r) {
   d.y += h + 2.0;
 }
 
+// The chain from the result back to what it rests on: the stand and its
+// certificate, the program, and the hashes that pin the log, the limits and
+// the settings (rinscal --batch --audit prints the same from the archive).
+void traceabilityBlock(PageDocument& d, const CalibrationReportData& r) {
+  d.heading(Report::tr("Traceability"));
+  const auto orDash = [](const QString& s) { return s.isEmpty() ? dash() : s; };
+  const CertificateVerdict& c = r.acceptance.certificate;
+  QString stand = Report::tr("no station record"), resolution = dash(), certificate = dash(), state = dash();
+  if (r.stand) {
+    stand = QStringLiteral("%1 %2, ").arg(QString::fromStdString(r.stand->gimbal.make),
+                                          QString::fromStdString(r.stand->gimbal.model)) +
+            Report::tr("serial %1").arg(QString::fromStdString(r.stand->gimbal.serial));
+    // As the data sheet gives it, not rounded to a fixed count of decimals.
+    resolution = QString::number(r.stand->encoder_resolution_arcsec, 'g', 12) + QStringLiteral(" arcsec");
+    certificate = Report::tr("%1, issued %2, due %3")
+                      .arg(QString::fromStdString(r.stand->certificate.number),
+                           QString::fromStdString(r.stand->certificate.issued),
+                           QString::fromStdString(r.stand->certificate.due));
+  }
+  if (c.judged)
+    state = c.state == CertificateState::Valid
+                ? Report::tr("valid on %1").arg(QString::fromStdString(c.session_date))
+            : c.state == CertificateState::Overdue
+                ? Report::tr("OVERDUE on %1").arg(QString::fromStdString(c.session_date))
+                : Report::tr("NOT YET ISSUED on %1").arg(QString::fromStdString(c.session_date));
+  if (c.judged && c.state != CertificateState::Valid)
+    state += c.rejects ? Report::tr(": the session is rejected")
+                       : Report::tr(": flagged, not rejected by these limits");
+  const std::vector<std::tuple<QString, QString, bool>> rows = {
+      {Report::tr("Station"), orDash(r.station), false},
+      {Report::tr("Gimbal / turntable"), stand, false},
+      {Report::tr("Encoder resolution"), resolution, false},
+      {Report::tr("Calibration certificate"), certificate, false},
+      {Report::tr("Certificate status"), state, false},
+      {Report::tr("Software"), orDash(r.softwareVersion), false},
+      {Report::tr("Build"), orDash(r.softwareBuild), false},
+      {Report::tr("Log SHA-256"), orDash(r.logSha256), true},
+      {Report::tr("Limits SHA-256"), orDash(r.limitsSha256), true},
+      {Report::tr("Settings SHA-256"), orDash(r.settingsSha256), true},
+      {Report::tr("Archive"),
+       r.sessionId ? Report::tr("session %1").arg(*r.sessionId) : Report::tr("not archived"), false},
+  };
+  const QFont key = PageDocument::font(8.5, true), value = PageDocument::font(8.5);
+  const QFont mono = PageDocument::font(7.8, false, true);
+  const double rowH = 4.9;
+  for (const auto& [k, v, isSha] : rows) {
+    d.text(kLeft, d.y, 50.0, rowH, k, key, kGrey, Qt::AlignLeft | Qt::AlignTop);
+    d.text(kLeft + 52.0, d.y, kContentW - 52.0, rowH, v, isSha ? mono : value, kInk,
+           Qt::AlignLeft | Qt::AlignTop);
+    d.y += rowH;
+  }
+  d.y += 1.0;
+  d.text(
+      kLeft, d.y, kContentW, 9.0,
+      Report::tr(
+          "The SHA-256 of the limits and the settings are of the texts the archive keeps with the session; "
+          "rinscal --batch --audit --db ARCHIVE --session N checks them, and the log, again."),
+      PageDocument::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
+  d.y += 10.0;
+}
+
 void figureBlock(PageDocument& d, const CalibrationReportData& r, const ConvergenceFigure& fig, int number,
                  double height) {
   d.heading(Report::tr("Figure %1. Convergence: %2").arg(number).arg(fig.caption.toLower()));
@@ -392,7 +461,7 @@ QString writeCalibrationPdf(const CalibrationReportData& r, const QString& filen
   constexpr std::size_t kFirstPageRows = 20, kRowsPerPage = 48;
   const std::size_t extraPathPages =
       pathRows > kFirstPageRows ? (pathRows - kFirstPageRows + kRowsPerPage - 1) / kRowsPerPage : 0;
-  const int pages = 1 + static_cast<int>(extraPathPages) + 1 + 2 + 1;
+  const int pages = 1 + static_cast<int>(extraPathPages) + 1 + 2 + 1 + 1;
   {
     PageDocument d(
         writer,
@@ -428,6 +497,8 @@ QString writeCalibrationPdf(const CalibrationReportData& r, const QString& filen
     }
     d.newPage();
     noiseBlock(d, r);
+    d.newPage();
+    traceabilityBlock(d, r);
   }
   return writtenOrError(filename);
 }

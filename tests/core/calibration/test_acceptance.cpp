@@ -74,7 +74,7 @@ TEST(Limits, ErrorsNameTheField) {
             "parameters.gyro.bias.w: unknown parameter (names as in gyro.bias.x)");
   EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "group": {}})"),
             "group: unknown field (expected format, name, comment, groups, parameters, max_drift_nmi_per_h,"
-            " change_temperature_window_c or guard_band_sigma)");
+            " change_temperature_window_c, guard_band_sigma or reject_overdue_certificate)");
   EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "guard_band_sigma": -1})"),
             "guard_band_sigma: expected a number >= 0 (multiples of the 1-sigma)");
   EXPECT_EQ(error_of(R"({"format": "rinscal-limits/1", "guard_band_sigma": "2"})"),

@@ -66,6 +66,11 @@ report::CalibrationReportData reportData(const CalibrationOutcome& o) {
   rd.limitsName = o.limitsName;
   rd.previousSession = o.previousSession;
   rd.sessionId = o.sessionId;
+  rd.station = o.station;
+  rd.stand = o.stand;
+  rd.softwareBuild = o.softwareBuild;
+  rd.limitsSha256 = o.limitsSha256;
+  rd.settingsSha256 = o.settingsSha256;
   return rd;
 }
 
@@ -88,6 +93,15 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
   o.logName = session->logPath.isEmpty() ? QStringLiteral("simulated session, not recorded")
                                          : QFileInfo(session->logPath).fileName();
   o.logSha256 = session->logSha256;
+  o.station = session->station;
+  o.softwareBuild = session->softwareBuild;
+  o.limitsSha256 = session->limitsSha256;
+  o.settingsSha256 = session->settingsSha256;
+  try {
+    if (!session->stationJson.isEmpty()) o.stand = station_from_json(session->stationJson.toStdString());
+  } catch (const StationError&) {
+    // A damaged station record: the session is shown without its stand.
+  }
   try {
     if (!session->rotationPathJson.isEmpty())
       o.path = path_from_json(session->rotationPathJson.toStdString());
@@ -153,6 +167,9 @@ std::optional<CalibrationOutcome> outcomeFromArchive(const db::Archive& archive,
   }
   // A verdict the data's noise contradicted stays rejected when the session is opened again.
   o.acceptance = judge_calibration(limits, *result, o.previous);
+  if (o.stand)
+    judge_certificate(o.acceptance, limits, *o.stand,
+                      session->startedUtc.date().toString(Qt::ISODate).toStdString());
   if (o.limitsName.isEmpty()) o.limitsName = QString::fromStdString(limits_name(limits));
   o.result = std::move(result);
   return o;
@@ -281,6 +298,9 @@ bool CalibrationController::start(const CalibrationJob& job, QString* error) {
     ns.rotationPathJson = QString::fromStdString(path_to_json(job.path));
     ns.settingsJson = QString::fromStdString(settings_file_json(job.settings));
     ns.softwareVersion = db::softwareVersion();
+    ns.softwareBuild = db::softwareBuild();
+    ns.limitsJson = limitsJson_;
+    if (stand_) ns.stationJson = QString::fromStdString(station_to_json(*stand_));
     ns.startedUtc = startedUtc_;
     sessionId_ = archive_->createSession(ns);
     if (!sessionId_) Q_EMIT archiveError(archive_->lastError());
@@ -343,10 +363,18 @@ void CalibrationController::onWorkerFinished(const std::shared_ptr<const Calibra
   }
   o.limitsName = limitsName_;
   o.limitsJson = limitsJson_;
+  o.stand = stand_;
+  o.softwareBuild = db::softwareBuild();
+  o.limitsSha256 = limitsJson_.isEmpty() ? QString() : db::sha256OfText(limitsJson_);
+  o.settingsSha256 = db::sha256OfText(QString::fromStdString(settings_file_json(job_.settings)));
+  if (archive_ && archive_->isOpen()) o.station = archive_->station();
   const bool haveEstimate = result->ok || (result->cancelled && !result->history.empty());
   if (haveEstimate) {
     o.acceptance =
         judge_calibration(limits_, *result, ChangeReference{previous_, previousTemperatureC_, {}, NAN});
+    if (stand_)
+      judge_certificate(o.acceptance, limits_, *stand_,
+                        startedUtc_.date().toString(Qt::ISODate).toStdString());
     o.hasAcceptance = result->ok;
     o.noiseKnown = true;
   }

@@ -27,6 +27,7 @@
 #include "rinscal/ui/verification/verification_run.h"
 #include "rinscal/ui/verification/verification_view.h"
 #include "rinscal/ui/window/main_window.h"
+#include "rinscal/ui/window/station_dialog.h"
 
 namespace rinscal::ui {
 namespace {
@@ -264,6 +265,7 @@ bool CalibrationWorkbench::run() {
   }
   const ChosenLimits& limits = panel_->limitsChooser()->limits();
   controller_->setLimits(limits.limits, limits.json, limits.name);
+  controller_->setStand(savedStation());
   QString error;
   if (!controller_->start(job, &error)) {
     window_->dialogs()->error(window_, tr("Cannot start the calibration"), error);

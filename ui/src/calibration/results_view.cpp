@@ -199,6 +199,18 @@ QString ResultsTableModel::guardBandText(const AcceptanceResult& a) {
                    .arg(decided.join(QStringLiteral(", ")));
 }
 
+QString ResultsTableModel::certificateText(const CertificateVerdict& c) {
+  const QString number = QString::fromStdString(c.number), date = QString::fromStdString(c.session_date),
+                due = QString::fromStdString(c.due);
+  if (c.state == CertificateState::Valid)
+    return tr("Stand certificate %1 valid on %2 (due %3)").arg(number, date, due);
+  const QString state = c.state == CertificateState::Overdue
+                            ? tr("Stand certificate %1 OVERDUE on %2 (due %3)")
+                            : tr("Stand certificate %1 not yet issued on %2");
+  return state.arg(number, date, due) +
+         (c.rejects ? tr(": rejected") : tr(": flagged, not rejected by these limits"));
+}
+
 QString ResultsTableModel::toText() const {
   if (!outcome_) return {};
   const int cols = columnCount(), rows = rowCount();
@@ -227,6 +239,8 @@ QString ResultsTableModel::toText() const {
                .arg(outcome_->acceptance.passed ? tr("ACCEPTED") : tr("REJECTED"), outcome_->limitsName);
   if (outcome_->hasAcceptance && outcome_->acceptance.guard_band_sigma > 0.0)
     out += guardBandText(outcome_->acceptance) + QLatin1Char('\n');
+  if (outcome_->hasAcceptance && outcome_->acceptance.certificate.judged)
+    out += certificateText(outcome_->acceptance.certificate) + QLatin1Char('\n');
   out += line([&](int c) { return headerData(c, Qt::Horizontal).toString(); });
   for (int r = 0; r < rows; ++r) out += line([&](int c) { return cell(r, c); });
   return out;
@@ -378,6 +392,11 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
                      .arg(a.failed_count())
                      .arg(kNumCalibParams);
     style = QStringLiteral("color: #a31616; background: #fbe4e4; border: 1px solid #d08080;");
+  } else if (a.failed_count() == 0 && a.certificate.rejects) {
+    text = tr("REJECTED against %1 \u2014 the stand's calibration certificate is not valid on the session's "
+              "date")
+               .arg(o.limitsName);
+    style = QStringLiteral("color: #a31616; background: #fbe4e4; border: 1px solid #d08080;");
   } else {
     text = tr("REJECTED against %1 \u2014 %2 of %3 parameters outside the limits")
                .arg(o.limitsName)
@@ -387,6 +406,8 @@ void ResultsView::setOutcome(const CalibrationOutcome& o) {
   }
   if (o.hasAcceptance && a.guard_band_sigma > 0.0)
     text += QLatin1Char('\n') + ResultsTableModel::guardBandText(a);
+  if (o.hasAcceptance && a.certificate.judged && a.certificate.state != CertificateState::Valid)
+    text += QLatin1Char('\n') + ResultsTableModel::certificateText(a.certificate);
   verdict_->setText(text);
   verdict_->setStyleSheet(QStringLiteral("QLabel { font-size: 13pt; font-weight: bold; %1 }").arg(style));
   QStringList h;

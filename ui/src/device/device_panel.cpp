@@ -12,6 +12,7 @@
 
 #include "rinscal/ui/calibration/limits_chooser.h"
 #include "rinscal/ui/common/form_scroll_area.h"
+#include "rinscal/ui/window/station_dialog.h"
 
 namespace rinscal::ui {
 
@@ -177,6 +178,7 @@ void DevicePanel::connectDevice() {
   s.endpoint = *endpoint;
   s.path = path_;
   s.archivePath = archivePath_;
+  s.station = savedStation();
   session_ = std::make_unique<device::DeviceSession>(s);
   verdict_->clear();
   connect(session_.get(), &device::DeviceSession::identified, this,

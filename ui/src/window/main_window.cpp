@@ -41,6 +41,7 @@
 #include "rinscal/ui/path/path_table_model.h"
 #include "rinscal/ui/window/dialog_provider.h"
 #include "rinscal/ui/window/recent_files.h"
+#include "rinscal/ui/window/station_dialog.h"
 #include "rinscal/version.h"
 
 namespace rinscal::ui {
@@ -240,6 +241,10 @@ void MainWindow::createMenus() {
   sessionMenu_->addAction(playAction_);
   startCalibrationAction_ = sessionMenu_->addAction(icon("calibrate"), tr("&Start calibration"));
   startCalibrationAction_->setObjectName(QStringLiteral("actionStartCalibration"));
+  QAction* station = sessionMenu_->addAction(tr("S&tation settings..."));
+  station->setObjectName(QStringLiteral("actionStationSettings"));
+  station->setToolTip(tr("The gimbal or turntable of this station and its calibration certificate"));
+  connect(station, &QAction::triggered, this, &MainWindow::editStation);
 
   QMenu* device = menuBar()->addMenu(tr("&Device"));
   device->setObjectName(QStringLiteral("menuDevice"));
@@ -585,6 +590,14 @@ void MainWindow::showAbout() {
                            "rotational inertial navigation systems.</p><p>Revision %2</p><pre>%3</pre>")
                             .arg(QString::fromLatin1(kVersion), QString::fromLatin1(kGitRevision),
                                  report::libraryVersions().toHtmlEscaped()));
+}
+
+StationDialog* MainWindow::editStation() {
+  auto* dialog = new StationDialog(savedStation(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [dialog] { saveStation(dialog->station()); });
+  dialog->open();
+  return dialog;
 }
 
 void MainWindow::designPath() {

@@ -15,6 +15,7 @@
 
 #include "rinscal/calibration/calibrator.h"
 #include "rinscal/io/document/params_json.h"
+#include "rinscal/io/document/station_file.h"
 #include "rinscal/nav/imu.h"
 
 namespace rinscal {
@@ -59,6 +60,10 @@ struct AcceptanceLimits {
   // passes only by less than its own uncertainty does not pass. 0 is no
   // guard band. The sigma limits are not guarded (docs/formats.md).
   double guard_band_sigma = 0.0;
+  // A session on a stand whose calibration certificate is not valid on the
+  // session's date (overdue, or not yet issued) is always flagged; with this
+  // ("reject_overdue_certificate" in the file) it is also rejected.
+  bool reject_overdue_certificate = false;
   // The limit that applies to parameter i.
   ParamLimit limit_for(int i) const;
 };
@@ -117,6 +122,17 @@ struct ParamVerdict {
   std::string reason;
 };
 
+// The stand's calibration certificate on the session's date (judge_certificate).
+struct CertificateVerdict {
+  bool judged = false;  // a station record was given
+  std::string number, due, session_date;
+  CertificateState state = CertificateState::Valid;
+  bool rejects = false;  // not valid, and the limits reject such sessions
+  // "certificate C-1 valid on 2026-12-24 (due 2027-06-30)", "... overdue on
+  // ... : flagged, not rejected (reject_overdue_certificate is false)".
+  std::string reason;
+};
+
 struct AcceptanceResult {
   bool passed = true;
   bool has_previous = false;  // the change limits had a reference (kind != None)
@@ -132,6 +148,7 @@ struct AcceptanceResult {
   bool model_check_failed() const { return model_check.made && !model_check.passed; }
   std::array<ParamVerdict, kNumCalibParams> parameters;  // state order
   double guard_band_sigma = 0.0;                         // the limits' k
+  CertificateVerdict certificate;                        // judged only with a station record
   int failed_count() const;
   int guard_decided_count() const;
 };
@@ -155,6 +172,12 @@ AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const Calibra
 // result's mean temperature.
 AcceptanceResult judge_calibration(const AcceptanceLimits& limits, const CalibrationResult& result,
                                    ChangeReference reference);
+
+// The certificate of the session's stand on its date (YYYY-MM-DD) into
+// a.certificate; a certificate that is not valid fails a.passed when
+// limits.reject_overdue_certificate.
+void judge_certificate(AcceptanceResult& a, const AcceptanceLimits& limits, const StationRecord& station,
+                       const std::string& session_date);
 
 // A verification's drift against limits.max_drift_m_s: passed, and "ok",
 // "no drift limit" or why it failed in nmi/h ("drift 0.31 > 0.2 nmi/h").
@@ -184,6 +207,8 @@ struct StoredAcceptance {
   std::optional<Noise> noise;
   // The model check, in documents written since it was made.
   std::optional<ModelCheck> model_check;
+  // The certificate verdict, in documents judged with a station record.
+  std::optional<CertificateVerdict> certificate;
 };
 // std::runtime_error for text that is not a JSON object.
 StoredAcceptance acceptance_from_json(const std::string& text);

@@ -66,8 +66,11 @@ struct NewSession {
   SessionSource source = SessionSource::Log;
   QString logPath;           // its SHA-256 is recorded when the file exists
   QString rotationPathJson;  // rinscal-path/1
-  QString settingsJson;      // calibration settings
+  QString settingsJson;      // calibration settings; its SHA-256 is recorded too
   QString softwareVersion;
+  QString softwareBuild;  // compiler and build type (softwareBuild())
+  QString limitsJson;     // the limits the run is judged by; only its SHA-256 is recorded here
+  QString stationJson;    // rinscal-station/1: the stand and its certificate; empty: none given
   QString notes;
   QDateTime startedUtc;  // now when not valid
 };
@@ -92,6 +95,13 @@ struct SessionRecord {
   // Of its log's samples; not known() when the log has no temperature, the
   // run did not finish, or the session is older than schema 6.
   SessionTemperature temperature;
+  // The traceability of schema 8 (empty in older sessions): the stand
+  // (rinscal-station/1), the build, and the SHA-256 (lower-case hex) of the
+  // limits text and of settingsJson.
+  QString stationJson;
+  QString softwareBuild;
+  QString limitsSha256;
+  QString settingsSha256;
 };
 
 struct SessionFilter {
@@ -169,7 +179,7 @@ struct SessionBundle {
 
 class Archive {
  public:
-  static constexpr int kSchemaVersion = 7;
+  static constexpr int kSchemaVersion = 8;
 
   Archive();
   ~Archive();

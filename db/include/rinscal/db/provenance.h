@@ -11,5 +11,7 @@ namespace rinscal::db {
 QString loginName();
 // "0.1.0 (git revision)", as the archive records it.
 QString softwareVersion();
+// The compiler and build type, "GNU 12.2.0, Release".
+QString softwareBuild();
 
 }  // namespace rinscal::db

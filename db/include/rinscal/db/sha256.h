@@ -1,5 +1,5 @@
 #pragma once
-// A file's SHA-256, the log hash the archive and the report record.
+// A file's or a text's SHA-256, the hashes the archive and the report record.
 
 #include <QString>
 
@@ -8,5 +8,7 @@ namespace rinscal::db {
 // Lower-case hex, read in blocks (a log can be gigabytes); empty when the
 // file cannot be read.
 QString sha256Of(const QString& filename);
+// Of a text's UTF-8 bytes (the limits and the settings a session records).
+QString sha256OfText(const QString& text);
 
 }  // namespace rinscal::db

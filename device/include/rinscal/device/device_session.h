@@ -8,6 +8,7 @@
 // in the recording; a session that cannot be completed ends aborted, its log
 // kept. Everything but the calibration runs in the thread that owns the object.
 
+#include <QDateTime>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -55,6 +56,9 @@ struct DeviceSessionSettings {
   AcceptanceLimits limits = default_limits();
   QString limitsJson;
   QString limitsName;  // as the verdict names them; empty: the limits' own name
+  // The stand and its certificate, archived with the session and judged on
+  // the session's start date (judge_certificate); empty: none recorded.
+  std::optional<StationRecord> station;
 };
 
 struct DeviceSessionProgress {
@@ -167,6 +171,7 @@ class DeviceSession : public QObject {
   std::optional<ImuErrors> previous_;  // the unit's active set when the session started
   std::optional<qint64> previousSession_;
   double previousTemperatureC_ = NAN;  // the mean of the session the previous set came from
+  QDateTime startedUtc_;               // the recording's start: the session's, and the certificate's date
   AcceptanceResult acceptance_;
   std::string limitsName_;
   bool madeActive_ = false;

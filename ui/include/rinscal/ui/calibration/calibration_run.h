@@ -69,6 +69,12 @@ struct CalibrationOutcome {
   bool hasAcceptance = false;  // false for aborted and failed runs
   AcceptanceResult acceptance;
   QString limitsName, limitsJson;
+  // Traceability: the station (host) that recorded it, its stand when one was
+  // recorded (acceptance.certificate judges it), the build, and the SHA-256 of
+  // the limits and the settings; empty when not known.
+  QString station;
+  std::optional<StationRecord> stand;
+  QString softwareBuild, limitsSha256, settingsSha256;
 };
 
 // The report of an outcome (its result must be set and outlive the report::CalibrationReportData).
@@ -98,6 +104,8 @@ class CalibrationController : public QObject {
   // Acceptance limits the next runs are checked against (default: the shipped
   // ones): `json` is the text the archive keeps, `name` what the verdict says.
   void setLimits(const AcceptanceLimits& limits, const QString& json, const QString& name);
+  // The stand the next runs are recorded on (the station settings); empty: none.
+  void setStand(const std::optional<StationRecord>& stand) { stand_ = stand; }
 
   // False (and `error`) when a run is in progress or the job has no data.
   bool start(const CalibrationJob& job, QString* error = nullptr);
@@ -150,6 +158,7 @@ class CalibrationController : public QObject {
   db::Archive* archive_ = nullptr;
   AcceptanceLimits limits_;
   QString limitsJson_, limitsName_;
+  std::optional<StationRecord> stand_;
   bool running_ = false;
   CalibrationJob job_;
   std::optional<qint64> sessionId_, previousSession_;

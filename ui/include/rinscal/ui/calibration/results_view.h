@@ -55,6 +55,8 @@ class ResultsTableModel : public QAbstractTableModel {
   // line and the text copy: "Guard band 2σ on the change limits: it decided
   // gyro.bias.x".
   static QString guardBandText(const AcceptanceResult& a);
+  // The stand's certificate on the session's date, for a verdict that judged one.
+  static QString certificateText(const CertificateVerdict& c);
 
  private:
   QString cell(int row, int column) const;

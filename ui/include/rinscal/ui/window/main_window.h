@@ -19,6 +19,7 @@ namespace rinscal::ui {
 
 class DevicePanel;
 class ImportDialog;
+class StationDialog;
 class CalibrationWorkbench;
 class GimbalPanel;
 class LogLoader;
@@ -64,6 +65,9 @@ class MainWindow : public QMainWindow {
   void newPathFromTable2();
   // Path > Design...: the path designer dialog; its path replaces the edited one as one undoable edit.
   void designPath();
+  // Session > Station settings...: the station dialog (window-modal, deleted
+  // on close); on OK its record is saved for the next sessions (savedStation()).
+  StationDialog* editStation();
   bool savePath();
   bool savePathAs();
 
