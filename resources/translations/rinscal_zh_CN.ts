@@ -1226,6 +1226,10 @@ Warning: </source>
         <source>The SHA-256 of the limits and the settings are of the texts the archive keeps with the session; rinscal --batch --audit --db ARCHIVE --session N checks them, and the log, again.</source>
         <translation>限值与设置的 SHA-256 取自档案随会话保存的文本；rinscal --batch --audit --db ARCHIVE --session N 会重新核对它们和日志。</translation>
     </message>
+    <message>
+        <source>Not accepted: the stand certificate %1 is not valid on %2 (due %3).</source>
+        <translation>验收不合格：转台校准证书 %1 在 %2 无效（有效期至 %3）。</translation>
+    </message>
 </context>
 <context>
     <name>rinscal::ui::AllanView</name>

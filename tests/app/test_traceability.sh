@@ -79,7 +79,7 @@ jq -e '.verdict == "fail" and .failed == 0 and .certificate.rejects' rejected.js
 # The report: the verdict names the certificate, the last page is the chain.
 pages=$(pdfinfo rejected.pdf | awk '/^Pages:/ {print $2}')
 pdftotext -layout -f 1 -l 1 rejected.pdf page1.txt
-grep -q "Stand certificate DKD-K-12345 not valid on $today (due 2020-06-30): rejected." page1.txt ||
+grep -q "Overall verdict: Not accepted: the stand certificate DKD-K-12345 is not valid on $today (due 2020-06-30)." page1.txt ||
   fail "report verdict: $(head -20 page1.txt)"
 pdftotext -layout -f "$pages" -l "$pages" rejected.pdf chain.txt
 for want in "Traceability" "Acutronic AC2247, serial T-0815" "0.36 arcsec" "DKD-K-12345, issued 2019-07-01, due 2020-06-30" \

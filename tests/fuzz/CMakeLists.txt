@@ -4,7 +4,7 @@
 # each, so every crash reproducer added there stays a regression test.
 set(RINSCAL_FUZZ_TARGETS fuzz_imu_csv fuzz_native_log fuzz_params_json fuzz_path_json fuzz_scenario_json
     fuzz_limits_json fuzz_settings_json fuzz_protocol fuzz_import_profile fuzz_imr fuzz_thermal_json
-    fuzz_compensation)
+    fuzz_compensation fuzz_station_json)
 foreach(name IN LISTS RINSCAL_FUZZ_TARGETS)
   if(RINSCAL_FUZZ)
     add_executable(${name} ${name}.cpp)

@@ -29,9 +29,17 @@ void verdictBanner(PageDocument& d, const CalibrationReportData& r) {
     onData = Report::tr("the sigma is not consistent with the data (Sensor noise page).");
   const double k = r.acceptance.guard_band_sigma;
   const int decided = r.acceptance.guard_decided_count();
+  const CertificateVerdict& c = r.acceptance.certificate;
+  // Rejected on the stand alone: the certificate is the whole reason, not a
+  // "0 of 30 parameters" line with a note under it.
+  const bool onlyTheStand = !ok && c.rejects && failed == 0 && onData.isEmpty();
   QString detail;
   if (ok)
     detail = Report::tr("All %1 parameters within the acceptance limits.").arg(kNumCalibParams);
+  else if (onlyTheStand)
+    detail = Report::tr("Not accepted: the stand certificate %1 is not valid on %2 (due %3).")
+                 .arg(QString::fromStdString(c.number), QString::fromStdString(c.session_date),
+                      QString::fromStdString(c.due));
   else if (onData.isEmpty() && decided > 0)
     detail =
         Report::tr("%1 of %2 parameters outside the limits, %3 only by the guard band (rows FAIL Δ+%4σ).")
@@ -50,8 +58,7 @@ void verdictBanner(PageDocument& d, const CalibrationReportData& r) {
                  .arg(failed)
                  .arg(kNumCalibParams)
                  .arg(onData);
-  const CertificateVerdict& c = r.acceptance.certificate;
-  if (c.judged && c.state != CertificateState::Valid)
+  if (c.judged && c.state != CertificateState::Valid && !onlyTheStand)
     detail += QLatin1Char('\n') +
               (c.rejects ? Report::tr("Stand certificate %1 not valid on %2 (due %3): rejected.")
                          : Report::tr("Stand certificate %1 not valid on %2 (due %3): flagged."))

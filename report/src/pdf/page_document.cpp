@@ -94,15 +94,17 @@ void PageDocument::heading(const QString& s) {
 }
 
 void PageDocument::banner(bool ok, const QString& detail, const QString& note) {
-  const double h = 17.0;
+  // Each line of detail after the first (a stand certificate that is not valid) widens the banner.
+  const double more = 4.2 * static_cast<double>(detail.count(QLatin1Char('\n')));
+  const double h = 17.0 + more;
   fill(kLeft, y, kContentW, h, ok ? kPassFill : kFailFill);
   painter_.setPen(QPen(ok ? kPassInk : kFailInk, px(0.5)));
   painter_.setBrush(Qt::NoBrush);
   painter_.drawRect(rect(kLeft, y, kContentW, h));
   text(kLeft + 5.0, y + 1.5, 70.0, 9.0, ok ? Report::tr("ACCEPTED") : Report::tr("REJECTED"), font(17, true),
        ok ? kPassInk : kFailInk);
-  text(kLeft + 5.0, y + 10.0, kContentW - 10.0, 5.5, Report::tr("Overall verdict: ") + detail, font(8.5),
-       kInk);
+  text(kLeft + 5.0, y + 10.0, kContentW - 10.0, 5.5 + more, Report::tr("Overall verdict: ") + detail,
+       font(8.5), kInk);
   text(kLeft + 75.0, y + 1.5, kContentW - 80.0, 9.0, note, font(8), kGrey, Qt::AlignRight | Qt::AlignVCenter);
   y += h + 2.0;
 }
