@@ -68,7 +68,7 @@ set_tests_properties(app.batch_verify PROPERTIES TIMEOUT 300)
 # --help lists the whole batch interface.
 add_test(NAME app.batch_help_lists_the_batch_options COMMAND rinscal --batch --help)
 set_tests_properties(app.batch_help_lists_the_batch_options PROPERTIES
-  PASS_REGULAR_EXPRESSION "--simulate.*--scenario <FILE>.*--log <FILE>.*--import-profile <FILE>.*--gimbal-log <FILE>.*--path <FILE>.*--save-gimbal-log <FILE>.*--scheme <NAME>.*--rounds <N>.*--json <FILE>.*--history <FILE>.*--truth <FILE>.*--compensation <FILE>.*--report <FILE.pdf>.*--limits <FILE>.*--acceptance <FILE>.*--progress.*--quiet.*--db <FILE\\|URL>.*--station <NAME>.*--unit <SERIAL>.*--operator <NAME>.*--list-sessions.*--db-push <FILE\\|URL>.*--unit-history <SERIAL>")
+  PASS_REGULAR_EXPRESSION "--simulate.*--scenario <FILE>.*--log <FILE>.*--import-profile <FILE>.*--gimbal-log <FILE>.*--path <FILE>.*--save-gimbal-log <FILE>.*--scheme <NAME>.*--rounds <N>.*--json <FILE>.*--history <FILE>.*--truth <FILE>.*--compensation <FILE>.*--report <FILE.pdf>.*--limits <FILE>.*--acceptance <FILE>.*--progress.*--quiet.*--db <FILE\\|URL>.*--station <NAME>.*--station-file <FILE>.*--unit <SERIAL>.*--operator <NAME>.*--list-sessions.*--db-push <FILE\\|URL>.*--unit-history <SERIAL>.*--audit")
 # Device sessions against rins-emulator (docs/protocol.md): loopback and a pty
 # only; each emulator is killed by the test and exits by itself when idle.
 add_executable(test_device_session test_device_session.cpp)
