@@ -259,6 +259,7 @@ void DeviceSession::start() {
     }
   }
   startedUtc_ = QDateTime::currentDateTimeUtc();
+  settingsJson_ = QString::fromStdString(settings_file_json(cs));
   if (settings_.logFile.isEmpty()) {
     const QString err = chooseRecording();
     if (!err.isEmpty()) {
@@ -281,7 +282,7 @@ void DeviceSession::start() {
     ns.source = db::SessionSource::Device;
     ns.logPath = QFileInfo(settings_.logFile).absoluteFilePath();
     ns.rotationPathJson = QString::fromStdString(path_to_json(settings_.path));
-    ns.settingsJson = QString::fromStdString(settings_file_json(cs));
+    ns.settingsJson = settingsJson_;
     ns.softwareVersion = db::softwareVersion();
     ns.softwareBuild = db::softwareBuild();
     ns.limitsJson =

@@ -50,8 +50,12 @@ cmp <(grep -v '^#' rec.csv) <(grep -v '^#' sent.csv | awk -F, 'NR == 1 || $1 <= 
 # named after the unit and the session's start, its path printed and archived
 # with its SHA-256. Accepted: exit 0, the verdict file, the report, now active.
 start_emulator --speed 100 --rate 200 --once --idle-exit 20 --serial RINS-EMU-7
+cat > overdue.json <<'STATION'
+{"format": "rinscal-station/1", "gimbal": {"make": "Acutronic", "model": "AC2247", "serial": "T-0815"},
+ "encoder_resolution_arcsec": 0.36, "certificate": {"number": "DKD-K-12345", "issued": "2019-07-01", "due": "2020-06-30"}}
+STATION
 "$rinscal" --batch --device "tcp://127.0.0.1:$port" --path short.json --db lab/b.sqlite --operator ci \
-  --tc 400 --limits loose.json --acceptance acc.json --report rep.pdf > run2.txt 2> err2.txt \
+  --tc 400 --limits loose.json --acceptance acc.json --report rep.pdf --station-file overdue.json > run2.txt 2> err2.txt \
   || fail "accepted session: exit $?: $(cat err2.txt; tail -5 run2.txt)"
 wait_emulator
 rec=$(sed -n 's|^device session complete: 120000 samples recorded to \(.*\), 0 gap(s).*|\1|p' run2.txt)
@@ -68,6 +72,17 @@ grep -q "$(basename "$rec")" list2.txt || fail "archive row without the recordin
 sha=$(sha256sum "$rec" | cut -d' ' -f1)
 sqlite3 lab/b.sqlite "SELECT log_path, log_sha256 FROM sessions WHERE id = 1" > row.txt
 grep -q "^$rec|$sha$" row.txt || fail "archived path and SHA-256: $(cat row.txt), expected $rec|$sha"
+# The stand of --station-file: archived, its overdue certificate flagged (not rejected by
+# these limits), the report's traceability page with the settings the archive keeps.
+grep -q "^station: certificate DKD-K-12345 overdue on .* (due 2020-06-30): flagged, not rejected" run2.txt ||
+  fail "device certificate: $(grep -i station run2.txt)"
+jq -e '.certificate.state == "overdue" and (.certificate.rejects | not)' acc.json > /dev/null || fail "device acceptance certificate"
+[ "$(sqlite3 lab/b.sqlite 'SELECT station_json FROM sessions WHERE id = 1' | jq -r .gimbal.serial)" = T-0815 ] ||
+  fail "device session without its stand"
+sqlite3 lab/b.sqlite "SELECT writefile('settings.txt', settings_json) FROM sessions WHERE id = 1" > /dev/null
+settings_sha=$(sha256sum settings.txt | cut -d' ' -f1)
+[ "$(sqlite3 lab/b.sqlite 'SELECT settings_sha256 FROM sessions WHERE id = 1')" = "$settings_sha" ] || fail "device settings hash"
+grep -qF "$settings_sha" rep.txt || fail "report without the settings SHA-256"
 
 # Rejected against the default (30-minute) limits: exit 1, the active set kept.
 start_emulator --speed 100 --rate 200 --once --idle-exit 20 --serial RINS-EMU-7

@@ -144,6 +144,7 @@ int runDeviceJob(const Options& options) {
     rd.sessionId = session.archiveSessionId();
     rd.stand = session.settings().station;
     rd.limitsSha256 = db::sha256OfText(session.settings().limitsJson);
+    rd.settingsSha256 = db::sha256OfText(session.settingsJson());
     write_report(rd, options, verbose);
   }
   return acceptance.passed ? kAccepted : kRejected;

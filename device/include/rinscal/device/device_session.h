@@ -106,6 +106,9 @@ class DeviceSession : public QObject {
   // The archive made the estimate the unit's active set (accepted and archived).
   bool madeActive() const { return madeActive_; }
   std::optional<qint64> previousSession() const { return previousSession_; }
+  // The settings the calibration runs with (rinscal-settings/1: the unit's
+  // noise, online, t_c), as the archive keeps them; empty before the recording starts.
+  const QString& settingsJson() const { return settingsJson_; }
 
  public Q_SLOTS:
   void connectDevice();
@@ -172,6 +175,7 @@ class DeviceSession : public QObject {
   std::optional<qint64> previousSession_;
   double previousTemperatureC_ = NAN;  // the mean of the session the previous set came from
   QDateTime startedUtc_;               // the recording's start: the session's, and the certificate's date
+  QString settingsJson_;
   AcceptanceResult acceptance_;
   std::string limitsName_;
   bool madeActive_ = false;
