@@ -8,6 +8,7 @@
 // in the recording; a session that cannot be completed ends aborted, its log
 // kept. Everything but the calibration runs in the thread that owns the object.
 
+#include <QDateTime>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -55,6 +56,9 @@ struct DeviceSessionSettings {
   AcceptanceLimits limits = default_limits();
   QString limitsJson;
   QString limitsName;  // as the verdict names them; empty: the limits' own name
+  // The stand and its certificate, archived with the session and judged on
+  // the session's start date (judge_certificate); empty: none recorded.
+  std::optional<StationRecord> station;
 };
 
 struct DeviceSessionProgress {
@@ -102,6 +106,9 @@ class DeviceSession : public QObject {
   // The archive made the estimate the unit's active set (accepted and archived).
   bool madeActive() const { return madeActive_; }
   std::optional<qint64> previousSession() const { return previousSession_; }
+  // The settings the calibration runs with (rinscal-settings/1: the unit's
+  // noise, online, t_c), as the archive keeps them; empty before the recording starts.
+  const QString& settingsJson() const { return settingsJson_; }
 
  public Q_SLOTS:
   void connectDevice();
@@ -167,6 +174,8 @@ class DeviceSession : public QObject {
   std::optional<ImuErrors> previous_;  // the unit's active set when the session started
   std::optional<qint64> previousSession_;
   double previousTemperatureC_ = NAN;  // the mean of the session the previous set came from
+  QDateTime startedUtc_;               // the recording's start: the session's, and the certificate's date
+  QString settingsJson_;
   AcceptanceResult acceptance_;
   std::string limitsName_;
   bool madeActive_ = false;
