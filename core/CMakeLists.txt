@@ -59,6 +59,7 @@ add_library(rinscal_core STATIC
   src/calibration/path_design.cpp
   src/calibration/campaign.cpp
   src/calibration/acceptance.cpp
+  src/calibration/control_chart.cpp
   src/calibration/unit_history.cpp
   src/calibration/noise_identification.cpp
   src/calibration/model_check.cpp

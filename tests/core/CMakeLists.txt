@@ -22,6 +22,7 @@ rinscal_gtest(test_core
   calibration/test_campaign.cpp
   calibration/test_faults.cpp
   calibration/test_acceptance.cpp
+  calibration/test_control_chart.cpp
   calibration/test_unit_history.cpp
   calibration/test_thermal_fit.cpp
   calibration/test_noise_identification.cpp

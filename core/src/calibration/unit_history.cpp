@@ -21,22 +21,24 @@ UnitHistory unit_history(std::vector<UnitSession> sessions) {
   std::stable_sort(sessions.begin(), sessions.end(),
                    [](const UnitSession& a, const UnitSession& b) { return a.time_s < b.time_s; });
   h.sessions = std::move(sessions);
-  std::vector<int> counted;
   for (int i = 0; i < static_cast<int>(h.sessions.size()); ++i)
-    if (h.sessions[i].accepted && h.sessions[i].estimate.sigma) counted.push_back(i);
+    if (h.sessions[i].accepted && h.sessions[i].estimate.sigma) h.charted.push_back(i);
   for (int p = 0; p < kNumCalibParams; ++p) {
     Repeatability& r = h.parameters[p];
     const auto value = [&](int i) { return h.sessions[i].estimate.value.to_vector()[p]; };
     const auto sigma = [&](int i) { return h.sessions[i].estimate.sigma->to_vector()[p]; };
-    std::vector<int> kept = counted;
-    if (counted.size() >= 3) {
+    std::vector<double> series;
+    for (int i : h.charted) series.push_back(value(i));
+    h.charts[p] = control_chart(std::move(series));
+    std::vector<int> kept = h.charted;
+    if (h.charted.size() >= 3) {
       std::vector<double> x;
-      for (int i : counted) x.push_back(value(i));
+      for (int i : h.charted) x.push_back(value(i));
       const double med = median(x);
       for (double& xi : x) xi = std::abs(xi - med);
       const double spread = 1.4826 * median(x);
       kept.clear();
-      for (int i : counted) {
+      for (int i : h.charted) {
         if (std::abs(value(i) - med) > kOutlierZ * std::max(spread, sigma(i)))
           r.outliers.push_back(i);
         else

@@ -3,12 +3,14 @@
 // per session, and its repeatability, the scatter of the accepted sessions'
 // estimates against the sigma they claimed. A ratio near 1 says the sigmas
 // are honest and the unit stable; well above 1, the unit drifts between
-// sessions or the filter is optimistic.
+// sessions or the filter is optimistic. And each parameter's control chart
+// over the accepted sessions: has the unit changed?
 
 #include <array>
 #include <string>
 #include <vector>
 
+#include "rinscal/calibration/control_chart.h"
 #include "rinscal/io/document/params_json.h"
 
 namespace rinscal {
@@ -39,6 +41,11 @@ inline constexpr double kOutlierZ = 5.0;
 struct UnitHistory {
   std::vector<UnitSession> sessions;  // oldest first
   std::array<Repeatability, kNumCalibParams> parameters;
+  // Indices into sessions of the accepted sessions with a sigma, oldest
+  // first: point j of every chart is session charted[j]. Outliers stay in:
+  // a chart is there to flag them.
+  std::vector<int> charted;
+  std::array<ControlChart, kNumCalibParams> charts;
 };
 
 UnitHistory unit_history(std::vector<UnitSession> sessions);
