@@ -83,7 +83,10 @@ std::vector<QCommandLineOption> optionTable() {
                       " default the end of the path."),
        "S"},
       // Outputs
-      {"json", QStringLiteral("Write the result as rinscal-params/1 with sigma."), "FILE"},
+      {"json",
+       QStringLiteral("Write the result as rinscal-params/1 with sigma; --unit-history: the control charts"
+                      " (rinscal-unit-history/1)."),
+       "FILE"},
       {"history", QStringLiteral("Write the convergence history as CSV."), "FILE"},
       {"truth", QStringLiteral("Score the result against this truth (rinscal-params/1)."), "FILE"},
       {"compensation",
@@ -169,8 +172,9 @@ std::vector<QCommandLineOption> optionTable() {
            " (by its uid; running it again copies nothing, and finishes a push cut off), then exit."),
        "FILE|URL"},
       {"unit-history",
-       QStringLiteral("Print every parameter of this unit over its archived sessions and its repeatability"
-                      " (--db; --csv writes the table, --report the PDF), then exit."),
+       QStringLiteral("Print every parameter of this unit over its archived sessions, its repeatability"
+                      " and its control charts' violations (--db; --csv writes the table, --json the"
+                      " charts, --report the PDF), then exit."),
        "SERIAL"},
       {"thermal-fit",
        QStringLiteral("Fit the --unit's thermal model over its accepted sessions in --db (each parameter a"
@@ -305,8 +309,9 @@ int runHeadless(QCoreApplication& app, const QString& libraryVersions) {
           "                [--gimbal-log FILE]; e.g. --log unit.txt --import-profile lab.json --export-csv "
           "OUT.csv\n"
           "Archive:      rinscal --batch --db-push STATION.sqlite --db postgresql://USER@HOST:PORT/DBNAME\n"
-          "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--report "
-          "OUT.pdf]\n"
+          "              rinscal --batch --unit-history SERIAL [--db FILE|URL] [--csv OUT.csv] [--json "
+          "OUT.json]\n"
+          "                [--report OUT.pdf]\n"
           "Thermal fit:  rinscal --batch --thermal-fit --unit SERIAL [--db FILE|URL] [--order auto|1|2]\n"
           "                [--reference-c C] [--save-thermal OUT.json] [--report OUT.pdf]\n"
           "Path design:  rinscal --batch --design-path [--duration S | --shortest] [--limits FILE]\n"

@@ -39,6 +39,12 @@ set_tests_properties(app.batch_guard_band PROPERTIES TIMEOUT 300)
 
 # The thermal fit over archived sessions at four temperatures (jq).
 find_program(JQ jq REQUIRED)
+
+# The control charts of --unit-history on a planted step (jq).
+add_test(NAME app.batch_control_chart
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_control_chart.sh $<TARGET_FILE:rinscal>
+          $<TARGET_FILE:rinscal_archive_writer> ${CMAKE_CURRENT_BINARY_DIR}/control_chart)
+set_tests_properties(app.batch_control_chart PROPERTIES TIMEOUT 120)
 add_test(NAME app.batch_thermal_fit
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_thermal_fit.sh $<TARGET_FILE:rinscal> ${CMAKE_CURRENT_BINARY_DIR}/thermal)
 set_tests_properties(app.batch_thermal_fit PROPERTIES TIMEOUT 300)

@@ -1,12 +1,15 @@
 // rinscal --batch --unit-history SERIAL [--db ARCHIVE] [--csv OUT.csv]
-// [--report OUT.pdf]: every parameter of a unit over its sessions and its
-// repeatability.
+// [--json OUT.json] [--report OUT.pdf]: every parameter of a unit over its
+// sessions, its repeatability and its control chart's violations.
 
 #include <QDateTime>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "batch.h"
 #include "jobs.h"
@@ -47,6 +50,111 @@ void writeCsv(const db::ArchivedUnitHistory& h, const std::string& filename) {
     }
   }
   if (!out.flush()) throw Failure{kBadInput, filename + ": cannot write"};
+}
+
+// A chart's figures in the parameter's user unit; null where it has no limits.
+nlohmann::ordered_json limitOrNull(const ControlChart& c, double value, double k) {
+  return c.has_limits() ? nlohmann::ordered_json(value / k) : nlohmann::ordered_json(nullptr);
+}
+
+// rinscal-unit-history/1 (docs/formats.md).
+void writeJson(const db::ArchivedUnitHistory& h, const QString& serial, const std::string& filename) {
+  using nlohmann::ordered_json;
+  const UnitHistory& u = h.history;
+  ordered_json sessions = ordered_json::array();
+  for (int i = 0; i < h.sessions.size(); ++i)
+    sessions.push_back({{"id", h.sessions[i].id},
+                        {"date", str(utc(u.sessions[i].time_s))},
+                        {"station", str(h.sessions[i].station)},
+                        {"verdict", u.sessions[i].accepted ? "accepted" : "rejected"}});
+  ordered_json charted = ordered_json::array();
+  for (int i : u.charted) charted.push_back(h.sessions[i].id);
+  ordered_json parameters = ordered_json::object();
+  for (int p = 0; p < kNumCalibParams; ++p) {
+    const ControlChart& c = u.charts[p];
+    const double k = calib_param_units()[p].si_per_unit;
+    const auto scaled = [k](const std::vector<double>& v) {
+      ordered_json a = ordered_json::array();
+      for (double x : v) a.push_back(x / k);
+      return a;
+    };
+    ordered_json violations = ordered_json::array();
+    for (const ControlViolation& v : c.violations)
+      violations.push_back(
+          {{"session", h.sessions[u.charted[v.point]].id}, {"rule", control_rule_id(v.rule)}});
+    parameters[calib_param_names()[p]] = {{"unit", calib_param_units()[p].unit},
+                                          {"values", scaled(c.values)},
+                                          {"center", limitOrNull(c, c.center, k)},
+                                          {"sigma", limitOrNull(c, c.sigma, k)},
+                                          {"ucl", limitOrNull(c, c.ucl, k)},
+                                          {"lcl", limitOrNull(c, c.lcl, k)},
+                                          {"ewma", scaled(c.ewma)},
+                                          {"ewma_ucl", scaled(c.ewma_ucl)},
+                                          {"ewma_lcl", scaled(c.ewma_lcl)},
+                                          {"violations", violations}};
+  }
+  const ordered_json j = {{"format", "rinscal-unit-history/1"},
+                          {"unit", str(serial)},
+                          {"sessions", sessions},
+                          {"chart",
+                           {{"sessions", charted},
+                            {"baseline_sessions", kControlBaseline},
+                            {"ewma_lambda", kEwmaLambda},
+                            {"ewma_l", kEwmaL}}},
+                          {"parameters", parameters}};
+  write_text(j.dump(2) + "\n", filename);
+}
+
+// The rules a chart's point broke, joined: "1 beyond 3 sigma; EWMA beyond its limit".
+std::string rulesAt(const ControlChart& c, int point) {
+  std::string out;
+  for (const ControlViolation& v : c.violations)
+    if (v.point == point) out += (out.empty() ? "" : "; ") + std::string(control_rule_text(v.rule));
+  return out;
+}
+
+// Each parameter's limits, the sessions flagged and the first of them; then
+// each flagged session with the rules it broke, by session: what a session
+// broke reads in one place. Indented under the repeatability table.
+void printCharts(const db::ArchivedUnitHistory& h) {
+  const UnitHistory& u = h.history;
+  std::printf(
+      "\ncontrol charts over the %zu accepted session(s) with a sigma: limits from the first %d (centre their"
+      " mean,\nsigma their mean moving range / %g, limits 3 sigma), EWMA lambda %g, L %g\n",
+      u.charted.size(), kControlBaseline, kMovingRangeD2, kEwmaLambda, kEwmaL);
+  if (static_cast<int>(u.charted.size()) < kControlBaseline) {
+    std::printf("  no limits yet: %d more accepted session(s) needed\n",
+                kControlBaseline - static_cast<int>(u.charted.size()));
+    return;
+  }
+  std::printf("  %-24s %-7s %13s %13s %13s %8s  %s\n", "parameter", "unit", "lcl", "centre", "ucl", "flagged",
+              "first (session)");
+  std::vector<std::pair<int, int>> flagged;  // (point, parameter), each once
+  for (int p = 0; p < kNumCalibParams; ++p) {
+    const ControlChart& c = u.charts[p];
+    const double k = calib_param_units()[p].si_per_unit;
+    std::vector<int> points;
+    for (const ControlViolation& v : c.violations)
+      if (points.empty() || points.back() != v.point) points.push_back(v.point);
+    for (int point : points) flagged.push_back({point, p});
+    if (c.has_limits())
+      std::printf("  %-24s %-7s %13.6g %13.6g %13.6g %8zu  %s\n", calib_param_names()[p],
+                  calib_param_units()[p].unit, c.lcl / k, c.center / k, c.ucl / k, points.size(),
+                  points.empty() ? "-" : u.sessions[u.charted[points.front()]].label.c_str());
+    else
+      std::printf("  %-24s %-7s %41s %8s  -\n", calib_param_names()[p], calib_param_units()[p].unit,
+                  "no limits: the baseline has no scatter", "-");
+  }
+  if (flagged.empty()) {
+    std::printf("no violation\n");
+    return;
+  }
+  std::stable_sort(flagged.begin(), flagged.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::printf("violations (session, parameter, rules):\n");
+  for (const auto& [point, p] : flagged)
+    std::printf("  %8s  %-24s %s\n", u.sessions[u.charted[point]].label.c_str(), calib_param_names()[p],
+                rulesAt(u.charts[p], point).c_str());
 }
 
 }  // namespace
@@ -90,8 +198,10 @@ int runUnitHistory(const Options& o) {
                   calib_param_units()[p].unit, r.sessions, r.mean / k, r.sd / k, r.mean_sigma / k, r.ratio,
                   outliers.c_str());
     }
+    printCharts(*h);
   }
   if (o.isSet("csv")) writeCsv(*h, o.text("csv"));
+  if (o.isSet("json")) writeJson(*h, serial, o.text("json"));
   if (o.isSet("report")) {
     const report::UnitHistoryReportData rd{serial, archive.path(), db::softwareVersion(),
                                            QDateTime::currentDateTimeUtc(), &*h};
