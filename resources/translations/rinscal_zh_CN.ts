@@ -858,14 +858,6 @@ Warning: </source>
         <translation>标准差 / 1σ</translation>
     </message>
     <message>
-        <source>Outliers (session)</source>
-        <translation>异常值（会话）</translation>
-    </message>
-    <message>
-        <source>Over the accepted sessions with a 1-sigma, outliers left out. Std. dev.: the sample standard deviation of the estimates; mean 1σ: the RMS of the sigmas the sessions claimed. Their ratio near 1 says the sigmas are honest and the unit stable; well above 1, the unit drifts between sessions or the filter is optimistic. An outlier lies more than %1 robust standard deviations (1.4826 x the median absolute deviation, never less than its own sigma) from the median.</source>
-        <translation>统计范围为带 1σ 的验收合格会话，异常值除外。标准差：各次估计值的样本标准差；平均 1σ：各会话给出的 σ 的均方根。二者之比接近 1 表明 σ 可信且产品稳定；明显大于 1 表明产品在会话之间漂移或滤波器过于乐观。异常值指偏离中位数超过 %1 个稳健标准差（1.4826 × 中位数绝对偏差，且不小于该会话自身的 σ）的估计值。</translation>
-    </message>
-    <message>
         <source>accepted mean ± sd</source>
         <translation>合格均值 ± 标准差</translation>
     </message>
@@ -1149,6 +1141,62 @@ Warning: </source>
     <message>
         <source>%1 of %2 parameters outside the limits, %3 only by the guard band (rows FAIL Δ+%4σ).</source>
         <translation>%2 个参数中有 %1 个超出限值，其中 %3 个仅因保护带超出（“不合格 Δ+%4σ”行）。</translation>
+    </message>
+    <message>
+        <source>Flagged by the chart</source>
+        <translation>控制图标记</translation>
+    </message>
+    <message>
+        <source>Over the accepted sessions with a 1-sigma, outliers left out. Std. dev.: the sample standard deviation of the estimates; mean 1σ: the RMS of the sigmas the sessions claimed. Their ratio near 1 says the sigmas are honest and the unit stable; well above 1, the unit drifts between sessions or the filter is optimistic. An outlier lies more than %1 robust standard deviations (1.4826 x the median absolute deviation, never less than its own sigma) from the median. Outliers and flagged: session ids. Flagged: the sessions that broke a rule of the parameter&apos;s control chart, an individuals chart with its centre and 3σ limits from the first %2 accepted sessions (their mean, and their mean moving range / 1.128 for sigma) and an EWMA (λ %3, L %4); the rules: 1 beyond 3σ, 2 of 3 beyond 2σ, 4 of 5 beyond 1σ (same side), 8 in a row on one side, 6 in a row trending, the EWMA beyond its limit. The plots ring the flagged points. With %2 sessions&apos; limits a stable unit&apos;s chart of 20 sessions is flagged somewhere in 39 % of parameters (docs/control-charts.md): a flag asks for a look, a run of them for action.</source>
+        <translation>统计范围为带 1σ 的验收合格会话，异常值除外。标准差：各次估计值的样本标准差；平均 1σ：各会话给出的 σ 的均方根。二者之比接近 1 表明 σ 可信且产品稳定；明显大于 1 表明产品在会话之间漂移或滤波器过于乐观。异常值指偏离中位数超过 %1 个稳健标准差（1.4826 × 中位数绝对偏差，且不小于该会话自身的 σ）的估计值。异常值与控制图标记均为会话编号。控制图标记：违反该参数控制图某条规则的会话；控制图为单值图，其中心线和 3σ 控制限取自前 %2 次验收合格会话（中心线为其均值，σ 为其平均移动极差 / 1.128），另有 EWMA 图（λ %3，L %4）；规则为：1 点超出 3σ，3 点中 2 点超出 2σ，5 点中 4 点超出 1σ（同侧），连续 8 点在中心线同侧，连续 6 点单调上升或下降，EWMA 超出其控制限。图中圈出被标记的点。以 %2 次会话确定控制限时，一个稳定产品 20 次会话的控制图约有 39 % 的参数会在某处被标记（docs/control-charts.md）：单个标记提示需要查看，连续标记才需要采取措施。</translation>
+    </message>
+    <message>
+        <source>1 beyond 3σ</source>
+        <translation>1 点超出 3σ</translation>
+    </message>
+    <message>
+        <source>2 of 3 beyond 2σ (same side)</source>
+        <translation>3 点中 2 点超出 2σ（同侧）</translation>
+    </message>
+    <message>
+        <source>4 of 5 beyond 1σ (same side)</source>
+        <translation>5 点中 4 点超出 1σ（同侧）</translation>
+    </message>
+    <message>
+        <source>8 in a row on one side</source>
+        <translation>连续 8 点在中心线同侧</translation>
+    </message>
+    <message>
+        <source>6 in a row trending</source>
+        <translation>连续 6 点单调上升或下降</translation>
+    </message>
+    <message>
+        <source>EWMA beyond its limit</source>
+        <translation>EWMA 超出其控制限</translation>
+    </message>
+    <message>
+        <source>centre</source>
+        <translation>中心线</translation>
+    </message>
+    <message>
+        <source>UCL, LCL</source>
+        <translation>上、下控制限</translation>
+    </message>
+    <message>
+        <source>LCL</source>
+        <translation>下控制限</translation>
+    </message>
+    <message>
+        <source>end of baseline</source>
+        <translation>基线结束</translation>
+    </message>
+    <message>
+        <source>Session %1: %2</source>
+        <translation>会话 %1：%2</translation>
+    </message>
+    <message>
+        <source>flagged</source>
+        <translation>被标记</translation>
     </message>
 </context>
 <context>
@@ -3379,10 +3427,6 @@ Ended: %1</source>
         <translation>异常值（会话）</translation>
     </message>
     <message>
-        <source>Over the accepted sessions, outliers left out. An outlier lies more than %1 robust standard deviations from the median. Std. dev. / 1σ near 1: the sigmas are honest and the unit is stable between sessions.</source>
-        <translation>统计范围为验收合格的会话，异常值除外。异常值指偏离中位数超过 %1 个稳健标准差的估计值。标准差 / 1σ 接近 1：σ 可信，产品在会话之间稳定。</translation>
-    </message>
-    <message>
         <source>The archive holds no unit yet.</source>
         <translation>档案中尚无产品。</translation>
     </message>
@@ -3504,6 +3548,36 @@ Ended: %1</source>
     <message>
         <source>(extrapolated)</source>
         <translation>（外推）</translation>
+    </message>
+    <message>
+        <source>Flagged by the chart (session)</source>
+        <translation>控制图标记（会话）</translation>
+    </message>
+    <message numerus="yes">
+        <source>Control chart: no limits yet; they come from the first %1 accepted sessions, %n more needed.</source>
+        <translation>
+            <numerusform>控制图：尚无控制限；控制限取自前 %1 次验收合格会话，还需 %n 次。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Control chart: no limits; the first %1 accepted sessions have no scatter.</source>
+        <translation>控制图：无控制限；前 %1 次验收合格会话没有离散。</translation>
+    </message>
+    <message>
+        <source>Control chart: centre %1, 3σ limits %2 to %3 %4 from the first %5 accepted sessions; EWMA λ %6, L %7. %8</source>
+        <translation>控制图：中心线 %1，3σ 控制限 %2 至 %3 %4，取自前 %5 次验收合格会话；EWMA λ %6，L %7。%8</translation>
+    </message>
+    <message>
+        <source>No session flagged.</source>
+        <translation>没有会话被标记。</translation>
+    </message>
+    <message>
+        <source>Flagged: session(s) %1 (the ringed points; hover one for its rules).</source>
+        <translation>被标记的会话：%1（图中圈出的点；鼠标悬停可查看违反的规则）。</translation>
+    </message>
+    <message>
+        <source>Over the accepted sessions, outliers left out. An outlier lies more than %1 robust standard deviations from the median. Std. dev. / 1σ near 1: the sigmas are honest and the unit is stable between sessions. Flagged by the chart: the sessions whose estimate broke a rule of the parameter&apos;s control chart.</source>
+        <translation>统计范围为验收合格的会话，异常值除外。异常值指偏离中位数超过 %1 个稳健标准差的估计值。标准差 / 1σ 接近 1：σ 可信，产品在会话之间稳定。控制图标记：其估计值违反该参数控制图某条规则的会话。</translation>
     </message>
 </context>
 <context>

@@ -76,7 +76,8 @@ for db in "$history" history.sqlite; do
   [ "$(pdfinfo history.pdf | awk '/^Pages:/ { print $2 }')" = 5 ] || fail "report pages"
   pdftotext -layout history.pdf history.txt
   grep -q "Unit RINS-H: 24 session(s), 22 accepted, 2026-01-01 to 2026-11-19" history.txt || fail "report summary"
-  grep -Eq "accel.bias.y +ug +21 .* 10$" history.txt || fail "report outlier row: $(grep accel.bias.y history.txt | head -2)"
+  # The outlier, and the sessions its control chart flagged: 10 and, by the EWMA's memory, each after it.
+  grep -Eq "accel.bias.y +ug +21 .* 10 +10–19$" history.txt || fail "report outlier row: $(grep accel.bias.y history.txt | head -2)"
   grep -q "Page 5 of 5" history.txt || fail "report footer"
   grep -v "^report written" out.txt > "history-$([ "$db" = history.sqlite ] && echo file || echo server).txt"
 done

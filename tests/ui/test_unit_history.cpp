@@ -1,10 +1,12 @@
 // The archive browser's unit history over 24 sessions written by
 // tests/db's archive writer (estimates drawn around a truth with their sigma,
-// one 40 sigma off in accel.bias.y, two rejected), on the lab's server of
+// one 40 sigma off in accel.bias.y, two rejected) and its control chart, on the lab's server of
 // CTest's pg_server fixture (RINSCAL_TEST_PG), opened from the window's
 // archive field; and a refused location that keeps the archive open.
 #include <qwt_plot_curve.h>
 #include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_renderer.h>
+#include <qwt_scale_map.h>
 
 #include <QComboBox>
 #include <QDockWidget>
@@ -19,7 +21,10 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolTip>
 #include <QUrl>
+#include <cmath>
+#include <vector>
 
 #include "gui_test_support.h"
 #include "rinscal/report/unit_history_plot.h"
@@ -42,11 +47,23 @@ bool run(const QString& program, const QStringList& args) {
   return ok;
 }
 
+const QwtPlotCurve* curve(const report::UnitHistoryPlot* plot, const QString& title) {
+  for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve))
+    if (item->title().text() == title) return static_cast<QwtPlotCurve*>(item);
+  return nullptr;
+}
+
 // Points of the plot's curve called title (the sessions of one kind).
 int points(const report::UnitHistoryPlot* plot, const QString& title) {
-  for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve))
-    if (item->title().text() == title) return static_cast<int>(static_cast<QwtPlotCurve*>(item)->dataSize());
-  return 0;
+  const QwtPlotCurve* c = curve(plot, title);
+  return c ? static_cast<int>(c->dataSize()) : 0;
+}
+
+// The level a horizontal line of the plot is drawn at; NaN without it.
+double level(const report::UnitHistoryPlot* plot, const QString& title) {
+  const QwtPlotCurve* c = curve(plot, title);
+  if (!c || c->dataSize() != 2 || c->sample(0).y() != c->sample(1).y()) return NAN;
+  return c->sample(0).y();
 }
 
 }  // namespace
@@ -115,6 +132,58 @@ class TestUnitHistory : public QObject {
     QCOMPARE(points(view->plot(), QStringLiteral("outlier")), 1);
     QCOMPARE(points(view->plot(), QStringLiteral("rejected")), 2);
     QCOMPARE(points(view->plot(), QStringLiteral("accepted \u00b1 1\u03c3")), 21);
+
+    // Its control chart: limits from the first 8 accepted sessions (1-5, 7-9:
+    // the 6th was rejected), recomputed here from the estimates as archived,
+    // the centre their mean and sigma their mean moving range / 1.128.
+    const UnitHistory& h = view->history()->history;
+    std::vector<double> x;
+    for (const UnitSession& s : h.sessions)
+      if (s.accepted && x.size() < 8)
+        x.push_back(s.estimate.value.to_vector()[biasY] / calib_param_units()[biasY].si_per_unit);
+    QCOMPARE(x.size(), 8u);
+    double mean = 0.0, range = 0.0;
+    for (std::size_t i = 0; i < 8; ++i) {
+      mean += x[i] / 8.0;
+      if (i > 0) range += std::abs(x[i] - x[i - 1]) / 7.0;
+    }
+    const double sigma = range / 1.128;
+    QVERIFY(std::abs(level(view->plot(), QStringLiteral("centre")) - mean) < 1e-9 * mean);
+    QVERIFY(std::abs(level(view->plot(), QStringLiteral("UCL, LCL")) - (mean + 3.0 * sigma)) < 1e-9 * mean);
+    QVERIFY(std::abs(level(view->plot(), QStringLiteral("LCL")) - (mean - 3.0 * sigma)) < 1e-9 * mean);
+    // The 40-sigma session 10 breaks rule 1 and sends the EWMA beyond its
+    // limit, where its memory keeps it for the sessions after (a decay of
+    // 0.8 a session from 8 of its sigma; session 10 counts in a run rule
+    // or two there too); each flagged point ringed once.
+    const auto& flagged = view->plot()->violations();
+    QVERIFY(!flagged.isEmpty());
+    QCOMPARE(flagged[0].text, QStringLiteral("Session 10: 1 beyond 3\u03c3; EWMA beyond its limit"));
+    for (int i = 1; i < flagged.size(); ++i)
+      QVERIFY2(flagged[i].text.endsWith(QStringLiteral("EWMA beyond its limit")),
+               qPrintable(flagged[i].text));
+    QCOMPARE(points(view->plot(), QStringLiteral("flagged")), flagged.size());
+    // Sessions 10 to 19 are charted points 9 to 17 (18 was rejected), each flagged: one run.
+    QCOMPARE(flagged.size(), 9);
+    QCOMPARE(table->item(biasY, 8)->text(), QStringLiteral("10\u201319"));
+    QVERIFY2(view->chartSummary()->text().contains(QStringLiteral("Flagged: session(s) 10\u201319")),
+             qPrintable(view->chartSummary()->text()));
+    QVERIFY2(view->chartSummary()->text().contains(QStringLiteral("from the first 8 accepted sessions")),
+             qPrintable(view->chartSummary()->text()));
+    // The tooltip of the ringed point names its rules; a few pixels away, nothing.
+    QTest::qWait(50);
+    const QwtScaleMap mx = view->plot()->canvasMap(QwtPlot::xBottom),
+                      my = view->plot()->canvasMap(QwtPlot::yLeft);
+    const QPoint ring(qRound(mx.transform(flagged[0].at.x())), qRound(my.transform(flagged[0].at.y())));
+    QCOMPARE(view->plot()->violationAt(ring), flagged[0].text);
+    QVERIFY(view->plot()->violationAt(ring + QPoint(0, 30)).isEmpty());
+    QHelpEvent help(QEvent::ToolTip, ring, view->plot()->canvas()->mapToGlobal(ring));
+    QCoreApplication::sendEvent(view->plot()->canvas(), &help);
+    QCOMPARE(QToolTip::text(), flagged[0].text);
+    // The chart as the report draws it, at a size to read it by.
+    QPixmap chart(1000, 500);
+    chart.fill(Qt::white);
+    QwtPlotRenderer().renderTo(view->plot(), chart);
+    chart.save(screenshotPath(QStringLiteral("unit_history_chart")));
     w->findChild<QDockWidget*>(QStringLiteral("archiveDock"))->raise();
     QTest::qWait(50);
     browser->grab().save(screenshotPath(QStringLiteral("unit_history")));

@@ -38,14 +38,15 @@ QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filen
            PageDocument::font(8.5), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
     d.y += 8.0;
     d.heading(Report::tr("Repeatability over the accepted sessions"));
-    const std::vector<Column> cols = {{Report::tr("Parameter"), 36.0, Qt::AlignLeft},
-                                      {Report::tr("Unit"), 13.0, Qt::AlignLeft},
-                                      {QStringLiteral("n"), 8.0, Qt::AlignRight},
-                                      {Report::tr("Mean"), 21.0, Qt::AlignRight},
-                                      {Report::tr("Std. dev."), 19.0, Qt::AlignRight},
-                                      {Report::tr("Mean 1σ"), 19.0, Qt::AlignRight},
+    const std::vector<Column> cols = {{Report::tr("Parameter"), 33.0, Qt::AlignLeft},
+                                      {Report::tr("Unit"), 12.0, Qt::AlignLeft},
+                                      {QStringLiteral("n"), 6.0, Qt::AlignRight},
+                                      {Report::tr("Mean"), 16.0, Qt::AlignRight},
+                                      {Report::tr("Std. dev."), 17.0, Qt::AlignRight},
+                                      {Report::tr("Mean 1σ"), 17.0, Qt::AlignRight},
                                       {Report::tr("Std. dev. / 1σ"), 24.0, Qt::AlignRight},
-                                      {Report::tr("Outliers (session)"), kContentW - 140.0, Qt::AlignLeft}};
+                                      {Report::tr("Outliers"), 14.0, Qt::AlignLeft},
+                                      {Report::tr("Flagged by the chart"), kContentW - 139.0, Qt::AlignLeft}};
     const double rowH = 4.3;
     d.tableHeader(cols, rowH);
     for (int p = 0; p < kNumCalibParams; ++p) {
@@ -59,20 +60,30 @@ QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filen
           {QString::fromLatin1(calib_param_names()[p]), QString::fromLatin1(calib_param_units()[p].unit),
            QString::number(rep.sessions), QString::number(rep.mean / k, 'g', 6),
            QString::number(rep.sd / k, 'g', 4), QString::number(rep.mean_sigma / k, 'g', 4),
-           number(rep.ratio, 2), outliers.join(QStringLiteral(", "))},
+           number(rep.ratio, 2), outliers.join(QStringLiteral(", ")), flaggedSessionsText(h, p)},
           rowH, PageDocument::font(7.5));
     }
     d.line(kLeft, d.y, kLeft + kContentW, d.y);
     d.y += 1.0;
     const double used = d.text(
-        kLeft, d.y, kContentW, 16.0,
+        kLeft, d.y, kContentW, 30.0,
         Report::tr("Over the accepted sessions with a 1-sigma, outliers left out. Std. dev.: the sample "
                    "standard deviation of the estimates; mean 1σ: the RMS of the sigmas the sessions "
                    "claimed. Their ratio near 1 says the sigmas are honest and the unit stable; well above "
                    "1, the unit drifts between sessions or the filter is optimistic. An outlier lies more "
                    "than %1 robust standard deviations (1.4826 x the median absolute deviation, never less "
-                   "than its own sigma) from the median.")
-            .arg(kOutlierZ),
+                   "than its own sigma) from the median. Outliers and flagged: session ids. Flagged: the "
+                   "sessions that broke a rule of the parameter's control chart, an individuals chart with "
+                   "its centre and 3σ limits from the first %2 accepted sessions (their mean, and their mean "
+                   "moving range / 1.128 for sigma) and an EWMA (λ %3, L %4); the rules: 1 beyond 3σ, 2 of 3 "
+                   "beyond 2σ, 4 of 5 beyond 1σ (same side), 8 in a row on one side, 6 in a row trending, "
+                   "the EWMA beyond its limit. The plots ring the flagged points. With %2 sessions' limits a "
+                   "stable unit's chart of 20 sessions is flagged somewhere in 39 % of parameters "
+                   "(docs/control-charts.md): a flag asks for a look, a run of them for action.")
+            .arg(kOutlierZ)
+            .arg(kControlBaseline)
+            .arg(kEwmaLambda)
+            .arg(kEwmaL),
         PageDocument::font(7), kGrey, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap);
     d.y += used + 1.0;
     const double cellW = kContentW / 2.0, cellH = (kPageH - kTop - kBottom - 14.0) / 4.0;

@@ -65,6 +65,9 @@ UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
   thermalSummary_->setObjectName(QStringLiteral("thermalSummary"));
   thermalSummary_->setWordWrap(true);
   thermalSummary_->hide();
+  chartSummary_ = new QLabel(this);
+  chartSummary_->setObjectName(QStringLiteral("chartSummary"));
+  chartSummary_->setWordWrap(true);
   summary_ = new QLabel(this);
   summary_->setObjectName(QStringLiteral("historySummary"));
   summary_->setWordWrap(true);
@@ -79,14 +82,15 @@ UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
   against->addWidget(thermalReport_);
   top->addRow(tr("Against", "what the history is plotted against: date or temperature"), against);
 
-  table_ = new QTableWidget(kNumCalibParams, 8, this);
+  table_ = new QTableWidget(kNumCalibParams, 9, this);
   table_->setObjectName(QStringLiteral("repeatabilityTable"));
   table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Unit", "of measure"), tr("Sessions"), tr("Mean"),
                                      tr("Std. dev."), tr("Mean 1σ"), tr("Std. dev. / 1σ"),
-                                     tr("Outliers (session)")});
+                                     tr("Outliers (session)"), tr("Flagged by the chart (session)")});
   table_->setToolTip(tr("Over the accepted sessions, outliers left out. An outlier lies more than %1 robust "
                         "standard deviations from the median. Std. dev. / 1σ near 1: the sigmas are honest "
-                        "and the unit is stable between sessions.")
+                        "and the unit is stable between sessions. Flagged by the chart: the sessions whose "
+                        "estimate broke a rule of the parameter's control chart.")
                          .arg(kOutlierZ));
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -108,6 +112,7 @@ UnitHistoryView::UnitHistoryView(DialogProvider* dialogs, QWidget* parent)
   v->addLayout(top);
   v->addWidget(summary_);
   v->addWidget(thermalSummary_);
+  v->addWidget(chartSummary_);
   v->addWidget(split, 1);
 
   connect(unit_, QOverload<int>::of(&QComboBox::activated), this,
@@ -186,6 +191,8 @@ void UnitHistoryView::showParameter(int p) {
   thermalPlot_ = nullptr;
   const bool temperature = axis_->currentIndex() == 1;
   thermalSummary_->setVisible(temperature);
+  chartSummary_->setVisible(!temperature);
+  describeChart(p);
   atTemperature_->setVisible(temperature);
   // The repeatability is the scatter about one mean: across a campaign it
   // is the temperature's doing, and the plot needs the dock's height.
@@ -280,6 +287,44 @@ void UnitHistoryView::describeThermal(int p) {
   thermalSummary_->setText(report::joinSentences(parts));
 }
 
+void UnitHistoryView::describeChart(int p) {
+  if (!history_ || history_->history.sessions.empty() || p < 0) {
+    chartSummary_->clear();
+    return;
+  }
+  const UnitHistory& h = history_->history;
+  const ControlChart& c = h.charts[p];
+  const int charted = static_cast<int>(h.charted.size());
+  if (!c.has_limits()) {
+    chartSummary_->setText(
+        charted < kControlBaseline
+            ? tr("Control chart: no limits yet; they come from the first %1 accepted sessions, %n more "
+                 "needed.",
+                 nullptr, kControlBaseline - charted)
+                  .arg(kControlBaseline)
+            : tr("Control chart: no limits; the first %1 accepted sessions have no scatter.")
+                  .arg(kControlBaseline));
+    return;
+  }
+  const double k = calib_param_units()[p].si_per_unit;
+  const QString flagged = report::flaggedSessionsText(h, p);
+  chartSummary_->setText(
+      tr("Control chart: centre %1, 3σ limits %2 to %3 %4 from the first %5 accepted sessions; EWMA λ %6, L "
+         "%7. "
+         "%8")
+          .arg(c.center / k, 0, 'g', 6)
+          .arg(c.lcl / k, 0, 'g', 6)
+          .arg(c.ucl / k, 0, 'g', 6)
+          .arg(QString::fromLatin1(calib_param_units()[p].unit))
+          .arg(c.baseline)
+          .arg(kEwmaLambda)
+          .arg(kEwmaL)
+          .arg(
+              flagged.isEmpty()
+                  ? tr("No session flagged.")
+                  : tr("Flagged: session(s) %1 (the ringed points; hover one for its rules).").arg(flagged)));
+}
+
 QString UnitHistoryView::exportThermalReport(const QString& fileName) const {
   if (!campaign_) return tr("No unit shown.");
   report::ThermalReportData rd;
@@ -300,6 +345,7 @@ void UnitHistoryView::fillTable() {
     const double k = calib_param_units()[p].si_per_unit;
     QStringList outliers;
     for (int i : r.outliers) outliers << QString::fromStdString(h.sessions[i].label);
+    const QString flagged = report::flaggedSessionsText(h, p);
     const QString cells[] = {QString::fromLatin1(calib_param_names()[p]),
                              QString::fromLatin1(calib_param_units()[p].unit),
                              QString::number(r.sessions),
@@ -307,11 +353,13 @@ void UnitHistoryView::fillTable() {
                              QString::number(r.sd / k, 'g', 4),
                              QString::number(r.mean_sigma / k, 'g', 4),
                              QString::number(r.ratio, 'f', 2),
-                             outliers.join(QStringLiteral(", "))};
-    for (int c = 0; c < 8; ++c) {
+                             outliers.join(QStringLiteral(", ")),
+                             flagged};
+    for (int c = 0; c < 9; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       if (c >= 2 && c <= 6) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       if (!r.outliers.empty()) item->setForeground(QColor(0xa3, 0x16, 0x16));
+      if (c == 8 && !flagged.isEmpty()) item->setForeground(QColor(0xb3, 0x5a, 0x00));
       table_->setItem(p, c, item);
     }
   }

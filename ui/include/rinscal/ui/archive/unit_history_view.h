@@ -1,8 +1,10 @@
 #pragma once
 // A unit's history in the archive browser: for the unit chosen, one
 // parameter's estimates with their 1-sigma over the sessions (report's
-// UnitHistoryPlot), and every parameter's repeatability, the scatter of the
-// accepted sessions against their sigma, with the outlier sessions named.
+// UnitHistoryPlot, with its control chart: limits and the points that broke
+// a rule), and every parameter's repeatability, the scatter of the accepted
+// sessions against their sigma, with the outlier sessions and the sessions
+// its chart flagged named.
 // Against temperature instead of the date, the unit's thermal campaign: the
 // estimates at each session's temperature, heating and cooling apart, with
 // the fitted model and its band (report's ThermalPlot), and its thermal
@@ -48,6 +50,9 @@ class UnitHistoryView : public QWidget {
   // "Date" (index 0) or "Temperature" (1): what the plot is against.
   QComboBox* axisCombo() const { return axis_; }
   QLabel* summary() const { return summary_; }
+  // Against the date: the control chart of the parameter shown, its limits
+  // and the sessions it flagged, or why it has no limits.
+  QLabel* chartSummary() const { return chartSummary_; }
   // Against temperature: the model of the parameter shown, or why there is none.
   QLabel* thermalSummary() const { return thermalSummary_; }
   QPushButton* thermalReportButton() const { return thermalReport_; }
@@ -72,6 +77,7 @@ class UnitHistoryView : public QWidget {
  private:
   void fillTable();
   void describeThermal(int parameter);
+  void describeChart(int parameter);
 
   DialogProvider* dialogs_;
   const db::Archive* archive_ = nullptr;
@@ -84,6 +90,7 @@ class UnitHistoryView : public QWidget {
   QComboBox* axis_ = nullptr;
   QLabel* summary_ = nullptr;
   QLabel* thermalSummary_ = nullptr;
+  QLabel* chartSummary_ = nullptr;
   QPushButton* thermalReport_ = nullptr;
   QDoubleSpinBox* atTemperature_ = nullptr;
   QTableWidget* table_ = nullptr;
