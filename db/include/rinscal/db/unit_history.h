@@ -1,6 +1,7 @@
 #pragma once
 // A unit's history as archived: every finished session with an estimate,
-// oldest first, with its repeatability (core's unit_history).
+// oldest first, with its repeatability and control charts (core's
+// unit_history).
 
 #include <QList>
 #include <optional>
