@@ -1147,8 +1147,8 @@ Warning: </source>
         <translation>控制图标记</translation>
     </message>
     <message>
-        <source>Over the accepted sessions with a 1-sigma, outliers left out. Std. dev.: the sample standard deviation of the estimates; mean 1σ: the RMS of the sigmas the sessions claimed. Their ratio near 1 says the sigmas are honest and the unit stable; well above 1, the unit drifts between sessions or the filter is optimistic. An outlier lies more than %1 robust standard deviations (1.4826 x the median absolute deviation, never less than its own sigma) from the median. Outliers and flagged: session ids. Flagged: the sessions that broke a rule of the parameter&apos;s control chart, an individuals chart with its centre and 3σ limits from the first %2 accepted sessions (their mean, and their mean moving range / 1.128 for sigma) and an EWMA (λ %3, L %4); the rules: 1 beyond 3σ, 2 of 3 beyond 2σ, 4 of 5 beyond 1σ (same side), 8 in a row on one side, 6 in a row trending, the EWMA beyond its limit. The plots ring the flagged points. With %2 sessions&apos; limits a stable unit&apos;s chart of 20 sessions is flagged somewhere in 39 % of parameters (docs/control-charts.md): a flag asks for a look, a run of them for action.</source>
-        <translation>统计范围为带 1σ 的验收合格会话，异常值除外。标准差：各次估计值的样本标准差；平均 1σ：各会话给出的 σ 的均方根。二者之比接近 1 表明 σ 可信且产品稳定；明显大于 1 表明产品在会话之间漂移或滤波器过于乐观。异常值指偏离中位数超过 %1 个稳健标准差（1.4826 × 中位数绝对偏差，且不小于该会话自身的 σ）的估计值。异常值与控制图标记均为会话编号。控制图标记：违反该参数控制图某条规则的会话；控制图为单值图，其中心线和 3σ 控制限取自前 %2 次验收合格会话（中心线为其均值，σ 为其平均移动极差 / 1.128），另有 EWMA 图（λ %3，L %4）；规则为：1 点超出 3σ，3 点中 2 点超出 2σ，5 点中 4 点超出 1σ（同侧），连续 8 点在中心线同侧，连续 6 点单调上升或下降，EWMA 超出其控制限。图中圈出被标记的点。以 %2 次会话确定控制限时，一个稳定产品 20 次会话的控制图约有 39 % 的参数会在某处被标记（docs/control-charts.md）：单个标记提示需要查看，连续标记才需要采取措施。</translation>
+        <source>Over the accepted sessions with a 1-sigma, outliers left out. Std. dev.: the sample standard deviation of the estimates; mean 1σ: the RMS of the sigmas the sessions claimed. Their ratio near 1 says the sigmas are honest and the unit stable; well above 1, the unit drifts between sessions or the filter is optimistic. An outlier lies more than %1 robust standard deviations (1.4826 x the median absolute deviation, never less than its own sigma) from the median. Outliers and flagged: session ids. Flagged: the sessions that broke a rule of the parameter&apos;s control chart, an individuals chart with its centre and 3σ limits from the first %2 accepted sessions (their mean, and for sigma the larger of their mean moving range / 1.128 and the RMS of their 1σ) and an EWMA (λ %3, L %4); the rules: 1 beyond 3σ, 2 of 3 beyond 2σ, 4 of 5 beyond 1σ (same side), 8 in a row on one side, 6 in a row trending, the EWMA beyond its limit. The plots ring the flagged points. The rules are designed for one chart: a stable unit&apos;s chart of 20 sessions is flagged somewhere in 22 % of parameters, so nearly every unit of 30 parameters shows a flag (docs/control-charts.md). A flag asks for a look at its parameter; a run of them, or rule 1 at several sessions, for action.</source>
+        <translation>统计范围为带 1σ 的验收合格会话，异常值除外。标准差：各次估计值的样本标准差；平均 1σ：各会话给出的 σ 的均方根。二者之比接近 1 表明 σ 可信且产品稳定；明显大于 1 表明产品在会话之间漂移或滤波器过于乐观。异常值指偏离中位数超过 %1 个稳健标准差（1.4826 × 中位数绝对偏差，且不小于该会话自身的 σ）的估计值。异常值与控制图标记均为会话编号。控制图标记：违反该参数控制图某条规则的会话；控制图为单值图，其中心线和 3σ 控制限取自前 %2 次验收合格会话（中心线为其均值，σ 取其平均移动极差 / 1.128 与其 1σ 均方根中的较大者），另有 EWMA 图（λ %3，L %4）；规则为：1 点超出 3σ，3 点中 2 点超出 2σ，5 点中 4 点超出 1σ（同侧），连续 8 点在中心线同侧，连续 6 点单调上升或下降，EWMA 超出其控制限。图中圈出被标记的点。这些规则是针对单张控制图设计的：一个稳定产品 20 次会话的控制图约有 22 % 的参数会在某处被标记，因此含 30 个参数的产品几乎都会出现标记（docs/control-charts.md）。单个标记提示需要查看该参数；连续标记或在多次会话出现规则 1 才需要采取措施。</translation>
     </message>
     <message>
         <source>1 beyond 3σ</source>
@@ -3560,8 +3560,8 @@ Ended: %1</source>
         </translation>
     </message>
     <message>
-        <source>Control chart: no limits; the first %1 accepted sessions have no scatter.</source>
-        <translation>控制图：无控制限；前 %1 次验收合格会话没有离散。</translation>
+        <source>Control chart: no limits; the first %1 accepted sessions have neither scatter nor a 1σ.</source>
+        <translation>控制图：无控制限；前 %1 次验收合格会话既没有离散，也没有 1σ。</translation>
     </message>
     <message>
         <source>Control chart: centre %1, 3σ limits %2 to %3 %4 from the first %5 accepted sessions; EWMA λ %6, L %7. %8</source>

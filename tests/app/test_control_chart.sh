@@ -4,7 +4,8 @@
 # step), accel.bias.x stepped by 5 sigma from session 9 on: its chart flags
 # session 9 or 10 and none before, in rinscal-unit-history/1 and in the
 # printed violations; the limits are the closed forms over the first 8 values
-# (recomputed here with jq). 7 sessions: no limits yet, said so.
+# (recomputed here with jq), sigma the larger of their moving-range sigma and
+# the sessions' stated 1.5. 7 sessions: no limits yet, said so.
 set -euo pipefail
 rinscal=$1
 writer=$2
@@ -32,13 +33,16 @@ done
 x='.parameters["accel.bias.x"]'
 [ "$(jq "$x.unit" -r step.json)" = ug ] || fail "unit of accel.bias.x"
 [ "$(jq "$x.values | length" step.json)" = 20 ] || fail "values"
-# The limits: the first 8 values' mean, their mean moving range / 1.128, 3 of
-# it either side; to 1e-9 of the value, the printing's rounding only.
-jq -e "$x"' as $p | ($p.values[0:8] | add / 8) as $c
-       | ([range(1; 8) | ($p.values[.] - $p.values[. - 1]) | fabs] | add / 7 / 1.128) as $s
-       | [($p.center - $c), ($p.sigma - $s), ($p.ucl - $c - 3 * $s), ($p.lcl - $c + 3 * $s)]
-       | map(fabs < 1e-9 * ($c | fabs)) | all' step.json > /dev/null \
-  || fail "limits: $(jq -c "$x | {center, sigma, ucl, lcl}" step.json)"
+# The limits: the first 8 values' mean; sigma the larger of their mean moving
+# range / 1.128 and the sessions' stated sigma, 1.5; 3 of it either side; to
+# 1e-9 of the value, the printing's rounding only. Every parameter.
+jq -e '[.parameters[] as $p | ($p.values[0:8] | add / 8) as $c
+        | ([range(1; 8) | ($p.values[.] - $p.values[. - 1]) | fabs] | add / 7 / 1.128) as $m
+        | ([$m, 1.5] | max) as $s
+        | [($p.center - $c), ($p.sigma_moving_range - $m), ($p.sigma_stated - 1.5), ($p.sigma - $s),
+           ($p.ucl - $c - 3 * $s), ($p.lcl - $c + 3 * $s)]
+        | map(fabs < 1e-9 * ([$c | fabs, 1.5] | max)) | all] | all' step.json > /dev/null \
+  || fail "limits: $(jq -c "$x | {center, sigma, sigma_moving_range, sigma_stated, ucl, lcl}" step.json)"
 # The step: flagged at session 9 or 10, by rule 1 among others, and nothing before.
 first=$(jq "[$x.violations[].session] | min" step.json)
 [ "$first" = 9 ] || [ "$first" = 10 ] || fail "first violation of accel.bias.x at session $first"
@@ -61,6 +65,7 @@ grep -Eq "^ +$first  accel.bias.x +1 beyond 3 sigma" step.txt || fail "printed v
 "$writer" step short.sqlite RINS-S 7
 expect_exit 0 "$rinscal" --batch --unit-history RINS-S --db short.sqlite --json short.json
 grep -q "^  no limits yet: 1 more accepted session(s) needed$" out.txt || fail "short: $(tail -3 out.txt)"
-jq -e '[.parameters[] | .center == null and .ucl == null and .lcl == null and .violations == [] and .ewma == []]
+jq -e '[.parameters[] | .center == null and .sigma == null and .sigma_moving_range == null and .sigma_stated == null
+        and .ucl == null and .lcl == null and .violations == [] and .ewma == []]
        | all' short.json > /dev/null || fail "short json: $(jq -c '.parameters["accel.bias.x"]' short.json)"
 echo "control charts OK"

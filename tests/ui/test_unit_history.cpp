@@ -23,6 +23,7 @@
 #include <QTest>
 #include <QToolTip>
 #include <QUrl>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -135,7 +136,8 @@ class TestUnitHistory : public QObject {
 
     // Its control chart: limits from the first 8 accepted sessions (1-5, 7-9:
     // the 6th was rejected), recomputed here from the estimates as archived,
-    // the centre their mean and sigma their mean moving range / 1.128.
+    // the centre their mean and sigma the larger of their mean moving range
+    // / 1.128 and the sessions' stated 1.5.
     const UnitHistory& h = view->history()->history;
     std::vector<double> x;
     for (const UnitSession& s : h.sessions)
@@ -147,7 +149,7 @@ class TestUnitHistory : public QObject {
       mean += x[i] / 8.0;
       if (i > 0) range += std::abs(x[i] - x[i - 1]) / 7.0;
     }
-    const double sigma = range / 1.128;
+    const double sigma = std::max(range / 1.128, 1.5);
     QVERIFY(std::abs(level(view->plot(), QStringLiteral("centre")) - mean) < 1e-9 * mean);
     QVERIFY(std::abs(level(view->plot(), QStringLiteral("UCL, LCL")) - (mean + 3.0 * sigma)) < 1e-9 * mean);
     QVERIFY(std::abs(level(view->plot(), QStringLiteral("LCL")) - (mean - 3.0 * sigma)) < 1e-9 * mean);
@@ -188,6 +190,7 @@ class TestUnitHistory : public QObject {
     QTest::qWait(50);
     browser->grab().save(screenshotPath(QStringLiteral("unit_history")));
     w->grab().save(screenshotPath(QStringLiteral("unit_history_window")));
+
 
     // A location that cannot be opened is refused; the lab's archive stays open.
     browser->archiveLocation()->setText(QStringLiteral("mysql://lab/rinscal"));

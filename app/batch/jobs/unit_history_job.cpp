@@ -86,6 +86,8 @@ void writeJson(const db::ArchivedUnitHistory& h, const QString& serial, const st
                                           {"values", scaled(c.values)},
                                           {"center", limitOrNull(c, c.center, k)},
                                           {"sigma", limitOrNull(c, c.sigma, k)},
+                                          {"sigma_moving_range", limitOrNull(c, c.moving_range_sigma, k)},
+                                          {"sigma_stated", limitOrNull(c, c.stated_sigma, k)},
                                           {"ucl", limitOrNull(c, c.ucl, k)},
                                           {"lcl", limitOrNull(c, c.lcl, k)},
                                           {"ewma", scaled(c.ewma)},
@@ -120,7 +122,9 @@ void printCharts(const db::ArchivedUnitHistory& h) {
   const UnitHistory& u = h.history;
   std::printf(
       "\ncontrol charts over the %zu accepted session(s) with a sigma: limits from the first %d (centre their"
-      " mean,\nsigma their mean moving range / %g, limits 3 sigma), EWMA lambda %g, L %g\n",
+      " mean,\nsigma the larger of their mean moving range / %g and the RMS of their 1-sigma, limits 3 "
+      "sigma),"
+      " EWMA\nlambda %g, L %g\n",
       u.charted.size(), kControlBaseline, kMovingRangeD2, kEwmaLambda, kEwmaL);
   if (static_cast<int>(u.charted.size()) < kControlBaseline) {
     std::printf("  no limits yet: %d more accepted session(s) needed\n",
@@ -143,7 +147,7 @@ void printCharts(const db::ArchivedUnitHistory& h) {
                   points.empty() ? "-" : u.sessions[u.charted[points.front()]].label.c_str());
     else
       std::printf("  %-24s %-7s %41s %8s  -\n", calib_param_names()[p], calib_param_units()[p].unit,
-                  "no limits: the baseline has no scatter", "-");
+                  "no limits: no scatter and no sigma", "-");
   }
   if (flagged.empty()) {
     std::printf("no violation\n");

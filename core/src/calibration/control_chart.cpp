@@ -1,5 +1,6 @@
 #include "rinscal/calibration/control_chart.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rinscal {
@@ -106,16 +107,19 @@ const char* control_rule_text(ControlRule rule) {
   return "";
 }
 
-ControlChart control_chart(std::vector<double> values) {
+ControlChart control_chart(std::vector<double> values, const std::vector<double>& sigmas) {
   ControlChart c;
   c.values = std::move(values);
   if (static_cast<int>(c.values.size()) < kControlBaseline) return c;
-  double sum = 0.0, range = 0.0;
+  double sum = 0.0, range = 0.0, stated = 0.0;
   for (int i = 0; i < kControlBaseline; ++i) {
     sum += c.values[i];
+    stated += sigmas[i] * sigmas[i];
     if (i > 0) range += std::abs(c.values[i] - c.values[i - 1]);
   }
-  const double sigma = range / (kControlBaseline - 1) / kMovingRangeD2;
+  c.moving_range_sigma = range / (kControlBaseline - 1) / kMovingRangeD2;
+  c.stated_sigma = std::sqrt(stated / kControlBaseline);
+  const double sigma = std::max(c.moving_range_sigma, c.stated_sigma);
   if (!(sigma > 0.0)) return c;  // limits of zero width would flag any change at all
   c.baseline = kControlBaseline;
   c.center = sum / kControlBaseline;

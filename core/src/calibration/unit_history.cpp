@@ -27,9 +27,12 @@ UnitHistory unit_history(std::vector<UnitSession> sessions) {
     Repeatability& r = h.parameters[p];
     const auto value = [&](int i) { return h.sessions[i].estimate.value.to_vector()[p]; };
     const auto sigma = [&](int i) { return h.sessions[i].estimate.sigma->to_vector()[p]; };
-    std::vector<double> series;
-    for (int i : h.charted) series.push_back(value(i));
-    h.charts[p] = control_chart(std::move(series));
+    std::vector<double> series, stated;
+    for (int i : h.charted) {
+      series.push_back(value(i));
+      stated.push_back(sigma(i));
+    }
+    h.charts[p] = control_chart(std::move(series), stated);
     std::vector<int> kept = h.charted;
     if (h.charted.size() >= 3) {
       std::vector<double> x;

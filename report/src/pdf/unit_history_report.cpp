@@ -74,12 +74,14 @@ QString writeUnitHistoryPdf(const UnitHistoryReportData& r, const QString& filen
                    "than %1 robust standard deviations (1.4826 x the median absolute deviation, never less "
                    "than its own sigma) from the median. Outliers and flagged: session ids. Flagged: the "
                    "sessions that broke a rule of the parameter's control chart, an individuals chart with "
-                   "its centre and 3σ limits from the first %2 accepted sessions (their mean, and their mean "
-                   "moving range / 1.128 for sigma) and an EWMA (λ %3, L %4); the rules: 1 beyond 3σ, 2 of 3 "
-                   "beyond 2σ, 4 of 5 beyond 1σ (same side), 8 in a row on one side, 6 in a row trending, "
-                   "the EWMA beyond its limit. The plots ring the flagged points. With %2 sessions' limits a "
-                   "stable unit's chart of 20 sessions is flagged somewhere in 39 % of parameters "
-                   "(docs/control-charts.md): a flag asks for a look, a run of them for action.")
+                   "its centre and 3σ limits from the first %2 accepted sessions (their mean, and for sigma "
+                   "the larger of their mean moving range / 1.128 and the RMS of their 1σ) and an EWMA (λ "
+                   "%3, L %4); the rules: 1 beyond 3σ, 2 of 3 beyond 2σ, 4 of 5 beyond 1σ (same side), 8 in "
+                   "a row on one side, 6 in a row trending, the EWMA beyond its limit. The plots ring the "
+                   "flagged points. The rules are designed for one chart: a stable unit's chart of 20 "
+                   "sessions is flagged somewhere in 22 % of parameters, so nearly every unit of 30 "
+                   "parameters shows a flag (docs/control-charts.md). A flag asks for a look at its "
+                   "parameter; a run of them, or rule 1 at several sessions, for action.")
             .arg(kOutlierZ)
             .arg(kControlBaseline)
             .arg(kEwmaLambda)

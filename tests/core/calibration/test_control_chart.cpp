@@ -52,15 +52,18 @@ double band(double p, double n) { return 3.0 * std::sqrt(p * (1.0 - p) / n); }
 }  // namespace
 
 // The limits are the closed forms over the first 8 values; the EWMA is its
-// recursion; points after the baseline do not move them.
+// recursion; points after the baseline do not move them. The sessions' own
+// sigma (0.5) is below the moving-range sigma, which sets the chart.
 TEST(ControlChart, LimitsFromThePhaseOneBaseline) {
   const std::vector<double> x = {1, 3, 2, 4, 2, 3, 1, 2, 100, 2};
-  const ControlChart c = control_chart(x);
+  const ControlChart c = control_chart(x, std::vector<double>(x.size(), 0.5));
   ASSERT_TRUE(c.has_limits());
   EXPECT_EQ(c.baseline, 8);
   EXPECT_DOUBLE_EQ(c.center, 18.0 / 8.0);
   // Moving ranges 2 1 2 2 1 2 1: mean 11/7.
-  EXPECT_DOUBLE_EQ(c.sigma, 11.0 / 7.0 / 1.128);
+  EXPECT_DOUBLE_EQ(c.moving_range_sigma, 11.0 / 7.0 / 1.128);
+  EXPECT_DOUBLE_EQ(c.stated_sigma, 0.5);
+  EXPECT_DOUBLE_EQ(c.sigma, c.moving_range_sigma);
   EXPECT_DOUBLE_EQ(c.ucl, c.center + 3.0 * c.sigma);
   EXPECT_DOUBLE_EQ(c.lcl, c.center - 3.0 * c.sigma);
   ASSERT_EQ(c.ewma.size(), x.size());
@@ -77,15 +80,38 @@ TEST(ControlChart, LimitsFromThePhaseOneBaseline) {
   EXPECT_FALSE(has(c, 9, ControlRule::Beyond3Sigma));
 }
 
-TEST(ControlChart, NoLimitsBeforeEightPointsOrWithoutScatter) {
-  const ControlChart seven = control_chart({1, 2, 3, 4, 5, 6, 100});
+// The floor: sessions' sigmas above their scatter set the chart's sigma, the
+// RMS of the baseline's sigmas (the points after it do not count), so a
+// point 3 moving-range sigmas out but within 3 stated sigmas is no alarm.
+TEST(ControlChart, TheSessionsOwnSigmaIsTheFloor) {
+  const std::vector<double> x = {1, 3, 2, 4, 2, 3, 1, 2, 7, 2};
+  std::vector<double> s = {2, 2, 2, 2, 4, 4, 4, 4, 100, 100};
+  const ControlChart c = control_chart(x, s);
+  ASSERT_TRUE(c.has_limits());
+  EXPECT_DOUBLE_EQ(c.moving_range_sigma, 11.0 / 7.0 / 1.128);
+  EXPECT_DOUBLE_EQ(c.stated_sigma, std::sqrt((4 * 4.0 + 4 * 16.0) / 8.0));
+  EXPECT_DOUBLE_EQ(c.sigma, c.stated_sigma);
+  EXPECT_DOUBLE_EQ(c.ucl, c.center + 3.0 * c.stated_sigma);
+  // 7 is 4.75 above the centre: 3.4 moving-range sigmas, 1.5 stated ones.
+  EXPECT_FALSE(has(c, 8, ControlRule::Beyond3Sigma));
+  EXPECT_TRUE(has(control_chart(x, std::vector<double>(x.size(), 0.5)), 8, ControlRule::Beyond3Sigma));
+}
+
+TEST(ControlChart, NoLimitsBeforeEightPointsOrWithoutScatterOrSigma) {
+  const ControlChart seven = control_chart({1, 2, 3, 4, 5, 6, 100}, std::vector<double>(7, 1.0));
   EXPECT_FALSE(seven.has_limits());
   EXPECT_TRUE(seven.violations.empty());
   EXPECT_TRUE(seven.ewma.empty());
   EXPECT_EQ(seven.values.size(), 7u);
-  const ControlChart flat = control_chart({5, 5, 5, 5, 5, 5, 5, 5, 6});
-  EXPECT_FALSE(flat.has_limits());
-  EXPECT_TRUE(flat.violations.empty());
+  const std::vector<double> flat = {5, 5, 5, 5, 5, 5, 5, 5, 6};
+  const ControlChart none = control_chart(flat, std::vector<double>(flat.size(), 0.0));
+  EXPECT_FALSE(none.has_limits());
+  EXPECT_TRUE(none.violations.empty());
+  // Without scatter but with a sigma, the sigma sets the limits.
+  const ControlChart stated = control_chart(flat, std::vector<double>(flat.size(), 0.25));
+  ASSERT_TRUE(stated.has_limits());
+  EXPECT_DOUBLE_EQ(stated.sigma, 0.25);
+  EXPECT_TRUE(has(stated, 8, ControlRule::Beyond3Sigma));
 }
 
 // Each rule on a series made to break it alone, on centre 0 and sigma 1, at
@@ -196,32 +222,46 @@ TEST(ControlChart, AFiveSigmaStepAfterEightSessionsIsFlaggedAtTheNinthOrTenth) {
   }
   std::printf("5-sigma step after 8 sessions: missed at sessions 9 and 10 in %d of %d series (%.2f %%)\n",
               missed, total, 100.0 * missed / total);
-  EXPECT_NEAR(static_cast<double>(missed) / total, 0.0093, band(0.0093, total));
+  EXPECT_NEAR(static_cast<double>(missed) / total, 0.0095, band(0.0095, total));
 }
 
-// 20 unshifted sessions, limits from the first 8: the share of series with
-// at least one violation, per rule and of all, against the rates simulated
-// once over 10^6 series (docs/control-charts.md), each within the 3-sigma
-// binomial band of 30000 independent series (1000 units of 30 parameters).
-// Estimated limits alarm far more often than known ones (rule 1's 0.27 % per
-// point is 5.3 % of 20-point series when known): 8 sessions give the centre
-// to 0.35 sigma and the sigma to 34 % (1 sd).
+// 20 unshifted sessions, limits from the first 8 with the sessions' sigma
+// their floor: the share of series with at least one violation, per rule and
+// of all, against the rates simulated once over 3 x 10^6 series
+// (docs/control-charts.md), each within the 3-sigma binomial band of 30000
+// independent series (1000 units of 30 parameters). The floor keeps the
+// limits from being narrower than the scatter, so rule 1 (3.6 %) alarms less
+// often than with known limits (5.3 % of 20-point series); 8 on one side
+// (9.0 %) is what it was, since it sees only the centre, which 8 sessions
+// give to 0.35 sigma. Then per unit, its 30 parameters independent: the
+// share with a flag somewhere is 1 - (1 - 21.5 %)^30 = 99.9 %, and the share
+// with rule 1 at the newest session 8.7 % (simulated over 10^5 units), both
+// within the 3-sigma binomial band of 1000 units.
 TEST(ControlChart, FalseAlarmsOnTwentyUnshiftedSessionsMatchTheDesign) {
   // Share of 20-session series with the rule broken at least once.
-  const double design[kNumControlRules + 1] = {0.2124, 0.1711, 0.1541, 0.0899, 0.0356, 0.1944, 0.3863};
+  const double design[kNumControlRules + 1] = {0.0356, 0.0355, 0.0703, 0.0901, 0.0358, 0.0631, 0.2153};
+  const double unitFlagged = 1.0 - std::pow(1.0 - design[kNumControlRules], kNumCalibParams),
+               unitNewestBeyond3Sigma = 0.0869;
   const CalibVector sigma = sigmas();
   std::mt19937_64 rng(20);
   int any[kNumControlRules + 1] = {};
-  int total = 0;
+  int total = 0, units = 0, flaggedUnits = 0, newestBeyond3Sigma = 0;
   for (int s = 0; s < 1000; ++s) {
     const UnitHistory h = unit_history(sessions(rng, 20, 20, 0.0, sigma));
+    bool unitBroken = false, unitNewest = false;
     for (const ControlChart& c : h.charts) {
       bool broken[kNumControlRules + 1] = {};
-      for (const ControlViolation& v : c.violations)
+      for (const ControlViolation& v : c.violations) {
         broken[static_cast<int>(v.rule)] = broken[kNumControlRules] = true;
+        unitNewest |= v.point == 19 && v.rule == ControlRule::Beyond3Sigma;
+      }
       for (int r = 0; r <= kNumControlRules; ++r) any[r] += broken[r];
+      unitBroken |= broken[kNumControlRules];
       ++total;
     }
+    ++units;
+    flaggedUnits += unitBroken;
+    newestBeyond3Sigma += unitNewest;
   }
   for (int r = 0; r <= kNumControlRules; ++r) {
     const char* name = r < kNumControlRules ? control_rule_text(static_cast<ControlRule>(r)) : "any rule";
@@ -230,4 +270,12 @@ TEST(ControlChart, FalseAlarmsOnTwentyUnshiftedSessionsMatchTheDesign) {
                 100.0 * design[r]);
     EXPECT_NEAR(rate, design[r], band(design[r], total)) << name;
   }
+  const double flagged = static_cast<double>(flaggedUnits) / units,
+               newest = static_cast<double>(newestBeyond3Sigma) / units;
+  std::printf("20 unshifted sessions, units of 30 parameters flagged somewhere: %.2f %% (design %.2f %%)\n",
+              100.0 * flagged, 100.0 * unitFlagged);
+  std::printf("20 unshifted sessions, units with rule 1 at the newest session: %.2f %% (design %.2f %%)\n",
+              100.0 * newest, 100.0 * unitNewestBeyond3Sigma);
+  EXPECT_NEAR(flagged, unitFlagged, band(unitFlagged, units));
+  EXPECT_NEAR(newest, unitNewestBeyond3Sigma, band(unitNewestBeyond3Sigma, units));
 }

@@ -302,7 +302,7 @@ void UnitHistoryView::describeChart(int p) {
                  "needed.",
                  nullptr, kControlBaseline - charted)
                   .arg(kControlBaseline)
-            : tr("Control chart: no limits; the first %1 accepted sessions have no scatter.")
+            : tr("Control chart: no limits; the first %1 accepted sessions have neither scatter nor a 1σ.")
                   .arg(kControlBaseline));
     return;
   }

@@ -16,8 +16,13 @@
 namespace rinscal {
 
 inline constexpr int kControlBaseline = 8;  // points before limits exist
-// The individuals chart's sigma is the moving range's mean over d2, the
-// expected range of two normal draws in sigma (Montgomery Table VI).
+// The chart's sigma is the larger of the baseline's moving range's mean over
+// d2, the expected range of two normal draws in sigma (Montgomery Table VI),
+// and the RMS of the baseline sessions' own 1-sigma. 7 moving ranges know
+// the scatter only to 34 % (1 sd) and give some units limits far too narrow;
+// the calibration's sigma is honest (docs/accuracy.md, Repeatability) and
+// known far better, so it is the floor. A unit that scatters more than its
+// sigma says still gets the wider moving-range limits.
 inline constexpr double kMovingRangeD2 = 1.128;
 // EWMA z_i = lambda x_i + (1 - lambda) z_(i-1), z_0 the centre, limits
 // centre +- L sigma sqrt(lambda / (2 - lambda) (1 - (1 - lambda)^(2 i)));
@@ -51,9 +56,11 @@ struct ControlViolation {
 struct ControlChart {
   std::vector<double> values;
   // Points that set the limits: kControlBaseline, or 0 without limits (a
-  // shorter series, or a baseline without scatter).
+  // shorter series, or a baseline with neither scatter nor a sigma).
   int baseline = 0;
   double center = 0.0, sigma = 0.0, ucl = 0.0, lcl = 0.0;  // the values' unit
+  // What sigma is the larger of, where there are limits.
+  double moving_range_sigma = 0.0, stated_sigma = 0.0;
   // One per value where there are limits, else empty.
   std::vector<double> ewma, ewma_ucl, ewma_lcl;
   std::vector<ControlViolation> violations;  // by point, then rule
@@ -61,8 +68,9 @@ struct ControlChart {
 };
 
 // Limits from the first kControlBaseline values: the centre their mean, sigma
-// their moving range's mean over kMovingRangeD2.
-ControlChart control_chart(std::vector<double> values);
+// the larger of their moving range's mean over kMovingRangeD2 and the RMS of
+// their sigmas. sigmas[i] is value i's own 1-sigma, one per value.
+ControlChart control_chart(std::vector<double> values, const std::vector<double>& sigmas);
 // The rules on a known centre and sigma (baseline then counts every point):
 // the rules' design, what their textbook false-alarm rates are for.
 ControlChart control_chart(std::vector<double> values, double center, double sigma);
