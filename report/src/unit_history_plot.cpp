@@ -9,8 +9,10 @@
 #include <qwt_plot_grid.h>
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_plot_marker.h>
+#include <qwt_scale_widget.h>
 #include <qwt_symbol.h>
 
+#include <QFontMetrics>
 #include <QHelpEvent>
 #include <QPen>
 #include <QStringList>
@@ -187,6 +189,15 @@ bool UnitHistoryPlot::eventFilter(QObject* object, QEvent* event) {
     return true;
   }
   return QwtPlot::eventFilter(object, event);
+}
+
+void UnitHistoryPlot::replot() {
+  // A label is at most "2026-01-01"; two characters between labels.
+  const QFontMetrics fm(axisWidget(QwtPlot::xBottom)->font());
+  const int label = fm.horizontalAdvance(QStringLiteral("2026-01-01")) + 2 * fm.averageCharWidth();
+  const int room = width() - axisWidget(QwtPlot::yLeft)->sizeHint().width();
+  setAxisMaxMajor(QwtPlot::xBottom, std::max(2, room / label));
+  QwtPlot::replot();
 }
 
 }  // namespace rinscal::report

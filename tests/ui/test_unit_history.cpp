@@ -10,6 +10,7 @@
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFontMetrics>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProcess>
@@ -191,6 +192,26 @@ class TestUnitHistory : public QObject {
     browser->grab().save(screenshotPath(QStringLiteral("unit_history")));
     w->grab().save(screenshotPath(QStringLiteral("unit_history_window")));
 
+    // At the report's size (a plot 85 mm wide at 96 dpi, 6.5 pt), the date
+    // labels do not overlap: adjacent major ticks lie further apart than the
+    // widest label. Before the plot limited their number there were 7 on
+    // this axis, nearer than the 52 px of a label.
+    report::UnitHistoryPlot small(h, biasY);
+    QFont f = small.axisFont(QwtPlot::xBottom);
+    f.setPointSizeF(6.5);
+    small.setAxisFont(QwtPlot::xBottom, f);
+    small.resize(321, 227);
+    small.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&small));
+    small.replot();
+    const QwtScaleMap map = small.canvasMap(QwtPlot::xBottom);
+    const QList<double> ticks = small.axisScaleDiv(QwtPlot::xBottom).ticks(QwtScaleDiv::MajorTick);
+    const double label = QFontMetrics(f).horizontalAdvance(QStringLiteral("2026-01-01"));
+    QVERIFY(ticks.size() >= 2);
+    for (int i = 1; i < ticks.size(); ++i)
+      QVERIFY2(map.transform(ticks[i]) - map.transform(ticks[i - 1]) > label,
+               qPrintable(QStringLiteral("%1 ticks, a label %2 px").arg(ticks.size()).arg(label)));
+    small.hide();
 
     // A location that cannot be opened is refused; the lab's archive stays open.
     browser->archiveLocation()->setText(QStringLiteral("mysql://lab/rinscal"));

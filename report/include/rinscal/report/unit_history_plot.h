@@ -43,6 +43,12 @@ class UnitHistoryPlot : public QwtPlot {
   // The canvas's tooltips: violationAt the pointer.
   bool eventFilter(QObject* object, QEvent* event) override;
 
+  // No more date ticks than their labels fit side by side at the plot's
+  // width: a report's small plot has room for a few, the window's for more.
+  // Here, not on a resize event: a report's plot is never shown, and a
+  // hidden widget gets its resize events only when it is.
+  void replot() override;
+
  private:
   QVector<Violation> violations_;
 };
