@@ -1,21 +1,12 @@
 #include "rinscal/calibration/fleet.h"
 
+#include "rinscal/calibration/unit_history.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace rinscal {
-namespace {
-
-double median(std::vector<double> v) {
-  const std::size_t n = v.size();
-  std::nth_element(v.begin(), v.begin() + n / 2, v.end());
-  const double upper = v[n / 2];
-  if (n % 2) return upper;
-  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + n / 2));
-}
-
-}  // namespace
 
 std::vector<int> FleetSummary::outlier_units() const {
   std::vector<int> out;

@@ -4,7 +4,6 @@
 #include <cmath>
 
 namespace rinscal {
-namespace {
 
 double median(std::vector<double> v) {
   const std::size_t n = v.size();
@@ -13,8 +12,6 @@ double median(std::vector<double> v) {
   if (n % 2) return upper;
   return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + n / 2));
 }
-
-}  // namespace
 
 UnitHistory unit_history(std::vector<UnitSession> sessions) {
   UnitHistory h;

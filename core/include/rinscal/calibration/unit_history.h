@@ -50,4 +50,7 @@ struct UnitHistory {
 
 UnitHistory unit_history(std::vector<UnitSession> sessions);
 
+// The median of values (not empty): the mean of the middle two of an even count.
+double median(std::vector<double> values);
+
 }  // namespace rinscal
