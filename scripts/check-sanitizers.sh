@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs the core and db tests, and the fuzz corpora, under AddressSanitizer +
-# UBSan, and the threaded tests (online calibration, random cancels, the GUI
+# Runs the core and db tests under AddressSanitizer +
+# UBSan (the fuzz corpora run under clang's in scripts/check-fuzz.sh), and the threaded tests (online calibration, random cancels, the GUI
 # calibration run and cancel, device recording) under ThreadSanitizer; each stops at the first error, and leaks fail the run
 # (suppressions only for third-party libraries: tests/sanitizers/*.supp).
 set -euo pipefail
@@ -21,11 +21,10 @@ run_suite() {  # name sanitizers gui optimisation ctest-regex ctest-exclude targ
   cmake --build "$build" --target "$@"
   (cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -R "$regex" -E "$exclude")
 }
-fuzz_targets=$(cd "$root/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# Every core and db test and fuzz corpus but seven whose code other tests
+# Every core and db test but seven whose code other tests
 # here run: the accelerometer delay's and the bias drift's full calibrations
 # (each with its model check; the delay state and the check are on by default
 # in every calibrator test), the online calibration (run under
@@ -36,10 +35,9 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # prediction against the calibrator composes the same maps) and the 2-hour
 # verification against the calibration's uncertainty (the Monte Carlo test
 # propagates the same way): six minutes of the stage.
-# shellcheck disable=SC2086
 run_suite asan "address;undefined" OFF -O2 "." \
-  "^(Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData|OnlineBacktrackingCatchesUpWithLiveData)|PathDesign\\.ShortestMeetsTheLimits|Verification\\.CalibratedEstimateDrifts|SigmaPrediction\\.MapsAreTheDirectRecursion|VerificationUncertainty\\.TwoHourLog)" \
-  test_core test_db rinscal_crash_child rinscal_archive_writer $fuzz_targets
+  "^fuzz_replay\\.|^(Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData|OnlineBacktrackingCatchesUpWithLiveData)|PathDesign\\.ShortestMeetsTheLimits|Verification\\.CalibratedEstimateDrifts|SigmaPrediction\\.MapsAreTheDirectRecursion|VerificationUncertainty\\.TwoHourLog)" \
+  test_core test_db rinscal_crash_child rinscal_archive_writer
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp
 # The threaded tests: core's online calibration and random cancels, the path
 # designer's scoring on both cores (its determinism and cancel tests; the
