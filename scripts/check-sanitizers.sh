@@ -10,12 +10,13 @@ export CCACHE_BASEDIR="$root"
 # These builds carry line tables (-g1), for which ccache hashes the working
 # folder unless told not to: without this, every fresh clone recompiled them.
 export CCACHE_NOHASHDIR=1
-run_suite() {  # name sanitizers gui optimisation ctest-regex ctest-exclude targets...
-  local name=$1 sanitizers=$2 gui=$3 opt=$4 regex=$5 exclude=$6
-  shift 6
+run_suite() {  # name sanitizers gui optimisation tests'-optimisation ctest-regex ctest-exclude targets...
+  local name=$1 sanitizers=$2 gui=$3 opt=$4 test_opt=$5 regex=$6 exclude=$7
+  shift 7
   local build="$root/build-$name"
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$opt -DNDEBUG" -DRINSCAL_SANITIZE="$sanitizers" \
+    -DRINSCAL_TEST_OPTIMISATION="$test_opt" \
     -DRINSCAL_BUILD_GUI="$gui" -DRINSCAL_BUILD_BENCH=OFF > "$build-configure.log" \
     || { cat "$build-configure.log"; exit 1; }
   cmake --build "$build" --target "$@"
@@ -34,8 +35,10 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # navigation), the sigma prediction's maps against the direct recursion (the
 # prediction against the calibrator composes the same maps) and the 2-hour
 # verification against the calibration's uncertainty (the Monte Carlo test
-# propagates the same way): six minutes of the stage.
-run_suite asan "address;undefined" OFF -O2 "." \
+# propagates the same way): six minutes of the stage. The libraries at -O2,
+# where the tests spend their time; the tests' own sources at -O1, which
+# compile a quarter faster (25 s against 18 s for test_calibrator.cpp).
+run_suite asan "address;undefined" OFF -O2 -O1 "." \
   "^fuzz_replay\\.|^(Calibrator\\.(AccelerometerDelayIsEstimated|BiasDriftFoundInTheData|OnlineBacktrackingCatchesUpWithLiveData)|PathDesign\\.ShortestMeetsTheLimits|Verification\\.CalibratedEstimateDrifts|SigmaPrediction\\.MapsAreTheDirectRecursion|VerificationUncertainty\\.TwoHourLog)" \
   test_core test_db rinscal_crash_child rinscal_archive_writer
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp
@@ -50,7 +53,7 @@ export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/t
 # renders the 3-D view (the README stage runs both). -O1: TSan's
 # instrumentation, not the optimiser, sets these tests' pace, and the GUI
 # stack compiles a quarter faster.
-run_suite tsan "thread" ON -O1 \
+run_suite tsan "thread" ON -O1 "" \
   "Online|Cancel|^PathDesign\\.IsDeterministic|^test_calibration_gui\\.offscreen|^test_verification_view\\.offscreen|^device\\.|^test_device_panel\\.offscreen" \
   "^device\\.(tcpTable2Online|ptyTable2)$" \
   test_core test_calibration_gui test_verification_view test_device_session test_device_panel rinscal rins-emulator

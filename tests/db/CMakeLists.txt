@@ -14,6 +14,7 @@ add_executable(test_db
 find_package(SQLite3 REQUIRED)  # the lock test's second program uses SQLite directly
 target_link_libraries(test_db PRIVATE rinscal_db GTest::gtest SQLite::SQLite3)
 rinscal_warnings(test_db)
+rinscal_test_optimisation(test_db)
 rinscal_qt_defaults(test_db)
 gtest_discover_tests(test_db DISCOVERY_TIMEOUT 60 TEST_FILTER "-ArchiveServer.*" PROPERTIES TIMEOUT 600)
 
