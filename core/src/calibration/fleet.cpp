@@ -32,10 +32,9 @@ FleetSummary fleet_summary(std::vector<FleetUnit> units) {
     FleetParameter& r = f.parameters[p];
     std::vector<double> x(n), s(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = value[i][p], s[i] = sigma[i][p];
-    r.median = median(x);
-    std::vector<double> deviation(n);
-    for (std::size_t i = 0; i < n; ++i) deviation[i] = std::abs(x[i] - r.median);
-    r.spread = 1.4826 * median(deviation);
+    const RobustSpread robust = robust_spread(x);
+    r.median = robust.median;
+    r.spread = robust.sd;
     r.typical_sigma = median(s);
     r.scale = std::max(r.spread, r.typical_sigma);
     r.z.resize(n);

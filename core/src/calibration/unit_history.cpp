@@ -13,6 +13,14 @@ double median(std::vector<double> v) {
   return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + n / 2));
 }
 
+RobustSpread robust_spread(std::vector<double> values) {
+  RobustSpread r;
+  r.median = median(values);
+  for (double& x : values) x = std::abs(x - r.median);
+  r.sd = 1.4826 * median(std::move(values));
+  return r;
+}
+
 UnitHistory unit_history(std::vector<UnitSession> sessions) {
   UnitHistory h;
   std::stable_sort(sessions.begin(), sessions.end(),
@@ -34,12 +42,10 @@ UnitHistory unit_history(std::vector<UnitSession> sessions) {
     if (h.charted.size() >= 3) {
       std::vector<double> x;
       for (int i : h.charted) x.push_back(value(i));
-      const double med = median(x);
-      for (double& xi : x) xi = std::abs(xi - med);
-      const double spread = 1.4826 * median(x);
+      const RobustSpread robust = robust_spread(std::move(x));
       kept.clear();
       for (int i : h.charted) {
-        if (std::abs(value(i) - med) > kOutlierZ * std::max(spread, sigma(i)))
+        if (std::abs(value(i) - robust.median) > kOutlierZ * std::max(robust.sd, sigma(i)))
           r.outliers.push_back(i);
         else
           kept.push_back(i);

@@ -53,4 +53,11 @@ UnitHistory unit_history(std::vector<UnitSession> sessions);
 // The median of values (not empty): the mean of the middle two of an even count.
 double median(std::vector<double> values);
 
+// The median of values (not empty) and their robust standard deviation,
+// 1.4826 times the median absolute deviation (a normal sample's sd).
+struct RobustSpread {
+  double median = 0.0, sd = 0.0;
+};
+RobustSpread robust_spread(std::vector<double> values);
+
 }  // namespace rinscal
