@@ -1,5 +1,7 @@
 #include "rinscal/db/fleet.h"
 
+#include "rinscal/db/unit_history.h"
+
 #include <QHash>
 #include <QSet>
 #include <vector>
@@ -64,16 +66,10 @@ std::optional<ArchivedFleet> loadFleet(const Archive& archive, const std::option
       if (set == sets.cend()) continue;
       const auto u = static_cast<std::size_t>(index.value(s.unitSerial));
       if (found[u]) continue;
-      try {
-        ParameterSet estimate = set->parameters();
-        if (!estimate.sigma) continue;
-        estimates[u] = std::move(estimate);
-      } catch (const ParamsError& e) {
-        *why = QStringLiteral("session %1: the stored estimate is damaged: %2")
-                   .arg(s.id)
-                   .arg(QString::fromUtf8(e.what()));
-        return std::nullopt;
-      }
+      std::optional<ParameterSet> estimate = storedEstimate(*set, why);
+      if (!estimate) return std::nullopt;
+      if (!estimate->sigma) continue;
+      estimates[u] = std::move(*estimate);
       found[u] = s;
       --missing;
     }

@@ -5,6 +5,17 @@
 
 namespace rinscal::db {
 
+std::optional<ParameterSet> storedEstimate(const ParameterSetRecord& set, QString* why) {
+  try {
+    return set.parameters();
+  } catch (const ParamsError& e) {
+    *why = QStringLiteral("session %1: the stored estimate is damaged: %2")
+               .arg(set.sessionId)
+               .arg(QString::fromUtf8(e.what()));
+    return std::nullopt;
+  }
+}
+
 std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const QString& unitSerial,
                                                    QString* why) {
   QList<SessionRecord> list = archive.listSessions({unitSerial, {}});
@@ -32,14 +43,9 @@ std::optional<ArchivedUnitHistory> loadUnitHistory(const Archive& archive, const
     u.label = std::to_string(s.id);
     u.time_s = s.startedUtc.toMSecsSinceEpoch() / 1000.0;
     u.accepted = passed.value(s.id, false);
-    try {
-      u.estimate = estimate->parameters();
-    } catch (const ParamsError& e) {
-      *why = QStringLiteral("session %1: the stored estimate is damaged: %2")
-                 .arg(s.id)
-                 .arg(QString::fromUtf8(e.what()));
-      return std::nullopt;
-    }
+    std::optional<ParameterSet> parameters = storedEstimate(*estimate, why);
+    if (!parameters) return std::nullopt;
+    u.estimate = std::move(*parameters);
     out.sessions.append(s);
     sessions.push_back(std::move(u));
   }

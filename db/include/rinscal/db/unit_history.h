@@ -16,6 +16,10 @@ struct ArchivedUnitHistory {
   UnitHistory history;
 };
 
+// A session's stored estimate as parameters; nothing, and why naming the
+// session, when it is damaged.
+std::optional<ParameterSet> storedEstimate(const ParameterSetRecord& set, QString* why);
+
 // Accepted: the session's last acceptance result passed. Nothing, and why,
 // when the archive cannot be read or a stored set is damaged; an unknown unit
 // has an empty history.
