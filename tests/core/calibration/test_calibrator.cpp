@@ -654,3 +654,37 @@ TEST(Calibrator, BiasDriftFoundInTheDataGivesTheEndOfSessionBiases) {
   EXPECT_FALSE(clean.model_check.drift_found);
   EXPECT_LT(clean.model_check.drift_chi2, kMaxDriftChi2);
 }
+
+// The zero-velocity rows assume the base moves by at most the default
+// measurement noise (0.3 mm/s per axis). A base vibrating by that much
+// reads about 1 per velocity row and passes the consistency check; one
+// vibrating by 1 mm/s reads about 10 and fails it, the problem naming the
+// setting and at least the size the innovations ask for.
+TEST(Calibrator, ABaseMovingMoreThanTheMeasurementNoiseFailsTheConsistencyCheck) {
+  Scenario sc = short_scenario();
+  sc.rate_hz = 100.0;
+  const double assumed = FilterSettings{}.meas_velocity_sigma_m_s;
+  for (const double vibration : {assumed, 1e-3}) {
+    sc.base_vibration.velocity_rms_m_s = vibration;
+    const CalibrationResult r = calibrate(sc, settings(Scheme::Backtracking, 1));
+    ASSERT_TRUE(r.ok) << r.error;
+    const double nis = r.passes.back().velocity_nis();
+    std::printf("base %.1f mm/s: velocity NIS %.2f per row, %zu problem(s)\n", vibration * 1e3, nis,
+                r.consistency.problems.size());
+    if (vibration == assumed) {
+      // White measurement noise of the assumed size reads 1, less the part
+      // the filter's own velocity error takes (0.1 on a still base).
+      EXPECT_GT(nis, 0.7);
+      EXPECT_LT(nis, kMaxNisPerRow);
+      EXPECT_TRUE(r.consistency.ok) << r.consistency.problems.front();
+      continue;
+    }
+    EXPECT_GT(nis, 5.0);
+    ASSERT_FALSE(r.consistency.ok);
+    EXPECT_NE(r.consistency.problems.front().find("velocity innovations"), std::string::npos)
+        << r.consistency.problems.front();
+    EXPECT_NE(r.consistency.problems.front().find("measurement.velocity_sigma_m_s (0.0003 m/s)"),
+              std::string::npos)
+        << r.consistency.problems.front();
+  }
+}
