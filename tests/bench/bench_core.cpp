@@ -71,7 +71,7 @@ void measurement_update(benchmark::State& state, bool dense) {
   const FilterStep f;
   StateMatrix P = f.P;
   GainMatrix K;
-  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
+  Innovation S;
   for (auto _ : state) {
     benchmark::DoNotOptimize(update_covariance(P, f.H, f.r, dense, K, S));
     state.PauseTiming();

@@ -202,7 +202,7 @@ int perf() {
         P = step.P;  // keep the numbers in range
       });
       GainMatrix K;
-      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
+      Innovation S;
       update_us[run] = per_call_us(20000, [&] {
         P = step.P;
         update_covariance(P, step.H, step.r, dense, K, S);

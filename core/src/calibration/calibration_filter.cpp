@@ -461,7 +461,7 @@ namespace {
 // their rows of P and K are zero.
 template <int N>
 bool structured_update(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
-                       GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& ldlt) {
+                       GainMatrix& K, Innovation& innovation) {
   // H has non-zero columns only for the navigation states and the outer
   // lever arm; the structured products skip the 27 zero columns.
   constexpr int nav = idx::CALIB, lever = idx::OUTER_LEVER;
@@ -483,12 +483,26 @@ bool structured_update(StateMatrix& P, const MeasurementMatrix& H, const Eigen::
     PHt = Pn.template leftCols<nav>() * H.leftCols<nav>().transpose() +
           Pn.template middleCols<3>(lever) * H.middleCols<3>(lever).transpose();
   }
-  Eigen::Matrix<double, 6, 6> S = H.leftCols<nav>() * PHt.template topRows<nav>() +
-                                  H.middleCols<3>(lever) * PHt.template middleRows<3>(lever);
+  Eigen::Matrix<double, 6, 6>& S = innovation.S;
+  S = H.leftCols<nav>() * PHt.template topRows<nav>() +
+      H.middleCols<3>(lever) * PHt.template middleRows<3>(lever);
   S.diagonal() += r;
+  auto& ldlt = innovation.ldlt;
   ldlt.compute(S);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
-  const Eigen::Matrix<double, N, 6> Kn = ldlt.solve(PHt.transpose()).transpose();
+  // K = P H^T S^-1 through S^-1: Eigen's triangular solve for the 40
+  // right-hand sides is a general blocked one, slower than the 6 x 6 inverse
+  // and a product.
+  const Eigen::Matrix<double, 6, 6> S_inverse = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  Eigen::Matrix<double, N, 6> Kn;
+  if (avx) {
+#ifdef RINSCAL_AVX2_KERNELS
+    Kn.setZero();
+    avx2::multiply_add(N, 6, 6, PHt.data(), N, S_inverse.data(), 1, 6, 1.0, Kn.data(), N);
+#endif
+  } else {
+    Kn.noalias() = PHt * S_inverse;
+  }
   K.setZero();
   K.template topRows<N>() = Kn;
   // Joseph form, (I - K H) P (I - K H)^T + K R K^T; structured, the same
@@ -525,13 +539,15 @@ bool structured_update(StateMatrix& P, const MeasurementMatrix& H, const Eigen::
 }  // namespace
 
 bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
-                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& ldlt) {
+                       bool dense, GainMatrix& K, Innovation& innovation) {
   if (!dense)
-    return temperature_left_out(P) ? structured_update<kStatesWithoutTemperature>(P, H, r, K, ldlt)
-                                   : structured_update<kNumStates>(P, H, r, K, ldlt);
+    return temperature_left_out(P) ? structured_update<kStatesWithoutTemperature>(P, H, r, K, innovation)
+                                   : structured_update<kNumStates>(P, H, r, K, innovation);
   const GainMatrix PHt = P * H.transpose();
-  Eigen::Matrix<double, 6, 6> S = H * PHt;
+  Eigen::Matrix<double, 6, 6>& S = innovation.S;
+  S = H * PHt;
   S.diagonal() += r;
+  auto& ldlt = innovation.ldlt;
   ldlt.compute(S);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
   K = ldlt.solve(PHt.transpose()).transpose();
@@ -713,14 +729,14 @@ bool CalibrationFilter::measurement_update() {
   const Eigen::Matrix<double, 6, 1> r = measurement_noise(settings_, n.position);
 
   GainMatrix K;
-  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
-  if (!update_covariance(P_, H, r, settings_.dense_reference, K, ldlt)) {
+  Innovation innovation;
+  if (!update_covariance(P_, H, r, settings_.dense_reference, K, innovation)) {
     error_ = "innovation covariance is not positive definite";
     return false;
   }
   const StateVector x = K * z;
-  nis_.sum += z.dot(ldlt.solve(z));
-  nis_.row_sum += z.cwiseAbs2().cwiseQuotient(ldlt.reconstructedMatrix().diagonal());
+  nis_.sum += z.dot(innovation.ldlt.solve(z));
+  nis_.row_sum += z.cwiseAbs2().cwiseQuotient(innovation.S.diagonal());
   ++nis_.count;
   feed_back(x);
   return true;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -165,8 +166,10 @@ NoiseReport resolve_noise(const CalibrationSettings& settings, NoiseIdentificati
 // the next.
 class Calibrator::Run {
  public:
+  // noise: the data's noise identified beforehand (offline, shared with the
+  // model check's run), or null to identify it here.
   Run(const Calibrator& calibrator, const CalibrationSettings& settings, CalibrationObserver* observer,
-      const std::atomic<bool>* stop);
+      const std::atomic<bool>* stop, const NoiseIdentification* noise);
 
   // Waits for the online data, checks them, resolves the noise and aligns;
   // false when the run ends here (take_result(): cancelled, or the error).
@@ -206,6 +209,7 @@ class Calibrator::Run {
   const SampleStore& s_;
   CalibrationObserver* observer_;
   const std::atomic<bool>* stop_;
+  const NoiseIdentification* noise_;
   const bool backtracking_;
   const int rounds_, passes_;
   CalibrationResult result_;
@@ -219,12 +223,14 @@ class Calibrator::Run {
 };
 
 Calibrator::Run::Run(const Calibrator& calibrator, const CalibrationSettings& settings,
-                     CalibrationObserver* observer, const std::atomic<bool>* stop)
+                     CalibrationObserver* observer, const std::atomic<bool>* stop,
+                     const NoiseIdentification* noise)
     : calibrator_(calibrator),
       settings_(settings),
       s_(calibrator.samples_),
       observer_(observer),
       stop_(stop),
+      noise_(noise),
       backtracking_(settings_.scheme == Scheme::Backtracking),
       rounds_(backtracking_ ? std::max(1, settings_.rounds) : 1),
       passes_(backtracking_ ? 2 * rounds_ : 1) {
@@ -239,6 +245,10 @@ bool Calibrator::Run::prepare() {
   if (!usable() || !count_first_pass()) return false;
   progress_every_ = std::max<std::size_t>(1, n_ / 500);
   dt_s_ = nominal_interval_s(s_);
+  // A point per history interval and pass: growing, the vector copied and
+  // faulted in megabytes at a time.
+  const double points = (s_[n_ - 1].t_s - s_[0].t_s) / settings_.history_interval_s + 2.0;
+  if (points < 1e6) result_.history.reserve(static_cast<std::size_t>(passes_ * points));
   const FilterSettings fs = filter_settings();
   progress_.phase = Phase::Alignment;
   if (observer_) observer_->on_progress(progress_);
@@ -282,7 +292,8 @@ bool Calibrator::Run::count_first_pass() {
 // The filter's settings with the run's white noise: identified from the data
 // unless settings or the unit set it (noise_identification.h).
 FilterSettings Calibrator::Run::filter_settings() {
-  result_.noise = resolve_noise(settings_, identify_noise(s_, n_, settings_.static_rate_threshold_rad_s));
+  result_.noise = resolve_noise(
+      settings_, noise_ ? *noise_ : identify_noise(s_, n_, settings_.static_rate_threshold_rad_s));
   const NoiseReport& noise = result_.noise;
   // A triad the dwells do not resolve is said in the noise report; no dwell at all is a warning.
   if (settings_.noise_origin == NoiseOrigin::Defaults && settings_.identify_noise &&
@@ -506,8 +517,9 @@ CalibrationResult Calibrator::Run::finish(End end) {
 }
 
 CalibrationResult Calibrator::run_with(const CalibrationSettings& settings, CalibrationObserver* observer,
-                                       const std::atomic<bool>* stop) const {
-  Run job(*this, settings, observer, stop);
+                                       const std::atomic<bool>* stop,
+                                       const NoiseIdentification* noise) const {
+  Run job(*this, settings, observer, stop, noise);
   if (!job.prepare()) return job.take_result();
   Run::End end = Run::End::Complete;
   for (int pass = 0; pass < job.passes() && end == Run::End::Complete; ++pass) end = job.pass(pass);
@@ -523,11 +535,20 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   CalibrationSettings extended = settings_;
   extended.filter = extended_model(fs);
   extended.online = false;
+  // The check reads the estimate and sigma, never the convergence history.
+  extended.history_interval_s = std::numeric_limits<double>::infinity();
   const bool check = settings_.check_model && (!fs.estimate_accel_delay || !fs.drifts());
-  const auto run_extended = [this, &extended, stop] { return run_with(extended, nullptr, stop); };
+  // Offline the two runs calibrate the same samples: the noise is identified once, for both.
+  std::optional<NoiseIdentification> identified;
+  if (check && !settings_.online)
+    identified = identify_noise(samples_, samples_.size(), settings_.static_rate_threshold_rad_s);
+  const NoiseIdentification* noise = identified ? &*identified : nullptr;
+  const auto run_extended = [this, &extended, stop, noise] {
+    return run_with(extended, nullptr, stop, noise);
+  };
   std::future<CalibrationResult> checked;
   if (check && !settings_.online) checked = std::async(std::launch::async, run_extended);
-  CalibrationResult result = run_with(settings_, observer, stop);
+  CalibrationResult result = run_with(settings_, observer, stop, noise);
   if (!check || (!result.ok && !checked.valid())) return result;
   const CalibrationResult x = checked.valid() ? checked.get() : run_extended();
   if (!result.ok) return result;
@@ -543,7 +564,7 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   drifting.online = false;
   drifting.filter.gyro_bias_drift_rad_s_sqrt_s = default_gyro_bias_drift_rad_s_sqrt_s();
   drifting.filter.accel_bias_drift_m_s2_sqrt_s = default_accel_bias_drift_m_s2_sqrt_s();
-  CalibrationResult d = run_with(drifting, nullptr, stop);
+  CalibrationResult d = run_with(drifting, nullptr, stop, noise);
   if (!d.ok) return result;  // the constant-bias run, rejected by its check
   d.model_check = c;
   d.model_check.passed = true;

@@ -188,7 +188,7 @@ ImuErrors predict_dense(const RotationPath& path, const Site& site, const SigmaP
   StateMatrix P = w.initial_covariance(path);
   const Vec3& l_I = st.calibration.initial_estimate.outer_lever_arm;
   GainMatrix K;
-  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+  Innovation innovation;
   for (const Stretch& s : w.stretches(path)) {
     LinearisationPoint last;
     w.time_updates(
@@ -201,7 +201,7 @@ ImuErrors predict_dense(const RotationPath& path, const Site& site, const SigmaP
           P.diagonal().segment<3>(idx::ACCEL_BIAS).array() += w.qba_ * T;
         },
         last);
-    update_covariance(P, centre_measurement(last, l_I).H, w.r_ / w.measurements(s), true, K, ldlt);
+    update_covariance(P, centre_measurement(last, l_I).H, w.r_ / w.measurements(s), true, K, innovation);
   }
   return calibration_sigma(P);
 }
@@ -519,7 +519,7 @@ class MapPrediction final : public Prediction {
                   const Run& run, Matrix<N>& P) const {
     if (run.moving) {
       GainMatrix K;
-      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+      Innovation innovation;
       // The filter's update on all its states: it runs on the first N
       // where the others' covariance is zero.
       StateMatrix full = StateMatrix::Zero();
@@ -532,7 +532,7 @@ class MapPrediction final : public Prediction {
         u.propagate(P);
         full.topLeftCorner<N, N>() = P;
         H_full.leftCols<N>() = H;
-        update_covariance(full, H_full, r, false, K, ldlt);
+        update_covariance(full, H_full, r, false, K, innovation);
         P = full.topLeftCorner<N, N>();
       }
       return;
@@ -809,8 +809,8 @@ ObservabilityResult analyse_observability(const RotationPath& path, const Site& 
     const MeasurementMatrix rows = (r / n_meas).cwiseSqrt().cwiseInverse().asDiagonal() * Hphi * S;
     gram.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
     GainMatrix K;
-    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
-    update_covariance(P, H, r / n_meas, false, K, ldlt);
+    Innovation innovation;
+    update_covariance(P, H, r / n_meas, false, K, innovation);
   }
   gram = gram.selfadjointView<Eigen::Lower>();
   const Eigen::SelfAdjointEigenSolver<StateMatrix> eig(gram);

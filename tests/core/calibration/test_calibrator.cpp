@@ -349,7 +349,7 @@ TEST(Calibrator, StructuredCovarianceStepsEqualTheDenseOnes) {
     propagate_covariance(P1s, f.F, T, false);
     EXPECT_LT(StepFixture::difference(P1d, P1s), 1e-12);
     GainMatrix Kd, Ks;
-    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Sd, Ss;
+    Innovation Sd, Ss;
     ASSERT_TRUE(update_covariance(Pd, f.H, f.r, true, Kd, Sd));
     ASSERT_TRUE(update_covariance(Ps, f.H, f.r, false, Ks, Ss));
     EXPECT_LT(StepFixture::difference(Pd, Ps), 1e-9);
@@ -392,7 +392,7 @@ TEST(Calibrator, Avx2KernelsEqualThePortableOnesToRounding) {
     interval.add_bias_drift(1e-20, 1e-12);
     interval.apply(P[k]);
     predicted[k] = P[k];
-    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> S;
+    Innovation S;
     ASSERT_TRUE(update_covariance(P[k], f.H, f.r, false, K[k], S));
   }
   EXPECT_LT(StepFixture::difference(predicted[0], predicted[1]), 1e-12);

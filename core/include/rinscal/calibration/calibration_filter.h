@@ -215,13 +215,19 @@ bool set_covariance_kernels(CovarianceKernels k);
 // products, the reference; otherwise CovarianceInterval with that one step.
 void propagate_covariance(StateMatrix& P, const StateMatrix& F, double T, bool dense);
 
+// The innovation covariance S = H P H^T + R of a measurement update, and its factorisation.
+struct Innovation {
+  Eigen::Matrix<double, 6, 6> S;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
+};
+
 // Measurement update of P for H and noise r (diagonal of R), Joseph form;
 // with the temperature coefficients left out, on the other states only.
-// Returns the gain K and fills the innovation covariance factorisation;
-// false when S is not positive definite (P untouched then).
+// Returns the gain K and fills the innovation; false when S is not positive
+// definite (P untouched then).
 using GainMatrix = Eigen::Matrix<double, kNumStates, 6>;
 bool update_covariance(StateMatrix& P, const MeasurementMatrix& H, const Eigen::Matrix<double, 6, 1>& r,
-                       bool dense, GainMatrix& K, Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& S);
+                       bool dense, GainMatrix& K, Innovation& innovation);
 
 // Diagonal of R at a position: velocity (m/s)^2, then latitude, longitude (rad^2), height (m^2).
 Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Site& position);

@@ -202,7 +202,7 @@ class Calibrator {
  private:
   class Run;  // one run() through its phases
   CalibrationResult run_with(const CalibrationSettings& settings, CalibrationObserver* observer,
-                             const std::atomic<bool>* stop) const;
+                             const std::atomic<bool>* stop, const NoiseIdentification* noise = nullptr) const;
 
   Site site_;
   CalibrationSettings settings_;

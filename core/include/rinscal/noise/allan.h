@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <future>
 #include <utility>
 #include <vector>
 
@@ -87,6 +88,7 @@ class AllanSums {
   // dwell_lengths: increments per dwell, in the order add() will see them.
   AllanSums(double sample_interval_s, std::vector<std::size_t> dwell_lengths, int points_per_octave);
   // theta: the integrated increments of one dwell and axis, theta(0) = 0.
+  // Different axes may be added from different threads at once.
   void add(int axis, const Eigen::VectorXd& theta);
   AllanCurve curve() const;
 
@@ -162,12 +164,19 @@ AllanCurve allan_deviation(const Samples& samples, const std::vector<StaticInter
   }
   if (ranges.empty()) return {};
   detail::AllanSums sums(tau0, lengths, options.points_per_octave);
-  Eigen::VectorXd theta;
-  for (int axis = 0; axis < kNumNoiseAxes; ++axis)
-    for (const auto& [begin, end] : ranges) {
-      detail::integrate_axis(samples, begin, end, axis, theta);
-      sums.add(axis, theta);
-    }
+  const auto add_axes = [&](int first, int last) {
+    Eigen::VectorXd theta;
+    for (int axis = first; axis < last; ++axis)
+      for (const auto& [begin, end] : ranges) {
+        detail::integrate_axis(samples, begin, end, axis, theta);
+        sums.add(axis, theta);
+      }
+  };
+  // The accelerometers on a second core: each axis is summed on its own,
+  // and a calibration waits for its noise before its first sample.
+  auto accelerometers = std::async(std::launch::async, add_axes, 3, kNumNoiseAxes);
+  add_axes(0, 3);
+  accelerometers.get();
   return sums.curve();
 }
 
