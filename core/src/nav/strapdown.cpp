@@ -5,7 +5,7 @@
 namespace rinscal {
 
 Strapdown::Strapdown(const NavState& initial, TimeDirection direction)
-    : nav_(initial), direction_(direction) {}
+    : nav_(initial), direction_(direction), anchor_(initial.position.latitude_rad) {}
 
 void Strapdown::set_direction(TimeDirection d) {
   if (d == direction_) return;
@@ -45,7 +45,7 @@ void Strapdown::position_update(const Vec3& v_old, double dt, double meridian_ra
   Site& p = nav_.position;
   const double h_mid = p.height_m + 0.5 * v_mid.z() * dt;
   const double rm = meridian_radius_m + h_mid;
-  const Latitude mid(p.latitude_rad + 0.5 * v_mid.y() / rm * dt);
+  const Latitude mid(p.latitude_rad + 0.5 * v_mid.y() / rm * dt, anchor_);
   const double rn = mid.prime_vertical_radius() + h_mid;
   p.latitude_rad += v_mid.y() / rm * dt;
   p.longitude_rad += v_mid.x() / (rn * mid.cos) * dt;
@@ -59,7 +59,9 @@ void Strapdown::attitude_update(const Vec3& phi, const Vec3& w_n_in, double dt) 
 void Strapdown::complete_update() {
   const double dt = interval_s_;
   if (dt <= 0.0) return;
-  const Latitude L(nav_.position.latitude_rad);
+  if (!(std::abs(nav_.position.latitude_rad - anchor_.rad) <= Latitude::kNearRad))
+    anchor_ = Latitude(nav_.position.latitude_rad);
+  const Latitude L(nav_.position.latitude_rad, anchor_);
   const double h = nav_.position.height_m;
   const Vec3 w_n_ie = earth_rate_sign() * L.earth_rate_n();
   const Vec3 w_n_en = L.transport_rate_n(nav_.v_n, h);

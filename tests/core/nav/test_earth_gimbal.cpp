@@ -43,6 +43,24 @@ TEST(Earth, Wgs84RadiiAndNormalGravityMatchPublishedValues) {
   EXPECT_GT(w.z(), 0.0);
 }
 
+TEST(Earth, ALatitudeNearItsAnchorHasTheSineAndCosineToRounding) {
+  // Within kNearRad the sum formulas with the series meet std::sin and
+  // std::cos to a few units in the last place (2e-16, the two roundings of
+  // the anchor's and the sum's); beyond it they are std::sin and std::cos.
+  for (double lat : {-89.9, -39.7, 0.0, 1e-7, 39.7, 60.0, 89.9}) {
+    const Latitude anchor(units::deg(lat));
+    for (double d : {-1e-5, -3.3e-6, -1e-9, 0.0, 2e-12, 7.1e-7, 1e-5, 1.0001e-5, 0.3}) {
+      const Latitude near(anchor.rad + d, anchor), direct(anchor.rad + d);
+      EXPECT_NEAR(near.sin, direct.sin, 4e-16) << lat << " " << d;
+      EXPECT_NEAR(near.cos, direct.cos, 4e-16) << lat << " " << d;
+      if (std::abs(d) > Latitude::kNearRad) {
+        EXPECT_EQ(near.sin, direct.sin);
+        EXPECT_EQ(near.cos, direct.cos);
+      }
+    }
+  }
+}
+
 TEST(Earth, EcefGeodeticRoundTrip) {
   for (double lat : {-89.0, -45.0, 0.0, 39.7, 60.0, 89.0})
     for (double h : {-100.0, 0.0, 50.0, 9000.0}) {

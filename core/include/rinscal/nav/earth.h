@@ -28,6 +28,12 @@ struct Site {
 // cosine, they cost a fifth of the trigonometry that each term alone did.
 struct Latitude {
   explicit Latitude(double latitude_rad);
+  // A latitude within kNearRad of `anchor`, from the anchor's sine and cosine
+  // by the sum formulas with the difference's series: sin and cos to
+  // rounding (the first terms left out are below 5e-22) at a fraction of
+  // their cost. Farther, as above.
+  Latitude(double latitude_rad, const Latitude& anchor);
+  static constexpr double kNearRad = 1e-5;  // 64 m
   double rad, sin, cos;
   double meridian_radius() const;        // R_M (m)
   double prime_vertical_radius() const;  // R_N (m)

@@ -113,18 +113,19 @@ struct Compensation {
   // calibration's time, and inlined into the filter's loop it costs less.
   void apply(const Vec3& dtheta_meas, const Vec3& dv_meas, double dt_s, Vec3& dtheta_out,
              Vec3& dv_out) const {
+    // In increments rather than rates: the size effect over dt is
+    // (|dtheta|^2 - dtheta_j^2) r_j / dt, the quadratic term Ka2 dv^2 / dt.
+    // The same terms with fewer operations in the chain each sample waits on.
     const double per_s = 1.0 / dt_s;
     dtheta_out = gyro_inverse * (dtheta_meas - errors.gyro_bias * dt_s);
-    const Vec3 w = dtheta_out * per_s;
-    const Vec3 linear =
-        dv_meas - (errors.accel_bias + inner_lever_arm_force(w, errors.inner_lever_arm)) * dt_s;
+    const Vec3 a2 = dtheta_out.cwiseProduct(dtheta_out);
+    const Vec3 linear = dv_meas - errors.accel_bias * dt_s +
+                        (Vec3::Constant(a2.sum()) - a2).cwiseProduct(errors.inner_lever_arm) * per_s;
     // Ka2 f^2 is a few 1e-4 m/s^2 and each fixed-point step shrinks the error
     // by 2 Ka2 |f| (~1e-4): two steps leave < 1e-12 m/s^2 (1e-7 ug).
-    Vec3 dv = accel_inverse * linear;
-    for (int i = 0; i < 2; ++i) {
-      const Vec3 f = dv * per_s;
-      dv = accel_inverse * (linear - errors.accel_quadratic.cwiseProduct(f.cwiseProduct(f)) * dt_s);
-    }
+    const Vec3 dv0 = accel_inverse * linear, quadratic = errors.accel_quadratic * per_s;
+    Vec3 dv = dv0;
+    for (int i = 0; i < 2; ++i) dv = dv0 - accel_inverse * quadratic.cwiseProduct(dv.cwiseProduct(dv));
     dv_out = dv + errors.accel_delay_s * per_s * dv.cross(dtheta_out);
   }
 

@@ -64,6 +64,9 @@ class Strapdown {
   // (alpha, nu), coning (beta) and sculling (gamma) terms, and its length.
   Vec3 alpha_ = Vec3::Zero(), beta_ = Vec3::Zero(), nu_ = Vec3::Zero(), gamma_ = Vec3::Zero();
   double interval_s_ = 0.0;
+  // The update's latitudes are computed from this one's sine and cosine
+  // (Latitude): the position moves millimetres per update.
+  Latitude anchor_{0.0};
 
   double earth_rate_sign() const { return direction_ == TimeDirection::Forward ? 1.0 : -1.0; }
   Vec3 velocity_update(const Vec3& dv_I, double dt, const Vec3& w_n_ie, const Vec3& w_n_en,
