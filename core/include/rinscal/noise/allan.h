@@ -117,27 +117,37 @@ std::size_t first_after(const Samples& samples, double t_s_bound) {
   return lo;
 }
 
-// Cumulative sum of one axis over samples [begin, end), the dwell's mean
-// increment removed first. The second difference cancels a linear trend
-// exactly, so removing the mean rate changes nothing in exact arithmetic; but
-// theta then stays a random walk near zero instead of growing with gravity or
-// Earth rate. Otherwise a dwell of 1800 s under gravity ends at 17.6 km/s,
-// where a double resolves 3.6e-12 m/s: every point would carry a rounding
-// error of 1e-5 of a 1-ug/sqrt(Hz) accelerometer's 1-ms velocity noise, and
-// far more for a quieter sensor, a denser sampling or a smaller residual
-// signal. The mean and the running sum are kept in long double as well.
+// Cumulative sums of the three axes of a triad (0: gyros, 1: accelerometers)
+// over samples [begin, end), each axis's mean increment removed first, in
+// one pass over the samples for the means and one for the sums. The second
+// difference cancels a linear trend exactly, so removing the mean rate
+// changes nothing in exact arithmetic; but theta then stays a random walk
+// near zero instead of growing with gravity or Earth rate. Otherwise a
+// dwell of 1800 s under gravity ends at 17.6 km/s, where a double resolves
+// 3.6e-12 m/s: every point would carry a rounding error of 1e-5 of a
+// 1-ug/sqrt(Hz) accelerometer's 1-ms velocity noise, and far more for a
+// quieter sensor, a denser sampling or a smaller residual signal. The means
+// and the running sums are kept in long double as well.
 template <class Samples>
-void integrate_axis(const Samples& samples, std::size_t begin, std::size_t end, int axis,
-                    Eigen::VectorXd& theta) {
-  long double mean = 0.0L;
-  for (std::size_t k = begin; k < end; ++k) mean += increment(samples[k], axis);
-  mean /= static_cast<long double>(end - begin);
-  theta.resize(static_cast<Eigen::Index>(end - begin + 1));
-  theta[0] = 0.0;
-  long double sum = 0.0L;
+void integrate_triad(const Samples& samples, std::size_t begin, std::size_t end, int triad,
+                     std::array<Eigen::VectorXd, 3>& theta) {
+  const int first = 3 * triad;
+  std::array<long double, 3> mean{}, sum{};
   for (std::size_t k = begin; k < end; ++k) {
-    sum += increment(samples[k], axis) - mean;
-    theta[static_cast<Eigen::Index>(k - begin + 1)] = static_cast<double>(sum);
+    const ImuSample s = samples[k];
+    for (int i = 0; i < 3; ++i) mean[i] += increment(s, first + i);
+  }
+  for (int i = 0; i < 3; ++i) {
+    mean[i] /= static_cast<long double>(end - begin);
+    theta[i].resize(static_cast<Eigen::Index>(end - begin + 1));
+    theta[i][0] = 0.0;
+  }
+  for (std::size_t k = begin; k < end; ++k) {
+    const ImuSample s = samples[k];
+    for (int i = 0; i < 3; ++i) {
+      sum[i] += increment(s, first + i) - mean[i];
+      theta[i][static_cast<Eigen::Index>(k - begin + 1)] = static_cast<double>(sum[i]);
+    }
   }
 }
 
@@ -164,18 +174,17 @@ AllanCurve allan_deviation(const Samples& samples, const std::vector<StaticInter
   }
   if (ranges.empty()) return {};
   detail::AllanSums sums(tau0, lengths, options.points_per_octave);
-  const auto add_axes = [&](int first, int last) {
-    Eigen::VectorXd theta;
-    for (int axis = first; axis < last; ++axis)
-      for (const auto& [begin, end] : ranges) {
-        detail::integrate_axis(samples, begin, end, axis, theta);
-        sums.add(axis, theta);
-      }
+  const auto add_triad = [&](int triad) {
+    std::array<Eigen::VectorXd, 3> theta;
+    for (const auto& [begin, end] : ranges) {
+      detail::integrate_triad(samples, begin, end, triad, theta);
+      for (int i = 0; i < 3; ++i) sums.add(3 * triad + i, theta[i]);
+    }
   };
   // The accelerometers on a second core: each axis is summed on its own,
   // and a calibration waits for its noise before its first sample.
-  auto accelerometers = std::async(std::launch::async, add_axes, 3, kNumNoiseAxes);
-  add_axes(0, 3);
+  auto accelerometers = std::async(std::launch::async, add_triad, 1);
+  add_triad(0);
   accelerometers.get();
   return sums.curve();
 }
