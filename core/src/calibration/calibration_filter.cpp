@@ -1,6 +1,7 @@
 #include "rinscal/calibration/calibration_filter.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -180,6 +181,25 @@ Eigen::Matrix<double, 6, 1> measurement_noise(const FilterSettings& s, const Sit
   Eigen::Matrix<double, 6, 1> r;
   r << sv * sv, sv * sv, sv * sv, std::pow(sp / rm, 2), std::pow(sp / (rn * std::cos(L)), 2), sp * sp;
   return r;
+}
+
+PaddedCompensation::PaddedCompensation(const Compensation& c)
+    : gyro_inverse{},
+      accel_inverse{},
+      gyro_bias{},
+      accel_bias{},
+      inner_lever_arm{},
+      accel_quadratic{},
+      accel_delay_s(c.errors.accel_delay_s) {
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      gyro_inverse[j][i] = c.gyro_inverse(i, j);
+      accel_inverse[j][i] = c.accel_inverse(i, j);
+    }
+  std::copy_n(c.errors.gyro_bias.data(), 3, gyro_bias);
+  std::copy_n(c.errors.accel_bias.data(), 3, accel_bias);
+  std::copy_n(c.errors.inner_lever_arm.data(), 3, inner_lever_arm);
+  std::copy_n(c.errors.accel_quadratic.data(), 3, accel_quadratic);
 }
 
 void CovarianceInterval::add_step(const ErrorDynamics& f, double T, double q_att, double q_vel) {
@@ -375,6 +395,53 @@ struct Interval {
   }
 };
 
+// Compensation::apply in registers of four, lane 3 zero throughout: the
+// matrix products as columns times broadcast lanes, the size effect's |a|^2
+// and the cross product by lane rotations that keep lane 3 in place. Same
+// terms, same order of the fixed-point steps; FMA rounding only.
+// Element by element: the samples were just stored so, and one wide load of
+// narrower stores waits for them to retire instead of forwarding.
+__attribute__((target("avx2,fma"))) inline __m256d load3(const Vec3& v) {
+  return _mm256_set_pd(0.0, v[2], v[1], v[0]);
+}
+__attribute__((target("avx2,fma"))) inline void store3(__m256d x, Vec3& v) {
+  _mm_storeu_pd(v.data(), _mm256_castpd256_pd128(x));
+  _mm_store_sd(v.data() + 2, _mm256_extractf128_pd(x, 1));
+}
+// (x1, x2, x0, x3): twice, (x2, x0, x1, x3).
+__attribute__((target("avx2,fma"))) inline __m256d rotate(__m256d x) {
+  return _mm256_permute4x64_pd(x, 0xC9);
+}
+__attribute__((target("avx2,fma"))) inline __m256d product(const double (*m)[4], __m256d x) {
+  const __m256d p = _mm256_mul_pd(_mm256_load_pd(m[0]), _mm256_permute4x64_pd(x, 0x00));
+  return _mm256_fmadd_pd(_mm256_load_pd(m[2]), _mm256_permute4x64_pd(x, 0xAA),
+                         _mm256_fmadd_pd(_mm256_load_pd(m[1]), _mm256_permute4x64_pd(x, 0x55), p));
+}
+__attribute__((target("avx2,fma"))) void compensate(const PaddedCompensation& c, const Vec3& dtheta_meas,
+                                                    const Vec3& dv_meas, double dt_s, Vec3& dtheta_out,
+                                                    Vec3& dv_out) {
+  const double per_s = 1.0 / dt_s;
+  const __m256d dt = _mm256_set1_pd(dt_s), per = _mm256_set1_pd(per_s);
+  const __m256d dtheta =
+      product(c.gyro_inverse, _mm256_fnmadd_pd(_mm256_load_pd(c.gyro_bias), dt, load3(dtheta_meas)));
+  const __m256d a2 = _mm256_mul_pd(dtheta, dtheta);
+  const __m256d sum = _mm256_add_pd(_mm256_add_pd(a2, rotate(a2)), rotate(rotate(a2)));
+  const __m256d size =
+      _mm256_mul_pd(_mm256_mul_pd(_mm256_sub_pd(sum, a2), _mm256_load_pd(c.inner_lever_arm)), per);
+  const __m256d linear =
+      _mm256_add_pd(_mm256_fnmadd_pd(_mm256_load_pd(c.accel_bias), dt, load3(dv_meas)), size);
+  const __m256d dv0 = product(c.accel_inverse, linear);
+  const __m256d quadratic = _mm256_mul_pd(_mm256_load_pd(c.accel_quadratic), per);
+  __m256d dv = dv0;
+  for (int i = 0; i < 2; ++i)
+    dv = _mm256_sub_pd(dv0, product(c.accel_inverse, _mm256_mul_pd(quadratic, _mm256_mul_pd(dv, dv))));
+  // dv x dtheta = dv.yzx dtheta.zxy - dv.zxy dtheta.yzx
+  const __m256d cross =
+      _mm256_fmsub_pd(rotate(dv), rotate(rotate(dtheta)), _mm256_mul_pd(rotate(rotate(dv)), rotate(dtheta)));
+  store3(dtheta, dtheta_out);
+  store3(_mm256_fmadd_pd(_mm256_set1_pd(c.accel_delay_s * per_s), cross, dv), dv_out);
+}
+
 }  // namespace avx2
 #endif
 
@@ -563,6 +630,8 @@ CalibrationFilter::CalibrationFilter(const FilterSettings& settings, const Site&
                                      const ImuErrors& estimate, double level_sigma, double heading_sigma,
                                      TimeDirection direction)
     : settings_(settings), site_(site), nav_(nav, direction), estimate_(estimate), compensation_(estimate) {
+  if (!settings.dense_reference && covariance_kernels() == CovarianceKernels::Avx2Fma)
+    padded_.emplace(compensation_);
   P_.setZero();
   const double L = nav.position.latitude_rad, h = nav.position.height_m;
   const double rm = meridian_radius(L) + h, rn = prime_vertical_radius(L) + h;
@@ -589,6 +658,15 @@ void CalibrationFilter::compensate_temperature(double temperature_c) {
   if (!std::isnan(temperature_c)) temperature_offset_c_ = temperature_c - settings_.reference_temperature_c;
   compensation_.errors.gyro_bias = estimate_.gyro_bias + bias_per_c_.head<3>() * temperature_offset_c_;
   compensation_.errors.accel_bias = estimate_.accel_bias + bias_per_c_.tail<3>() * temperature_offset_c_;
+  if (padded_) {
+    std::copy_n(compensation_.errors.gyro_bias.data(), 3, padded_->gyro_bias);
+    std::copy_n(compensation_.errors.accel_bias.data(), 3, padded_->accel_bias);
+  }
+}
+
+void CalibrationFilter::set_compensation(const Compensation& c) {
+  compensation_ = c;
+  if (padded_) padded_.emplace(c);
 }
 
 void CalibrationFilter::set_direction(TimeDirection d) {
@@ -606,7 +684,12 @@ bool CalibrationFilter::process(const Vec3& dtheta_raw, const Vec3& dv_raw, doub
   // change, so the compensation's inverses stay.
   if (temperature_estimated()) compensate_temperature(temperature_c);
   Vec3 dtheta, dv;
-  compensation_.apply(dtheta_raw, dv_raw, dt, dtheta, dv);
+#ifdef RINSCAL_AVX2_KERNELS
+  if (padded_)
+    avx2::compensate(*padded_, dtheta_raw, dv_raw, dt, dtheta, dv);
+  else
+#endif
+    compensation_.apply(dtheta_raw, dv_raw, dt, dtheta, dv);
   if (nav_.direction() == TimeDirection::Reverse) dtheta = -dtheta;
   if (settings_.dense_reference)
     nav_.update(dtheta, dv, dt);
@@ -756,7 +839,7 @@ void CalibrationFilter::feed_back(const StateVector& x) {
   const double delay = estimate_.accel_delay_s + x[idx::ACCEL_DELAY];
   estimate_ = ImuErrors::from_vector(estimate_.to_vector() + x.segment<kNumCalibParams>(idx::CALIB));
   estimate_.accel_delay_s = delay;
-  compensation_ = Compensation(estimate_);
+  set_compensation(Compensation(estimate_));
   if (temperature_estimated()) {
     bias_per_c_ += x.segment<6>(idx::BIAS_TEMP);
     compensate_temperature(std::numeric_limits<double>::quiet_NaN());

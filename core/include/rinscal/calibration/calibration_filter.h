@@ -9,6 +9,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -197,9 +198,19 @@ class CovarianceInterval {
   void add_bias_drift_to(StateMatrix& P);
 };
 
+// Compensation::apply's terms in registers of four: the matrices' columns
+// and the vectors padded with a zero, for the AVX2/FMA kernel.
+struct PaddedCompensation {
+  explicit PaddedCompensation(const Compensation& c);
+  alignas(32) double gyro_inverse[3][4], accel_inverse[3][4];
+  alignas(32) double gyro_bias[4], accel_bias[4], inner_lever_arm[4], accel_quadratic[4];
+  double accel_delay_s;
+};
+
 // The instruction set of the fast covariance updates (CovarianceInterval,
 // update_covariance without `dense`) on the 40 states of a filter without
-// the temperature coefficients: AVX2 with FMA where the CPU has both
+// the temperature coefficients, and of each sample's compensation in a
+// filter: AVX2 with FMA where the CPU has both
 // (x86-64, GCC or Clang; chosen at run time, so one binary runs on every
 // x86-64), else the portable SSE2 products. They differ in rounding only.
 // The environment variable RINSCAL_COVARIANCE_KERNELS=portable forces the
@@ -301,6 +312,10 @@ class CalibrationFilter {
   ImuErrors estimate_;
   BiasTemperatureVector bias_per_c_ = BiasTemperatureVector::Zero();
   Compensation compensation_;
+  // compensation_ for the AVX2/FMA kernel, when the filter was made with it
+  // (covariance_kernels()); kept equal to compensation_.
+  std::optional<PaddedCompensation> padded_;
+  void set_compensation(const Compensation& c);
   double temperature_offset_c_ = 0.0;  // of the last sample with a reading
   StateMatrix P_;
   StateVector last_correction_ = StateVector::Zero();
