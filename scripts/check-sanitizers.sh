@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Runs the core and db tests under AddressSanitizer +
-# UBSan (the fuzz corpora run under clang's in scripts/check-fuzz.sh), and the threaded tests (online calibration, random cancels, the GUI
-# calibration run and cancel, device recording) under ThreadSanitizer; each stops at the first error, and leaks fail the run
-# (suppressions only for third-party libraries: tests/sanitizers/*.supp).
+# Runs the core and db tests under AddressSanitizer + UBSan (the fuzz
+# corpora run under clang's in scripts/check-fuzz.sh), and the threaded tests
+# (online calibration, random cancels, the GUI calibration run and cancel,
+# device recording) under ThreadSanitizer; each stops at the first error, and
+# leaks fail the run (suppressions only for third-party libraries:
+# tests/sanitizers/*.supp).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 # ccache: paths relative to the tree, so clones in other folders share the cache.
@@ -25,7 +27,8 @@ run_suite() {  # name sanitizers gui optimisation tests'-optimisation ctest-rege
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# Every core and db test but seven whose code other tests
+# Every core and db test (not the fuzz corpora's replays, which check-fuzz.sh
+# runs under clang's sanitizers) but seven whose code other tests
 # here run: the accelerometer delay's and the bias drift's full calibrations
 # (each with its model check; the delay state and the check are on by default
 # in every calibrator test), the online calibration (run under

@@ -246,7 +246,8 @@ bool Calibrator::Run::prepare() {
   progress_every_ = std::max<std::size_t>(1, n_ / 500);
   dt_s_ = nominal_interval_s(s_);
   // A point per history interval and pass: growing, the vector copied and
-  // faulted in megabytes at a time.
+  // faulted in megabytes at a time. A guess, so an interval too small for
+  // it (a million points) is left to grow.
   const double points = (s_[n_ - 1].t_s - s_[0].t_s) / settings_.history_interval_s + 2.0;
   if (points < 1e6) result_.history.reserve(static_cast<std::size_t>(passes_ * points));
   const FilterSettings fs = filter_settings();
@@ -538,16 +539,17 @@ CalibrationResult Calibrator::run(CalibrationObserver* observer, const std::atom
   // The check reads the estimate and sigma, never the convergence history.
   extended.history_interval_s = std::numeric_limits<double>::infinity();
   const bool check = settings_.check_model && (!fs.estimate_accel_delay || !fs.drifts());
-  // Offline the two runs calibrate the same samples: the noise is identified once, for both.
+  // Offline the check runs beside the run, on the same samples: the noise
+  // is identified once, for both.
+  const bool beside = check && !settings_.online;
   std::optional<NoiseIdentification> identified;
-  if (check && !settings_.online)
-    identified = identify_noise(samples_, samples_.size(), settings_.static_rate_threshold_rad_s);
+  if (beside) identified = identify_noise(samples_, samples_.size(), settings_.static_rate_threshold_rad_s);
   const NoiseIdentification* noise = identified ? &*identified : nullptr;
   const auto run_extended = [this, &extended, stop, noise] {
     return run_with(extended, nullptr, stop, noise);
   };
   std::future<CalibrationResult> checked;
-  if (check && !settings_.online) checked = std::async(std::launch::async, run_extended);
+  if (beside) checked = std::async(std::launch::async, run_extended);
   CalibrationResult result = run_with(settings_, observer, stop, noise);
   if (!check || (!result.ok && !checked.valid())) return result;
   const CalibrationResult x = checked.valid() ? checked.get() : run_extended();

@@ -8,12 +8,12 @@ Latitude::Latitude(double latitude_rad)
     : rad(latitude_rad), sin(std::sin(latitude_rad)), cos(std::cos(latitude_rad)) {}
 
 Latitude::Latitude(double latitude_rad, const Latitude& anchor) : rad(latitude_rad) {
-  const double d = latitude_rad - anchor.rad;
-  if (!(std::abs(d) <= kNearRad)) {
+  if (!anchor.near(latitude_rad)) {
     sin = std::sin(latitude_rad);
     cos = std::cos(latitude_rad);
     return;
   }
+  const double d = latitude_rad - anchor.rad;
   // cos d = 1 - d^2/2 (+ d^4/24 < 4.2e-22), sin d = d (1 - d^2/6) (+ d^5/120 < 1e-27).
   const double d2 = d * d, cd = 1.0 - 0.5 * d2, sd = d * (1.0 - d2 / 6.0);
   sin = anchor.sin * cd + anchor.cos * sd;

@@ -59,8 +59,7 @@ void Strapdown::attitude_update(const Vec3& phi, const Vec3& w_n_in, double dt) 
 void Strapdown::complete_update() {
   const double dt = interval_s_;
   if (dt <= 0.0) return;
-  if (!(std::abs(nav_.position.latitude_rad - anchor_.rad) <= Latitude::kNearRad))
-    anchor_ = Latitude(nav_.position.latitude_rad);
+  if (!anchor_.near(nav_.position.latitude_rad)) anchor_ = Latitude(nav_.position.latitude_rad);
   const Latitude L(nav_.position.latitude_rad, anchor_);
   const double h = nav_.position.height_m;
   const Vec3 w_n_ie = earth_rate_sign() * L.earth_rate_n();

@@ -1,6 +1,8 @@
 #pragma once
 // WGS-84 Earth model in the ENU navigation frame n (docs/design.md §3, §5).
 
+#include <cmath>
+
 #include "rinscal/math/rotation.h"
 
 namespace rinscal {
@@ -34,6 +36,8 @@ struct Latitude {
   // their cost. Farther, as above.
   Latitude(double latitude_rad, const Latitude& anchor);
   static constexpr double kNearRad = 1e-5;  // 64 m
+  // Within kNearRad of this latitude: the one computed from it by the series.
+  bool near(double latitude_rad) const { return std::abs(latitude_rad - rad) <= kNearRad; }
   double rad, sin, cos;
   double meridian_radius() const;        // R_M (m)
   double prime_vertical_radius() const;  // R_N (m)
